@@ -1,0 +1,51 @@
+// `dismantle info FILE|MODEL [--json]`: parts, groups, meshes, triangles, bbox (Table 5.1 columns).
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "app/args.h"
+#include "engine/io/load.h"
+
+namespace dismantle::app {
+namespace {
+
+nlohmann::json vec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json box(const Aabb& b) { return {vec(b.lo), vec(b.hi)}; }
+
+}  // namespace
+
+int runInfo(const std::vector<std::string>& argv) {
+  Args args(argv, {}, {"json"});
+  if (args.positionals().size() != 1) throw UsageError{"info needs exactly one FILE"};
+  const std::string& file = args.positionals()[0];
+  Assembly as = loadAssembly(file);
+  if (args.flag("json")) {
+    nlohmann::json j;
+    j["file"] = file;
+    j["format"] = as.format;
+    j["parts"] = nlohmann::json::array();
+    for (const Part& p : as.parts)
+      j["parts"].push_back({{"index", p.index},
+                            {"name", p.name},
+                            {"group", p.group},
+                            {"triangles", as.shapeOf(p.index).triangleCount()},
+                            {"bbox", box(as.partBox(p.index))}});
+    j["groups"] = as.groups.size();
+    j["meshes"] = as.meshes.size();
+    j["triangles"] = as.triangleCount();
+    j["bbox"] = box(as.bbox);
+    j["diameter"] = as.diameter;
+    j["warnings"] = as.warnings;
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::printf("%s (%s)\n", file.c_str(), as.format.c_str());
+  std::printf("  parts %zu  groups %zu  meshes %zu  triangles %zu\n", as.parts.size(), as.groups.size(),
+              as.meshes.size(), as.triangleCount());
+  std::printf("  bbox [%g %g %g] .. [%g %g %g]  diameter L = %g\n", as.bbox.lo.x(), as.bbox.lo.y(), as.bbox.lo.z(),
+              as.bbox.hi.x(), as.bbox.hi.y(), as.bbox.hi.z(), as.diameter);
+  for (const std::string& w : as.warnings) std::printf("  warning: %s\n", w.c_str());
+  return 0;
+}
+
+}  // namespace dismantle::app

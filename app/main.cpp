@@ -1,0 +1,67 @@
+// dismantle: the workbench (no subcommand) and the headless subcommands (SPEC §6).
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+
+#include "app/args.h"
+#include "app/commands.h"
+#include "engine/core/error.h"
+
+namespace dismantle::app {
+
+std::string defaultSamplePath() {
+  namespace fs = std::filesystem;
+  // Installed next to the binary's source tree; DISMANTLE_SAMPLES_DIR is set by CMake.
+  return (fs::path(DISMANTLE_SAMPLES_DIR) / "press.obj").string();
+}
+
+int runInfo(const std::vector<std::string>& args);
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> table = {
+      {"info", "FILE|MODEL [--json]", runInfo},
+  };
+  return table;
+}
+
+}  // namespace dismantle::app
+
+namespace {
+
+void printUsage(std::FILE* to) {
+  std::fprintf(to, "usage: dismantle [MODEL|WORKSPACE] [--script FILE] [--screenshot OUT.png]\n");
+  for (const auto& c : dismantle::app::commands()) std::fprintf(to, "       dismantle %s %s\n", c.name, c.usage);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace dismantle::app;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (!args.empty() && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
+    printUsage(stdout);
+    return 0;
+  }
+  const Command* command = nullptr;
+  if (!args.empty())
+    for (const auto& c : commands())
+      if (args[0] == c.name) command = &c;
+  try {
+    if (command) return command->run(std::vector<std::string>(args.begin() + 1, args.end()));
+    // No subcommand: the workbench. Until the GUI lands, describe the model headlessly.
+    std::vector<std::string> infoArgs = args;
+    if (infoArgs.empty()) infoArgs.push_back(defaultSamplePath());
+    std::fprintf(stderr, "dismantle: the workbench is not built yet; showing `dismantle info %s`\n", infoArgs[0].c_str());
+    return runInfo(infoArgs);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "dismantle: %s\n", e.message.c_str());
+    printUsage(stderr);
+    return 2;
+  } catch (const dismantle::Error& e) {
+    std::fprintf(stderr, "dismantle: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dismantle: internal error: %s\n", e.what());
+    return 3;
+  }
+}

@@ -1,0 +1,9 @@
+# dismantle_engine: pure C++20 + Eigen; Coin3D / tinyobjloader / tinygltf only inside engine/io.
+# Sources are globbed per folder so that new files in a folder need no edit here.
+file(GLOB_RECURSE ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(dismantle_engine STATIC ${ENGINE_SOURCES})
+target_include_directories(dismantle_engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dismantle_engine
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json TBB::tbb
+  PRIVATE Coin::Coin tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF)
+dismantle_warnings(dismantle_engine)

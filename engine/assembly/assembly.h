@@ -1,0 +1,74 @@
+#pragma once
+// The assembly model (SPEC §2, thesis §3.3.3): parts, part groups and their meshes.
+//
+//   meshes[m]          a distinct base-component mesh in its local frame (centred at its centroid)
+//   groups[g].shape    meshes[groups[g].mesh] rotated/scaled by groups[g].R: the group's
+//                      representative, in world orientation, in the group frame
+//   parts[p]           world geometry = groups[parts[p].group].shape translated by parts[p].offset
+//
+// Members of a group differ only by translation, so every translation-invariant computation
+// (C-Space obstacles, shrinking) is done once per group.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/geometry/mesh.h"
+
+namespace dismantle {
+
+struct Part {
+  int index = 0;          // stable, in file order
+  std::string name;       // unique: duplicates get "#k" (k = 2, 3, ...)
+  int group = 0;
+  Vec3 offset = Vec3::Zero();  // translation of the group frame to this part's place
+  Mat3 fileRotation = Mat3::Identity();    // placement as the file gave it (R, t)
+  Vec3 fileTranslation = Vec3::Zero();
+  bool fixed = false;
+  bool separator = false;  // a separator is also fixed (§3.3.1)
+};
+
+struct PartGroup {
+  int index = 0;
+  int mesh = 0;                  // index into Assembly::meshes
+  Mat3 R = Mat3::Identity();     // rotation/scale shared by all members
+  std::vector<int> members;      // part indices, ascending
+  Mesh shape;                    // meshes[mesh] transformed by R
+  Aabb box;                      // shape's bounding box (group frame)
+  // Principal axes (columns, orthonormal): the file's rotation when it placed the parts with one,
+  // otherwise the principal component axes of the surface (SPEC §3.4).
+  Mat3 principalAxes = Mat3::Identity();
+  bool axesFromFile = false;
+};
+
+struct Assembly {
+  std::string file;    // where it came from (for messages)
+  std::string format;  // "iv", "wrl", "obj", "gltf", "glb", "memory"
+  std::vector<Mesh> meshes;
+  std::vector<PartGroup> groups;
+  std::vector<Part> parts;
+  std::vector<std::string> warnings;
+  Aabb bbox;             // BB0
+  double diameter = 0;   // L = BB0's diagonal
+
+  std::size_t triangleCount() const;
+  Mesh worldMesh(int part) const;          // the part's triangles in world coordinates
+  Aabb partBox(int part) const;
+  std::optional<int> findPart(const std::string& name) const;
+  const Mesh& shapeOf(int part) const { return groups[parts[part].group].shape; }
+};
+
+// One part as a loader sees it: a mesh in some local frame and its placement world = R*v + t.
+struct RawPart {
+  std::string name;
+  Mesh mesh;
+  Mat3 R = Mat3::Identity();
+  Vec3 t = Vec3::Zero();
+};
+
+// Builds the assembly: unique names, part groups from geometry identity and equal R (within
+// 1e-6), distinct meshes, principal axes, BB0. Throws InputError(file, ...) when a mesh is
+// invalid (non-finite coordinates, indices out of range); degenerate triangles are dropped with a
+// warning; parts without triangles are dropped with a warning. Throws if no part is left.
+Assembly buildAssembly(std::vector<RawPart> raw, const std::string& file, const std::string& format);
+
+}  // namespace dismantle

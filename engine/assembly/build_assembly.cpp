@@ -1,0 +1,208 @@
+// Part groups (§3.3.3, §4.1.2): parts whose local meshes are identical and whose R are equal
+// within 1e-6 differ only by translation. Unlike the thesis (which trusted names), identity is
+// decided from geometry: meshes are centred at their vertex centroid, hashed on quantised
+// coordinates and then compared vertex by vertex.
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <unordered_map>
+
+#include "engine/assembly/assembly.h"
+#include "engine/core/error.h"
+
+namespace dismantle {
+namespace {
+
+constexpr double kRotationTolerance = 1e-6;
+constexpr double kVertexTolerance = 1e-6;  // relative to the mesh's bounding-box diagonal
+
+bool nearlyIdentity(const Mat3& R) { return (R - Mat3::Identity()).cwiseAbs().maxCoeff() <= 1e-9; }
+
+// Drops triangles with repeated indices or exactly zero area; returns how many were dropped.
+std::size_t dropDegenerate(Mesh& m) {
+  std::size_t before = m.triangles.size();
+  std::erase_if(m.triangles, [&](const Tri& t) {
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return true;
+    const Vec3 n = (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]);
+    return n.squaredNorm() == 0.0;
+  });
+  return before - m.triangles.size();
+}
+
+std::size_t meshHash(const Mesh& m) {
+  const double q = std::max(m.bbox().diagonal(), 1e-12) * 1e-4;  // coarse: robust to noise
+  std::size_t h = std::hash<std::size_t>{}(m.vertices.size() * 1000003u + m.triangles.size());
+  auto mix = [&](std::size_t v) { h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2); };
+  for (const Tri& t : m.triangles)
+    for (auto k : t) mix(k);
+  for (const Vec3& v : m.vertices)
+    for (int a = 0; a < 3; ++a) mix(static_cast<std::size_t>(static_cast<long long>(std::llround(v[a] / q))));
+  return h;
+}
+
+bool sameMesh(const Mesh& a, const Mesh& b) {
+  if (a.vertices.size() != b.vertices.size() || a.triangles != b.triangles) return false;
+  const double tol = kVertexTolerance * std::max(a.bbox().diagonal(), 1e-12);
+  for (std::size_t i = 0; i < a.vertices.size(); ++i)
+    if ((a.vertices[i] - b.vertices[i]).cwiseAbs().maxCoeff() > tol) return false;
+  return true;
+}
+
+// Area-weighted principal component axes of the surface, sorted by decreasing variance; each
+// axis's largest component is made positive so the result is deterministic.
+Mat3 surfacePrincipalAxes(const Mesh& m) {
+  double area = 0;
+  Vec3 mean = Vec3::Zero();
+  for (const Tri& t : m.triangles) {
+    const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
+    const double w = 0.5 * (b - a).cross(c - a).norm();
+    area += w;
+    mean += w * (a + b + c) / 3.0;
+  }
+  if (area <= 0) return Mat3::Identity();
+  mean /= area;
+  Mat3 cov = Mat3::Zero();
+  for (const Tri& t : m.triangles) {
+    const Vec3 a = m.vertices[t[0]] - mean, b = m.vertices[t[1]] - mean, c = m.vertices[t[2]] - mean;
+    const double w = 0.5 * (b - a).cross(c - a).norm();
+    // Exact second moment of a triangle: (w/12) * (sum of outer products + (a+b+c)(a+b+c)^T).
+    const Vec3 s = a + b + c;
+    cov += (w / 12.0) * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
+  }
+  Eigen::SelfAdjointEigenSolver<Mat3> solver(cov);
+  Mat3 axes;
+  for (int k = 0; k < 3; ++k) {
+    Vec3 v = solver.eigenvectors().col(2 - k).normalized();
+    int big = 0;
+    v.cwiseAbs().maxCoeff(&big);
+    if (v[big] < 0) v = -v;
+    // Snap components that are numerically zero, so axis-aligned parts give exact world axes.
+    for (int a = 0; a < 3; ++a)
+      if (std::abs(v[a]) < 1e-12) v[a] = 0;
+    axes.col(k) = v.normalized();
+  }
+  if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
+  return axes;
+}
+
+Mat3 fileAxes(const Mat3& R) {
+  // Orthonormal frame closest to R's columns (Gram-Schmidt keeps the first axis exact).
+  Mat3 q;
+  q.col(0) = R.col(0).normalized();
+  q.col(1) = (R.col(1) - R.col(1).dot(q.col(0)) * q.col(0)).normalized();
+  q.col(2) = q.col(0).cross(q.col(1));
+  return q;
+}
+
+}  // namespace
+
+Assembly buildAssembly(std::vector<RawPart> raw, const std::string& file, const std::string& format) {
+  Assembly as;
+  as.file = file;
+  as.format = format;
+
+  std::map<std::string, int> nameCount;
+  std::unordered_multimap<std::size_t, int> meshByHash;
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    RawPart& rp = raw[i];
+    if (std::string problem = rp.mesh.validate(); !problem.empty())
+      throw InputError(file, "part '" + rp.name + "': " + problem);
+    if (!rp.R.allFinite() || !rp.t.allFinite())
+      throw InputError(file, "part '" + rp.name + "': placement has a non-finite entry");
+    if (std::size_t dropped = dropDegenerate(rp.mesh))
+      as.warnings.push_back("part '" + rp.name + "': dropped " + std::to_string(dropped) + " degenerate triangle(s)");
+    if (rp.mesh.triangles.empty()) {
+      as.warnings.push_back("part '" + rp.name + "': no triangles, skipped");
+      continue;
+    }
+    if (std::abs(rp.R.determinant()) < 1e-12) {
+      as.warnings.push_back("part '" + rp.name + "': singular transform, skipped");
+      continue;
+    }
+    // Centre the local mesh at its vertex centroid; move the difference into the placement.
+    Vec3 c = Vec3::Zero();
+    for (const Vec3& v : rp.mesh.vertices) c += v;
+    c /= static_cast<double>(rp.mesh.vertices.size());
+    for (Vec3& v : rp.mesh.vertices) v -= c;
+    const Vec3 offset = rp.t + rp.R * c;
+
+    // Distinct mesh.
+    const std::size_t h = meshHash(rp.mesh);
+    int meshIndex = -1;
+    for (auto [it, end] = meshByHash.equal_range(h); it != end; ++it)
+      if (sameMesh(as.meshes[it->second], rp.mesh)) {
+        meshIndex = it->second;
+        break;
+      }
+    if (meshIndex < 0) {
+      meshIndex = static_cast<int>(as.meshes.size());
+      as.meshes.push_back(std::move(rp.mesh));
+      meshByHash.emplace(h, meshIndex);
+    }
+    // Group: same mesh and same R within tolerance.
+    int groupIndex = -1;
+    for (const PartGroup& g : as.groups)
+      if (g.mesh == meshIndex && (g.R - rp.R).cwiseAbs().maxCoeff() <= kRotationTolerance) {
+        groupIndex = g.index;
+        break;
+      }
+    if (groupIndex < 0) {
+      PartGroup g;
+      g.index = groupIndex = static_cast<int>(as.groups.size());
+      g.mesh = meshIndex;
+      g.R = rp.R;
+      as.groups.push_back(std::move(g));
+    }
+    Part p;
+    p.index = static_cast<int>(as.parts.size());
+    std::string base = rp.name.empty() ? "part" + std::to_string(p.index) : rp.name;
+    int& seen = nameCount[base];
+    p.name = seen == 0 ? base : base + "#" + std::to_string(seen + 1);
+    ++seen;
+    p.group = groupIndex;
+    p.offset = offset;
+    p.fileRotation = rp.R;
+    p.fileTranslation = rp.t;
+    as.groups[groupIndex].members.push_back(p.index);
+    as.parts.push_back(std::move(p));
+  }
+  if (as.parts.empty()) throw InputError(file, "no part with triangles found");
+  // A generated "#k" name could collide with a real name in the file; repeat until unique.
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::map<std::string, int> seen;
+    for (Part& p : as.parts)
+      if (seen[p.name]++ > 0) {
+        p.name += "#" + std::to_string(seen[p.name]);
+        changed = true;
+      }
+  }
+  for (PartGroup& g : as.groups) {
+    g.shape = as.meshes[g.mesh].transformed(g.R, Vec3::Zero());
+    g.box = g.shape.bbox();
+    g.axesFromFile = !nearlyIdentity(g.R);
+    g.principalAxes = g.axesFromFile ? fileAxes(g.R) : surfacePrincipalAxes(g.shape);
+  }
+  for (const Part& p : as.parts) as.bbox.extend(as.partBox(p.index));
+  as.diameter = as.bbox.diagonal();
+  return as;
+}
+
+std::size_t Assembly::triangleCount() const {
+  std::size_t n = 0;
+  for (const Part& p : parts) n += groups[p.group].shape.triangleCount();
+  return n;
+}
+
+Mesh Assembly::worldMesh(int part) const { return shapeOf(part).translated(parts[part].offset); }
+
+Aabb Assembly::partBox(int part) const { return groups[parts[part].group].box.translated(parts[part].offset); }
+
+std::optional<int> Assembly::findPart(const std::string& name) const {
+  for (const Part& p : parts)
+    if (p.name == name) return p.index;
+  return std::nullopt;
+}
+
+}  // namespace dismantle

@@ -1,0 +1,21 @@
+#pragma once
+// Loading assemblies from files (engine/io is the only place that sees Coin3D, tinyobjloader and
+// tinygltf). Every failure is an InputError naming the file and the problem.
+#include <string>
+
+#include "engine/assembly/assembly.h"
+
+namespace dismantle {
+
+struct LoadOptions {
+  // Which scene-graph level is a part (Open Inventor / VRML / glTF). See engine/io/README.md.
+  enum class PartLevel { Auto, Shape, TopLevel, NamedNode };
+  PartLevel partLevel = PartLevel::Auto;
+  std::size_t maxTriangles = 50'000'000;  // refuse larger files with a clear message
+  std::size_t maxParts = 200'000;
+};
+
+// Dispatches on the extension (.iv .wrl .obj .gltf .glb), checking the content matches it.
+Assembly loadAssembly(const std::string& path, const LoadOptions& options = {});
+
+}  // namespace dismantle

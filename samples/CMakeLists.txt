@@ -1,0 +1,15 @@
+# Sample assemblies we make ourselves: builders (used by tests in memory) and the generator
+# executable that writes the committed sample files (samples/*.obj, notes in samples/README.md).
+file(GLOB SAMPLE_BUILDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/builders/*.cpp)
+if(SAMPLE_BUILDER_SOURCES)
+  add_library(dismantle_samples STATIC ${SAMPLE_BUILDER_SOURCES})
+  target_link_libraries(dismantle_samples PUBLIC dismantle_engine)
+  target_include_directories(dismantle_samples PUBLIC ${PROJECT_SOURCE_DIR})
+  dismantle_warnings(dismantle_samples)
+  file(GLOB SAMPLE_GEN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/generator/*.cpp)
+  if(SAMPLE_GEN_SOURCES)
+    add_executable(dismantle_samples_gen ${SAMPLE_GEN_SOURCES})
+    target_link_libraries(dismantle_samples_gen PRIVATE dismantle_samples)
+    dismantle_warnings(dismantle_samples_gen)
+  endif()
+endif()

@@ -1,0 +1,12 @@
+# Writes OUT: one `inline constexpr const char* <name>_glsl = R"(...)";` per DIR/*.glsl.
+file(GLOB files ${DIR}/*.glsl)
+list(SORT files)
+set(text "// Generated from shaders/*.glsl by shaders/embed.cmake. Do not edit.\n#pragma once\nnamespace dismantle::shaders {\n")
+foreach(f ${files})
+  get_filename_component(name ${f} NAME_WE)
+  file(READ ${f} body)
+  string(APPEND text "inline constexpr const char* ${name}_glsl = R\"glsl(${body})glsl\";\n")
+endforeach()
+string(APPEND text "}  // namespace dismantle::shaders\n")
+file(WRITE ${OUT}.tmp "${text}")
+file(RENAME ${OUT}.tmp ${OUT})

@@ -1,0 +1,68 @@
+# One doctest executable per test folder (tests/engine/<area>/, tests/cli/, tests/ui/ ...),
+# so a broken area does not stop the others from building. Files end in _test.cpp.
+find_package(doctest REQUIRED CONFIG)
+include(doctest)
+
+add_library(dismantle_test_main OBJECT doctest_main.cpp)
+target_link_libraries(dismantle_test_main PUBLIC doctest::doctest)
+
+set(DISMANTLE_TEST_ENV
+  "DISMANTLE_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+  "DISMANTLE_BINARY=$<TARGET_FILE:dismantle>")
+
+function(dismantle_test_folder dir name)
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${dir}/*_test.cpp ${dir}/*_oracle.cpp ${dir}/*_util.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(${name} ${srcs} $<TARGET_OBJECTS:dismantle_test_main>)
+  target_link_libraries(${name} PRIVATE dismantle_engine doctest::doctest)
+  if(TARGET dismantle_samples)
+    target_link_libraries(${name} PRIVATE dismantle_samples)
+  endif()
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    DISMANTLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    DISMANTLE_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+    DISMANTLE_BINARY="$<TARGET_FILE:dismantle>")
+  add_dependencies(${name} dismantle)
+  dismantle_warnings(${name})
+  set(DISMANTLE_LAST_TEST_TARGET ${name} PARENT_SCOPE)
+  doctest_discover_tests(${name} PROPERTIES ENVIRONMENT "${DISMANTLE_TEST_ENV}")
+endfunction()
+
+file(GLOB engine_areas LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/engine/*)
+foreach(area ${engine_areas})
+  if(IS_DIRECTORY ${area})
+    get_filename_component(n ${area} NAME)
+    dismantle_test_folder(${area} test_engine_${n})
+  endif()
+endforeach()
+foreach(n cli ui gpu samples)
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${n})
+    dismantle_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/${n} test_${n})
+    if(n STREQUAL "ui" AND TARGET test_ui)
+      target_link_libraries(test_ui PRIVATE dismantle_ui)
+    endif()
+    if(n STREQUAL "gpu" AND TARGET test_gpu AND TARGET dismantle_gpu)
+      target_link_libraries(test_gpu PRIVATE dismantle_gpu)
+    endif()
+  endif()
+endforeach()
+
+# Benchmarks print tables (tests/bench/RESULTS.md); they are built, never run as timed tests.
+file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)
+foreach(src ${bench_srcs})
+  get_filename_component(n ${src} NAME_WE)
+  add_executable(${n} ${src})
+  target_link_libraries(${n} PRIVATE dismantle_engine)
+  if(TARGET dismantle_samples)
+    target_link_libraries(${n} PRIVATE dismantle_samples)
+  endif()
+  if(TARGET dismantle_gpu)
+    target_link_libraries(${n} PRIVATE dismantle_gpu)
+  endif()
+  target_include_directories(${n} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${n} PRIVATE DISMANTLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  dismantle_warnings(${n})
+endforeach()

@@ -1,0 +1,13 @@
+# dismantle_ui: renderer (GL objects, passes) and ImGui panels; talks to the engine through its headers.
+file(GLOB_RECURSE UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(UI_SOURCES)
+  add_library(dismantle_ui STATIC ${UI_SOURCES})
+  target_link_libraries(dismantle_ui PUBLIC dismantle_engine glad dismantle_shaders glfw OpenGL::GL OpenGL::EGL PkgConfig::IMGUI PkgConfig::STB)
+  if(TARGET dismantle_gpu)
+    target_link_libraries(dismantle_ui PUBLIC dismantle_gpu)
+  endif()
+  dismantle_warnings(dismantle_ui)
+else()
+  add_library(dismantle_ui INTERFACE)
+  target_link_libraries(dismantle_ui INTERFACE dismantle_engine)
+endif()
