@@ -74,6 +74,10 @@ struct StaticInfo {
   std::string backendUsed;       // "cpu" or "cuda"
   double diameter = 0;           // L
   double delta = 0;              // Δ = L / n
+  // Per part, as in the assembly: the file is self-describing (`blocking --json`, `info`) and can
+  // be checked against the model it is used with.
+  std::vector<std::string> partNames;
+  std::vector<int> partGroups;
   std::vector<bool> fixed;       // per part (separators included)
   std::vector<bool> separator;   // per part
   std::vector<Mesh> shrunkShapes;  // per group: shrunk representative, group frame (like PartGroup::shape)
