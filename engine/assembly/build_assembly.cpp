@@ -3,6 +3,7 @@
 // decided from geometry: meshes are centred at their vertex centroid, hashed on quantised
 // coordinates and then compared vertex by vertex.
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -15,7 +16,9 @@ namespace dismantle {
 namespace {
 
 constexpr double kRotationTolerance = 1e-6;
-constexpr double kVertexTolerance = 1e-6;  // relative to the mesh's bounding-box diagonal
+constexpr double kVertexTolerance = 1e-6;     // relative to the mesh's bounding-box diagonal
+constexpr double kMaxVertexTolerance = 1e-3;  // likewise
+constexpr double kStoredPrecision = 1e-5;     // relative to the largest stored |coordinate|
 
 bool nearlyIdentity(const Mat3& R) { return (R - Mat3::Identity()).cwiseAbs().maxCoeff() <= 1e-9; }
 
@@ -30,20 +33,32 @@ std::size_t dropDegenerate(Mesh& m) {
   return before - m.triangles.size();
 }
 
-std::size_t meshHash(const Mesh& m) {
-  const double q = std::max(m.bbox().diagonal(), 1e-12) * 1e-4;  // coarse: robust to noise
+// Identity tolerance, per coordinate: the precision the file stored the mesh with (a float or
+// 6-digit copy baked far from the origin carries errors proportional to |coordinate|), but at
+// least 1e-6 and at most 1e-3 of the mesh's diagonal, so grouping never moves geometry by more
+// than 0.1% of a part (well under the default contact threshold D = 0.001·L).
+double identityTolerance(double diagonal, double storedMagnitude) {
+  return std::clamp(kStoredPrecision * storedMagnitude, kVertexTolerance * diagonal, kMaxVertexTolerance * diagonal);
+}
+
+// The hash bucket of a mesh uses only what tolerance cannot change: vertex and triangle counts
+// and the triangle indices. Geometry enters through a coarse logarithmic size class; candidates
+// are looked up in the neighbouring classes too, so two meshes equal within tolerance always
+// meet, however close to a class boundary they are.
+std::size_t topologyHash(const Mesh& m) {
   std::size_t h = std::hash<std::size_t>{}(m.vertices.size() * 1000003u + m.triangles.size());
   auto mix = [&](std::size_t v) { h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2); };
   for (const Tri& t : m.triangles)
     for (auto k : t) mix(k);
-  for (const Vec3& v : m.vertices)
-    for (int a = 0; a < 3; ++a) mix(static_cast<std::size_t>(static_cast<long long>(std::llround(v[a] / q))));
   return h;
 }
 
-bool sameMesh(const Mesh& a, const Mesh& b) {
+long long sizeClass(double diagonal) {
+  return static_cast<long long>(std::floor(std::log(std::max(diagonal, 1e-300)) / std::log(1.01)));
+}
+
+bool sameMesh(const Mesh& a, const Mesh& b, double tol) {
   if (a.vertices.size() != b.vertices.size() || a.triangles != b.triangles) return false;
-  const double tol = kVertexTolerance * std::max(a.bbox().diagonal(), 1e-12);
   for (std::size_t i = 0; i < a.vertices.size(); ++i)
     if ((a.vertices[i] - b.vertices[i]).cwiseAbs().maxCoeff() > tol) return false;
   return true;
@@ -103,23 +118,34 @@ Assembly buildAssembly(std::vector<RawPart> raw, const std::string& file, const 
   as.format = format;
 
   std::map<std::string, int> nameCount;
-  std::unordered_multimap<std::size_t, int> meshByHash;
+  std::unordered_multimap<std::size_t, int> meshByHash;  // topology hash -> mesh index
+  std::vector<double> meshDiagonal, meshMagnitude;       // per distinct mesh
+  std::vector<long long> meshClass;
+  std::vector<std::vector<int>> groupsOfMesh;
+  std::vector<std::string> degenerate;  // "name (k)" per part that lost triangles
+  std::size_t degenerateTotal = 0;
   for (std::size_t i = 0; i < raw.size(); ++i) {
     RawPart& rp = raw[i];
     if (std::string problem = rp.mesh.validate(); !problem.empty())
       throw InputError(file, "part '" + rp.name + "': " + problem);
     if (!rp.R.allFinite() || !rp.t.allFinite())
       throw InputError(file, "part '" + rp.name + "': placement has a non-finite entry");
-    if (std::size_t dropped = dropDegenerate(rp.mesh))
-      as.warnings.push_back("part '" + rp.name + "': dropped " + std::to_string(dropped) + " degenerate triangle(s)");
+    if (std::size_t dropped = dropDegenerate(rp.mesh)) {
+      degenerate.push_back("'" + rp.name + "' (" + std::to_string(dropped) + ")");
+      degenerateTotal += dropped;
+    }
     if (rp.mesh.triangles.empty()) {
       as.warnings.push_back("part '" + rp.name + "': no triangles, skipped");
       continue;
     }
-    if (std::abs(rp.R.determinant()) < 1e-12) {
+    const double scale = rp.R.cwiseAbs().maxCoeff();
+    if (!(std::abs(rp.R.determinant()) > 1e-12 * scale * scale * scale)) {
       as.warnings.push_back("part '" + rp.name + "': singular transform, skipped");
       continue;
     }
+    // The precision the file stored this mesh with scales with its coordinates' magnitude.
+    double magnitude = 0;
+    for (const Vec3& v : rp.mesh.vertices) magnitude = std::max(magnitude, v.cwiseAbs().maxCoeff());
     // Centre the local mesh at its vertex centroid; move the difference into the placement.
     Vec3 c = Vec3::Zero();
     for (const Vec3& v : rp.mesh.vertices) c += v;
@@ -127,24 +153,31 @@ Assembly buildAssembly(std::vector<RawPart> raw, const std::string& file, const 
     for (Vec3& v : rp.mesh.vertices) v -= c;
     const Vec3 offset = rp.t + rp.R * c;
 
-    // Distinct mesh.
-    const std::size_t h = meshHash(rp.mesh);
+    // Distinct mesh: same topology bucket, neighbouring size class, equal within tolerance.
+    const std::size_t h = topologyHash(rp.mesh);
+    const double diagonal = rp.mesh.bbox().diagonal();
+    const long long cls = sizeClass(diagonal);
     int meshIndex = -1;
-    for (auto [it, end] = meshByHash.equal_range(h); it != end; ++it)
-      if (sameMesh(as.meshes[it->second], rp.mesh)) {
-        meshIndex = it->second;
-        break;
-      }
+    for (auto [it, end] = meshByHash.equal_range(h); it != end && meshIndex < 0; ++it) {
+      const int m = it->second;
+      if (std::abs(meshClass[m] - cls) > 1) continue;
+      const double tol = identityTolerance(std::min(diagonal, meshDiagonal[m]), std::max(magnitude, meshMagnitude[m]));
+      if (sameMesh(as.meshes[m], rp.mesh, tol)) meshIndex = m;
+    }
     if (meshIndex < 0) {
       meshIndex = static_cast<int>(as.meshes.size());
       as.meshes.push_back(std::move(rp.mesh));
       meshByHash.emplace(h, meshIndex);
+      meshDiagonal.push_back(diagonal);
+      meshMagnitude.push_back(magnitude);
+      meshClass.push_back(cls);
+      groupsOfMesh.emplace_back();
     }
     // Group: same mesh and same R within tolerance.
     int groupIndex = -1;
-    for (const PartGroup& g : as.groups)
-      if (g.mesh == meshIndex && (g.R - rp.R).cwiseAbs().maxCoeff() <= kRotationTolerance) {
-        groupIndex = g.index;
+    for (int gi : groupsOfMesh[meshIndex])
+      if ((as.groups[gi].R - rp.R).cwiseAbs().maxCoeff() <= kRotationTolerance) {
+        groupIndex = gi;
         break;
       }
     if (groupIndex < 0) {
@@ -153,6 +186,7 @@ Assembly buildAssembly(std::vector<RawPart> raw, const std::string& file, const 
       g.mesh = meshIndex;
       g.R = rp.R;
       as.groups.push_back(std::move(g));
+      groupsOfMesh[meshIndex].push_back(groupIndex);
     }
     Part p;
     p.index = static_cast<int>(as.parts.size());
@@ -166,6 +200,14 @@ Assembly buildAssembly(std::vector<RawPart> raw, const std::string& file, const 
     p.fileTranslation = rp.t;
     as.groups[groupIndex].members.push_back(p.index);
     as.parts.push_back(std::move(p));
+  }
+  if (!degenerate.empty()) {
+    // One line, however many parts: CAD exports often carry slivers in every part.
+    std::string list;
+    for (std::size_t k = 0; k < degenerate.size() && k < 5; ++k) list += (k ? ", " : "") + degenerate[k];
+    if (degenerate.size() > 5) list += ", ...";
+    as.warnings.push_back("dropped " + std::to_string(degenerateTotal) + " degenerate triangle(s) in " +
+                          std::to_string(degenerate.size()) + " part(s): " + list);
   }
   if (as.parts.empty()) throw InputError(file, "no part with triangles found");
   // A generated "#k" name could collide with a real name in the file; repeat until unique.

@@ -1,12 +1,57 @@
+// The loader front: checks the file, sniffs its content, and only then hands it to the reader
+// its extension names, so a wrong extension or binary garbage gets a clear message instead of a
+// reader's confusing one (SPEC §8).
 #include "engine/io/load.h"
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 
 #include "engine/core/error.h"
+#include "engine/io/file_bytes.h"
+#include "engine/io/gltf_reader.h"
+#include "engine/io/inventor_reader.h"
 #include "engine/io/obj_reader.h"
+#include "engine/io/placed_obj.h"
 
 namespace dismantle {
+namespace {
+
+enum class Content { Glb, Json, Inventor, Vrml, Text, Binary };
+
+const char* describe(Content c) {
+  switch (c) {
+    case Content::Glb: return "binary glTF (GLB)";
+    case Content::Json: return "JSON (glTF)";
+    case Content::Inventor: return "Open Inventor";
+    case Content::Vrml: return "VRML";
+    case Content::Text: return "plain text (OBJ?)";
+    case Content::Binary: return "binary data";
+  }
+  return "unknown";
+}
+
+Content sniff(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(4096, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  if (head.compare(0, 4, "glTF") == 0) return Content::Glb;
+  if (head.compare(0, 9, "#Inventor") == 0) return Content::Inventor;
+  if (head.compare(0, 5, "#VRML") == 0) return Content::Vrml;
+  if (!looksLikeText(head)) return Content::Binary;
+  std::size_t i = head.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
+  while (i < head.size() && std::isspace(static_cast<unsigned char>(head[i]))) ++i;
+  if (i < head.size() && head[i] == '{') return Content::Json;
+  return Content::Text;
+}
+
+[[noreturn]] void wrongContent(const std::string& path, const std::string& ext, Content c, const char* expected) {
+  throw InputError(path, "the extension '" + ext + "' says " + expected + ", but the content is " + describe(c) +
+                             " (wrong extension, or a damaged file)");
+}
+
+}  // namespace
 
 Assembly loadAssembly(const std::string& path, const LoadOptions& options) {
   namespace fs = std::filesystem;
@@ -16,8 +61,36 @@ Assembly loadAssembly(const std::string& path, const LoadOptions& options) {
   if (fs::file_size(path, ec) == 0) throw InputError(path, "file is empty");
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext == ".obj") return buildAssembly(readObjParts(path, options), path, "obj");
-  throw InputError(path, "unsupported file type '" + ext + "' (expected .iv, .wrl, .obj, .gltf or .glb)");
+  const Content content = sniff(path);
+  std::vector<std::string> warnings;
+  std::vector<RawPart> raw;
+  std::string format;
+  if (ext == ".obj") {
+    if (content != Content::Text) wrongContent(path, ext, content, "OBJ (text)");
+    raw = readObjParts(path, options, &warnings);
+    format = "obj";
+  } else if (ext == ".gltf" || ext == ".glb") {
+    if (content != Content::Json && content != Content::Glb) wrongContent(path, ext, content, "glTF");
+    format = content == Content::Glb ? "glb" : "gltf";
+    if (ext.substr(1) != format)
+      warnings.push_back("the extension is '" + ext + "' but the content is " + describe(content));
+    raw = readGltfParts(path, options, &warnings);
+  } else if (ext == ".iv" || ext == ".wrl" || ext == ".vrml") {
+    if (content != Content::Inventor && content != Content::Vrml) wrongContent(path, ext, content, "Open Inventor / VRML");
+    format = content == Content::Inventor ? "iv" : "wrl";
+    raw = readInventorParts(path, options, &warnings);
+  } else if (ext == ".json") {
+    if (content != Content::Json) wrongContent(path, ext, content, "JSON");
+    raw = readPlacedObjParts(path, options, &warnings);
+    format = "obj+json";
+  } else {
+    throw InputError(path, "unsupported file type '" + ext + "' (expected .iv, .wrl, .obj, .gltf, .glb or a .json of placed OBJ parts)");
+  }
+  if (raw.size() > options.maxParts)
+    throw InputError(path, std::to_string(raw.size()) + " parts exceed the limit of " + std::to_string(options.maxParts));
+  Assembly as = buildAssembly(std::move(raw), path, format);
+  as.warnings.insert(as.warnings.begin(), warnings.begin(), warnings.end());
+  return as;
 }
 
 }  // namespace dismantle

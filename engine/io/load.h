@@ -13,6 +13,7 @@ struct LoadOptions {
   PartLevel partLevel = PartLevel::Auto;
   std::size_t maxTriangles = 50'000'000;  // refuse larger files with a clear message
   std::size_t maxParts = 200'000;
+  std::size_t maxFileBytes = std::size_t{4} << 30;  // 4 GiB
 };
 
 // Dispatches on the extension (.iv .wrl .obj .gltf .glb), checking the content matches it.
