@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/args.h"
+#include "app/static_info_cli.h"
+#include "engine/store/static_info_file.h"
 #include "engine/io/load.h"
 
 namespace dismantle::app {
@@ -18,6 +20,7 @@ int runInfo(const std::vector<std::string>& argv) {
   Args args(argv, {}, {"json"});
   if (args.positionals().size() != 1) throw UsageError{"info needs exactly one FILE"};
   const std::string& file = args.positionals()[0];
+  if (isStaticInfoFile(file)) return runInfoOnStaticInfo(file, args.flag("json"));
   Assembly as = loadAssembly(file);
   if (args.flag("json")) {
     nlohmann::json j;

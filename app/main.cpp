@@ -16,10 +16,14 @@ std::string defaultSamplePath() {
 }
 
 int runInfo(const std::vector<std::string>& args);
+int runBlocking(const std::vector<std::string>& args);
+int runExport(const std::vector<std::string>& args);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"info", "FILE|MODEL [--json]", runInfo},
+      {"blocking", "FILE [--part NAME] [--json]", runBlocking},
+      {"export", "FILE --shrunk|--original -o OUT.obj [--model PATH]", runExport},
   };
   return table;
 }

@@ -92,10 +92,14 @@ void writeStaticInfo(const std::string& path, const StaticInfo& info) {
 
 StaticInfo readStaticInfo(const std::string& path, const std::optional<std::string>& expectedModelHash) {
   StaticInfo info = decodeStaticInfo(store::readWholeFile(path, kMaxFileBytes), path);
-  if (expectedModelHash && info.modelHash != *expectedModelHash)
-    throw InputError(path, "stale static information: computed from a model with hash " + info.modelHash +
-                               ", but the model now has hash " + *expectedModelHash + "; run `dismantle preprocess` again");
+  if (expectedModelHash) checkModelHash(info, path, *expectedModelHash);
   return info;
+}
+
+void checkModelHash(const StaticInfo& info, const std::string& file, const std::string& modelHash) {
+  if (info.modelHash != modelHash)
+    throw InputError(file, "stale static information: computed from a model with hash " + info.modelHash +
+                               ", but the model now has hash " + modelHash + "; run `dismantle preprocess` again");
 }
 
 bool isStaticInfoFile(const std::string& path) {

@@ -38,6 +38,9 @@ void writeStaticInfo(const std::string& path, const StaticInfo& info);
 // is refused as stale.
 StaticInfo readStaticInfo(const std::string& path, const std::optional<std::string>& expectedModelHash = {});
 
+// Throws InputError(file, "stale ...") unless info was computed from a model with this hash.
+void checkModelHash(const StaticInfo& info, const std::string& file, const std::string& modelHash);
+
 // True when the file starts with the static-information magic (cheap; for `info` dispatch).
 bool isStaticInfoFile(const std::string& path);
 
