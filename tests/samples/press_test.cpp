@@ -64,7 +64,7 @@ TEST_CASE("press: the anvil screws need a dual motion (up 30, then sideways in y
   }
 }
 
-TEST_CASE("press: the platen is deep inside; with its blockers gone it lifts off") {
+TEST_CASE("press: the platen is deep inside and lifts off once its blockers are gone") {
   Press p;
   CHECK(p.blocker("platen", Z) != "");
   CHECK(p.blocker("platen", -Z) != "");
