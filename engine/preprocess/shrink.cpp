@@ -1,0 +1,297 @@
+#include "engine/preprocess/shrink.h"
+
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+#include <cmath>
+#include <optional>
+
+#include "engine/core/error.h"
+#include "engine/geometry/bvh.h"
+#include "engine/geometry/mesh_topology.h"
+#include "engine/geometry/point_in_solid.h"
+#include "engine/geometry/tri_tri_intersect.h"
+#include "engine/geometry/triangle_distance.h"
+#include "engine/preprocess/stages.h"
+
+namespace dismantle {
+namespace {
+
+// Runs body(i) for i in [0, n) on TBB; every block first polls cancellation, and the caller
+// throws Cancelled afterwards (exceptions are not thrown across TBB's workers).
+template <class Body>
+void parallelFor(std::size_t n, TaskContext& ctx, Body&& body) {
+  std::atomic<bool> stop{false};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& r) {
+    if (stop.load(std::memory_order_relaxed)) return;
+    if (ctx.cancelled()) {
+      stop.store(true, std::memory_order_relaxed);
+      return;
+    }
+    for (std::size_t i = r.begin(); i != r.end(); ++i) body(i);
+  });
+  if (stop.load()) throw Cancelled();
+}
+
+bool shareVertex(const Tri& a, const Tri& b) {
+  for (std::uint32_t x : a)
+    for (std::uint32_t y : b)
+      if (x == y) return true;
+  return false;
+}
+
+std::string describeDefects(const MeshTopology& t) {
+  std::string s;
+  const auto add = [&](std::size_t n, const char* what) {
+    if (n == 0) return;
+    if (!s.empty()) s += ", ";
+    s += std::to_string(n) + " " + what;
+  };
+  add(t.boundaryEdges, "boundary edge(s)");
+  add(t.nonManifoldEdges, "non-manifold edge(s)");
+  add(t.misorientedEdges, "misoriented edge(s)");
+  add(t.degenerateTriangles, "degenerate triangle(s)");
+  add(t.bowtieVertices, "bow-tie vertex/vertices");
+  return s;
+}
+
+class Shrinker {
+ public:
+  Shrinker(const Mesh& welded, const MeshTopology& topo, double maxDistance, TaskContext& ctx)
+      : orig_(welded), topo_(topo), ctx_(ctx) {
+    const std::size_t nv = orig_.vertices.size();
+    hair_ = 1e-9 * orig_.bbox().diagonal();
+    orientation_ = signedVolume6(orig_) < 0 ? -1.0 : 1.0;
+    if (topo_.closedManifold()) inside_.emplace(orig_);
+    pos_ = orig_.vertices;
+    left_.assign(nv, maxDistance);
+    for (std::size_t v = 0; v < nv; ++v)
+      if (topo_.irregular[v] || topo_.star(static_cast<std::uint32_t>(v)).empty()) left_[v] = 0;
+    cur_.triangles = orig_.triangles;
+  }
+
+  // One round; returns the number of vertices that moved.
+  std::size_t round(ShrinkReport& rep) {
+    const std::size_t nv = pos_.size(), nt = orig_.triangles.size();
+    cur_.vertices = pos_;
+    // Unit outward face normals of the current mesh.
+    faceNormal_.resize(nt);
+    for (std::size_t f = 0; f < nt; ++f) faceNormal_[f] = orientation_ * cross(f, pos_);
+    oldCross_ = faceNormal_;
+    for (Vec3& n : faceNormal_) n = n.squaredNorm() > 0 ? n.normalized() : Vec3::Zero();
+
+    // Angle-weighted outward vertex normals (§3.3.4); a vertex whose inward direction is not
+    // below every incident face plane does not move this round.
+    normal_.assign(nv, Vec3::Zero());
+    parallelFor(nv, ctx_, [&](std::size_t v) { normal_[v] = vertexNormal(static_cast<std::uint32_t>(v)); });
+
+    // Safety radius per face (§4.1.3.1), needed only up to twice the travel its vertices have left.
+    std::vector<Aabb> boxes(nt);
+    for (std::size_t f = 0; f < nt; ++f) boxes[f] = triangleBox(cur_, f);
+    const Bvh bvh(boxes);
+    faceRadius_.assign(nt, 0.0);
+    parallelFor(nt, ctx_, [&](std::size_t f) { faceRadius_[f] = faceSafetyRadius(f, bvh, boxes); });
+
+    // Tentative steps: half the vertex's safety radius, capped by the remaining travel. Two faces
+    // at distance d whose vertices all move d/2 towards each other would touch, so each step is
+    // a hair (1e-9 of the diagonal, far above rounding) shorter than half the radius.
+    step_.assign(nv, 0.0);
+    next_ = pos_;
+    parallelFor(nv, ctx_, [&](std::size_t v) {
+      if (left_[v] <= 0 || normal_[v].squaredNorm() == 0) return;
+      double r = std::numeric_limits<double>::infinity();
+      for (std::uint32_t f : topo_.star(static_cast<std::uint32_t>(v))) r = std::min(r, faceRadius_[f]);
+      const double s = std::min(0.5 * r - hair_, left_[v]);
+      if (s > 0) {
+        step_[v] = s;
+        next_[v] = pos_[v] - s * normal_[v];
+      }
+    });
+    std::size_t undone = 0;
+    if (inside_) {
+      // Every shrunk vertex must lie inside the original solid (SPEC §3.2).
+      std::vector<std::uint8_t> outside(nv, 0);
+      parallelFor(nv, ctx_, [&](std::size_t v) {
+        if (step_[v] > 0 && !inside_->inside(next_[v])) outside[v] = 1;
+      });
+      for (std::size_t v = 0; v < nv; ++v)
+        if (outside[v]) revert(v), ++undone;
+    }
+    // Undo moves that fold a vertex star, until none does (each pass undoes at least one move).
+    for (;;) {
+      std::vector<std::atomic<std::uint8_t>> bad(nv);
+      parallelFor(nt, ctx_, [&](std::size_t f) { checkFace(f, bad); });
+      parallelFor(nv, ctx_, [&](std::size_t u) { checkStar(static_cast<std::uint32_t>(u), bad); });
+      std::size_t n = 0;
+      for (std::size_t v = 0; v < nv; ++v)
+        if (bad[v].load(std::memory_order_relaxed) && step_[v] > 0) revert(v), ++n;
+      undone += n;
+      if (n == 0) break;
+    }
+    rep.revertedMoves += undone;
+    std::size_t moved = 0;
+    for (std::size_t v = 0; v < nv; ++v) {
+      if (step_[v] <= 0) continue;
+      ++moved;
+      pos_[v] = next_[v];
+      left_[v] = std::max(0.0, left_[v] - step_[v]);
+    }
+    return moved;
+  }
+
+  const std::vector<Vec3>& positions() const { return pos_; }
+
+ private:
+  Vec3 cross(std::size_t f, const std::vector<Vec3>& p) const {
+    const Tri& t = orig_.triangles[f];
+    return (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]);
+  }
+
+  Vec3 vertexNormal(std::uint32_t v) const {
+    if (left_[v] <= 0) return Vec3::Zero();
+    Vec3 sum = Vec3::Zero();
+    for (std::uint32_t f : topo_.star(v)) {
+      const Tri& t = orig_.triangles[f];
+      const int k = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+      const Vec3 e1 = pos_[t[(k + 1) % 3]] - pos_[v], e2 = pos_[t[(k + 2) % 3]] - pos_[v];
+      const double angle = std::atan2(e1.cross(e2).norm(), e1.dot(e2));
+      sum += angle * faceNormal_[f];
+    }
+    if (!(sum.squaredNorm() > 0)) return Vec3::Zero();
+    const Vec3 n = sum.normalized();
+    for (std::uint32_t f : topo_.star(v))
+      if (!(n.dot(faceNormal_[f]) > 1e-6)) return Vec3::Zero();
+    return n;
+  }
+
+  double faceSafetyRadius(std::size_t f, const Bvh& bvh, const std::vector<Aabb>& boxes) const {
+    const Tri& t = orig_.triangles[f];
+    const double most = std::max({left_[t[0]], left_[t[1]], left_[t[2]]});
+    if (most <= 0) return 0.0;
+    const double reach = 2.0 * (most + hair_);  // farther faces cannot shorten any step
+    const TriangleVerts F{pos_[t[0]], pos_[t[1]], pos_[t[2]]};
+    double bestSq = reach * reach;
+    bvh.traverse([&](const Aabb& box) { return boxDistanceSq(boxes[f], box) < bestSq; },
+                 [&](std::uint32_t g) {
+                   const Tri& u = orig_.triangles[g];
+                   if (shareVertex(t, u) || boxDistanceSq(boxes[f], boxes[g]) >= bestSq) return true;
+                   const double d = triangleTriangleDistanceSq(F, {pos_[u[0]], pos_[u[1]], pos_[u[2]]});
+                   bestSq = std::min(bestSq, d);
+                   return bestSq > 0;
+                 });
+    return std::sqrt(bestSq);
+  }
+
+  void revert(std::size_t v) {
+    step_[v] = 0;
+    next_[v] = pos_[v];
+  }
+
+  bool touchesMove(const Tri& t) const { return step_[t[0]] > 0 || step_[t[1]] > 0 || step_[t[2]] > 0; }
+
+  void blame(const Tri& t, std::vector<std::atomic<std::uint8_t>>& bad) const {
+    for (std::uint32_t k : t)
+      if (step_[k] > 0) bad[k].store(1, std::memory_order_relaxed);
+  }
+
+  // A face must not flip or collapse.
+  void checkFace(std::size_t f, std::vector<std::atomic<std::uint8_t>>& bad) const {
+    const Tri& t = orig_.triangles[f];
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || !touchesMove(t)) return;
+    const Vec3 c = orientation_ * cross(f, next_);
+    if (!(c.dot(oldCross_[f]) > 0)) blame(t, bad);
+  }
+
+  // Two faces of u's star that share only u must not meet anywhere else.
+  void checkStar(std::uint32_t u, std::vector<std::atomic<std::uint8_t>>& bad) const {
+    const auto st = topo_.star(u);
+    for (std::size_t i = 0; i < st.size(); ++i) {
+      const Tri& a = orig_.triangles[st[i]];
+      for (std::size_t j = i + 1; j < st.size(); ++j) {
+        const Tri& b = orig_.triangles[st[j]];
+        if (!touchesMove(a) && !touchesMove(b)) continue;
+        int shared = 0;
+        for (std::uint32_t x : a)
+          for (std::uint32_t y : b) shared += x == y;
+        if (shared != 1) continue;
+        const int ka = a[0] == u ? 0 : (a[1] == u ? 1 : 2), kb = b[0] == u ? 0 : (b[1] == u ? 1 : 2);
+        if (starPairIntersects(next_[u], next_[a[(ka + 1) % 3]], next_[a[(ka + 2) % 3]], next_[b[(kb + 1) % 3]],
+                               next_[b[(kb + 2) % 3]])) {
+          blame(a, bad);
+          blame(b, bad);
+        }
+      }
+    }
+  }
+
+  const Mesh& orig_;
+  const MeshTopology& topo_;
+  TaskContext& ctx_;
+  double orientation_ = 1.0;
+  double hair_ = 0.0;
+  std::optional<SolidInsideTest> inside_;
+  Mesh cur_;
+  std::vector<Vec3> pos_, next_, normal_, faceNormal_, oldCross_;
+  std::vector<double> left_, step_, faceRadius_;
+};
+
+}  // namespace
+
+Mesh shrinkMesh(const Mesh& mesh, double maxDistance, int iterations, TaskContext& ctx, ShrinkReport* report,
+                double progressBase, double progressSpan) {
+  ShrinkReport local;
+  ShrinkReport& rep = report ? *report : local;
+  rep = {};
+  if (!(maxDistance > 0) || iterations <= 0 || mesh.triangles.empty()) return mesh;
+  std::vector<std::uint32_t> weldMap;
+  const Mesh welded = weldIdenticalVertices(mesh, &weldMap);
+  const MeshTopology topo = buildTopology(welded);
+  rep.closedManifold = topo.closedManifold();
+  if (!rep.closedManifold) rep.problem = describeDefects(topo);
+  for (std::uint8_t irr : topo.irregular) rep.fixedVertices += irr;
+  if (topo.misorientedEdges > 0) {
+    rep.problem += "; inward normals are undefined, not shrunk";
+    return mesh;
+  }
+  if (!rep.closedManifold) rep.problem += "; irregular vertices kept fixed, no inside check";
+
+  Shrinker shrinker(welded, topo, maxDistance, ctx);
+  for (int it = 0; it < iterations; ++it) {
+    ctx.throwIfCancelled();
+    ctx.progress(progressBase + progressSpan * it / iterations, "shrinking");
+    if (shrinker.round(rep) == 0) break;
+    ++rep.iterationsWithMoves;
+  }
+  Mesh out = mesh;
+  const auto& p = shrinker.positions();
+  for (std::size_t i = 0; i < out.vertices.size(); ++i) {
+    out.vertices[i] = p[weldMap[i]];
+    rep.maxDisplacement = std::max(rep.maxDisplacement, (out.vertices[i] - mesh.vertices[i]).norm());
+  }
+  return out;
+}
+
+std::vector<Mesh> shrinkShapes(const Assembly& as, const PreprocessParams& params, TaskContext& ctx) {
+  std::vector<Mesh> out;
+  out.reserve(as.groups.size());
+  double total = 0, done = 0;
+  for (const PartGroup& g : as.groups) total += static_cast<double>(g.shape.triangleCount());
+  for (const PartGroup& g : as.groups) {
+    const double share = total > 0 ? static_cast<double>(g.shape.triangleCount()) / total : 0.0;
+    if (!(params.sigma > 0) || params.lambda <= 0) {
+      out.push_back(g.shape);
+      continue;
+    }
+    ShrinkReport rep;
+    out.push_back(shrinkMesh(g.shape, params.sigma * g.shape.bbox().diagonal(), params.lambda, ctx, &rep, done, share));
+    done += share;
+    if (!rep.problem.empty()) {
+      const std::string who = g.members.empty() ? std::string("?") : as.parts[g.members.front()].name;
+      ctx.warn("part group " + std::to_string(g.index) + " ('" + who + "'): mesh has " + rep.problem);
+    }
+  }
+  ctx.progress(1.0, "shrinking");
+  return out;
+}
+
+}  // namespace dismantle
