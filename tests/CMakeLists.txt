@@ -66,3 +66,8 @@ foreach(src ${bench_srcs})
   target_compile_definitions(${n} PRIVATE DISMANTLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   dismantle_warnings(${n})
 endforeach()
+
+# The OBJ reader's test uses tinyobjloader (its double-precision build) as its oracle.
+if(TARGET test_engine_io)
+  target_link_libraries(test_engine_io PRIVATE tinyobjloader::tinyobjloader_double)
+endif()

@@ -63,6 +63,10 @@ struct RawPart {
   Mesh mesh;
   Mat3 R = Mat3::Identity();
   Vec3 t = Vec3::Zero();
+  // Relative precision the file stored the mesh's coordinates with (each off by at most
+  // precision·|coordinate|): 2^-24 for floats, 5e-6 for 6 significant digits, 0 when exact.
+  // Mesh identity (part groups) tolerates that much, so baked copies still group.
+  double precision = 0;
 };
 
 // Builds the assembly: unique names, part groups from geometry identity and equal R (within

@@ -18,7 +18,6 @@ namespace {
 constexpr double kRotationTolerance = 1e-6;
 constexpr double kVertexTolerance = 1e-6;     // relative to the mesh's bounding-box diagonal
 constexpr double kMaxVertexTolerance = 1e-3;  // likewise
-constexpr double kStoredPrecision = 1e-5;     // relative to the largest stored |coordinate|
 
 bool nearlyIdentity(const Mat3& R) { return (R - Mat3::Identity()).cwiseAbs().maxCoeff() <= 1e-9; }
 
@@ -33,12 +32,12 @@ std::size_t dropDegenerate(Mesh& m) {
   return before - m.triangles.size();
 }
 
-// Identity tolerance, per coordinate: the precision the file stored the mesh with (a float or
-// 6-digit copy baked far from the origin carries errors proportional to |coordinate|), but at
-// least 1e-6 and at most 1e-3 of the mesh's diagonal, so grouping never moves geometry by more
-// than 0.1% of a part (well under the default contact threshold D = 0.001·L).
-double identityTolerance(double diagonal, double storedMagnitude) {
-  return std::clamp(kStoredPrecision * storedMagnitude, kVertexTolerance * diagonal, kMaxVertexTolerance * diagonal);
+// Identity tolerance, per coordinate: what the file's stored precision allows (a float or 6-digit
+// copy baked far from the origin carries errors proportional to |coordinate|), but at least 1e-6
+// and at most 1e-3 of the mesh's diagonal, so grouping never moves geometry by more than 0.1% of
+// a part (well under the default contact threshold D = 0.001·L).
+double identityTolerance(double diagonal, double storedError) {
+  return std::clamp(storedError, kVertexTolerance * diagonal, kMaxVertexTolerance * diagonal);
 }
 
 // The hash bucket of a mesh uses only what tolerance cannot change: vertex and triangle counts
@@ -119,7 +118,7 @@ Assembly buildAssembly(std::vector<RawPart> raw, const std::string& file, const 
 
   std::map<std::string, int> nameCount;
   std::unordered_multimap<std::size_t, int> meshByHash;  // topology hash -> mesh index
-  std::vector<double> meshDiagonal, meshMagnitude;       // per distinct mesh
+  std::vector<double> meshDiagonal, meshStoredError;     // per distinct mesh
   std::vector<long long> meshClass;
   std::vector<std::vector<int>> groupsOfMesh;
   std::vector<std::string> degenerate;  // "name (k)" per part that lost triangles
@@ -143,9 +142,10 @@ Assembly buildAssembly(std::vector<RawPart> raw, const std::string& file, const 
       as.warnings.push_back("part '" + rp.name + "': singular transform, skipped");
       continue;
     }
-    // The precision the file stored this mesh with scales with its coordinates' magnitude.
+    // The error the file's precision allows scales with the stored coordinates' magnitude.
     double magnitude = 0;
     for (const Vec3& v : rp.mesh.vertices) magnitude = std::max(magnitude, v.cwiseAbs().maxCoeff());
+    const double storedError = std::max(rp.precision, 0.0) * magnitude;
     // Centre the local mesh at its vertex centroid; move the difference into the placement.
     Vec3 c = Vec3::Zero();
     for (const Vec3& v : rp.mesh.vertices) c += v;
@@ -161,7 +161,7 @@ Assembly buildAssembly(std::vector<RawPart> raw, const std::string& file, const 
     for (auto [it, end] = meshByHash.equal_range(h); it != end && meshIndex < 0; ++it) {
       const int m = it->second;
       if (std::abs(meshClass[m] - cls) > 1) continue;
-      const double tol = identityTolerance(std::min(diagonal, meshDiagonal[m]), std::max(magnitude, meshMagnitude[m]));
+      const double tol = identityTolerance(std::min(diagonal, meshDiagonal[m]), storedError + meshStoredError[m]);
       if (sameMesh(as.meshes[m], rp.mesh, tol)) meshIndex = m;
     }
     if (meshIndex < 0) {
@@ -169,7 +169,7 @@ Assembly buildAssembly(std::vector<RawPart> raw, const std::string& file, const 
       as.meshes.push_back(std::move(rp.mesh));
       meshByHash.emplace(h, meshIndex);
       meshDiagonal.push_back(diagonal);
-      meshMagnitude.push_back(magnitude);
+      meshStoredError.push_back(storedError);
       meshClass.push_back(cls);
       groupsOfMesh.emplace_back();
     }

@@ -139,6 +139,7 @@ class GltfScene {
       o.path.back().isShape = true;
       o.model = world;
       o.mesh = decodedMesh(node.mesh);
+      o.precision = meshPrecision_[node.mesh];
       o.fallbackName = m_.meshes[node.mesh].name.empty() ? "mesh" + std::to_string(node.mesh) : m_.meshes[node.mesh].name;
       out.push_back(std::move(o));
     }
@@ -217,6 +218,7 @@ class GltfScene {
         fail(what + ": " + std::to_string(pv.count) + " vertices exceed the limit");
       Mesh prim;
       prim.vertices.resize(pv.count);
+      if (pv.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) meshPrecision_[mesh] = 0x1p-24;
       for (std::size_t i = 0; i < pv.count; ++i) {
         const unsigned char* e = pv.data + i * pv.stride;
         if (pv.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) {
@@ -278,6 +280,7 @@ class GltfScene {
   std::vector<bool> onPath_;
   std::size_t instances_ = 0, triangles_ = 0;
   std::map<int, std::shared_ptr<const Mesh>> cache_;
+  std::map<int, double> meshPrecision_;
 };
 
 PartRule ruleFor(LoadOptions::PartLevel level) {

@@ -84,8 +84,8 @@ struct Traversal {
   std::size_t triangles = 0;
   bool overLimit = false;
 
-  // A node's part name: the first-child Label's text, else its DEF name; Coin's generated names
-  // for shared unnamed nodes ("_+0", ...) mean nothing.
+  // A node's part name: the first-child Label's text, else its DEF name. Coin writes shared
+  // unnamed nodes as "DEF _+0" and reads that back as the name "_": it means no name.
   const std::string& nameOf(const SoNode* node) {
     auto [it, inserted] = nameCache.try_emplace(node);
     if (!inserted) return it->second;
@@ -96,7 +96,7 @@ struct Traversal {
     }
     if (it->second.empty()) {
       std::string n = node->getName().getString();
-      if (n.rfind("_+", 0) != 0) it->second = n;
+      if (n != "_" && n.rfind("_+", 0) != 0) it->second = n;
     }
     return it->second;
   }
@@ -116,6 +116,7 @@ SoCallbackAction::Response beginShape(void* data, SoCallbackAction* action, cons
   t->current = std::make_shared<Mesh>();
   t->weld.clear();
   o.mesh = t->current;
+  o.precision = 0x1p-24;  // Coin stores coordinates as float
   t->occurrences.push_back(std::move(o));
   return SoCallbackAction::CONTINUE;
 }

@@ -180,11 +180,29 @@ class ObjParser {
     return value;
   }
 
+  // Significant digits of a decimal token with a fraction or exponent (0 for plain integers,
+  // which are exact): tells the precision the writer kept.
+  static int significantDigits(std::string_view t) {
+    const std::size_t e = t.find_first_of("eE");
+    std::string_view mantissa = t.substr(0, e);
+    if (e == std::string_view::npos && mantissa.find('.') == std::string_view::npos) return 0;
+    int digits = 0;
+    bool leading = true;
+    for (char ch : mantissa) {
+      if (ch < '0' || ch > '9') continue;
+      if (leading && ch == '0') continue;
+      leading = false;
+      ++digits;
+    }
+    return digits;
+  }
+
   void readVertex(std::string_view rest) {
     double xyz[3];
     for (double& c : xyz) {
       std::string_view t = nextToken(rest);
       if (t.empty()) fail(line_, "a vertex needs 3 coordinates");
+      maxDigits_ = std::max(maxDigits_, significantDigits(t));
       c = number(t);
       if (!std::isfinite(c)) fail(line_, "vertex has a non-finite coordinate (" + std::string(t) + ")");
     }
@@ -254,6 +272,8 @@ class ObjParser {
   }
 
   std::vector<RawPart> finish() {
+    // d significant digits: each coordinate within half a unit of its last digit.
+    const double precision = maxDigits_ > 0 ? 0.5 * std::pow(10.0, 1 - std::min(maxDigits_, 17)) : 0.0;
     std::vector<RawPart> out;
     std::vector<std::uint32_t> localOf(positions_.size(), 0), stamp(positions_.size(), 0);
     std::uint32_t id = 0;
@@ -262,6 +282,7 @@ class ObjParser {
       ++id;
       RawPart rp;
       rp.name = std::move(pp.name);
+      rp.precision = precision;
       rp.mesh.triangles.reserve(pp.corners.size() / 3);
       for (std::size_t c = 0; c < pp.corners.size(); c += 3) {
         Tri t{};
@@ -293,6 +314,7 @@ class ObjParser {
   std::vector<PendingPart> parts_;
   std::vector<std::uint32_t> corners_;
   std::size_t totalTriangles_ = 0;
+  int maxDigits_ = 0;
   std::size_t known_ = 0, unknown_ = 0, linesAndPoints_ = 0, freeForm_ = 0;
   std::string firstUnknown_;
 };

@@ -1,6 +1,8 @@
 #include "engine/io/placed_obj.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -47,7 +49,10 @@ std::vector<RawPart> readPlacedObjParts(const std::string& jsonPath, const LoadO
     std::vector<RawPart> pieces = readObjParts(objPath, partOptions, warnings);
     RawPart p;
     p.name = name;
-    for (const RawPart& piece : pieces) p.mesh.append(piece.mesh);  // one file = one part
+    for (const RawPart& piece : pieces) {  // one file = one part
+      p.mesh.append(piece.mesh);
+      p.precision = std::max(p.precision, piece.precision);
+    }
     p.R = eulerXyzExtrinsic(s[3], s[4], s[5]);
     p.t = Vec3(s[0], s[1], s[2]);
     triangles += p.mesh.triangleCount();

@@ -42,6 +42,8 @@ std::size_t partDepth(const ShapeOccurrence& o, std::size_t common, PartRule rul
 
 Eigen::Matrix3d linearPart(const Eigen::Matrix4d& m) { return m.topLeftCorner<3, 3>(); }
 
+constexpr double kComposedPrecision = 1e-6;
+
 }  // namespace
 
 std::vector<RawPart> partsFromOccurrences(const std::vector<ShapeOccurrence>& occurrences, PartRule rule) {
@@ -86,9 +88,12 @@ std::vector<RawPart> partsFromOccurrences(const std::vector<ShapeOccurrence>& oc
     }
     Building& b = parts[it->second];
     ++b.occurrences;
+    b.part.precision = std::max(b.part.precision, o.precision);
     if (b.frameInvertible && o.model == b.frame) {
       b.part.mesh.append(*o.mesh);  // the common case: exact, no arithmetic
     } else {
+      // Re-expressed through (float-derived) matrices: trust fewer digits.
+      b.part.precision = std::max(b.part.precision, kComposedPrecision);
       const Eigen::Matrix4d m = b.toLocal * o.model;
       b.part.mesh.append(o.mesh->transformed(linearPart(m), m.topRightCorner<3, 1>()));
     }

@@ -23,6 +23,7 @@ struct ShapeOccurrence {
   Eigen::Matrix4d model = Eigen::Matrix4d::Identity();  // shape-local -> world, column vectors
   std::shared_ptr<const Mesh> mesh;         // in the shape's local frame
   std::string fallbackName;                 // used when no node on the part's path has a name
+  double precision = 0;                     // relative precision of the stored coordinates (RawPart)
 };
 
 enum class PartRule {
