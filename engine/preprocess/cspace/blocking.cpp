@@ -1,0 +1,364 @@
+// Blocking relations with the polyhedral C-space (§3.3.5, §4.1.5): box prefilter per part pair and
+// action (§3.3.5.4), exact fixed-part relations first, then the others on live samples/stops only
+// (fixed-part occlusion, SPEC §3.8). One C-space object per group pair, built in a TBB task,
+// evaluated for all its part pairs and dropped: memory stays proportional to one pair per thread.
+#include "engine/preprocess/cspace/blocking.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <map>
+#include <mutex>
+
+#include "engine/core/error.h"
+#include "engine/preprocess/cspace/box_cspace_impl.h"
+#include "engine/preprocess/cspace/sample_directions_impl.h"
+#include "engine/preprocess/stages.h"
+
+namespace dismantle::cspace {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Candidate work for one ordered part pair (A moving, B blocking), from the box prefilter.
+struct PairTask {
+  int a = 0, b = 0;
+  std::vector<SampleMask> sing;         // per singular action: box-candidate samples
+  std::vector<std::uint8_t> prim;       // per dual: primary ray meets the box C-space
+  std::vector<std::pair<int, int>> sec; // per dual: box-candidate stops [first, last], first > last = none
+};
+
+struct PairResult {
+  std::vector<SampleMask> masks;               // per singular action
+  std::vector<int> first;                      // per dual: first blocked stop, -1 = not a primary blocker
+  std::vector<std::vector<StopRange>> stops;   // per dual
+};
+
+// Per (A, action): what fixed parts make dead for good.
+struct DeadInfo {
+  std::vector<SampleMask> sing;              // per singular action
+  std::vector<int> fFix;                     // per dual: min first-blocked stop of fixed parts (n if none)
+  std::vector<std::vector<std::uint64_t>> sec;  // per dual: stops with a fixed secondary blocker
+  bool deadStop(int dual, int k) const { return k >= fFix[dual] || ((sec[dual][k >> 6] >> (k & 63)) & 1); }
+};
+
+struct Rays {
+  std::vector<std::vector<double>> samples;  // per singular action: res² directions, 3 each
+};
+
+void appendStop(std::vector<StopRange>& r, int k) {
+  if (!r.empty() && r.back().last == k - 1)
+    r.back().last = k;
+  else
+    r.push_back({k, k});
+}
+
+class Evaluator {
+ public:
+  Evaluator(const Assembly& as, const StaticInfo& info, const std::vector<Rays>& rays)
+      : as_(as), info_(info), rays_(rays), n_(info.params.stops), res2_(info.params.res * info.params.res) {}
+
+  // Exact where live, conservative (box candidate) where dead.
+  PairResult evaluate(const CSpaceObject& cs, const PairTask& t, const DeadInfo* dead, BlockingStats& st) const {
+    const PartActions& acts = info_.actions[t.a];
+    const Vec3 ov = as_.parts[t.a].offset - as_.parts[t.b].offset;  // o = t_A − t_B (§3.3.5.1)
+    const double o[3] = {ov.x(), ov.y(), ov.z()};
+    PairResult r;
+    r.masks.assign(acts.singular.size(), 0);
+    for (std::size_t k = 0; k < acts.singular.size(); ++k) {
+      const SampleMask cand = t.sing[k];
+      if (!cand) continue;
+      const SampleMask d = dead ? dead->sing[k] : 0;
+      SampleMask m = cand & d;
+      st.deadSkipped += static_cast<std::uint64_t>(__builtin_popcountll(cand & d));
+      RayOrigin ro;
+      for (int c = 0; c < 3; ++c) ro.o[c] = o[c], ro.p[c] = 0;
+      ro.T = 0;
+      for (int j = 0; j < res2_; ++j) {
+        if (!((cand & ~d) >> j & 1)) continue;
+        ++st.raysCast;
+        if (cs.anyHit(ro, &rays_[t.a].samples[k][3 * j])) m |= SampleMask{1} << j;
+      }
+      r.masks[k] = m;
+    }
+    r.first.assign(acts.dual.size(), -1);
+    r.stops.assign(acts.dual.size(), {});
+    for (std::size_t k = 0; k < acts.dual.size(); ++k) {
+      const DualAction& da = acts.dual[k];
+      const double p[3] = {da.primary.x(), da.primary.y(), da.primary.z()};
+      const double s[3] = {da.secondary.x(), da.secondary.y(), da.secondary.z()};
+      if (t.prim[k]) {
+        const int last = std::min(n_ - 1, dead ? dead->fFix[k] - 1 : n_ - 1);
+        if (last >= 1) {
+          ++st.raysCast;
+          r.first[k] = cs.firstBlockedStop(o, p, info_.delta, last);
+        }
+      }
+      const auto [k0, k1] = t.sec[k];
+      for (int q = k0; q <= k1; ++q) {
+        bool hit;
+        if (dead && dead->deadStop(static_cast<int>(k), q)) {
+          hit = true;  // conservative: q is a box candidate
+          ++st.deadSkipped;
+        } else {
+          ++st.raysCast;
+          RayOrigin ro;
+          for (int c = 0; c < 3; ++c) ro.o[c] = o[c], ro.p[c] = p[c];
+          ro.T = stopDistance(q, info_.delta);
+          hit = cs.anyHit(ro, s);
+        }
+        if (hit) appendStop(r.stops[k], q);
+      }
+    }
+    return r;
+  }
+
+  // Only the conservative part (when a pair has no live work, no C-space is built).
+  PairResult deadOnly(const PairTask& t, const DeadInfo& dead, BlockingStats& st) const {
+    const PartActions& acts = info_.actions[t.a];
+    PairResult r;
+    r.masks.assign(acts.singular.size(), 0);
+    for (std::size_t k = 0; k < acts.singular.size(); ++k) {
+      r.masks[k] = t.sing[k] & dead.sing[k];
+      st.deadSkipped += static_cast<std::uint64_t>(__builtin_popcountll(r.masks[k]));
+    }
+    r.first.assign(acts.dual.size(), -1);
+    r.stops.assign(acts.dual.size(), {});
+    for (std::size_t k = 0; k < acts.dual.size(); ++k)
+      for (int q = t.sec[k].first; q <= t.sec[k].second; ++q) {
+        appendStop(r.stops[k], q);
+        ++st.deadSkipped;
+      }
+    return r;
+  }
+
+  // Whether any live work remains for this pair.
+  bool hasLiveWork(const PairTask& t, const DeadInfo* dead) const {
+    if (!dead) return true;
+    for (std::size_t k = 0; k < t.sing.size(); ++k)
+      if (t.sing[k] & ~dead->sing[k]) return true;
+    for (std::size_t k = 0; k < t.prim.size(); ++k) {
+      if (t.prim[k] && std::min(n_ - 1, dead->fFix[k] - 1) >= 1) return true;
+      for (int q = t.sec[k].first; q <= t.sec[k].second; ++q)
+        if (!dead->deadStop(static_cast<int>(k), q)) return true;
+    }
+    return false;
+  }
+
+ private:
+  const Assembly& as_;
+  const StaticInfo& info_;
+  const std::vector<Rays>& rays_;
+  int n_, res2_;
+};
+
+// Box prefilter for every ordered pair (§3.3.5.4); tasks sorted by (A, B).
+std::vector<PairTask> prefilter(const Assembly& as, const StaticInfo& info, const std::vector<Rays>& rays,
+                                const std::vector<Aabb>& boxes, double pad, TaskContext& ctx) {
+  const int np = static_cast<int>(as.parts.size());
+  const int n = info.params.stops, res2 = info.params.res * info.params.res;
+  std::vector<std::vector<PairTask>> perA(np);
+  std::atomic<bool> cancelled{false};
+  tbb::parallel_for(0, np, [&](int a) {
+    if (info.fixed[a] || cancelled.load()) return;
+    if (ctx.cancelled()) {
+      cancelled = true;
+      return;
+    }
+    const PartActions& acts = info.actions[a];
+    const double zero[3] = {0, 0, 0};
+    for (int b = 0; b < np; ++b) {
+      if (b == a) continue;
+      const BoxC c = boxCSpace(boxes[a].lo.data(), boxes[a].hi.data(), boxes[b].lo.data(), boxes[b].hi.data(), pad);
+      PairTask t;
+      t.a = a;
+      t.b = b;
+      bool any = false;
+      t.sing.assign(acts.singular.size(), 0);
+      for (std::size_t k = 0; k < acts.singular.size(); ++k) {
+        const double* dir = acts.singular[k].dir.data();
+        // the whole frustum lies within α of d: one padded test of the centre ray is not enough,
+        // so test each sample (cheap slab tests)
+        (void)dir;
+        for (int j = 0; j < res2; ++j)
+          if (boxRayHits(c, zero, &rays[a].samples[k][3 * j])) t.sing[k] |= SampleMask{1} << j;
+        any = any || t.sing[k];
+      }
+      t.prim.assign(acts.dual.size(), 0);
+      t.sec.assign(acts.dual.size(), {1, 0});
+      for (std::size_t k = 0; k < acts.dual.size(); ++k) {
+        const double* p = acts.dual[k].primary.data();
+        const double* s = acts.dual[k].secondary.data();
+        t.prim[k] = boxRayHits(c, zero, p) ? 1 : 0;
+        int k0, k1;
+        if (boxStopRange(c, p, s, info.delta, n, pad, k0, k1)) t.sec[k] = {k0, k1};
+        any = any || t.prim[k] || t.sec[k].first <= t.sec[k].second;
+      }
+      if (any) perA[a].push_back(std::move(t));
+    }
+  });
+  if (cancelled) throw Cancelled();
+  std::vector<PairTask> all;
+  for (auto& v : perA)
+    for (auto& t : v) all.push_back(std::move(t));
+  return all;
+}
+
+// Evaluates the selected tasks, one C-space per group pair, in parallel; results[i] for tasks[i].
+void evaluateTasks(const Assembly& as, const std::vector<MeshTopology>& topo,
+                   const Evaluator& ev, const std::vector<PairTask>& tasks, const std::vector<int>& selected,
+                   const std::vector<DeadInfo>* dead, const BlockingOptions& opt, std::vector<PairResult>& results,
+                   BlockingStats& stats, TaskContext& ctx, double progressBase, double progressSpan) {
+  std::map<std::pair<int, int>, std::vector<int>> byGroups;
+  for (int i : selected) {
+    const PairTask& t = tasks[i];
+    const DeadInfo* d = dead ? &(*dead)[t.a] : nullptr;
+    if (!ev.hasLiveWork(t, d)) {
+      results[i] = ev.deadOnly(t, *d, stats);
+      continue;
+    }
+    byGroups[{as.parts[t.a].group, as.parts[t.b].group}].push_back(i);
+  }
+  std::vector<std::pair<std::pair<int, int>, std::vector<int>>> jobs(byGroups.begin(), byGroups.end());
+  std::atomic<bool> cancelled{false};
+  std::atomic<std::size_t> done{0};
+  std::mutex statsMutex, progressMutex;
+  tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
+    if (cancelled.load()) return;
+    if (ctx.cancelled()) {
+      cancelled = true;
+      return;
+    }
+    const auto& [groups, idx] = jobs[j];
+    BlockingStats local;
+    const CSpaceObject cs = CSpaceObject::build(topo[groups.first], topo[groups.second], opt.cull, &local.cull);
+    ++local.groupPairsBuilt;
+    for (int i : idx) {
+      const DeadInfo* d = dead ? &(*dead)[tasks[i].a] : nullptr;
+      results[i] = ev.evaluate(cs, tasks[i], d, local);
+    }
+    {
+      std::lock_guard lock(statsMutex);
+      stats.cull.candidateTriangles += local.cull.candidateTriangles;
+      stats.cull.keptTriangles += local.cull.keptTriangles;
+      stats.cull.candidateQuads += local.cull.candidateQuads;
+      stats.cull.keptQuads += local.cull.keptQuads;
+      stats.groupPairsBuilt += local.groupPairsBuilt;
+      stats.raysCast += local.raysCast;
+      stats.deadSkipped += local.deadSkipped;
+    }
+    const std::size_t nd = ++done;
+    std::lock_guard lock(progressMutex);
+    ctx.progress(progressBase + progressSpan * static_cast<double>(nd) / static_cast<double>(jobs.size()), "blocking");
+  });
+  if (cancelled) throw Cancelled();
+}
+
+DeadInfo deadFromFixed(const PartActions& acts, int n) {
+  DeadInfo d;
+  d.sing.assign(acts.singular.size(), 0);
+  d.fFix.assign(acts.dual.size(), n);
+  d.sec.assign(acts.dual.size(), std::vector<std::uint64_t>((n + 63) / 64, 0));
+  return d;
+}
+
+void addFixedResult(DeadInfo& d, const PairResult& r) {
+  for (std::size_t k = 0; k < r.masks.size(); ++k) d.sing[k] |= r.masks[k];
+  for (std::size_t k = 0; k < r.first.size(); ++k) {
+    if (r.first[k] >= 1) d.fFix[k] = std::min(d.fFix[k], r.first[k]);
+    for (const StopRange& sr : r.stops[k])
+      for (int q = sr.first; q <= sr.last; ++q) d.sec[k][q >> 6] |= std::uint64_t{1} << (q & 63);
+  }
+}
+
+}  // namespace
+
+void computeBlocking(const Assembly& as, StaticInfo& info, TaskContext& ctx, const BlockingOptions& opt,
+                     BlockingStats* statsOut) {
+  const int np = static_cast<int>(as.parts.size());
+  if (static_cast<int>(info.actions.size()) != np || static_cast<int>(info.fixed.size()) != np ||
+      info.shrunkShapes.size() != as.groups.size())
+    throw Error("internal error: blocking stage called before shrinking and prepareActions");
+  const int res = info.params.res, n = info.params.stops;
+  if (res < 1 || res > 7 || n < 1 || !(info.delta > 0)) throw Error("internal error: bad blocking parameters");
+  BlockingStats stats;
+
+  // Per group: topology of the shrunk representative (rules 1–3 need it once per group).
+  std::vector<MeshTopology> topo(as.groups.size());
+  tbb::parallel_for(std::size_t{0}, as.groups.size(), [&](std::size_t g) { topo[g] = buildTopology(info.shrunkShapes[g]); });
+
+  // Sample directions of every singular action (SPEC §3.6).
+  const double h = std::tan(info.params.fovDeg * kPi / 360.0);
+  std::vector<Rays> rays(np);
+  for (int a = 0; a < np; ++a) {
+    for (SingularAction& sa : info.actions[a].singular) {
+      sa.blockers.clear();
+      std::vector<double> dirs(3 * res * res);
+      double u[3], w[3];
+      frustumBasis(sa.dir.data(), u, w);
+      for (int j = 0; j < res; ++j)
+        for (int i = 0; i < res; ++i) sampleDirection(sa.dir.data(), u, w, h, res, i, j, &dirs[3 * (j * res + i)]);
+      rays[a].samples.push_back(std::move(dirs));
+    }
+    for (DualAction& da : info.actions[a].dual) {
+      da.primaryBlockers.clear();
+      da.secondaryBlockers.clear();
+    }
+  }
+
+  // World boxes of the shrunk parts; padding covers every rounding of the box arithmetic.
+  std::vector<Aabb> boxes(np);
+  double maxAbs = 0;
+  std::vector<Aabb> groupBox(as.groups.size());
+  for (std::size_t g = 0; g < as.groups.size(); ++g) groupBox[g] = info.shrunkShapes[g].bbox();
+  for (int p = 0; p < np; ++p) {
+    boxes[p] = groupBox[as.parts[p].group].translated(as.parts[p].offset);
+    if (!boxes[p].empty()) maxAbs = std::max({maxAbs, boxes[p].lo.cwiseAbs().maxCoeff(), boxes[p].hi.cwiseAbs().maxCoeff()});
+  }
+  const double pad = 1e-9 * (info.diameter + maxAbs) + 1e-300;
+
+  ctx.progress(0.0, "blocking: prefilter");
+  const std::vector<PairTask> tasks = prefilter(as, info, rays, boxes, pad, ctx);
+  stats.partPairs = tasks.size();
+  const Evaluator ev(as, info, rays);
+  std::vector<PairResult> results(tasks.size());
+
+  std::vector<int> fixedSel, otherSel;
+  for (int i = 0; i < static_cast<int>(tasks.size()); ++i)
+    (info.fixed[tasks[i].b] && opt.occlusion ? fixedSel : otherSel).push_back(i);
+  std::vector<DeadInfo> dead;
+  if (opt.occlusion) {
+    evaluateTasks(as, topo, ev, tasks, fixedSel, nullptr, opt, results, stats, ctx, 0.05, 0.15);
+    dead.resize(np);
+    for (int a = 0; a < np; ++a)
+      if (!info.fixed[a]) dead[a] = deadFromFixed(info.actions[a], n);
+    for (int i : fixedSel) addFixedResult(dead[tasks[i].a], results[i]);
+  }
+  evaluateTasks(as, topo, ev, tasks, otherSel, opt.occlusion ? &dead : nullptr, opt, results, stats, ctx,
+                0.2, 0.8);
+
+  // Assemble sparse relations; tasks are sorted by (A, B), so blockers come out ascending.
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const PairTask& t = tasks[i];
+    const PairResult& r = results[i];
+    PartActions& acts = info.actions[t.a];
+    for (std::size_t k = 0; k < acts.singular.size(); ++k)
+      if (r.masks[k]) acts.singular[k].blockers.push_back({t.b, r.masks[k]});
+    for (std::size_t k = 0; k < acts.dual.size(); ++k) {
+      if (r.first[k] >= 1) acts.dual[k].primaryBlockers.push_back({t.b, r.first[k]});
+      if (!r.stops[k].empty()) acts.dual[k].secondaryBlockers.push_back({t.b, r.stops[k]});
+    }
+  }
+  ctx.progress(1.0, "blocking");
+  if (statsOut) *statsOut = stats;
+}
+
+}  // namespace dismantle::cspace
+
+namespace dismantle {
+void computeBlockingCpu(const Assembly& as, StaticInfo& info, TaskContext& ctx) {
+  cspace::computeBlocking(as, info, ctx, cspace::BlockingOptions{});
+}
+}  // namespace dismantle

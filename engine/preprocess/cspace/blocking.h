@@ -1,0 +1,45 @@
+#pragma once
+// Blocking relations of every prepared removal action (SPEC §3.5–3.8, thesis §3.3.5, §4.1.5):
+// the C-space method with an AABB prefilter and fixed-part occlusion. computeBlockingCpu
+// (stages.h) is computeBlocking with the default options.
+//
+// What is evaluated exactly, and what is omitted (the planner relies on this):
+//  * Blockers that are fixed parts: every mask bit, every primary index and every secondary
+//    stop is exact.
+//  * A singular sample k of part A is DEAD when a fixed part's mask has bit k. A dual stop k is
+//    DEAD when k >= fFix (fFix = smallest first-blocked stop of a fixed primary blocker) or a
+//    fixed part is in stop k's secondary set. Dead samples and stops are blocked for good
+//    (SPEC §3.8), so for non-fixed blockers they are not evaluated; instead they are filled
+//    CONSERVATIVELY: bit/stop set iff the sample ray (stop's secondary ray) meets the bounding-box
+//    C-space (boxRayHits / boxStopRange in box_cspace_impl.h). So a stored relation is never
+//    "free" where the exact answer is "blocked"; on dead samples/stops it may say "blocked" where
+//    the exact answer is "free".
+//  * Live samples and stops of non-fixed blockers are exact.
+//  * Primary blockers: a non-fixed part B is listed iff its exact first blocked stop f_B < fFix
+//    (and f_B <= n − 1); a B with f_B >= fFix could never lower the minimum and is omitted.
+//    Any part (fixed or not) whose first contact lies beyond the last stop n − 1 is not listed.
+//  * With options.occlusion = false everything is exact (used by the tests as the reference).
+#include "engine/assembly/assembly.h"
+#include "engine/core/task.h"
+#include "engine/preprocess/cspace/cspace_object.h"
+#include "engine/preprocess/static_info.h"
+
+namespace dismantle::cspace {
+
+struct BlockingOptions {
+  bool cull = true;       // Li & McMains rules (false keeps every candidate primitive)
+  bool occlusion = true;  // fixed-part occlusion (false: all relations exact)
+};
+
+struct BlockingStats {
+  CullStats cull;
+  std::uint64_t partPairs = 0;        // ordered (A, B) pairs with any box-prefilter candidate
+  std::uint64_t groupPairsBuilt = 0;  // polyhedral C-spaces built
+  std::uint64_t raysCast = 0;         // exact BVH ray queries (samples, stops, primaries)
+  std::uint64_t deadSkipped = 0;      // samples/stops filled conservatively instead of cast
+};
+
+void computeBlocking(const Assembly& as, StaticInfo& info, TaskContext& ctx, const BlockingOptions& options,
+                     BlockingStats* stats = nullptr);
+
+}  // namespace dismantle::cspace

@@ -1,0 +1,355 @@
+#include "engine/preprocess/cspace/cspace_object.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "engine/preprocess/cspace/culling_impl.h"
+
+namespace dismantle::cspace {
+namespace {
+
+using pred::absd;
+using pred::kEps;
+
+// Exact choice of a coordinate in which the C-triangle's normal is non-zero; -1 if degenerate.
+int chooseDropAxis(const MeshTopology& A, const MeshTopology& B, const CPrim& p) {
+  const double* b0 = B.vertex(p.b[0]);
+  const double* b1 = B.vertex(p.b[1]);
+  const double* b2 = B.vertex(p.b[2]);
+  const double* a0 = A.vertex(p.a[0]);
+  const double* a1 = A.vertex(p.a[1]);
+  const double* a2 = A.vertex(p.a[2]);
+  double d1[3], d2[3], m1[3], m2[3];
+  for (int c = 0; c < 3; ++c) {
+    d1[c] = (b1[c] - a1[c]) - (b0[c] - a0[c]);
+    d2[c] = (b2[c] - a2[c]) - (b0[c] - a0[c]);
+    m1[c] = absd(b1[c]) + absd(a1[c]) + absd(b0[c]) + absd(a0[c]);
+    m2[c] = absd(b2[c]) + absd(a2[c]) + absd(b0[c]) + absd(a0[c]);
+  }
+  int order[3] = {0, 1, 2};
+  double n[3];
+  for (int c = 0; c < 3; ++c) {
+    const int i = (c + 1) % 3, j = (c + 2) % 3;
+    n[c] = d1[i] * d2[j] - d1[j] * d2[i];
+  }
+  std::sort(order, order + 3, [&](int x, int y) { return absd(n[x]) > absd(n[y]); });
+  pred::ExpVec3<4> e1, e2;
+  bool haveExact = false;
+  for (int k = 0; k < 3; ++k) {
+    const int c = order[k];
+    const int i = (c + 1) % 3, j = (c + 2) % 3;
+    const double mag = m1[i] * m2[j] + m1[j] * m2[i];
+    if (mag > pred::kTiny && absd(n[c]) > 10.0 * kEps * mag) return c;
+    if (!haveExact) {
+      for (int q = 0; q < 3; ++q) {
+        e1.c[q] = pred::sub(pred::sub(pred::single(b1[q]), pred::single(a1[q])),
+                            pred::sub(pred::single(b0[q]), pred::single(a0[q])));
+        e2.c[q] = pred::sub(pred::sub(pred::single(b2[q]), pred::single(a2[q])),
+                            pred::sub(pred::single(b0[q]), pred::single(a0[q])));
+      }
+      haveExact = true;
+    }
+    if (pred::exactCross2Sign(e1, e2, i, j) != 0) return c;
+  }
+  return -1;
+}
+
+// Rule 1 with a cheap filter on precomputed face data; exact predicate when undecided.
+struct FaceData {
+  double n[3];     // rounded (v1−v0)×(v2−v0)
+  double nMag[3];  // permanent magnitudes for the error bound
+};
+
+FaceData faceData(const MeshTopology& m, const Tri& f) {
+  const double* v0 = m.vertex(f[0]);
+  const double* v1 = m.vertex(f[1]);
+  const double* v2 = m.vertex(f[2]);
+  double u[3], v[3];
+  for (int c = 0; c < 3; ++c) {
+    u[c] = v1[c] - v0[c];
+    v[c] = v2[c] - v0[c];
+  }
+  FaceData d;
+  for (int c = 0; c < 3; ++c) {
+    const int i = (c + 1) % 3, j = (c + 2) % 3;
+    d.n[c] = u[i] * v[j] - u[j] * v[i];
+    d.nMag[c] = absd(u[i] * v[j]) + absd(u[j] * v[i]);
+  }
+  return d;
+}
+
+// Keep face f of X (orientation orientX) against vertex y of Y iff orientX·n·(y_i − y) >= 0 for
+// all neighbours y_i (both rule-1 forms reduce to this, see culling_impl.h).
+bool rule1Keeps(const MeshTopology& X, const Tri& f, const FaceData& fd, const MeshTopology& Y,
+                std::uint32_t y) {
+  const double* yv = Y.vertex(y);
+  for (std::uint32_t k = Y.nbrStart[y]; k < Y.nbrStart[y + 1]; ++k) {
+    const double* yn = Y.vertex(Y.nbr[k]);
+    double val = 0, mag = 0;
+    for (int c = 0; c < 3; ++c) {
+      const double e = yn[c] - yv[c];
+      val += fd.n[c] * e;
+      mag += fd.nMag[c] * absd(e);
+    }
+    const double bound = 12.0 * kEps * mag;
+    int s;
+    if (mag > pred::kTiny && val > bound)
+      s = 1;
+    else if (mag > pred::kTiny && val < -bound)
+      s = -1;
+    else
+      s = pred::diffDet3Sign(X.vertex(f[0]), X.vertex(f[1]), X.vertex(f[0]), X.vertex(f[2]), yv, yn);
+    if (X.orientation * s < 0) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TriPoints CSpaceObject::points(const CPrim& p) const {
+  TriPoints t;
+  for (int i = 0; i < 3; ++i) {
+    t.b[i] = b_->vertex(p.b[i]);
+    t.a[i] = a_->vertex(p.a[i]);
+  }
+  t.dropAxis = p.dropAxis;
+  return t;
+}
+
+CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, bool cull, CullStats* stats) {
+  CSpaceObject cs;
+  cs.a_ = &A;
+  cs.b_ = &B;
+  const bool doCull = cull && A.cullable && B.cullable;
+  CullStats st;
+  std::vector<CPrim> raw;
+
+  // face(B) ⊕ vertex(−A)
+  for (const Tri& f : B.triangles) {
+    const FaceData fd = faceData(B, f);
+    for (std::uint32_t v = 0; v < A.vertexCount(); ++v) {
+      ++st.candidateTriangles;
+      if (doCull && !rule1Keeps(B, f, fd, A, v)) continue;
+      raw.push_back({{f[0], f[1], f[2]}, {v, v, v}, 0});
+    }
+  }
+  // vertex(B) ⊕ face(−A)
+  for (const Tri& f : A.triangles) {
+    const FaceData fd = faceData(A, f);
+    for (std::uint32_t v = 0; v < B.vertexCount(); ++v) {
+      ++st.candidateTriangles;
+      if (doCull && !rule1Keeps(A, f, fd, B, v)) continue;
+      raw.push_back({{v, v, v}, {f[0], f[1], f[2]}, 0});
+    }
+  }
+  st.keptTriangles = raw.size();
+  // edge(B) ⊕ edge(−A): parallelogram b0−a0, b1−a0, b1−a1, b0−a1 as two closed triangles
+  std::size_t quads = 0;
+  for (const TopoEdge& ea : A.edges) {
+    for (const TopoEdge& eb : B.edges) {
+      ++st.candidateQuads;
+      if (doCull) {
+        if (ea.reflex || eb.reflex) continue;  // rule 3
+        if (!edgeEdgeMayContribute(A.vertex(ea.v0), A.vertex(ea.v1), A.vertex(ea.w0), A.vertex(ea.w1),
+                                   B.vertex(eb.v0), B.vertex(eb.v1), B.vertex(eb.w0), B.vertex(eb.w1)))
+          continue;  // rule 2
+      }
+      ++quads;
+      raw.push_back({{eb.v0, eb.v1, eb.v1}, {ea.v0, ea.v0, ea.v1}, 0});
+      raw.push_back({{eb.v0, eb.v1, eb.v0}, {ea.v0, ea.v1, ea.v1}, 0});
+    }
+  }
+  st.keptQuads = quads;
+
+  // Degenerate primitives (zero area) are covered by the closures of their neighbours.
+  cs.prims_.reserve(raw.size());
+  for (CPrim p : raw) {
+    p.dropAxis = chooseDropAxis(A, B, p);
+    if (p.dropAxis >= 0) cs.prims_.push_back(p);
+  }
+  double scale = 0;
+  for (double x : A.xyz) scale = std::max(scale, std::abs(x));
+  for (double x : B.xyz) scale = std::max(scale, std::abs(x));
+  cs.scale_ = scale;
+  cs.buildBvh();
+  if (stats) {
+    stats->candidateTriangles += st.candidateTriangles;
+    stats->keptTriangles += st.keptTriangles;
+    stats->candidateQuads += st.candidateQuads;
+    stats->keptQuads += st.keptQuads;
+  }
+  return cs;
+}
+
+void CSpaceObject::buildBvh() {
+  nodes_.clear();
+  const std::size_t n = prims_.size();
+  if (n == 0) return;
+  std::vector<double> lo(3 * n), hi(3 * n), cen(3 * n);
+  for (std::size_t k = 0; k < n; ++k) {
+    for (int c = 0; c < 3; ++c) {
+      double l = std::numeric_limits<double>::infinity(), h = -l;
+      for (int i = 0; i < 3; ++i) {
+        const double q = b_->vertex(prims_[k].b[i])[c] - a_->vertex(prims_[k].a[i])[c];
+        l = std::min(l, q);
+        h = std::max(h, q);
+      }
+      lo[3 * k + c] = l;
+      hi[3 * k + c] = h;
+      cen[3 * k + c] = 0.5 * (l + h);
+    }
+  }
+  std::vector<std::uint32_t> idx(n);
+  for (std::size_t k = 0; k < n; ++k) idx[k] = static_cast<std::uint32_t>(k);
+  struct Job {
+    int node, first, count;
+  };
+  nodes_.reserve(2 * n / 2 + 1);
+  nodes_.push_back({});
+  std::vector<Job> stack{{0, 0, static_cast<int>(n)}};
+  while (!stack.empty()) {
+    const Job j = stack.back();
+    stack.pop_back();
+    BvhNode nd;
+    for (int c = 0; c < 3; ++c) {
+      nd.lo[c] = std::numeric_limits<double>::infinity();
+      nd.hi[c] = -nd.lo[c];
+    }
+    double clo[3] = {nd.lo[0], nd.lo[1], nd.lo[2]}, chi[3] = {nd.hi[0], nd.hi[1], nd.hi[2]};
+    for (int k = j.first; k < j.first + j.count; ++k) {
+      for (int c = 0; c < 3; ++c) {
+        nd.lo[c] = std::min(nd.lo[c], lo[3 * idx[k] + c]);
+        nd.hi[c] = std::max(nd.hi[c], hi[3 * idx[k] + c]);
+        clo[c] = std::min(clo[c], cen[3 * idx[k] + c]);
+        chi[c] = std::max(chi[c], cen[3 * idx[k] + c]);
+      }
+    }
+    if (j.count <= 4) {
+      nd.first = j.first;
+      nd.count = j.count;
+      nodes_[j.node] = nd;
+      continue;
+    }
+    int axis = 0;
+    for (int c = 1; c < 3; ++c)
+      if (chi[c] - clo[c] > chi[axis] - clo[axis]) axis = c;
+    const int mid = j.first + j.count / 2;
+    std::nth_element(idx.begin() + j.first, idx.begin() + mid, idx.begin() + j.first + j.count,
+                     [&](std::uint32_t x, std::uint32_t y) { return cen[3 * x + axis] < cen[3 * y + axis]; });
+    nd.left = static_cast<int>(nodes_.size());
+    nd.right = nd.left + 1;
+    nodes_.push_back({});
+    nodes_.push_back({});
+    nodes_[j.node] = nd;
+    stack.push_back({nd.left, j.first, mid - j.first});
+    stack.push_back({nd.right, mid, j.first + j.count - mid});
+  }
+  std::vector<CPrim> sorted(n);
+  for (std::size_t k = 0; k < n; ++k) sorted[k] = prims_[idx[k]];
+  prims_.swap(sorted);
+}
+
+bool CSpaceObject::rayMayHitNode(const BvhNode& nd, const double* ro, const double* d, double tMax,
+                                 double pad) const {
+  double tmin = 0, tmax = tMax;
+  for (int c = 0; c < 3; ++c) {
+    const double l = nd.lo[c] - pad, h = nd.hi[c] + pad;
+    if (d[c] == 0) {
+      if (ro[c] < l || ro[c] > h) return false;
+      continue;
+    }
+    double t1 = (l - ro[c]) / d[c], t2 = (h - ro[c]) / d[c];
+    if (t1 > t2) std::swap(t1, t2);
+    tmin = std::max(tmin, t1);
+    tmax = std::min(tmax, t2);
+    if (tmin > tmax) return false;
+  }
+  return true;
+}
+
+namespace {
+double queryPad(double scale, const RayOrigin& r) {
+  double m = scale;
+  for (int c = 0; c < 3; ++c) m = std::max(m, std::abs(r.o[c]) + std::abs(r.T * r.p[c]));
+  return 1e-9 * (2 * scale + m) + 1e-300;
+}
+}  // namespace
+
+bool CSpaceObject::anyHit(const RayOrigin& r, const double* d) const {
+  if (nodes_.empty()) return false;
+  const double pad = queryPad(scale_, r);
+  double ro[3];
+  for (int c = 0; c < 3; ++c) ro[c] = r.o[c] + r.T * r.p[c];
+  const double inf = std::numeric_limits<double>::infinity();
+  int stack[128];
+  int sp = 0;
+  stack[sp++] = 0;
+  while (sp > 0) {
+    const BvhNode& nd = nodes_[stack[--sp]];
+    if (!rayMayHitNode(nd, ro, d, inf, pad)) continue;
+    if (nd.count > 0) {
+      for (int k = nd.first; k < nd.first + nd.count; ++k)
+        if (openRayHitsTriangle(points(prims_[k]), r, d)) return true;
+    } else {
+      stack[sp++] = nd.left;
+      stack[sp++] = nd.right;
+    }
+  }
+  return false;
+}
+
+int CSpaceObject::firstBlockedStop(const double* o, const double* p, double delta, int lastStop) const {
+  if (nodes_.empty() || lastStop < 1) return -1;
+  RayOrigin r0;
+  for (int c = 0; c < 3; ++c) {
+    r0.o[c] = o[c];
+    r0.p[c] = p[c];
+  }
+  r0.T = 0;
+  const double tLast = stopDistance(lastStop, delta);
+  const double pad = queryPad(scale_, r0) + 1e-9 * tLast;
+  struct Cand {
+    double t;
+    int prim;
+  };
+  std::vector<Cand> cands;
+  int stack[128];
+  int sp = 0;
+  stack[sp++] = 0;
+  while (sp > 0) {
+    const BvhNode& nd = nodes_[stack[--sp]];
+    if (!rayMayHitNode(nd, o, p, tLast * (1 + 1e-9) + pad, pad)) continue;
+    if (nd.count > 0) {
+      for (int k = nd.first; k < nd.first + nd.count; ++k) {
+        const TriPoints tp = points(prims_[k]);
+        if (openRayHitsTriangle(tp, r0, p)) cands.push_back({approxHitParameter(tp, r0, p), k});
+      }
+    } else {
+      stack[sp++] = nd.left;
+      stack[sp++] = nd.right;
+    }
+  }
+  std::sort(cands.begin(), cands.end(), [](const Cand& x, const Cand& y) {
+    return x.t < y.t || (x.t == y.t && x.prim < y.prim);
+  });
+  int best = -1;
+  for (const Cand& cd : cands) {
+    const int upper = best < 0 ? lastStop : best - 1;
+    if (upper < 1) break;
+    const TriPoints tp = points(prims_[cd.prim]);
+    if (!segmentHitsTriangle(tp, o, p, stopDistance(upper, delta))) continue;
+    int lo = 1, hi = upper;  // smallest k in [lo, hi] whose segment hits (monotone in k)
+    while (lo < hi) {
+      const int mid = (lo + hi) / 2;
+      if (segmentHitsTriangle(tp, o, p, stopDistance(mid, delta)))
+        hi = mid;
+      else
+        lo = mid + 1;
+    }
+    best = lo;
+  }
+  return best;
+}
+
+}  // namespace dismantle::cspace

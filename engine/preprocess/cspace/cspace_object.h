@@ -1,0 +1,67 @@
+#pragma once
+// The polyhedral C-space obstacle C(A,B) = B ⊕ (−A) of two group representatives (§3.3.5.1,
+// §4.1.5.1): the Kaul–Rossignac candidate primitives — face(B)+vertex(−A), vertex(B)+face(−A)
+// and edge(B)⊕edge(−A) parallelograms (two triangles each) — culled by Li & McMains rules 1–3
+// with exact predicates, and a bounding-volume hierarchy for ray queries. Translation invariant:
+// built once per group pair, evaluated for every part pair from o = t_A − t_B.
+#include <cstdint>
+#include <vector>
+
+#include "engine/preprocess/cspace/mesh_topology.h"
+#include "engine/preprocess/cspace/ray_primitive_impl.h"
+
+namespace dismantle::cspace {
+
+// One closed C-space triangle with vertices b[i] − a[i] (vertex indices into B's and A's meshes).
+struct CPrim {
+  std::uint32_t b[3];
+  std::uint32_t a[3];
+  std::int32_t dropAxis;
+};
+
+struct CullStats {
+  std::uint64_t candidateTriangles = 0;  // face–vertex candidates, both kinds
+  std::uint64_t keptTriangles = 0;
+  std::uint64_t candidateQuads = 0;      // edge–edge candidates
+  std::uint64_t keptQuads = 0;
+};
+
+struct BvhNode {
+  double lo[3], hi[3];
+  std::int32_t left = -1;  // inner node: children left, left + 1 ... stored as left/right
+  std::int32_t right = -1;
+  std::int32_t first = 0;  // leaf: prims[first, first + count)
+  std::int32_t count = 0;
+};
+
+class CSpaceObject {
+ public:
+  // cull = false keeps every non-degenerate candidate (the reference for the culling test).
+  static CSpaceObject build(const MeshTopology& a, const MeshTopology& b, bool cull, CullStats* stats = nullptr);
+
+  std::size_t primitiveCount() const { return prims_.size(); }
+  const std::vector<CPrim>& primitives() const { return prims_; }
+  TriPoints points(const CPrim& p) const;
+
+  // The open ray {r + t·d : t > 0} meets C (any primitive).
+  bool anyHit(const RayOrigin& r, const double* d) const;
+
+  // Smallest k in [1, lastStop] such that {o + t·p : 0 < t <= stopDistance(k)} meets C;
+  // -1 when there is none (first contact beyond the last stop, or no contact at all).
+  int firstBlockedStop(const double* o, const double* p, double delta, int lastStop) const;
+
+ private:
+  bool rayMayHitNode(const BvhNode& n, const double* ro, const double* d, double tMax, double pad) const;
+  void buildBvh();
+
+  const MeshTopology* a_ = nullptr;
+  const MeshTopology* b_ = nullptr;
+  std::vector<CPrim> prims_;
+  std::vector<BvhNode> nodes_;
+  double scale_ = 0;  // max |coordinate| of both meshes (for conservative box padding)
+};
+
+// Stop k of a dual chain lies at distance k·Δ (rounded once; every backend uses this).
+DISMANTLE_HD inline double stopDistance(int k, double delta) { return static_cast<double>(k) * delta; }
+
+}  // namespace dismantle::cspace

@@ -1,0 +1,40 @@
+#pragma once
+// Local topology of one shrunk group representative, as Li & McMains' culling rules need it
+// (§4.1.5.1): vertex neighbourhoods (rule 1), edges with their two faces (rule 2) and convexity
+// of edges (rule 3). Computed once per group; independent of the parts it is tested against.
+#include <cstdint>
+#include <vector>
+
+#include "engine/geometry/mesh.h"
+
+namespace dismantle::cspace {
+
+struct TopoEdge {
+  std::uint32_t v0 = 0, v1 = 0;  // v0 < v1
+  // Third vertices of the two incident faces (only meaningful when the edge is manifold).
+  std::uint32_t w0 = 0, w1 = 0;
+  // Strictly reflex dihedral (exact predicate): no supporting plane, never on the boundary of C
+  // (rule 3). Flat edges are kept: culling them loses boundary in touching configurations (the
+  // culling test found it).
+  bool reflex = false;
+};
+
+struct MeshTopology {
+  std::vector<double> xyz;  // 3 per vertex (flat copy of the mesh, for DISMANTLE_HD code)
+  std::vector<Tri> triangles;
+  std::vector<TopoEdge> edges;
+  // Neighbours of vertex v: nbr[nbrStart[v] .. nbrStart[v+1]).
+  std::vector<std::uint32_t> nbrStart, nbr;
+  // +1 when faces are oriented outwards (positive signed volume), −1 when inwards.
+  int orientation = 1;
+  // Closed, consistently oriented 2-manifold with a clear volume sign: only then are culling
+  // rules applied (otherwise every candidate primitive is kept, which is always correct).
+  bool cullable = false;
+
+  const double* vertex(std::uint32_t v) const { return &xyz[3 * static_cast<std::size_t>(v)]; }
+  std::size_t vertexCount() const { return xyz.size() / 3; }
+};
+
+MeshTopology buildTopology(const Mesh& mesh);
+
+}  // namespace dismantle::cspace

@@ -1,0 +1,186 @@
+// Li & McMains culling never drops a contributing primitive: culled and unculled C-space objects
+// answer every ray identically — random rays, the actual sample/stop rays, and degenerate rays on
+// touching axis-aligned scenes (rays in face planes, through shared edges and vertices).
+// Exact hits on edges and vertices of a C-space (watertightness).
+#include <doctest/doctest.h>
+
+#include <Eigen/Geometry>
+#include <random>
+
+#include "engine/preprocess/cspace/blocking.h"
+#include "engine/preprocess/cspace/cspace_object.h"
+#include "scene_util.h"
+
+using namespace dismantle;
+using namespace dismantle::cspace;
+using namespace dismantle::test;
+
+namespace {
+
+RayOrigin origin(const Vec3& o) {
+  RayOrigin r;
+  for (int c = 0; c < 3; ++c) r.o[c] = o[c], r.p[c] = 0;
+  r.T = 0;
+  return r;
+}
+
+// A touching scene: unit-grid boxes with zero gaps (exact binary coordinates).
+SceneSpec touchingGrid(std::mt19937_64& rng) {
+  SceneSpec s;
+  std::uniform_int_distribution<int> I(0, 3);
+  std::vector<Vec3> used;
+  for (int k = 0; k < 5; ++k) {
+    Vec3 lo(I(rng), I(rng), I(rng));
+    bool dup = false;
+    for (const Vec3& u : used) dup = dup || u == lo;
+    if (dup) continue;
+    used.push_back(lo);
+    RawPart p;
+    p.name = "g" + std::to_string(k);
+    // boxes and L-prisms (reflex edges) on the half-unit grid
+    p.mesh = k % 3 == 2 ? lPrismMesh(0.5, 1.0) : boxMesh(Vec3::Zero(), Vec3(1, 1, 1) * (k % 2 ? 1.0 : 0.5));
+    p.t = lo;
+    s.parts.push_back(p);
+  }
+  s.fixed.assign(s.parts.size(), false);
+  return s;
+}
+
+bool sameActions(const StaticInfo& x, const StaticInfo& y) {
+  for (std::size_t p = 0; p < x.actions.size(); ++p) {
+    const PartActions &a = x.actions[p], &b = y.actions[p];
+    for (std::size_t k = 0; k < a.singular.size(); ++k) {
+      if (a.singular[k].blockers.size() != b.singular[k].blockers.size()) {
+        MESSAGE("part " << p << " S" << k << " blockers " << a.singular[k].blockers.size() << " vs " << b.singular[k].blockers.size());
+        return false;
+      }
+      for (std::size_t i = 0; i < a.singular[k].blockers.size(); ++i)
+        if (a.singular[k].blockers[i].part != b.singular[k].blockers[i].part ||
+            a.singular[k].blockers[i].mask != b.singular[k].blockers[i].mask)
+          return false;
+    }
+    for (std::size_t k = 0; k < a.dual.size(); ++k) {
+      const DualAction &da = a.dual[k], &db = b.dual[k];
+      if (da.primaryBlockers.size() != db.primaryBlockers.size() || da.secondaryBlockers.size() != db.secondaryBlockers.size()) {
+        MESSAGE("part " << p << " D" << k << " primaries " << da.primaryBlockers.size() << " vs " << db.primaryBlockers.size() << " secondaries " << da.secondaryBlockers.size() << " vs " << db.secondaryBlockers.size());
+        return false;
+      }
+      for (std::size_t i = 0; i < da.primaryBlockers.size(); ++i)
+        if (da.primaryBlockers[i].part != db.primaryBlockers[i].part ||
+            da.primaryBlockers[i].firstBlockedStop != db.primaryBlockers[i].firstBlockedStop) {
+          MESSAGE("part " << p << " D" << k << " first " << da.primaryBlockers[i].part << ":" << da.primaryBlockers[i].firstBlockedStop << " vs " << db.primaryBlockers[i].part << ":" << db.primaryBlockers[i].firstBlockedStop);
+          return false;
+        }
+      for (std::size_t i = 0; i < da.secondaryBlockers.size(); ++i) {
+        if (da.secondaryBlockers[i].part != db.secondaryBlockers[i].part) return false;
+        const auto &ra = da.secondaryBlockers[i].stops, &rb = db.secondaryBlockers[i].stops;
+        if (ra.size() != rb.size()) return false;
+        for (std::size_t j = 0; j < ra.size(); ++j)
+          if (ra[j].first != rb[j].first || ra[j].last != rb[j].last) return false;
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("culled and unculled C-space objects give identical ray answers") {
+  std::mt19937_64 rng(99);
+  std::normal_distribution<double> N(0, 1);
+  long rays = 0, hits = 0, bad = 0;
+  CullStats stats;
+  for (int s = 0; s < 120; ++s) {
+    const bool touching = s % 3 == 2;
+    SceneSpec spec = touching ? touchingGrid(rng) : randomScene(rng, 4);
+    if (spec.parts.size() < 2) continue;
+    PreparedScene ps = prepareScene(spec, 3, 10.0, 15);
+    std::vector<MeshTopology> topo;
+    for (const Mesh& m : ps.info.shrunkShapes) topo.push_back(buildTopology(m));
+    for (std::size_t a = 0; a < ps.as.parts.size(); ++a)
+      for (std::size_t b = 0; b < ps.as.parts.size(); ++b) {
+        if (a == b) continue;
+        const int ga = ps.as.parts[a].group, gb = ps.as.parts[b].group;
+        const CSpaceObject culled = CSpaceObject::build(topo[ga], topo[gb], true, &stats);
+        const CSpaceObject full = CSpaceObject::build(topo[ga], topo[gb], false);
+        const Vec3 o = ps.as.parts[a].offset - ps.as.parts[b].offset;
+        for (int r = 0; r < 60; ++r) {
+          Vec3 org = o, d;
+          if (touching) {
+            // axis rays from grid-aligned origins: rays in face planes, along edges, through vertices
+            static const Vec3 axes[6] = {Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(), -Vec3::UnitY(), Vec3::UnitZ(), -Vec3::UnitZ()};
+            d = axes[r % 6];
+            if (r >= 6) {
+              org = o + Vec3(std::floor(N(rng) * 2), std::floor(N(rng) * 2), std::floor(N(rng) * 2)) * 0.5;
+              if (r % 5 == 0) d = Vec3(1, 1, 0) * (r % 2 ? 1 : -1);
+            }
+          } else {
+            d = Vec3(N(rng), N(rng), N(rng)).normalized();
+            if (r % 2) org = o + Vec3(N(rng), N(rng), N(rng)) * 0.5;
+          }
+          const bool h1 = culled.anyHit(origin(org), d.data());
+          const bool h2 = full.anyHit(origin(org), d.data());
+          ++rays;
+          hits += h1;
+          bad += h1 != h2;
+        }
+      }
+    // the whole stage, culled vs unculled
+    PreparedScene other = ps;
+    NullTaskContext ctx;
+    computeBlocking(ps.as, ps.info, ctx, {true, false});
+    computeBlocking(other.as, other.info, ctx, {false, false});
+    CHECK_MESSAGE(sameActions(ps.info, other.info), "scene " << s << (touching ? std::string(" touching") : std::string()));
+  }
+  const double cullT = 1.0 - static_cast<double>(stats.keptTriangles) / static_cast<double>(stats.candidateTriangles);
+  const double cullQ = 1.0 - static_cast<double>(stats.keptQuads) / static_cast<double>(stats.candidateQuads);
+  MESSAGE("rays " << rays << ", hits " << hits << ", disagreements " << bad << "; culled triangles " << cullT * 100
+                  << "%, quads " << cullQ * 100 << "%");
+  CHECK(hits > rays / 10);
+  CHECK(bad == 0);
+  CHECK(cullT > 0.3);
+  CHECK(cullQ > 0.4);
+}
+
+TEST_CASE("rays that touch a C-space only at an edge or a vertex hit it (watertight, closed)") {
+  // A and B unit cubes centred at their group origin: C = [−1, 1]^3 around o.
+  SceneSpec spec;
+  for (int k = 0; k < 2; ++k) {
+    RawPart p;
+    p.name = k ? "B" : "A";
+    p.mesh = boxMesh(Vec3(-0.5, -0.5, -0.5), Vec3(0.5, 0.5, 0.5));
+    p.t = Vec3(k * 8.0, 0, 0);
+    spec.parts.push_back(p);
+  }
+  PreparedScene ps = prepareScene(spec, 1, 0, 3);
+  const int g = ps.as.parts[0].group;
+  const MeshTopology topo = buildTopology(ps.info.shrunkShapes[g]);
+  for (bool cull : {true, false}) {
+    const CSpaceObject c = CSpaceObject::build(topo, topo, cull);
+    const double tiny = std::ldexp(1.0, -40);
+    auto hit = [&](Vec3 o, Vec3 d) { return c.anyHit(origin(o), d.data()); };
+    // along the face plane y = 1 (sliding contact), and just outside it
+    CHECK(hit(Vec3(-3, 1, 0), Vec3(1, 0, 0)));
+    CHECK_FALSE(hit(Vec3(-3, 1 + tiny, 0), Vec3(1, 0, 0)));
+    // along the edge line y = 1, z = 1
+    CHECK(hit(Vec3(-3, 1, 1), Vec3(1, 0, 0)));
+    CHECK_FALSE(hit(Vec3(-3, 1, 1 + tiny), Vec3(1, 0, 0)));
+    // touching only the vertex (1, 1, 1)
+    CHECK(hit(Vec3(-1, 3, 1), Vec3(1, -1, 0)));
+    CHECK_FALSE(hit(Vec3(-1, 3, 1 + tiny), Vec3(1, -1, 0)));
+    // through a shared edge of two faces at a non-axis angle: x = −1, y = 0 crossing, diagonal in z
+    CHECK(hit(Vec3(-3, -2, 0.25), Vec3(1, 1, 0)));
+    // from a point on the boundary: into C hits, away from it does not
+    CHECK(hit(Vec3(1, 0, 0), Vec3(-1, 0, 0)));
+    CHECK_FALSE(hit(Vec3(1, 0, 0), Vec3(1, 0, 0)));
+    // from inside: every direction hits
+    CHECK(hit(Vec3(0.25, 0, 0), Vec3(1, 0.5, 0.25)));
+    // first blocked stops along +x from x = −3: contact at distance 2 exactly
+    const double o[3] = {-3, 0, 0}, p[3] = {1, 0, 0};
+    CHECK(c.firstBlockedStop(o, p, 0.5, 100) == 4);   // 4·0.5 = 2 is the contact: unreachable
+    CHECK(c.firstBlockedStop(o, p, 0.3, 100) == 7);   // ⌈2/0.3⌉ = 7
+    CHECK(c.firstBlockedStop(o, p, 0.5, 3) == -1);    // contact beyond the last stop
+    const double inside[3] = {0.5, 0, 0};
+    CHECK(c.firstBlockedStop(inside, p, 0.5, 100) == 1);
+  }
+}
