@@ -14,14 +14,24 @@ namespace {
 nlohmann::json vec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 nlohmann::json box(const Aabb& b) { return {vec(b.lo), vec(b.hi)}; }
 
+LoadOptions::PartLevel partLevel(const std::optional<std::string>& v) {
+  if (!v || *v == "auto") return LoadOptions::PartLevel::Auto;
+  if (*v == "shape") return LoadOptions::PartLevel::Shape;
+  if (*v == "top") return LoadOptions::PartLevel::TopLevel;
+  if (*v == "named") return LoadOptions::PartLevel::NamedNode;
+  throw UsageError{"--part-level must be auto, shape, top or named (engine/io/README.md)"};
+}
+
 }  // namespace
 
 int runInfo(const std::vector<std::string>& argv) {
-  Args args(argv, {}, {"json"});
+  Args args(argv, {"part-level"}, {"json"});
   if (args.positionals().size() != 1) throw UsageError{"info needs exactly one FILE"};
   const std::string& file = args.positionals()[0];
   if (isStaticInfoFile(file)) return runInfoOnStaticInfo(file, args.flag("json"));
-  Assembly as = loadAssembly(file);
+  LoadOptions options;
+  options.partLevel = partLevel(args.value("part-level"));
+  Assembly as = loadAssembly(file, options);
   if (args.flag("json")) {
     nlohmann::json j;
     j["file"] = file;

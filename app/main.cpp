@@ -21,7 +21,7 @@ int runExport(const std::vector<std::string>& args);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
-      {"info", "FILE|MODEL [--json]", runInfo},
+      {"info", "FILE|MODEL [--json] [--part-level auto|shape|top|named]", runInfo},
       {"blocking", "FILE [--part NAME] [--json]", runBlocking},
       {"export", "FILE --shrunk|--original -o OUT.obj [--model PATH]", runExport},
   };

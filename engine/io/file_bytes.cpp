@@ -7,7 +7,7 @@
 
 namespace dismantle {
 
-std::string readFileBytes(const std::string& path, const LoadOptions& options) {
+std::size_t checkInputFile(const std::string& path, const LoadOptions& options) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path, "no such file");
@@ -18,11 +18,16 @@ std::string readFileBytes(const std::string& path, const LoadOptions& options) {
   if (size > options.maxFileBytes)
     throw InputError(path, "file has " + std::to_string(size) + " bytes, more than the limit of " +
                                std::to_string(options.maxFileBytes));
+  return static_cast<std::size_t>(size);
+}
+
+std::string readFileBytes(const std::string& path, const LoadOptions& options) {
+  const std::size_t size = checkInputFile(path, options);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "cannot open the file for reading");
   std::string bytes(static_cast<std::size_t>(size), '\0');
   in.read(bytes.data(), static_cast<std::streamsize>(size));
-  if (static_cast<std::uintmax_t>(in.gcount()) != size) throw InputError(path, "could not read the whole file");
+  if (static_cast<std::size_t>(in.gcount()) != size) throw InputError(path, "could not read the whole file");
   return bytes;
 }
 

@@ -8,6 +8,8 @@
 namespace dismantle {
 
 std::string readFileBytes(const std::string& path, const LoadOptions& options);
+// The same checks without reading; returns the size.
+std::size_t checkInputFile(const std::string& path, const LoadOptions& options);
 
 // True when the first bytes look like text (no NUL, few control characters). Used to refuse
 // binary garbage given a text extension before a parser produces a confusing message.

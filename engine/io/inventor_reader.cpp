@@ -50,9 +50,12 @@ class ErrorCapture {
     for (const std::string& m : messages) {
       std::string one = m;
       while (!one.empty() && (one.back() == '\n' || one.back() == ' ')) one.pop_back();
-      for (char& c : one)
-        if (c == '\n') c = ' ';
-      s += (s.empty() ? "" : "; ") + one;
+      std::string clean;  // one line, single spaces
+      for (char c : one) {
+        if (c == '\n' || c == '\t') c = ' ';
+        if (c != ' ' || (!clean.empty() && clean.back() != ' ')) clean.push_back(c);
+      }
+      s += (s.empty() ? "" : "; ") + clean;
     }
     return s;
   }
@@ -159,16 +162,16 @@ PartRule ruleFor(LoadOptions::PartLevel level) {
 }  // namespace
 
 std::vector<RawPart> readInventorParts(const std::string& path, const LoadOptions& options, std::vector<std::string>* warnings) {
-  // Check size and readability with our own messages first; Coin then reads from memory.
-  const std::string bytes = readFileBytes(path, options);
+  // Existence, size and readability get our own messages first.
+  checkInputFile(path, options);
   std::lock_guard<std::mutex> lock(coinMutex());
   static std::once_flag initOnce;
   std::call_once(initOnce, [] { SoDB::init(); });
 
   ErrorCapture errors;
   SoInput in;
-  in.setBuffer(bytes.data(), bytes.size());
-  if (!in.isValidBuffer()) throw InputError(path, "not an Open Inventor or VRML file (no valid '#Inventor' or '#VRML' header)");
+  if (!in.openFile(path.c_str(), /*okIfNotFound=*/TRUE)) throw InputError(path, "cannot open the file for reading");
+  if (!in.isValidFile()) throw InputError(path, "not an Open Inventor or VRML file (no valid '#Inventor' or '#VRML' header)");
   SoSeparator* root = SoDB::readAll(&in);
   if (!root) {
     const std::string why = errors.text();

@@ -17,7 +17,7 @@ Mesh unitCube() {
 
 }  // namespace
 
-TEST_CASE("identical meshes baked at different places form one group; names become unique") {
+TEST_CASE("identical meshes baked at different places form one group and names become unique") {
   std::vector<RawPart> raw(3);
   raw[0] = {"cube", unitCube(), Mat3::Identity(), Vec3::Zero()};
   raw[1] = {"cube", unitCube().translated(Vec3(5, 0, 0)), Mat3::Identity(), Vec3::Zero()};
@@ -34,7 +34,7 @@ TEST_CASE("identical meshes baked at different places form one group; names beco
   CHECK(as.parts[0].group == as.parts[1].group);
   CHECK((as.worldMesh(1).bbox().lo - Vec3(5, 0, 0)).norm() < 1e-12);
   CHECK(as.groups[as.parts[2].group].axesFromFile);
-  CHECK(as.diameter == doctest::Approx(std::sqrt(6.0 * 6.0 + 6.0 * 6.0 + 1.0)));
+  CHECK(as.diameter == doctest::Approx(std::sqrt(7.0 * 7.0 + 6.0 * 6.0 + 1.0)));  // x in [-1, 6] (the rotated cube), y in [0, 6]
 }
 
 TEST_CASE("invalid meshes are refused with the file name") {

@@ -102,6 +102,9 @@ TEST_CASE("gltf_2CylinderEngine: 67 mesh-node instances of 29 meshes, repeats fo
   std::size_t repeated = 0;
   for (const PartGroup& g : as.groups) repeated += g.members.size() > 1;
   CHECK(repeated == 9);  // groups of 5,5,5,5,3,2,2,2,2
+  LoadOptions top;
+  top.partLevel = LoadOptions::PartLevel::TopLevel;
+  CHECK(loadAssembly(data("gltf_2CylinderEngine/2CylinderEngine.gltf"), top).parts.size() == 13);  // sub-assemblies
 }
 
 TEST_CASE("step_as1-oc-214 GLB: 18 parts, 5 distinct designs, 9 part groups") {

@@ -21,7 +21,7 @@ Vec3 corner(const RawPart& p, std::size_t tri, int k) { return p.mesh.vertices[p
 
 }  // namespace
 
-TEST_CASE("faces in v, v/vt, v//vn and v/vt/vn forms; negative indices; fan triangulation") {
+TEST_CASE("faces in v, v/vt, v//vn and v/vt/vn forms, negative indices, fan triangulation") {
   const auto parts = parse(
       "# a quad and a triangle\n"
       "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
@@ -39,7 +39,7 @@ TEST_CASE("faces in v, v/vt, v//vn and v/vt/vn forms; negative indices; fan tria
   CHECK(parts[0].mesh.vertices.size() == 4);       // shared vertices stay shared
 }
 
-TEST_CASE("each o is a part; g only when the file has no o; exact %.17g coordinates") {
+TEST_CASE("each o is a part, g only when the file has no o, exact %.17g coordinates") {
   const auto parts = parse(
       "o first part\nv 0.10000000000000001 0 0\nv 1 0 0\nv 0 1 0\ng material_a\nf 1 2 3\n"
       "o second\nv 0 0 5\nf 1 2 4\nf 2 3 4\n");
