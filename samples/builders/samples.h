@@ -39,17 +39,21 @@ std::vector<RawPart> heavyPartParts();      // Fig. 3.6
 std::vector<RawPart> blockGridParts(int nx, int ny, int nz);  // Table 3.1
 std::vector<RawPart> wheelParts(int rollers);                 // §5.2.5 (mecanum-like)
 std::vector<RawPart> threadedBoltParts();   // §3.3.4: separable only after shrinking
+// The same pair built as if both were shrunk radially by clearance/2 (for tests of the claim).
+std::vector<RawPart> threadedBoltParts(double clearance);
 
 // Synthetic engine for benchmarks: a fixed crankcase carrying rows of cylinder units (block,
 // piston, head, 2 valves, 4 head bolts = 9 parts), plus dowel pins to reach the exact count.
 struct SyntheticEngineParams {
-  int parts = 512;      // 10 .. 200,000
-  int segments = 24;    // tessellation of round features; multiple of 24, >= 24
+  int parts = 512;       // 10 .. 100,000
+  int segments = 24;     // tessellation of round features; multiple of 24, >= 24
+  int pistonLevels = 1;  // rings along each piston's side (fine control of the triangle count)
 };
 std::vector<RawPart> syntheticEngineParts(const SyntheticEngineParams& params);
 // Exact triangle count syntheticEngineParts would produce (without building every part).
 std::size_t syntheticEngineTriangles(const SyntheticEngineParams& params);
-// The segment count (multiple of 24) whose triangle total is closest to targetTriangles.
-int syntheticEngineSegmentsFor(int parts, std::size_t targetTriangles);
+// Tessellation (segments, then piston levels) whose triangle total is closest to
+// targetTriangles for this part count (never below the coarsest: segments 24, one level).
+SyntheticEngineParams syntheticEngineParamsFor(int parts, std::size_t targetTriangles);
 
 }  // namespace dismantle::samples

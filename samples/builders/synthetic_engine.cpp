@@ -37,7 +37,7 @@ struct UnitMeshes {
   Mesh crankcase, block, piston, head, valve, bolt, dowel;
 };
 
-UnitMeshes unitMeshes(const Layout& l, int n) {
+UnitMeshes unitMeshes(const Layout& l, int n, int levels) {
   if (n < 24 || n % 24 != 0) throw std::invalid_argument("synthetic engine: segments must be a positive multiple of 24");
   UnitMeshes m;
   const double xMax = std::max(l.cols * kPitch, 160.0) - 40;
@@ -46,7 +46,10 @@ UnitMeshes unitMeshes(const Layout& l, int n) {
   m.block = sweepRings({polygonRing(4, 35, pi / 4, 0, n), polygonRing(4, 35, pi / 4, 80, n), circleRing(25, 80, n),
                         circleRing(25, 0, n)},
                        true);
-  m.piston = cylinder(25, 0, 40, n);
+  if (levels < 1 || levels > 10000) throw std::invalid_argument("synthetic engine: piston levels must be in 1..10000");
+  std::vector<Ring> piston;
+  for (int k = 0; k <= levels; ++k) piston.push_back(circleRing(25, snap(40.0 * k / levels), n));
+  m.piston = sweepRings(piston, false);
   m.head = plateWithHoles(Vec3(-35, -35, 80), Vec3(35, 35, 95),
                           {{-12, 0, 3}, {12, 0, 3}, {-27, -27, 4}, {27, -27, 4}, {-27, 27, 4}, {27, 27, 4}}, 6, n);
   m.valve = sweepRings({circleRing(10, 56, n), circleRing(10, 60, n), circleRing(3, 60, n), circleRing(3, 100, n)}, false);
@@ -61,7 +64,7 @@ UnitMeshes unitMeshes(const Layout& l, int n) {
 
 std::vector<RawPart> syntheticEngineParts(const SyntheticEngineParams& params) {
   const Layout l = layoutFor(params.parts);
-  const UnitMeshes m = unitMeshes(l, params.segments);
+  const UnitMeshes m = unitMeshes(l, params.segments, params.pistonLevels);
   std::vector<RawPart> parts;
   parts.reserve(static_cast<std::size_t>(params.parts));
   parts.push_back({"crankcase", m.crankcase, Mat3::Identity(), Vec3::Zero()});
@@ -87,23 +90,28 @@ std::vector<RawPart> syntheticEngineParts(const SyntheticEngineParams& params) {
 
 std::size_t syntheticEngineTriangles(const SyntheticEngineParams& params) {
   const Layout l = layoutFor(params.parts);
-  const UnitMeshes m = unitMeshes(l, params.segments);
+  const UnitMeshes m = unitMeshes(l, params.segments, params.pistonLevels);
   const std::size_t unit = m.block.triangleCount() + m.piston.triangleCount() + m.head.triangleCount() +
                            2 * m.valve.triangleCount() + 4 * m.bolt.triangleCount();
   return m.crankcase.triangleCount() + static_cast<std::size_t>(l.units) * unit +
          static_cast<std::size_t>(l.fillers) * m.dowel.triangleCount();
 }
 
-int syntheticEngineSegmentsFor(int parts, std::size_t targetTriangles) {
-  int best = 24;
-  double bestErr = -1;
-  for (int n = 24; n <= 24 * 64; n += 24) {
-    const double t = static_cast<double>(syntheticEngineTriangles({parts, n}));
-    const double err = std::abs(t - static_cast<double>(targetTriangles));
-    if (bestErr < 0 || err < bestErr) best = n, bestErr = err;
-    if (t > static_cast<double>(targetTriangles)) break;  // counts grow with n
+SyntheticEngineParams syntheticEngineParamsFor(int parts, std::size_t targetTriangles) {
+  const double target = static_cast<double>(targetTriangles);
+  SyntheticEngineParams p{parts, 24, 1};
+  // Coarse: the largest segment count that stays within the budget ...
+  for (int n = 48; n <= 24 * 64; n += 24) {
+    if (static_cast<double>(syntheticEngineTriangles({parts, n, 1})) > target) break;
+    p.segments = n;
   }
-  return best;
+  // ... fine: each extra piston level adds 2 * segments triangles per unit.
+  const Layout l = layoutFor(parts);
+  const double base = static_cast<double>(syntheticEngineTriangles(p));
+  if (l.units > 0 && target > base)
+    p.pistonLevels = 1 + static_cast<int>(std::lround((target - base) / (2.0 * p.segments * l.units)));
+  p.pistonLevels = std::min(p.pistonLevels, 10000);
+  return p;
 }
 
 }  // namespace dismantle::samples

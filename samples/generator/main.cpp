@@ -61,11 +61,12 @@ int main(int argc, char** argv) {
       if (outFile.empty()) return usage();
       samples::SyntheticEngineParams p;
       p.parts = static_cast<int>(engineParts);
-      if (triangles > 0) p.segments = samples::syntheticEngineSegmentsFor(p.parts, static_cast<std::size_t>(triangles));
+      if (triangles > 0) p = samples::syntheticEngineParamsFor(p.parts, static_cast<std::size_t>(triangles));
       else if (segments > 0) p.segments = static_cast<int>(segments);
       Assembly as = buildAssembly(samples::syntheticEngineParts(p), outFile, "memory");
       writeAtomically(as, outFile);
-      std::printf("%s: %zu parts, %zu triangles (segments %d)\n", outFile.c_str(), as.parts.size(), as.triangleCount(), p.segments);
+      std::printf("%s: %zu parts, %zu triangles (segments %d, piston levels %d)\n", outFile.c_str(), as.parts.size(),
+                  as.triangleCount(), p.segments, p.pistonLevels);
       return 0;
     }
     fs::create_directories(outDir);

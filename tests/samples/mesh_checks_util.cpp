@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <random>
+#include <stdexcept>
 
 namespace dismantle::testing {
 namespace {
@@ -41,27 +42,50 @@ bool edgeCrossesFace(const Vec3& p, const Vec3& q, const Vec3& u, const Vec3& v,
   return true;
 }
 
+// Faces of b bucketed in a uniform grid over the region, so each edge of a meets only nearby faces.
 bool edgesCrossFaces(const Mesh& a, const Mesh& b, const Aabb& region, double tol) {
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  // Small pairs: one bucket (building the grid would cost more than it saves).
+  const int kRes = a.triangles.size() * b.triangles.size() < 1'000'000 ? 1 : 16;
+  const Vec3 size = (region.hi - region.lo).cwiseMax(Vec3::Constant(1e-12));
+  auto cellRange = [&](const Aabb& box, int axis) {
+    auto at = [&](double x) {
+      const int c = static_cast<int>(std::floor((x - region.lo[axis]) / size[axis] * kRes));
+      return std::clamp(c, 0, kRes - 1);
+    };
+    return std::pair<int, int>(at(box.lo[axis]), at(box.hi[axis]));
+  };
+  std::vector<std::vector<std::uint32_t>> grid(kRes * kRes * kRes);
+  std::vector<Aabb> faceBox(b.triangles.size());
+  for (std::size_t f = 0; f < b.triangles.size(); ++f) {
+    faceBox[f] = triBox(b, b.triangles[f]);
+    if (!faceBox[f].overlaps(region)) continue;
+    const auto [x0, x1] = cellRange(faceBox[f], 0);
+    const auto [y0, y1] = cellRange(faceBox[f], 1);
+    const auto [z0, z1] = cellRange(faceBox[f], 2);
+    for (int z = z0; z <= z1; ++z)
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) grid[(z * kRes + y) * kRes + x].push_back(static_cast<std::uint32_t>(f));
+  }
   for (const Tri& t : a.triangles)
     for (int e = 0; e < 3; ++e) {
       const auto i = t[e], j = t[(e + 1) % 3];
       if (i > j) continue;  // each undirected edge once (closed meshes have both directions)
       Aabb eb;
       eb.extend(a.vertices[i]), eb.extend(a.vertices[j]);
-      if (eb.overlaps(region)) edges.emplace_back(i, j);
+      if (!eb.overlaps(region)) continue;
+      const auto [x0, x1] = cellRange(eb, 0);
+      const auto [y0, y1] = cellRange(eb, 1);
+      const auto [z0, z1] = cellRange(eb, 2);
+      for (int z = z0; z <= z1; ++z)
+        for (int y = y0; y <= y1; ++y)
+          for (int x = x0; x <= x1; ++x)
+            for (std::uint32_t f : grid[(z * kRes + y) * kRes + x]) {
+              const Tri& ft = b.triangles[f];
+              if (eb.overlaps(faceBox[f]) &&
+                  edgeCrossesFace(a.vertices[i], a.vertices[j], b.vertices[ft[0]], b.vertices[ft[1]], b.vertices[ft[2]], tol))
+                return true;
+            }
     }
-  std::vector<std::pair<Tri, Aabb>> faces;
-  for (const Tri& t : b.triangles)
-    if (Aabb fb = triBox(b, t); fb.overlaps(region)) faces.emplace_back(t, fb);
-  for (const auto& [i, j] : edges) {
-    Aabb eb;
-    eb.extend(a.vertices[i]), eb.extend(a.vertices[j]);
-    for (const auto& [t, fb] : faces)
-      if (eb.overlaps(fb) &&
-          edgeCrossesFace(a.vertices[i], a.vertices[j], b.vertices[t[0]], b.vertices[t[1]], b.vertices[t[2]], tol))
-        return true;
-  }
   return false;
 }
 
@@ -131,19 +155,42 @@ std::string firstOverlap(const Assembly& as, double tol, int samples) {
 
 std::string firstBlocker(const Assembly& as, int part, const Vec3& d, double step, double far,
                          const std::vector<int>& gone, const Vec3& start) {
-  const Mesh moving = as.worldMesh(part);
+  return firstBlockerOfSet(as, {part}, d, step, far, gone, start);
+}
+
+std::string firstBlockerOfSet(const Assembly& as, const std::vector<int>& moving, const Vec3& d, double step, double far,
+                              const std::vector<int>& gone, const Vec3& start) {
+  std::vector<Mesh> bodies;
+  for (int p : moving) bodies.push_back(as.worldMesh(p));
   const double tol = 1e-6 * as.diameter;
   const Vec3 dir = d.normalized();
+  auto skip = [&](int i) {
+    return std::find(moving.begin(), moving.end(), i) != moving.end() || std::find(gone.begin(), gone.end(), i) != gone.end();
+  };
   for (double s = step; s <= far + 1e-12; s += step) {
-    const Mesh m = moving.translated(start + dir * s);
-    const Aabb mb = m.bbox();
-    for (const Part& other : as.parts) {
-      if (other.index == part || std::find(gone.begin(), gone.end(), other.index) != gone.end()) continue;
-      if (!as.partBox(other.index).overlaps(mb)) continue;
-      if (solidsOverlap(m, as.worldMesh(other.index), tol, 16)) return other.name;
+    // Each moving part separately: the union of several closed meshes is not one solid.
+    for (const Mesh& body : bodies) {
+      const Mesh m = body.translated(start + dir * s);
+      const Aabb mb = m.bbox();
+      for (const Part& other : as.parts) {
+        if (skip(other.index) || !as.partBox(other.index).overlaps(mb)) continue;
+        if (solidsOverlap(m, as.worldMesh(other.index), tol, 16)) return other.name;
+      }
     }
   }
   return {};
+}
+
+std::string blockerOf(const Assembly& as, const std::string& part, const Vec3& d, const std::vector<std::string>& gone,
+                      const Vec3& start, double step) {
+  auto id = [&](const std::string& n) {
+    auto i = as.findPart(n);
+    if (!i) throw std::invalid_argument("no part named " + n);
+    return *i;
+  };
+  std::vector<int> g;
+  for (const auto& n : gone) g.push_back(id(n));
+  return firstBlocker(as, id(part), d, step, as.diameter, g, start);
 }
 
 }  // namespace dismantle::testing

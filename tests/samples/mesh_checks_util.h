@@ -31,4 +31,14 @@ std::string firstOverlap(const Assembly& as, double tol, int samples = 64);
 std::string firstBlocker(const Assembly& as, int part, const Vec3& d, double step, double far,
                          const std::vector<int>& gone = {}, const Vec3& start = Vec3::Zero());
 
+// The same for a set of parts moved together (a fused partition).
+std::string firstBlockerOfSet(const Assembly& as, const std::vector<int>& moving, const Vec3& d, double step, double far,
+                              const std::vector<int>& gone = {}, const Vec3& start = Vec3::Zero());
+
+// By name: the first part that blocks `part` moving along d (steps of `step` up to the
+// assembly's diameter) after an optional first translation `start`; "" when free. Parts in
+// `gone` count as removed. Throws std::invalid_argument for an unknown name.
+std::string blockerOf(const Assembly& as, const std::string& part, const Vec3& d, const std::vector<std::string>& gone = {},
+                      const Vec3& start = Vec3::Zero(), double step = 1.0);
+
 }  // namespace dismantle::testing
