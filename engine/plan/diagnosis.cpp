@@ -1,0 +1,123 @@
+#include "engine/plan/diagnosis.h"
+
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <set>
+
+namespace dismantle {
+namespace {
+
+std::vector<int> unionOf(const std::vector<Problem::ActionBlockers>& per) {
+  std::set<int> s;
+  for (const auto& a : per) s.insert(a.blockers.begin(), a.blockers.end());
+  return {s.begin(), s.end()};
+}
+
+bool hasDesignation(const PartitionNode& n) { return n.designated.has_value() || n.extendedLegs.has_value(); }
+
+}  // namespace
+
+std::vector<Problem> diagnose(const PeelingRun& run) {
+  const PartitionTree& tree = run.tree();
+  std::vector<Problem> problems;
+  std::set<std::pair<int, std::string>> reported;
+  auto report = [&](Problem p) {
+    if (reported.insert({p.partition, p.reason}).second) problems.push_back(std::move(p));
+  };
+
+  // Stuck partitions: observed, not removed, holding a required partition.
+  std::vector<int> stuck;
+  for (int x : run.observedList())
+    if (!run.removed(x) && run.containsRequired(x)) stuck.push_back(x);
+  std::sort(stuck.begin(), stuck.end());
+
+  // Designated-action graph: x -> partitions blocking x's designated action right now.
+  std::map<int, std::vector<int>> designatedEdges;
+  std::set<int> visited;
+  std::vector<int> queue = stuck;
+  while (!queue.empty()) {
+    const int x = queue.back();
+    queue.pop_back();
+    if (!visited.insert(x).second) continue;
+    const PartitionNode& nd = tree.node(x);
+    const auto per = run.activeBlockers(x);
+    const std::vector<int> blockers = unionOf(per);
+    const bool isStuckRequired = std::binary_search(stuck.begin(), stuck.end(), x);
+    if (isStuckRequired) {
+      Problem p{x, run.hasAnyAction(x) ? "stuck" : "no_actions", blockers, per};
+      report(p);
+    }
+    if (hasDesignation(nd)) {
+      if (run.blockedByFixedAlone(x)) {
+        std::vector<int> fixedBlockers;
+        for (int b : blockers) {
+          bool anyFixed = false;
+          for (int q : tree.node(b).parts) anyFixed = anyFixed || run.partFixed(q);
+          if (anyFixed) fixedBlockers.push_back(b);
+        }
+        report({x, "futile", fixedBlockers, per});
+      }
+      designatedEdges[x] = blockers;
+      for (int b : blockers)
+        if (!run.removed(b)) queue.push_back(b);
+    } else if (!isStuckRequired) {
+      report({x, run.hasAnyAction(x) ? "problem" : "no_actions", blockers, per});
+    } else {
+      // Name the partitions that hold a stuck required one in place (e.g. a stuck pair, Fig. 3.5).
+      for (int b : blockers) {
+        if (run.removed(b) || visited.count(b)) continue;
+        visited.insert(b);
+        const auto bper = run.activeBlockers(b);
+        bool fixedOnly = !run.hasAnyAction(b);
+        if (!fixedOnly) report({b, "problem", unionOf(bper), bper});
+      }
+    }
+  }
+
+  // Circular dependencies among designated actions: strongly connected components of size ≥ 2.
+  std::map<int, int> index, low;
+  std::vector<int> st;
+  std::set<int> onStack;
+  int counter = 0;
+  std::function<void(int)> strong = [&](int v) {
+    index[v] = low[v] = counter++;
+    st.push_back(v);
+    onStack.insert(v);
+    for (int w : designatedEdges[v]) {
+      if (!designatedEdges.count(w)) continue;
+      if (!index.count(w)) {
+        strong(w);
+        low[v] = std::min(low[v], low[w]);
+      } else if (onStack.count(w)) {
+        low[v] = std::min(low[v], index[w]);
+      }
+    }
+    if (low[v] == index[v]) {
+      std::vector<int> comp;
+      int w;
+      do {
+        w = st.back();
+        st.pop_back();
+        onStack.erase(w);
+        comp.push_back(w);
+      } while (w != v);
+      if (comp.size() >= 2) {
+        std::sort(comp.begin(), comp.end());
+        for (int c : comp) {
+          std::vector<int> others;
+          for (int o : comp)
+            if (o != c) others.push_back(o);
+          report({c, "circular", others, {}});
+        }
+      }
+    }
+  };
+  std::vector<int> keys;
+  for (auto& [k, v] : designatedEdges) keys.push_back(k);
+  for (int k : keys)
+    if (!index.count(k)) strong(k);
+  return problems;
+}
+
+}  // namespace dismantle

@@ -1,0 +1,15 @@
+#pragma once
+// Failure diagnosis (§3.4.3) on the state where peeling got stuck: the stuck partitions that hold
+// required ones, with the blockers of each of their actions; the irremovable partitions reached by
+// following the blockers of designated actions ("problem" partitions, and the direct non-fixed
+// blockers of a stuck required one, so a stuck pair is named); designated actions blocked by a
+// fixed part ("futile"); and cycles of designated actions blocking each other ("circular").
+#include <vector>
+
+#include "engine/plan/peeling.h"
+
+namespace dismantle {
+
+std::vector<Problem> diagnose(const PeelingRun& stuck);
+
+}  // namespace dismantle

@@ -1,0 +1,127 @@
+#include "engine/plan/plan_json.h"
+
+#include <nlohmann/json.hpp>
+
+#include "engine/core/error.h"
+
+namespace dismantle {
+namespace {
+
+nlohmann::json vec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+const char* typeName(ActionType t) {
+  switch (t) {
+    case ActionType::Singular: return "singular";
+    case ActionType::Dual: return "dual";
+    case ActionType::Extended: return "extended";
+  }
+  return "?";
+}
+
+nlohmann::json partNames(const PartitionTree& tree, const Assembly& as, int x) {
+  nlohmann::json names = nlohmann::json::array();
+  for (int q : tree.node(x).parts) names.push_back(as.parts[q].name);
+  return names;
+}
+
+}  // namespace
+
+nlohmann::json actionKeyJson(const ActionKey& k) {
+  nlohmann::json j{{"type", typeName(k.type)}};
+  if (k.type == ActionType::Singular) j["dir"] = {k.q[0] * 1e-9, k.q[1] * 1e-9, k.q[2] * 1e-9};
+  if (k.type == ActionType::Dual) {
+    j["primary"] = {k.q[0] * 1e-9, k.q[1] * 1e-9, k.q[2] * 1e-9};
+    j["secondary"] = {k.q[3] * 1e-9, k.q[4] * 1e-9, k.q[5] * 1e-9};
+  }
+  j["key"] = k.q;  // exact identity (directions ×1e9, rounded)
+  return j;
+}
+
+ActionKey actionKeyFromJson(const nlohmann::json& j) {
+  ActionKey k;
+  const std::string t = j.at("type").get<std::string>();
+  if (t == "singular") k.type = ActionType::Singular;
+  else if (t == "dual") k.type = ActionType::Dual;
+  else if (t == "extended") k.type = ActionType::Extended;
+  else throw Error("unknown action type '" + t + "'");
+  const auto q = j.at("key");
+  if (!q.is_array() || q.size() != 6) throw Error("action key must have 6 numbers");
+  for (int i = 0; i < 6; ++i) k.q[i] = q[i].get<std::int64_t>();
+  return k;
+}
+
+nlohmann::json chosenActionJson(const ChosenAction& a, double delta, bool withDistance) {
+  nlohmann::json j{{"type", typeName(a.type)}};
+  double distance = a.exitDistance;
+  switch (a.type) {
+    case ActionType::Singular:
+      j["dir"] = vec(a.dir);
+      j["sample"] = a.sample;
+      j["sample_dir"] = vec(a.sampleDir);
+      break;
+    case ActionType::Dual:
+      j["primary"] = vec(a.primary);
+      j["secondary"] = vec(a.secondary);
+      j["stop"] = a.stop;
+      distance = a.stop * delta;  // SPEC §6: a dual action's distance is its stop times Δ
+      break;
+    case ActionType::Extended: {
+      nlohmann::json path = nlohmann::json::array();
+      distance = 0;
+      for (std::size_t k = 0; k < a.legs.size(); ++k) {
+        path.push_back(vec(a.legs[k]));
+        if (k + 1 < a.legs.size()) distance += a.legs[k].norm();
+      }
+      j["path"] = path;
+      break;
+    }
+  }
+  j["exit_distance"] = a.exitDistance;
+  if (withDistance) j["distance"] = distance;
+  return j;
+}
+
+nlohmann::json planJson(const PlanResult& plan, const PartitionTree& tree, const Assembly& as, double delta) {
+  nlohmann::json j;
+  j["solved"] = plan.solved;
+  std::map<int, const SequenceStep*> step;
+  for (const SequenceStep& s : plan.sequence) step[s.partition] = &s;
+  j["phases"] = nlohmann::json::array();
+  for (const auto& phase : plan.phases) {
+    nlohmann::json actors = nlohmann::json::array();
+    for (int x : phase)
+      actors.push_back({{"partition", x}, {"parts", partNames(tree, as, x)},
+                        {"action", chosenActionJson(step.at(x)->action, delta, false)}});
+    j["phases"].push_back({{"actors", actors}});
+  }
+  j["layers"] = plan.layers;
+  j["sequence"] = nlohmann::json::array();
+  for (const SequenceStep& s : plan.sequence)
+    j["sequence"].push_back({{"partition", s.partition},
+                             {"parts", partNames(tree, as, s.partition)},
+                             {"phase", s.phase},
+                             {"layer", s.layer},
+                             {"dependencies", s.dependencies},
+                             {"action", chosenActionJson(s.action, delta, true)}});
+  j["problems"] = nlohmann::json::array();
+  for (const Problem& p : plan.problems) {
+    nlohmann::json per = nlohmann::json::array();
+    for (const auto& a : p.perAction) per.push_back({{"action", actionKeyJson(a.key)}, {"blockers", a.blockers}});
+    j["problems"].push_back({{"partition", p.partition},
+                             {"parts", partNames(tree, as, p.partition)},
+                             {"reason", p.reason},
+                             {"blockers", p.blockers},
+                             {"per_action", per}});
+  }
+  j["peeled"] = plan.peeledCount();
+  nlohmann::json peeling = nlohmann::json::array();
+  for (const PeelingPhase& ph : plan.peeling) {
+    nlohmann::json ids = nlohmann::json::array();
+    for (const Actor& a : ph.actors) ids.push_back(a.partition);
+    peeling.push_back(ids);
+  }
+  j["peeling"] = peeling;
+  return j;
+}
+
+}  // namespace dismantle

@@ -1,0 +1,17 @@
+#pragma once
+// The plan as SPEC §6's JSON (`plan --json`): {"solved", "phases":[{"actors":[{"partition",
+// "parts", "action"}]}], "layers", "sequence":[{"partition","parts","phase","action":{…,
+// "distance"}}], "problems":[{"partition","reason","blockers"}]} plus extra fields (never renamed).
+#include <nlohmann/json_fwd.hpp>
+
+#include "engine/assembly/assembly.h"
+#include "engine/plan/partition_tree.h"
+
+namespace dismantle {
+
+nlohmann::json actionKeyJson(const ActionKey& k);
+ActionKey actionKeyFromJson(const nlohmann::json& j);  // throws nlohmann or Error on bad input
+nlohmann::json chosenActionJson(const ChosenAction& a, double delta, bool withDistance);
+nlohmann::json planJson(const PlanResult& plan, const PartitionTree& tree, const Assembly& as, double delta);
+
+}  // namespace dismantle

@@ -1,0 +1,279 @@
+#include "engine/plan/planner.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <string>
+
+#include "engine/core/error.h"
+#include "engine/plan/diagnosis.h"
+#include "engine/plan/hierarchy.h"
+#include "engine/plan/peeling.h"
+
+namespace dismantle {
+
+Planner::Planner(const Assembly& as, const StaticInfo& info) : as_(&as), info_(&info), index_(as, info) {
+  const int n = static_cast<int>(as.parts.size());
+  state_.tree = PartitionTree(n);
+  state_.tree.fuseUnities(info.unities);
+  state_.plannerFixed.assign(n, false);
+  for (const Part& p : as.parts) groupOfPart_.push_back(p.group);
+}
+
+const PartShapes& Planner::shapes() const {
+  if (!shapes_) shapes_ = std::make_unique<PartShapes>(*as_, *info_);
+  return *shapes_;
+}
+
+PlanResult Planner::planState(const ProblemState& state) const {
+  PlanResult res;
+  PeelingRun run(index_, state);
+  res.peeling = run.peel();
+  res.solved = run.solved();
+  if (!res.solved) {
+    res.problems = diagnose(run);
+    return res;
+  }
+  std::map<int, std::vector<int>> blockers;
+  for (const PeelingPhase& ph : res.peeling)
+    for (const Actor& a : ph.actors) blockers[a.partition] = run.instanceBlockers(a.partition, a.action);
+  HierarchyInput in;
+  in.peeling = &res.peeling;
+  in.blockers = &blockers;
+  for (const PartitionNode& nd : state.tree.nodes())
+    if (nd.alive && nd.required && nd.id != PartitionTree::kRoot) in.required.push_back(nd.id);
+  in.tree = &state.tree;
+  in.groupOfPart = &groupOfPart_;
+  buildHierarchy(in, res);
+  return res;
+}
+
+const PlanResult& Planner::plan() {
+  if (!cached_) cached_ = planState(state_);
+  return *cached_;
+}
+
+void Planner::requireValid(int partition, const char* what) const {
+  if (!state_.tree.valid(partition)) throw Error(std::string(what) + ": no partition " + std::to_string(partition));
+}
+
+template <class F>
+void Planner::edit(std::vector<int> touched, bool fixedFlags, bool erasedSet, F&& change) {
+  EditRecord r;
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  r.nodesBefore = state_.tree.nodes().size();
+  for (int id : touched)
+    if (id < static_cast<int>(r.nodesBefore)) r.before.push_back({id, state_.tree.node(id)});
+  if (fixedFlags) r.fixedBefore = state_.plannerFixed;
+  if (erasedSet) r.erasedBefore = state_.erased;
+  try {
+    change();
+  } catch (...) {
+    restore(r, false);  // leave the state as it was
+    throw;
+  }
+  r.nodesAfter = state_.tree.nodes().size();
+  for (int id : touched)
+    if (id < static_cast<int>(std::min(r.nodesAfter, r.nodesBefore))) r.after.push_back({id, state_.tree.node(id)});
+  for (std::size_t id = r.nodesBefore; id < r.nodesAfter; ++id)
+    r.after.push_back({static_cast<int>(id), state_.tree.node(static_cast<int>(id))});
+  if (fixedFlags) r.fixedAfter = state_.plannerFixed;
+  if (erasedSet) r.erasedAfter = state_.erased;
+  undo_.push_back(std::move(r));
+  redo_.clear();
+  cached_.reset();
+}
+
+void Planner::restore(const EditRecord& r, bool forward) {
+  const auto& nodes = forward ? r.after : r.before;
+  if (forward) state_.tree.truncate(std::max(r.nodesAfter, state_.tree.nodes().size()));
+  for (const auto& [id, n] : nodes) state_.tree.setNode(id, n);
+  state_.tree.truncate(forward ? r.nodesAfter : r.nodesBefore);
+  const auto& fixed = forward ? r.fixedAfter : r.fixedBefore;
+  if (fixed) state_.plannerFixed = *fixed;
+  const auto& erased = forward ? r.erasedAfter : r.erasedBefore;
+  if (erased) state_.erased = *erased;
+  cached_.reset();
+}
+
+bool Planner::undo() {
+  if (undo_.empty()) return false;
+  restore(undo_.back(), false);
+  redo_.push_back(std::move(undo_.back()));
+  undo_.pop_back();
+  return true;
+}
+
+bool Planner::redo() {
+  if (redo_.empty()) return false;
+  restore(redo_.back(), true);
+  undo_.push_back(std::move(redo_.back()));
+  redo_.pop_back();
+  return true;
+}
+
+void Planner::setRequired(int partition, bool required) {
+  requireValid(partition, "required");
+  if (partition == PartitionTree::kRoot) throw Error("required: P0 is the whole assembly");
+  edit({partition}, false, false, [&] { state_.tree.node(partition).required = required; });
+}
+
+void Planner::setPlannerFixed(int part, bool fixed) {
+  if (part < 0 || part >= static_cast<int>(as_->parts.size())) throw Error("fixed: no part " + std::to_string(part));
+  if (!fixed && info_->fixed[part])
+    throw Error("fixed: part " + as_->parts[part].name + " was fixed during preprocessing and has no removal actions");
+  edit({}, true, false, [&] { state_.plannerFixed[part] = fixed; });
+}
+
+std::vector<ActionKey> Planner::actionsOf(int partition) const {
+  requireValid(partition, "actions");
+  PeelingRun run(index_, state_);
+  return run.actionKeys(partition);
+}
+
+std::optional<ActionKey> Planner::findAction(int partition, ActionType type, const std::vector<Vec3>& dirs) const {
+  for (const ActionKey& k : actionsOf(partition)) {
+    if (k.type != type) continue;
+    bool match = true;
+    for (std::size_t v = 0; v < dirs.size() && match; ++v) {
+      const Vec3 d = dirs[v].normalized();
+      for (int i = 0; i < 3; ++i) match = match && std::abs(k.q[3 * v + i] * 1e-9 - d[i]) < 1e-6;
+    }
+    if (match) return k;
+  }
+  return std::nullopt;
+}
+
+std::optional<int> Planner::partitionByPartName(const std::string& name) const {
+  auto p = as_->findPart(name);
+  if (!p) return std::nullopt;
+  return state_.tree.leafOf(*p);
+}
+
+void Planner::designate(int partition, const Designation& d) {
+  requireValid(partition, "designate");
+  const auto keys = actionsOf(partition);
+  if (std::find(keys.begin(), keys.end(), d.key) == keys.end())
+    throw Error("designate: partition " + std::to_string(partition) + " has no such evaluated removal action");
+  const int res = info_->params.res;
+  if (d.sample && (d.key.type != ActionType::Singular || *d.sample < 0 || *d.sample >= res * res))
+    throw Error("designate: sample must be 0.." + std::to_string(res * res - 1) + " of a singular action");
+  if (d.stop && (d.key.type != ActionType::Dual || *d.stop < 0 || *d.stop >= info_->params.stops))
+    throw Error("designate: stop must be 0.." + std::to_string(info_->params.stops - 1) + " of a dual action");
+  edit({partition}, false, false, [&] { state_.tree.node(partition).designated = d; });
+}
+
+void Planner::clearDesignation(int partition) {
+  requireValid(partition, "designate");
+  edit({partition}, false, false, [&] { state_.tree.node(partition).designated.reset(); });
+}
+
+int Planner::fuse(const std::vector<int>& partitions) {
+  for (int p : partitions) requireValid(p, "fuse");
+  std::vector<int> touched = partitions;
+  if (!partitions.empty()) touched.push_back(state_.tree.node(partitions[0]).parent < 0 ? 0 : state_.tree.node(partitions[0]).parent);
+  int id = -1;
+  edit(touched, false, false, [&] { id = state_.tree.fuse(partitions); });
+  return id;
+}
+
+void Planner::collapse(int partition) {
+  requireValid(partition, "collapse");
+  std::vector<int> touched = state_.tree.node(partition).children;
+  touched.push_back(partition);
+  if (state_.tree.node(partition).parent >= 0) touched.push_back(state_.tree.node(partition).parent);
+  edit(touched, false, false, [&] { state_.tree.collapse(partition); });
+}
+
+void Planner::flatten(int partition) {
+  requireValid(partition, "flatten");
+  edit(state_.tree.subtree(partition), false, false, [&] { state_.tree.flatten(partition); });
+}
+
+void Planner::setExtendedMotion(int partition, const std::vector<Vec3>& legs) {
+  requireValid(partition, "extended motion");
+  setExtendedMotion(partition, legs, extendedBlockers(shapes(), state_.tree.node(partition).parts, legs));
+}
+
+void Planner::setExtendedMotion(int partition, const std::vector<Vec3>& legs, std::vector<int> blockers) {
+  requireValid(partition, "extended motion");
+  if (legs.empty()) throw Error("extended motion needs at least one translation");
+  for (const Vec3& v : legs)
+    if (!v.allFinite() || v.squaredNorm() == 0) throw Error("extended motion: every translation must be finite and non-zero");
+  std::sort(blockers.begin(), blockers.end());
+  edit({partition}, false, false, [&] {
+    PartitionNode& nd = state_.tree.node(partition);
+    nd.extendedLegs = legs;
+    nd.extendedBlockers = std::move(blockers);
+  });
+}
+
+void Planner::clearExtendedMotion(int partition) {
+  requireValid(partition, "extended motion");
+  edit({partition}, false, false, [&] {
+    PartitionNode& nd = state_.tree.node(partition);
+    nd.extendedLegs.reset();
+    nd.extendedBlockers.clear();
+  });
+}
+
+void Planner::eraseRelation(int partition, const ActionKey& key, int blockerPartition) {
+  requireValid(partition, "erase relation");
+  requireValid(blockerPartition, "erase relation");
+  const PartitionNode& x = state_.tree.node(partition);
+  const PartitionNode& b = state_.tree.node(blockerPartition);
+  std::set<int> blockerParts(b.parts.begin(), b.parts.end());
+  std::vector<ErasedRelation> add;
+  for (int p : x.parts) {
+    std::vector<int> positive;
+    if (key.type == ActionType::Extended) {
+      positive = x.extendedBlockers;
+    } else if (auto idx = index_.find(p, key)) {
+      const PartActions& pa = info_->actions[p];
+      if (key.type == ActionType::Singular) {
+        for (const auto& r : pa.singular[*idx].blockers) positive.push_back(r.part);
+      } else {
+        for (const auto& r : pa.dual[*idx].primaryBlockers) positive.push_back(r.part);
+        for (const auto& r : pa.dual[*idx].secondaryBlockers) positive.push_back(r.part);
+      }
+    }
+    for (int q : positive)
+      if (blockerParts.count(q)) add.push_back({p, key, q});
+  }
+  if (add.empty()) throw Error("erase relation: partition " + std::to_string(blockerPartition) +
+                               " does not block that action of partition " + std::to_string(partition));
+  edit({}, false, true, [&] {
+    state_.erased.insert(state_.erased.end(), add.begin(), add.end());
+    std::sort(state_.erased.begin(), state_.erased.end());
+    state_.erased.erase(std::unique(state_.erased.begin(), state_.erased.end()), state_.erased.end());
+  });
+}
+
+void Planner::setState(const ProblemState& s) {
+  if (s.tree.partCount() != static_cast<int>(as_->parts.size()) || s.plannerFixed.size() != as_->parts.size())
+    throw Error("problem state is for a model with a different number of parts");
+  std::vector<int> touched;
+  for (std::size_t id = 0; id < std::max(state_.tree.nodes().size(), s.tree.nodes().size()); ++id)
+    touched.push_back(static_cast<int>(id));
+  edit(touched, true, true, [&] { state_ = s; });
+}
+
+ExplosionLayout Planner::explosion(const ExplosionParams& params) {
+  const PlanResult& p = plan();
+  ExplosionInput in;
+  in.plan = &p;
+  for (const SequenceStep& s : p.sequence) {
+    Aabb b;
+    for (int q : state_.tree.node(s.partition).parts) b.extend(index_.partBox(q));
+    in.boxes[s.partition] = b;
+    in.parts[s.partition] = state_.tree.node(s.partition).parts;
+  }
+  in.partCount = static_cast<int>(as_->parts.size());
+  in.bb0 = as_->bbox;
+  in.diameter = as_->diameter;
+  in.delta = info_->delta;
+  return layoutExplosion(in, params);
+}
+
+}  // namespace dismantle

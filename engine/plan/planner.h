@@ -1,0 +1,91 @@
+#pragma once
+// The stateful planner (ARCHITECTURE practice 5, SPEC §4): loads static information once,
+// prepares the per-part blocking structures, and replans after every edit. Every edit is undoable
+// (records only the partitions it touches), and planning is a pure function of the problem state,
+// so replanning after any edit equals planning the same state from scratch.
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "engine/assembly/assembly.h"
+#include "engine/plan/blocking_index.h"
+#include "engine/plan/explosion.h"
+#include "engine/plan/extended_motion.h"
+#include "engine/plan/problem_state.h"
+#include "engine/preprocess/static_info.h"
+
+namespace dismantle {
+
+class Planner {
+ public:
+  // Initial partitioning (§4.2.1, SPEC §4.1): one partition per part under P0, then the unity
+  // clusters fused. The assembly and info must outlive the planner.
+  Planner(const Assembly& as, const StaticInfo& info);
+
+  const Assembly& assembly() const { return *as_; }
+  const StaticInfo& info() const { return *info_; }
+  const ProblemState& state() const { return state_; }
+  const PartitionTree& tree() const { return state_.tree; }
+
+  // The plan of the current state (computed on first use after an edit).
+  const PlanResult& plan();
+  // The plan of any state, with this planner's prepared structures (no cache involved).
+  PlanResult planState(const ProblemState& state) const;
+
+  // Edits. Each throws Error (state unchanged) when it breaks a rule, else records an undo step.
+  void setRequired(int partition, bool required);
+  void setPlannerFixed(int part, bool fixed);
+  void designate(int partition, const Designation& d);
+  void clearDesignation(int partition);
+  int fuse(const std::vector<int>& partitions);
+  void collapse(int partition);
+  void flatten(int partition);
+  // Sweeps the path now (exact, shrunk meshes); the UI may compute blockers in the background
+  // with extendedBlockers() and pass them to the second form.
+  void setExtendedMotion(int partition, const std::vector<Vec3>& legs);
+  void setExtendedMotion(int partition, const std::vector<Vec3>& legs, std::vector<int> blockers);
+  void clearExtendedMotion(int partition);
+  // Erases the positive relations "partition, moving with `key`, is blocked by blockerPartition"
+  // (for every part of each); throws if there is none.
+  void eraseRelation(int partition, const ActionKey& key, int blockerPartition);
+  // Replaces the whole state (e.g. a loaded workspace); undoable like any edit.
+  void setState(const ProblemState& s);
+
+  bool undo();
+  bool redo();
+  bool canUndo() const { return !undo_.empty(); }
+  bool canRedo() const { return !redo_.empty(); }
+
+  // Queries.
+  std::vector<ActionKey> actionsOf(int partition) const;
+  // The action of `partition` of this type whose direction(s) match `dirs` (normalised, 1e-6).
+  std::optional<ActionKey> findAction(int partition, ActionType type, const std::vector<Vec3>& dirs) const;
+  std::optional<int> partitionByPartName(const std::string& name) const;
+  ExplosionLayout explosion(const ExplosionParams& params = {});
+  const PartShapes& shapes() const;
+  const BlockingIndex& index() const { return index_; }
+
+ private:
+  struct EditRecord {
+    std::size_t nodesBefore = 0, nodesAfter = 0;
+    std::vector<std::pair<int, PartitionNode>> before, after;
+    std::optional<std::vector<bool>> fixedBefore, fixedAfter;
+    std::optional<std::vector<ErasedRelation>> erasedBefore, erasedAfter;
+  };
+  // Runs `change` as one undoable edit touching these partitions (and fixed flags / erased set).
+  template <class F>
+  void edit(std::vector<int> touched, bool fixedFlags, bool erasedSet, F&& change);
+  void restore(const EditRecord& r, bool forward);
+  void requireValid(int partition, const char* what) const;
+
+  const Assembly* as_;
+  const StaticInfo* info_;
+  BlockingIndex index_;
+  ProblemState state_;
+  std::vector<EditRecord> undo_, redo_;
+  std::optional<PlanResult> cached_;
+  mutable std::unique_ptr<PartShapes> shapes_;
+  std::vector<int> groupOfPart_;
+};
+
+}  // namespace dismantle

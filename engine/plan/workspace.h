@@ -1,0 +1,33 @@
+#pragma once
+// The workspace file (SPEC §1.6, JSON): the model and static-information files it refers to, the
+// partition tree with required flags, designated and extended actions, parts fixed in the
+// planner, erased relations, and the UI's view settings (kept as opaque JSON text). Saved
+// atomically; a bad file gets an InputError naming the file and the problem.
+#include <string>
+
+#include "engine/plan/problem_state.h"
+
+namespace dismantle {
+
+class Planner;
+
+struct Workspace {
+  static constexpr int kFormatVersion = 1;
+  std::string modelFile;
+  std::string staticInfoFile;
+  std::string modelHash;
+  ProblemState state;
+  std::string viewJson = "{}";  // view settings, owned by the UI
+};
+
+std::string encodeWorkspace(const Workspace& ws);
+// partCount and the planner check that the file fits the loaded model (ids, part indices,
+// designated actions that exist).
+Workspace decodeWorkspace(const std::string& text, const std::string& file, const Planner& planner);
+
+void saveWorkspace(const std::string& path, const Workspace& ws);
+Workspace loadWorkspace(const std::string& path, const Planner& planner);
+// Just the referenced files (to find the model before a planner exists).
+Workspace peekWorkspace(const std::string& path);
+
+}  // namespace dismantle

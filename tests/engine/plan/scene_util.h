@@ -1,0 +1,47 @@
+#pragma once
+// Test scenes for planning: parts made of axis-aligned boxes (with gaps, so the meshes stand in
+// for shrunk ones), static information computed by a slow sweep-based oracle of SPEC §3.4–3.9 on
+// the six world axes, and a replay checker for plans. Also random synthetic static information
+// (no geometry) for the fast-vs-naive and edit tests.
+#include <random>
+#include <string>
+#include <vector>
+
+#include "engine/assembly/assembly.h"
+#include "engine/plan/planner.h"
+#include "engine/preprocess/static_info.h"
+
+namespace dismantle::test {
+
+struct BoxSpec {
+  Vec3 lo, hi;
+};
+struct PartSpec {
+  std::string name;
+  std::vector<BoxSpec> boxes;
+  bool fixed = false;
+};
+
+Mesh boxesMesh(const std::vector<BoxSpec>& boxes);
+Assembly buildScene(const std::vector<PartSpec>& parts);
+
+// SPEC §3.4–3.9 by brute-force sweeps of the meshes (σ = 0): singular masks per sample, dual
+// primary first-blocked stops and secondary stop ranges, unities. World axes only.
+StaticInfo sweepStaticInfo(const Assembly& as, int res = 3, int stops = 32, double fovDeg = 2.0);
+
+// Replays the plan's sequence: each step's motion (the chosen sample direction, the dual's
+// primary leg then secondary ray, the extended legs) is swept against every part still present in
+// the step's context (the parent partition's other parts). Returns "" or the first collision.
+std::string replayCollision(const Planner& planner, const PlanResult& plan);
+
+int partitionOf(const Planner& p, const std::string& partName);
+
+// Random static information without geometry: n parts on a line-ish layout, each with a few
+// singular and dual actions whose blockers are random nearby parts.
+struct SyntheticScene {
+  Assembly as;
+  StaticInfo info;
+};
+SyntheticScene randomSynthetic(int n, std::mt19937& rng, int fixedCount = 1);
+
+}  // namespace dismantle::test
