@@ -18,12 +18,14 @@ std::string defaultSamplePath() {
 int runInfo(const std::vector<std::string>& args);
 int runBlocking(const std::vector<std::string>& args);
 int runExport(const std::vector<std::string>& args);
+int runPlan(const std::vector<std::string>& args);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"info", "FILE|MODEL [--json] [--part-level auto|shape|top|named]", runInfo},
       {"blocking", "FILE [--part NAME] [--json]", runBlocking},
       {"export", "FILE --shrunk|--original -o OUT.obj [--model PATH]", runExport},
+      {"plan", "FILE --require NAME... [--designate NAME=ACTION] [--workspace W] [--json] (plan --help)", runPlan},
   };
   return table;
 }

@@ -239,10 +239,11 @@ void Planner::eraseRelation(int partition, const ActionKey& key, int blockerPart
       }
     }
     for (int q : positive)
-      if (blockerParts.count(q)) add.push_back({p, key, q});
+      if (blockerParts.count(q) && !std::binary_search(state_.erased.begin(), state_.erased.end(), ErasedRelation{p, key, q}))
+        add.push_back({p, key, q});
   }
   if (add.empty()) throw Error("erase relation: partition " + std::to_string(blockerPartition) +
-                               " does not block that action of partition " + std::to_string(partition));
+                               " does not block that action of partition " + std::to_string(partition) + " (or it is erased already)");
   edit({}, false, true, [&] {
     state_.erased.insert(state_.erased.end(), add.begin(), add.end());
     std::sort(state_.erased.begin(), state_.erased.end());

@@ -1,0 +1,151 @@
+// `dismantle plan FILE --require NAME… [--designate NAME=ACTION]… [--workspace W] [--json]`
+// (SPEC §6): loads the static information (FILE is a static-information file, or a workspace that
+// names one), applies the problem given on the command line, plans, and prints the plan.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "app/args.h"
+#include "app/static_info_cli.h"
+#include "engine/core/error.h"
+#include "engine/plan/action_syntax.h"
+#include "engine/plan/plan_json.h"
+#include "engine/plan/planner.h"
+#include "engine/plan/workspace.h"
+#include "engine/store/static_info_file.h"
+
+namespace dismantle::app {
+namespace {
+
+const char* kPlanHelp =
+    "usage: dismantle plan FILE --require NAME [--require NAME...] [options]\n"
+    "  FILE                 a static-information file (dismantle preprocess) or a workspace (.json)\n"
+    "  --require NAME       a part that must be removed (repeatable)\n"
+    "  --designate NAME=ACTION   the removal action to use for that part's partition (repeatable):\n"
+    "                       S(+z)  S(0,0,1)  S(+z)#k       singular, optionally sample k = j*res+i\n"
+    "                       D(+x,+z)  D(1,0,0,0,0,1)@k     dual (primary, secondary), optionally stop k\n"
+    "                       E(0,0,5,1,0,0)                 extended: legs (0,0,5), then (1,0,0) to infinity\n"
+    "                       axes are +x -x +y -y +z -z; any direction is three numbers\n"
+    "  --fuse A,B,...       fuse the partitions holding these parts (they must be siblings)\n"
+    "  --workspace W        start from workspace W if it exists; write the resulting problem to W\n"
+    "  --model PATH         the model, when it is not where the static information says\n"
+    "  --explode            add the explosion layout (per-part offsets) to the JSON\n"
+    "  --json               print the plan as JSON (SPEC 6), else a short summary\n"
+    "exit status: 0 solved, 4 not solved (the problems are listed), 1 bad input, 2 bad usage\n";
+
+int partitionOfName(const Planner& p, const std::string& name) {
+  const auto leaf = p.partitionByPartName(name);
+  if (!leaf) throw UsageError{"no part named '" + name + "'"};
+  return *leaf;
+}
+
+void applyDesignation(Planner& p, const std::string& spec) {
+  const auto eq = spec.find('=');
+  if (eq == std::string::npos) throw UsageError{"--designate needs NAME=ACTION, got '" + spec + "'"};
+  const int x = partitionOfName(p, spec.substr(0, eq));
+  ActionText a;
+  try {
+    a = parseActionText(spec.substr(eq + 1));
+  } catch (const Error& e) {
+    throw UsageError{e.what()};
+  }
+  if (a.type == ActionType::Extended) {
+    p.setExtendedMotion(x, a.vectors);
+    return;
+  }
+  const auto key = p.findAction(x, a.type, a.vectors);
+  if (!key) throw Error("part " + spec.substr(0, eq) + " has no evaluated removal action " + spec.substr(eq + 1));
+  p.designate(x, Designation{*key, a.sample, a.stop});
+}
+
+}  // namespace
+
+int runPlan(const std::vector<std::string>& argv) {
+  if (!argv.empty() && (argv[0] == "--help" || argv[0] == "-h")) {
+    std::fputs(kPlanHelp, stdout);
+    return 0;
+  }
+  Args args(argv, {"require", "designate", "workspace", "model", "fuse"}, {"json", "explode", "help"});
+  if (args.flag("help")) {
+    std::fputs(kPlanHelp, stdout);
+    return 0;
+  }
+  if (args.positionals().size() != 1) throw UsageError{"plan needs exactly one FILE"};
+  std::string file = args.positionals()[0];
+  std::optional<Workspace> startWs;
+  if (!isStaticInfoFile(file)) {
+    startWs = peekWorkspace(file);  // InputError when it is neither
+    if (startWs->staticInfoFile.empty()) throw InputError(file, "the workspace names no static-information file");
+    file = startWs->staticInfoFile;
+  }
+  const auto wsPath = args.value("workspace");
+  if (!startWs && wsPath && std::filesystem::exists(*wsPath)) startWs = peekWorkspace(*wsPath);
+  const StaticInfo info = readStaticInfo(file);
+  std::optional<std::string> model = args.value("model");
+  if (!model && startWs && !startWs->modelFile.empty()) model = startWs->modelFile;
+  const Assembly as = loadModelFor(info, file, model);
+  Planner planner(as, info);
+  if (startWs) {
+    const std::string from = args.positionals()[0] == file ? *wsPath : args.positionals()[0];
+    planner.setState(loadWorkspace(from, planner).state);
+  }
+  for (const std::string& f : args.values("fuse")) {
+    std::vector<int> ids;
+    std::size_t at = 0;
+    while (at <= f.size()) {
+      const auto comma = f.find(',', at);
+      const std::string name = f.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
+      int x = partitionOfName(planner, name);
+      while (planner.tree().node(x).parent != PartitionTree::kRoot) x = planner.tree().node(x).parent;
+      ids.push_back(x);
+      if (comma == std::string::npos) break;
+      at = comma + 1;
+    }
+    planner.fuse(ids);
+  }
+  const auto required = args.values("require");
+  if (required.empty() && !startWs) throw UsageError{"plan needs at least one --require NAME"};
+  for (const std::string& name : required) planner.setRequired(partitionOfName(planner, name), true);
+  for (const std::string& d : args.values("designate")) applyDesignation(planner, d);
+
+  const PlanResult& plan = planner.plan();
+  if (wsPath) {
+    Workspace ws;
+    ws.staticInfoFile = std::filesystem::absolute(file).string();
+    ws.modelFile = locateModel(info, file, model);
+    ws.modelHash = info.modelHash;
+    ws.state = planner.state();
+    saveWorkspace(*wsPath, ws);
+  }
+  if (args.flag("json")) {
+    nlohmann::json j = planJson(plan, planner.tree(), as, info.delta);
+    j["file"] = file;
+    if (args.flag("explode")) {
+      const ExplosionLayout lay = planner.explosion();
+      nlohmann::json offsets = nlohmann::json::object();
+      for (std::size_t q = 0; q < lay.partOffset.size(); ++q)
+        if (lay.partOffset[q].squaredNorm() > 0) offsets[as.parts[q].name] = vecJson(lay.partOffset[q]);
+      j["explosion"] = {{"part_offsets", offsets}};
+    }
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::printf("%s: %s, %zu steps in %zu phases (%zu removals peeled)\n", file.c_str(),
+                plan.solved ? "solved" : "NOT solved", plan.sequence.size(), plan.phases.size(), plan.peeledCount());
+    for (const SequenceStep& s : plan.sequence) {
+      std::string names;
+      for (int q : planner.tree().node(s.partition).parts) names += (names.empty() ? "" : ",") + as.parts[q].name;
+      std::printf("  phase %d  %-30s %s\n", s.phase, names.c_str(), formatAction(s.action).c_str());
+    }
+    for (const Problem& pr : plan.problems) {
+      std::string names;
+      for (int q : planner.tree().node(pr.partition).parts) names += (names.empty() ? "" : ",") + as.parts[q].name;
+      std::printf("  problem: %s (%s), blocked by partitions", names.c_str(), pr.reason.c_str());
+      for (int b : pr.blockers) std::printf(" %d", b);
+      std::printf("\n");
+    }
+  }
+  return plan.solved ? 0 : 4;
+}
+
+}  // namespace dismantle::app
