@@ -209,3 +209,37 @@ TEST_CASE("mecanum-like wheel: 32 removals in 4 phases, similar parts adjacent")
   }
   CHECK(replayCollision(p, r).empty());
 }
+
+TEST_CASE("extended motion: the bolt's polyline is swept exactly; straight up is futile") {
+  std::vector<PartSpec> parts = {
+      {"base",
+       {B(0, 0, 0, 10, 4, 0.4), B(0, 0, 0.4, 10, 1, 1), B(0, 3, 0.4, 10, 4, 1), B(0, 1, 0.4, 1, 3, 1), B(9, 1, 0.4, 10, 3, 1),
+        B(1, 1, 0.8, 7, 1.7, 1), B(1, 2.3, 0.8, 7, 3, 1)},
+       true},
+      {"bolt", {B(2.1, 1.1, 0.45, 2.9, 2.9, 0.75), B(2.35, 1.85, 0.75, 2.65, 2.15, 2.0)}},
+      {"cap", {B(2, 1.5, 2.1, 3, 2.5, 2.4)}}};  // sits over the bolt
+  Fixture f(parts, 16);
+  Planner p(f.as, f.info);
+  const int bolt = partitionOf(p, "bolt");
+  p.setRequired(bolt, true);
+  p.setExtendedMotion(bolt, {Vec3(5.5, 0, 0), Vec3(0, 0, 1)});
+  CHECK(p.tree().node(bolt).extendedBlockers == std::vector<int>{});  // along the slot, up through the pocket
+  const PlanResult& r = p.plan();
+  REQUIRE(r.solved);
+  REQUIRE(r.sequence.size() == 1);
+  CHECK(r.sequence[0].action.type == ActionType::Extended);
+  CHECK(replayCollision(p, r).empty());
+  // Stopping short of the pocket: the lip blocks; straight up: the lip (fixed) and the cap.
+  p.setExtendedMotion(bolt, {Vec3(3.0, 0, 0), Vec3(0, 0, 1)});
+  CHECK(p.tree().node(bolt).extendedBlockers == std::vector<int>{0});
+  p.setExtendedMotion(bolt, {Vec3(0, 0, 1)});
+  CHECK(p.tree().node(bolt).extendedBlockers == std::vector<int>{0, 2});
+  const PlanResult& r2 = p.plan();
+  CHECK_FALSE(r2.solved);
+  bool futile = false;
+  for (const Problem& pr : r2.problems) futile = futile || (pr.partition == bolt && pr.reason == "futile");
+  CHECK(futile);
+  REQUIRE(p.undo());
+  REQUIRE(p.undo());
+  CHECK(p.plan().solved);
+}
