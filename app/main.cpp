@@ -6,6 +6,9 @@
 #include "app/args.h"
 #include "app/commands.h"
 #include "engine/core/error.h"
+#ifdef DISMANTLE_HAS_CUDA
+#include "gpu/cuda_backend.h"
+#endif
 
 namespace dismantle::app {
 
@@ -43,6 +46,9 @@ void printUsage(std::FILE* to) {
 
 int main(int argc, char** argv) {
   using namespace dismantle::app;
+#ifdef DISMANTLE_HAS_CUDA
+  dismantle::gpu::registerCudaBackend();  // `--backend auto|cuda` (SPEC §6); says why when unusable
+#endif
   std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
     printUsage(stdout);

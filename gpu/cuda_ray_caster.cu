@@ -1,0 +1,177 @@
+// Host side of the CUDA ray caster: flattens a batch of obstacles (BVHs built in parallel on the
+// host), uploads them with the queries, runs one kernel per query kind and reads the answers.
+#include "gpu/cuda_ray_caster.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "gpu/cspace_query.cuh"
+#include "gpu/cuda_check.h"
+#include "gpu/device_buffer.h"
+#include "gpu/device_query.h"
+
+namespace dismantle::gpu {
+namespace {
+
+constexpr int kBlock = 128;
+
+__global__ void anyHitKernel(const DevJob* jobs, const DevAnyHit* queries, std::size_t count, std::uint8_t* hit) {
+  const std::size_t i = blockIdx.x * static_cast<std::size_t>(blockDim.x) + threadIdx.x;
+  if (i >= count) return;
+  const DevAnyHit q = queries[i];
+  hit[i] = devAnyHit(jobs[q.job], q.r, q.d) ? 1 : 0;
+}
+
+__global__ void firstStopKernel(const DevJob* jobs, const DevFirstStop* queries, std::size_t count, double delta,
+                                int* first) {
+  const std::size_t i = blockIdx.x * static_cast<std::size_t>(blockDim.x) + threadIdx.x;
+  if (i >= count) return;
+  const DevFirstStop q = queries[i];
+  first[i] = devFirstBlockedStop(jobs[q.job], q.o, q.p, delta, q.lastStop);
+}
+
+unsigned gridFor(std::size_t count) { return static_cast<unsigned>((count + kBlock - 1) / kBlock); }
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+}  // namespace
+
+struct CudaRayCaster::Impl {
+  const std::vector<cspace::MeshTopology>* topology = nullptr;  // from prepare(), outlives cast()
+  DeviceBuffer<double> xyz;           // every group's representative, concatenated
+  std::vector<std::size_t> xyzOffset; // per group, in doubles
+  std::vector<double> groupScale;     // per group: max |coordinate|
+  DeviceBuffer<FlatNode> nodes;
+  DeviceBuffer<FlatPrim> prims;
+  DeviceBuffer<DevJob> jobs;
+  DeviceBuffer<DevAnyHit> anyHit;
+  DeviceBuffer<std::uint8_t> hit;
+  DeviceBuffer<DevFirstStop> firstStop;
+  DeviceBuffer<int> first;
+};
+
+CudaRayCaster::CudaRayCaster() : impl_(std::make_unique<Impl>()) {
+  const CudaDeviceInfo& dev = cudaDevice();  // throws with the reason when unusable
+  DISMANTLE_CUDA_CHECK(cudaSetDevice(dev.device));
+}
+
+CudaRayCaster::~CudaRayCaster() = default;
+
+void CudaRayCaster::prepare(const std::vector<cspace::MeshTopology>& topology) {
+  impl_->topology = &topology;
+  std::vector<double> all;
+  impl_->xyzOffset.assign(topology.size(), 0);
+  impl_->groupScale.assign(topology.size(), 0);
+  for (std::size_t g = 0; g < topology.size(); ++g) {
+    impl_->xyzOffset[g] = all.size();
+    double s = 0;
+    for (double x : topology[g].xyz) s = std::max(s, std::abs(x));
+    impl_->groupScale[g] = s;
+    all.insert(all.end(), topology[g].xyz.begin(), topology[g].xyz.end());
+  }
+  if (all.empty()) all.push_back(0);  // keep a valid device pointer
+  impl_->xyz.upload(all);
+}
+
+void CudaRayCaster::cast(std::vector<CastJob>& jobs, double delta) {
+  Impl& m = *impl_;
+  if (!m.topology) throw Error("internal error: CudaRayCaster::cast before prepare");
+  timing_ = {};
+  auto t0 = Clock::now();
+  // Flat BVHs, in parallel; then one contiguous array of nodes and prims.
+  std::vector<FlatBvh> bvh(jobs.size());
+  tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
+    bvh[j] = buildFlatBvh(jobs[j].cs.primitives(), (*m.topology)[jobs[j].groupA], (*m.topology)[jobs[j].groupB]);
+  });
+  std::vector<std::size_t> nodeBase(jobs.size()), primBase(jobs.size());
+  std::size_t nNodes = 0, nPrims = 0, nAny = 0, nFirst = 0;
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    nodeBase[j] = nNodes;
+    primBase[j] = nPrims;
+    nNodes += bvh[j].nodes.size();
+    nPrims += bvh[j].prims.size();
+    nAny += jobs[j].anyHit.size();
+    nFirst += jobs[j].firstStop.size();
+  }
+  std::vector<FlatNode> hNodes(std::max<std::size_t>(nNodes, 1));
+  std::vector<FlatPrim> hPrims(std::max<std::size_t>(nPrims, 1));
+  std::vector<DevAnyHit> hAny(nAny);
+  std::vector<DevFirstStop> hFirst(nFirst);
+  std::vector<std::size_t> anyBase(jobs.size()), firstBase(jobs.size());
+  for (std::size_t j = 0, a = 0, f = 0; j < jobs.size(); ++j) {
+    anyBase[j] = a;
+    firstBase[j] = f;
+    a += jobs[j].anyHit.size();
+    f += jobs[j].firstStop.size();
+  }
+  tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
+    std::copy(bvh[j].nodes.begin(), bvh[j].nodes.end(), hNodes.begin() + static_cast<std::ptrdiff_t>(nodeBase[j]));
+    std::copy(bvh[j].prims.begin(), bvh[j].prims.end(), hPrims.begin() + static_cast<std::ptrdiff_t>(primBase[j]));
+    for (std::size_t i = 0; i < jobs[j].anyHit.size(); ++i) {
+      DevAnyHit& q = hAny[anyBase[j] + i];
+      q.r = jobs[j].anyHit[i].r;
+      for (int c = 0; c < 3; ++c) q.d[c] = jobs[j].anyHit[i].d[c];
+      q.job = static_cast<int>(j);
+      q.pad_ = 0;
+    }
+    for (std::size_t i = 0; i < jobs[j].firstStop.size(); ++i) {
+      DevFirstStop& q = hFirst[firstBase[j] + i];
+      const FirstStopQuery& s = jobs[j].firstStop[i];
+      for (int c = 0; c < 3; ++c) q.o[c] = s.o[c], q.p[c] = s.p[c];
+      q.lastStop = s.lastStop;
+      q.job = static_cast<int>(j);
+    }
+  });
+  timing_.bvhSeconds = secondsSince(t0);
+
+  t0 = Clock::now();
+  m.nodes.upload(hNodes);
+  m.prims.upload(hPrims);
+  std::vector<DevJob> hJobs(std::max<std::size_t>(jobs.size(), 1));
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    DevJob& d = hJobs[j];
+    d.nodes = bvh[j].nodes.empty() ? nullptr : m.nodes.data() + nodeBase[j];
+    d.prims = m.prims.data() + primBase[j];
+    d.xyzA = m.xyz.data() + m.xyzOffset[jobs[j].groupA];
+    d.xyzB = m.xyz.data() + m.xyzOffset[jobs[j].groupB];
+    d.scale = std::max(m.groupScale[jobs[j].groupA], m.groupScale[jobs[j].groupB]);
+  }
+  m.jobs.upload(hJobs);
+  m.anyHit.upload(hAny);
+  m.firstStop.upload(hFirst);
+  m.hit.allocate(nAny);
+  m.first.allocate(nFirst);
+  DISMANTLE_CUDA_CHECK(cudaDeviceSynchronize());
+  timing_.uploadSeconds = secondsSince(t0);
+
+  t0 = Clock::now();
+  if (nAny) {
+    anyHitKernel<<<gridFor(nAny), kBlock>>>(m.jobs.data(), m.anyHit.data(), nAny, m.hit.data());
+    DISMANTLE_CUDA_CHECK_LAUNCH("anyHitKernel");
+  }
+  if (nFirst) {
+    firstStopKernel<<<gridFor(nFirst), kBlock>>>(m.jobs.data(), m.firstStop.data(), nFirst, delta, m.first.data());
+    DISMANTLE_CUDA_CHECK_LAUNCH("firstStopKernel");
+  }
+  DISMANTLE_CUDA_CHECK(cudaDeviceSynchronize());
+  timing_.kernelSeconds = secondsSince(t0);
+
+  t0 = Clock::now();
+  std::vector<std::uint8_t> hHit(nAny);
+  std::vector<int> hFirstOut(nFirst);
+  m.hit.download(hHit.data(), nAny);
+  m.first.download(hFirstOut.data(), nFirst);
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    jobs[j].hit.assign(hHit.begin() + static_cast<std::ptrdiff_t>(anyBase[j]),
+                       hHit.begin() + static_cast<std::ptrdiff_t>(anyBase[j] + jobs[j].anyHit.size()));
+    jobs[j].first.assign(hFirstOut.begin() + static_cast<std::ptrdiff_t>(firstBase[j]),
+                         hFirstOut.begin() + static_cast<std::ptrdiff_t>(firstBase[j] + jobs[j].firstStop.size()));
+  }
+  timing_.downloadSeconds = secondsSince(t0);
+}
+
+}  // namespace dismantle::gpu

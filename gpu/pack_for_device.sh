@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Packs the CUDA test and benchmark executables, with the non-system shared libraries they need,
+# into /work/main/.devcarry (git-ignored there) for the device machine, which has CUDA but none
+# of our Debian libraries. Usage: gpu/pack_for_device.sh [build-dir]   (see gpu/README.md)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}
+dest=/work/main/.devcarry
+grep -qx '/.devcarry/' /work/main/.git/info/exclude 2>/dev/null || echo '/.devcarry/' >> /work/main/.git/info/exclude
+rm -rf "$dest"
+mkdir -p "$dest/bin" "$dest/lib"
+bins=()
+for b in "$build/tests/test_gpu" "$build/tests/gpu_blocking_bench"; do
+  [ -x "$b" ] && bins+=("$b")
+done
+cp "${bins[@]}" "$dest/bin/"
+cp gpu/device_run.sh "$dest/"
+# Every resolved library except the C runtime and the CUDA driver (the device has its own).
+for b in "${bins[@]}"; do ldd "$b"; done | awk '/=> \//{print $3}' | sort -u | while read -r lib; do
+  case "$(basename "$lib")" in
+    libc.so*|libm.so*|libdl.so*|libpthread.so*|librt.so*|ld-linux*|libcuda.so*|libnvidia*) ;;
+    *) cp -L "$lib" "$dest/lib/" ;;
+  esac
+done
+du -sh "$dest"

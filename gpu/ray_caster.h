@@ -1,0 +1,57 @@
+#pragma once
+// The seam between the blocking orchestration (blocking_batch.h) and the hardware that answers
+// its ray queries. Every answer is an exact boolean or stop index (ray_primitive_impl.h), so any
+// correct caster gives identical answers; the CPU caster is the reference the CUDA one is tested
+// against (tests/gpu/).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/preprocess/cspace/cspace_object.h"
+
+namespace dismantle::gpu {
+
+// The open ray {r + t·d : t > 0} against C (CSpaceObject::anyHit).
+struct AnyHitQuery {
+  cspace::RayOrigin r;
+  double d[3];
+};
+
+// The dual chain's primary motion from o along p (CSpaceObject::firstBlockedStop).
+struct FirstStopQuery {
+  double o[3];
+  double p[3];
+  int lastStop;
+};
+
+// All queries against one C-space obstacle C(A, B) of an ordered group pair, and their answers.
+struct CastJob {
+  int groupA = 0, groupB = 0;
+  cspace::CSpaceObject cs;
+  std::vector<AnyHitQuery> anyHit;
+  std::vector<FirstStopQuery> firstStop;
+  std::vector<std::uint8_t> hit;  // answers: hit[i] for anyHit[i]
+  std::vector<int> first;         // answers: first blocked stop for firstStop[i], -1 = none
+};
+
+class RayCaster {
+ public:
+  virtual ~RayCaster() = default;
+  virtual std::string name() const = 0;
+  // Called once per blocking stage with the shrunk representatives' topologies (indexed by group);
+  // they outlive every cast call of that stage.
+  virtual void prepare(const std::vector<cspace::MeshTopology>& topology) = 0;
+  // Fills hit and first of every job: hit[i] == cs.anyHit(anyHit[i].r, anyHit[i].d) and
+  // first[i] == cs.firstBlockedStop(o, p, delta, lastStop).
+  virtual void cast(std::vector<CastJob>& jobs, double delta) = 0;
+};
+
+// The reference: CSpaceObject's own BVH queries, parallel over jobs with TBB.
+class CpuRayCaster : public RayCaster {
+ public:
+  std::string name() const override { return "cpu"; }
+  void prepare(const std::vector<cspace::MeshTopology>&) override {}
+  void cast(std::vector<CastJob>& jobs, double delta) override;
+};
+
+}  // namespace dismantle::gpu

@@ -1,0 +1,189 @@
+// Blocking stage, CPU reference vs CUDA backend, on the synthetic engine (samples/builders) at
+// several sizes: median wall time of several runs each, and whether the relations are identical.
+// Prints a Markdown table (tests/bench/RESULTS.md). Shrinking is off (σ = 0) so that only the
+// blocking stage is measured; the other stages are the CPU reference in both backends.
+//
+//   gpu_blocking_bench [--parts 128,512,2048] [--triangles-per-part 1000] [--runs 3]
+//                      [--cpu-max-parts 512] [--res 5] [--stops 255]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "engine/preprocess/pipeline.h"
+#include "engine/preprocess/stages.h"
+#include "gpu/blocking_batch.h"
+#include "gpu/cuda_ray_caster.h"
+#include "gpu/device_query.h"
+#include "samples/builders/samples.h"
+
+using namespace dismantle;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::vector<int> parseList(const std::string& s) {
+  std::vector<int> v;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');) v.push_back(std::stoi(item));
+  return v;
+}
+
+std::string cpuName() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown CPU";
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+// StaticInfo ready for the blocking stage: identity shrinking, the real directions stage.
+StaticInfo prepared(const Assembly& as, const PreprocessParams& params) {
+  PreprocessStages s;
+  s.shrink = [](const Assembly& a, const PreprocessParams&, TaskContext&) {
+    std::vector<Mesh> shapes;
+    for (const PartGroup& g : a.groups) shapes.push_back(g.shape);
+    return shapes;
+  };
+  s.contacts = [](const Assembly&, double, TaskContext&) { return std::vector<std::pair<int, int>>{}; };
+  s.directions = prepareActions;
+  s.blocking = [](const Assembly&, StaticInfo&, TaskContext&) {};
+  s.unities = [](const StaticInfo&) { return std::vector<std::pair<int, int>>{}; };
+  NullTaskContext ctx;
+  return runPipeline(as, params, ctx, "bench", s, "bench");
+}
+
+bool sameRelations(const StaticInfo& x, const StaticInfo& y) {
+  if (x.actions.size() != y.actions.size()) return false;
+  for (std::size_t p = 0; p < x.actions.size(); ++p) {
+    const PartActions& a = x.actions[p];
+    const PartActions& b = y.actions[p];
+    if (a.singular.size() != b.singular.size() || a.dual.size() != b.dual.size()) return false;
+    for (std::size_t k = 0; k < a.singular.size(); ++k) {
+      if (a.singular[k].blockers.size() != b.singular[k].blockers.size()) return false;
+      for (std::size_t i = 0; i < a.singular[k].blockers.size(); ++i)
+        if (a.singular[k].blockers[i].part != b.singular[k].blockers[i].part ||
+            a.singular[k].blockers[i].mask != b.singular[k].blockers[i].mask)
+          return false;
+    }
+    for (std::size_t k = 0; k < a.dual.size(); ++k) {
+      const DualAction& u = a.dual[k];
+      const DualAction& v = b.dual[k];
+      if (u.primaryBlockers.size() != v.primaryBlockers.size() || u.secondaryBlockers.size() != v.secondaryBlockers.size())
+        return false;
+      for (std::size_t i = 0; i < u.primaryBlockers.size(); ++i)
+        if (u.primaryBlockers[i].part != v.primaryBlockers[i].part ||
+            u.primaryBlockers[i].firstBlockedStop != v.primaryBlockers[i].firstBlockedStop)
+          return false;
+      for (std::size_t i = 0; i < u.secondaryBlockers.size(); ++i) {
+        const auto& r = u.secondaryBlockers[i];
+        const auto& s = v.secondaryBlockers[i];
+        if (r.part != s.part || r.stops.size() != s.stops.size()) return false;
+        for (std::size_t q = 0; q < r.stops.size(); ++q)
+          if (r.stops[q].first != s.stops[q].first || r.stops[q].last != s.stops[q].last) return false;
+      }
+    }
+  }
+  return true;
+}
+
+std::size_t relationCount(const StaticInfo& info) {
+  std::size_t n = 0;
+  for (const PartActions& a : info.actions) {
+    for (const SingularAction& s : a.singular) n += s.blockers.size();
+    for (const DualAction& d : a.dual) n += d.primaryBlockers.size() + d.secondaryBlockers.size();
+  }
+  return n;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<int> sizes = {128, 512, 2048};
+  int trianglesPerPart = 1000, runs = 3, cpuMaxParts = 512;
+  PreprocessParams params;
+  params.sigma = 0;
+  params.backend = "cpu";
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i], v = argv[i + 1];
+    if (k == "--parts") sizes = parseList(v);
+    else if (k == "--triangles-per-part") trianglesPerPart = std::stoi(v);
+    else if (k == "--runs") runs = std::stoi(v);
+    else if (k == "--cpu-max-parts") cpuMaxParts = std::stoi(v);
+    else if (k == "--res") params.res = std::stoi(v);
+    else if (k == "--stops") params.stops = std::stoi(v);
+    else {
+      std::fprintf(stderr, "unknown option %s\n", k.c_str());
+      return 2;
+    }
+  }
+  const std::string gpu = gpu::describeCudaDevice();
+  const bool haveGpu = gpu::cudaUnavailableReason().empty();
+  std::printf("CPU: %s, %u hardware threads; GPU: %s\n", cpuName().c_str(), std::thread::hardware_concurrency(),
+              gpu.c_str());
+  std::printf("blocking stage, synthetic engine, sigma=0, res=%d, stops=%d, median of %d runs\n\n", params.res,
+              params.stops, runs);
+  std::printf("| parts | triangles | groups | group pairs | prims | any-hit rays | first-stop rays | CPU ref s | CUDA s "
+              "(prefilter / build / BVH+upload / kernels) | speed-up | identical |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::fflush(stdout);
+  for (int parts : sizes) {
+    samples::SyntheticEngineParams sp;
+    sp.parts = parts;
+    sp.segments = samples::syntheticEngineSegmentsFor(parts, static_cast<std::size_t>(parts) * trianglesPerPart);
+    Assembly as = buildAssembly(samples::syntheticEngineParts(sp), "synthetic_engine", "memory");
+    for (Part& p : as.parts)
+      if (p.name == "crankcase") p.fixed = true;
+    const StaticInfo base = prepared(as, params);
+
+    std::vector<double> cpuT, gpuT;
+    StaticInfo cpuInfo, gpuInfo;
+    gpu::BatchStats st{};
+    gpu::CudaRayCaster::Timing ct{};
+    NullTaskContext ctx;
+    if (parts <= cpuMaxParts)
+      for (int r = 0; r < runs; ++r) {
+        cpuInfo = base;
+        const auto t0 = Clock::now();
+        computeBlockingCpu(as, cpuInfo, ctx);
+        cpuT.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+      }
+    if (haveGpu) {
+      gpu::CudaRayCaster caster;  // context creation stays out of the timed runs
+      for (int r = 0; r < runs; ++r) {
+        gpuInfo = base;
+        const auto t0 = Clock::now();
+        gpu::computeBlockingBatched(as, gpuInfo, ctx, caster, {}, &st);
+        gpuT.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+        ct = caster.lastTiming();
+      }
+    }
+    char cpuCol[32] = "—", gpuCol[160] = "—", speed[32] = "—", same[16] = "—";
+    if (!cpuT.empty()) std::snprintf(cpuCol, sizeof cpuCol, "%.2f", median(cpuT));
+    if (!gpuT.empty())
+      std::snprintf(gpuCol, sizeof gpuCol, "%.2f (%.2f / %.2f / %.2f / %.2f)", median(gpuT), st.prefilterSeconds,
+                    st.buildSeconds, ct.bvhSeconds + ct.uploadSeconds, ct.kernelSeconds);
+    if (!cpuT.empty() && !gpuT.empty()) {
+      std::snprintf(speed, sizeof speed, "%.1f×", median(cpuT) / median(gpuT));
+      std::snprintf(same, sizeof same, "%s", sameRelations(cpuInfo, gpuInfo) ? "yes" : "NO");
+    }
+    std::printf("| %d | %zu | %zu | %llu | %llu | %llu | %llu | %s | %s | %s | %s |\n", parts, as.triangleCount(),
+                as.groups.size(), static_cast<unsigned long long>(st.groupPairsBuilt),
+                static_cast<unsigned long long>(st.primitives), static_cast<unsigned long long>(st.anyHitQueries),
+                static_cast<unsigned long long>(st.firstStopQueries), cpuCol, gpuCol, speed, same);
+    if (!gpuT.empty()) std::printf("<!-- %d parts: %zu relations -->\n", parts, relationCount(gpuInfo));
+    std::fflush(stdout);
+    if (!cpuT.empty() && !gpuT.empty() && !sameRelations(cpuInfo, gpuInfo)) return 1;
+  }
+  return 0;
+}

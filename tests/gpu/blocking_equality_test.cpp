@@ -1,0 +1,104 @@
+// SPEC §3: blocking relations are bit-identical between backends. The batched orchestration
+// (gpu/blocking_batch.h) runs with the CPU caster on every build, GPU or not, so the
+// orchestration itself is checked against computeBlockingCpu everywhere; with the CUDA caster
+// it is checked on machines with a device and skipped (loudly) elsewhere.
+#include <doctest/doctest.h>
+
+#ifdef DISMANTLE_HAS_CUDA
+
+#include <cstdio>
+
+#include "engine/core/error.h"
+#include "engine/preprocess/stages.h"
+#include "gpu/blocking_batch.h"
+#include "gpu/cuda_backend.h"
+#include "gpu/cuda_ray_caster.h"
+#include "gpu_available.h"
+#include "gpu_scene.h"
+
+using namespace dismantle;
+
+namespace {
+
+PreprocessParams smallParams(std::mt19937_64& rng) {
+  PreprocessParams p;
+  p.sigma = 0;
+  p.res = (rng() % 2) ? 5 : 3;
+  p.stops = 31 + static_cast<int>(rng() % 40);
+  p.fovDeg = 2.0 + static_cast<double>(rng() % 8);
+  p.backend = "cpu";
+  return p;
+}
+
+// Runs `scenes` random scenes through the reference and `stage`; fails on the first difference.
+void compareOnRandomScenes(std::uint64_t seed, int scenes, int maxParts,
+                           const std::function<void(const Assembly&, StaticInfo&, TaskContext&)>& stage) {
+  std::mt19937_64 rng(seed);
+  std::size_t relations = 0, fixedScenes = 0;
+  for (int s = 0; s < scenes; ++s) {
+    const Assembly as = gputest::randomAssembly(rng, maxParts);
+    const PreprocessParams params = smallParams(rng);
+    const StaticInfo ref = gputest::runBlockingOnly(as, params, computeBlockingCpu);
+    const StaticInfo got = gputest::runBlockingOnly(as, params, stage);
+    const std::string diff = gputest::firstDifference(ref, got);
+    INFO("scene " << s << " (seed " << seed << ", " << as.parts.size() << " parts)");
+    REQUIRE_MESSAGE(diff.empty(), diff);
+    relations += gputest::relationCount(ref);
+    fixedScenes += as.parts[0].fixed;
+  }
+  MESSAGE(scenes << " scenes, " << relations << " blocking relations identical (" << fixedScenes
+                 << " scenes with a fixed part)");
+  CHECK(relations > static_cast<std::size_t>(scenes));  // the scenes do block each other
+}
+
+}  // namespace
+
+TEST_CASE("batched blocking with the CPU caster equals computeBlockingCpu") {
+  compareOnRandomScenes(11, 40, 7, [](const Assembly& as, StaticInfo& info, TaskContext& ctx) {
+    gpu::CpuRayCaster caster;
+    gpu::BatchOptions opt;
+    opt.candidateBudget = 2000;  // many small chunks: chunking must not change anything
+    gpu::computeBlockingBatched(as, info, ctx, caster, opt);
+  });
+}
+
+TEST_CASE("batched blocking: cancellation throws Cancelled") {
+  std::mt19937_64 rng(5);
+  const Assembly as = gputest::randomAssembly(rng, 6);
+  PreprocessParams params;
+  params.sigma = 0;
+  StaticInfo info = gputest::runBlockingOnly(as, params, [](const Assembly&, StaticInfo&, TaskContext&) {});
+  RecordingTaskContext ctx;
+  ctx.cancel();
+  gpu::CpuRayCaster caster;
+  CHECK_THROWS_AS(gpu::computeBlockingBatched(as, info, ctx, caster), Cancelled);
+}
+
+TEST_CASE("CUDA blocking equals computeBlockingCpu on random scenes" * doctest::skip(!gputest::cudaUsable())) {
+  compareOnRandomScenes(23, 120, 9, gpu::computeBlockingCuda);
+}
+
+TEST_CASE("CUDA blocking: small chunks give the same relations" * doctest::skip(!gputest::cudaUsable())) {
+  compareOnRandomScenes(31, 20, 9, [](const Assembly& as, StaticInfo& info, TaskContext& ctx) {
+    gpu::CudaRayCaster caster;
+    gpu::BatchOptions opt;
+    opt.candidateBudget = 500;
+    gpu::computeBlockingBatched(as, info, ctx, caster, opt);
+  });
+}
+
+TEST_CASE("CUDA blocking without a device is a clear error" * doctest::skip(gputest::cudaUsable())) {
+  std::mt19937_64 rng(3);
+  const Assembly as = gputest::randomAssembly(rng, 3);
+  PreprocessParams params;
+  params.sigma = 0;
+  CHECK_THROWS_WITH_AS(gputest::runBlockingOnly(as, params, gpu::computeBlockingCuda),
+                       doctest::Contains("CUDA backend: "), Error);
+}
+
+#else  // built without CUDA (DISMANTLE_WITH_CUDA=OFF or no nvcc): say so, never pass silently
+TEST_CASE("SKIPPED: blocking_equality_test.cpp needs a build with CUDA (DISMANTLE_WITH_CUDA=ON)") {
+  MESSAGE("SKIPPED: test_gpu was built without the CUDA backend; no GPU result is checked");
+  WARN_MESSAGE(false, "built without CUDA");
+}
+#endif
