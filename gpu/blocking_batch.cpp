@@ -25,14 +25,6 @@ constexpr double kPi = 3.14159265358979323846;
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// Candidate work for one ordered part pair (A moving, B blocking), from the box prefilter.
-struct PairTask {
-  int a = 0, b = 0;
-  std::vector<SampleMask> sing;          // per singular action: box-candidate samples
-  std::vector<std::uint8_t> prim;        // per dual: primary ray meets the box C-space
-  std::vector<std::pair<int, int>> sec;  // per dual: box-candidate stops [first, last]; first > last = none
-};
-
 struct PairResult {
   std::vector<SampleMask> masks;              // per singular action
   std::vector<int> first;                     // per dual: first blocked stop, -1 = not a primary blocker
@@ -346,7 +338,9 @@ void computeBlockingBatched(const Assembly& as, StaticInfo& info, TaskContext& c
   const Context cx{as, info, rays, n, res * res};
   ctx.progress(0.0, "blocking: prefilter");
   const auto tPre = Clock::now();
-  const std::vector<PairTask> tasks = prefilter(cx, boxes, pad, ctx);
+  std::vector<PairTask> tasks;
+  const PrefilterInput pin{&as, &info, &rays, &boxes, pad};
+  if (!caster.prefilter(pin, tasks, ctx)) tasks = prefilter(cx, boxes, pad, ctx);
   st.prefilterSeconds = secondsSince(tPre);
   st.partPairs = tasks.size();
   std::vector<PairResult> results(tasks.size());

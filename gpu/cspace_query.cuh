@@ -73,6 +73,34 @@ __device__ inline double devQueryPad(double scale, const cspace::RayOrigin& r) {
   return 1e-9 * (2 * scale + m) + 1e-300;
 }
 
+// The exact fallbacks of the primitive tests need large expansion temporaries (tens of KB of
+// local memory), and the device reserves local memory for every thread it can hold at once.
+// Calling each test out of line keeps one test's frame per thread instead of the sum of all the
+// inlined copies (the first-stop kernel's inlined frame did not fit the H100's memory).
+__device__ __noinline__ bool devOpenRayHits(const cspace::TriPoints& t, const cspace::RayOrigin& r, const double* d) {
+  return cspace::openRayHitsTriangle(t, r, d);
+}
+
+__device__ __noinline__ bool devPointInClosed(const cspace::TriPoints& t, const cspace::RayOrigin& r) {
+  return cspace::pointInClosedTriangle(t, r);
+}
+
+// segmentHitsTriangle (ray_primitive_impl.h) composed of the out-of-line tests: the open forward
+// ray from o meets the triangle, and the closed backward ray from o + T·p does too.
+__device__ inline bool devSegmentHits(const cspace::TriPoints& t, const double* o, const double* p, double T) {
+  cspace::RayOrigin r0, rT;
+  double back[3];
+  for (int c = 0; c < 3; ++c) {
+    r0.o[c] = rT.o[c] = o[c];
+    r0.p[c] = rT.p[c] = p[c];
+    back[c] = -p[c];
+  }
+  r0.T = 0;
+  rT.T = T;
+  if (!devOpenRayHits(t, r0, p)) return false;
+  return devOpenRayHits(t, rT, back) || devPointInClosed(t, rT);
+}
+
 constexpr int kStackDepth = 64;  // median-split trees are at most log2(count) + 1 deep
 
 __device__ inline bool devAnyHit(const DevJob& j, const cspace::RayOrigin& r, const double* d) {
@@ -88,7 +116,7 @@ __device__ inline bool devAnyHit(const DevJob& j, const cspace::RayOrigin& r, co
     if (!devRayMayHitNode(nd, ro, d, CUDART_INF, pad)) continue;
     if (nd.count > 0) {
       for (int k = nd.first; k < nd.first + nd.count; ++k)
-        if (cspace::openRayHitsTriangle(devPoints(j, j.prims[k]), r, d)) return true;
+        if (devOpenRayHits(devPoints(j, j.prims[k]), r, d)) return true;
     } else {
       stack[sp++] = nd.left;
       stack[sp++] = nd.left + 1;
@@ -119,11 +147,11 @@ __device__ inline int devFirstBlockedStop(const DevJob& j, const double* o, cons
         const int upper = best < 0 ? lastStop : best - 1;
         if (upper < 1) return best;  // 1 is the smallest possible answer
         const cspace::TriPoints tp = devPoints(j, j.prims[k]);
-        if (!cspace::segmentHitsTriangle(tp, o, p, cspace::stopDistance(upper, delta))) continue;
+        if (!devSegmentHits(tp, o, p, cspace::stopDistance(upper, delta))) continue;
         int lo = 1, hi = upper;
         while (lo < hi) {
           const int mid = (lo + hi) / 2;
-          if (cspace::segmentHitsTriangle(tp, o, p, cspace::stopDistance(mid, delta)))
+          if (devSegmentHits(tp, o, p, cspace::stopDistance(mid, delta)))
             hi = mid;
           else
             lo = mid + 1;

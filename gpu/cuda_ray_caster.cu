@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "gpu/cspace_query.cuh"
+#include "gpu/cuda_prefilter.h"
 #include "gpu/cuda_check.h"
 #include "gpu/device_buffer.h"
 #include "gpu/device_query.h"
@@ -75,6 +76,12 @@ void CudaRayCaster::prepare(const std::vector<cspace::MeshTopology>& topology) {
   }
   if (all.empty()) all.push_back(0);  // keep a valid device pointer
   impl_->xyz.upload(all);
+}
+
+bool CudaRayCaster::prefilter(const PrefilterInput& in, std::vector<PairTask>& out, TaskContext& ctx) {
+  if (!devicePrefilter_) return false;
+  prefilterOnDevice(in, out, ctx);
+  return true;
 }
 
 void CudaRayCaster::cast(std::vector<CastJob>& jobs, double delta) {

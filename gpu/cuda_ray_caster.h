@@ -19,6 +19,9 @@ class CudaRayCaster : public RayCaster {
   std::string name() const override { return "cuda"; }
   void prepare(const std::vector<cspace::MeshTopology>& topology) override;
   void cast(std::vector<CastJob>& jobs, double delta) override;
+  // The box prefilter on the device too (cuda_prefilter.h), unless disabled for a comparison.
+  bool prefilter(const PrefilterInput& in, std::vector<PairTask>& out, TaskContext& ctx) override;
+  void setDevicePrefilter(bool on) { devicePrefilter_ = on; }
 
   // Seconds spent in the last cast: host BVH building, transfers and kernels.
   struct Timing {
@@ -30,6 +33,7 @@ class CudaRayCaster : public RayCaster {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   Timing timing_;
+  bool devicePrefilter_ = true;
 };
 
 }  // namespace dismantle::gpu

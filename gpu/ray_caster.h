@@ -7,7 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "engine/assembly/assembly.h"
+#include "engine/core/task.h"
 #include "engine/preprocess/cspace/cspace_object.h"
+#include "engine/preprocess/static_info.h"
 
 namespace dismantle::gpu {
 
@@ -34,6 +37,24 @@ struct CastJob {
   std::vector<int> first;         // answers: first blocked stop for firstStop[i], -1 = none
 };
 
+// Box-prefilter candidates of one ordered part pair (A moving, B blocking), §3.3.5.4.
+struct PairTask {
+  int a = 0, b = 0;
+  std::vector<SampleMask> sing;          // per singular action: box-candidate samples
+  std::vector<std::uint8_t> prim;        // per dual: primary ray meets the box C-space
+  std::vector<std::pair<int, int>> sec;  // per dual: box-candidate stops [first, last]; first > last = none
+};
+
+// What the box prefilter reads: world boxes of the shrunk parts, the padding, and per part the
+// sample directions of its singular actions (res² × 3 doubles each).
+struct PrefilterInput {
+  const Assembly* as = nullptr;
+  const StaticInfo* info = nullptr;
+  const std::vector<std::vector<std::vector<double>>>* sampleRays = nullptr;
+  const std::vector<Aabb>* boxes = nullptr;
+  double pad = 0;
+};
+
 class RayCaster {
  public:
   virtual ~RayCaster() = default;
@@ -44,6 +65,9 @@ class RayCaster {
   // Fills hit and first of every job: hit[i] == cs.anyHit(anyHit[i].r, anyHit[i].d) and
   // first[i] == cs.firstBlockedStop(o, p, delta, lastStop).
   virtual void cast(std::vector<CastJob>& jobs, double delta) = 0;
+  // Optionally runs the box prefilter: fills every pair with a candidate, sorted by (a, b), and
+  // returns true; false leaves it to the host (the default).
+  virtual bool prefilter(const PrefilterInput&, std::vector<PairTask>&, TaskContext&) { return false; }
 };
 
 // The reference: CSpaceObject's own BVH queries, parallel over jobs with TBB.

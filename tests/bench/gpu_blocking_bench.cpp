@@ -4,7 +4,9 @@
 // blocking stage is measured; the other stages are the CPU reference in both backends.
 //
 //   gpu_blocking_bench [--parts 128,512,2048] [--triangles-per-part 1000] [--runs 3]
-//                      [--cpu-max-parts 512] [--res 5] [--stops 255]
+//                      [--cpu-max-parts 512] [--res 5] [--stops 255] [--batched-cpu 1]
+// --batched-cpu 1 also times the batched orchestration with the CPU ray caster and prints where
+// its time goes (prefilter / C-space build / ray casting): the profile that says what to port.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -110,7 +112,7 @@ std::size_t relationCount(const StaticInfo& info) {
 
 int main(int argc, char** argv) {
   std::vector<int> sizes = {128, 512, 2048};
-  int trianglesPerPart = 1000, runs = 3, cpuMaxParts = 512;
+  int trianglesPerPart = 1000, runs = 3, cpuMaxParts = 512, batchedCpu = 0;
   PreprocessParams params;
   params.sigma = 0;
   params.backend = "cpu";
@@ -122,6 +124,7 @@ int main(int argc, char** argv) {
     else if (k == "--cpu-max-parts") cpuMaxParts = std::stoi(v);
     else if (k == "--res") params.res = std::stoi(v);
     else if (k == "--stops") params.stops = std::stoi(v);
+    else if (k == "--batched-cpu") batchedCpu = std::stoi(v);
     else {
       std::fprintf(stderr, "unknown option %s\n", k.c_str());
       return 2;
@@ -158,6 +161,17 @@ int main(int argc, char** argv) {
         computeBlockingCpu(as, cpuInfo, ctx);
         cpuT.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
       }
+    if (batchedCpu && parts <= cpuMaxParts) {
+      StaticInfo b = base;
+      gpu::CpuRayCaster caster;
+      gpu::BatchStats bs{};
+      gpu::computeBlockingBatched(as, b, ctx, caster, {}, &bs);
+      std::printf("<!-- %d parts, batched with CPU caster: total %.2f s = prefilter %.2f + C-space build %.2f + "
+                  "casting %.2f; %llu pairs, %llu group pairs, identical to reference: %s -->\n",
+                  parts, bs.totalSeconds, bs.prefilterSeconds, bs.buildSeconds, bs.castSeconds,
+                  static_cast<unsigned long long>(bs.partPairs), static_cast<unsigned long long>(bs.groupPairsBuilt),
+                  cpuT.empty() ? "not run" : (sameRelations(cpuInfo, b) ? "yes" : "NO"));
+    }
     if (haveGpu) {
       gpu::CudaRayCaster caster;  // context creation stays out of the timed runs
       for (int r = 0; r < runs; ++r) {

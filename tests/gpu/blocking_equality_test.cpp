@@ -15,6 +15,7 @@
 #include "gpu/cuda_ray_caster.h"
 #include "gpu_available.h"
 #include "gpu_scene.h"
+#include "samples/builders/samples.h"
 
 using namespace dismantle;
 
@@ -78,13 +79,35 @@ TEST_CASE("CUDA blocking equals computeBlockingCpu on random scenes" * doctest::
   compareOnRandomScenes(23, 120, 9, gpu::computeBlockingCuda);
 }
 
-TEST_CASE("CUDA blocking: small chunks give the same relations" * doctest::skip(!gputest::cudaUsable())) {
+TEST_CASE("CUDA blocking: small chunks and the host prefilter give the same relations" *
+          doctest::skip(!gputest::cudaUsable())) {
   compareOnRandomScenes(31, 20, 9, [](const Assembly& as, StaticInfo& info, TaskContext& ctx) {
     gpu::CudaRayCaster caster;
+    caster.setDevicePrefilter(false);
     gpu::BatchOptions opt;
     opt.candidateBudget = 500;
     gpu::computeBlockingBatched(as, info, ctx, caster, opt);
   });
+}
+
+TEST_CASE("CUDA blocking equals computeBlockingCpu on the bundled samples and a small synthetic engine" *
+          doctest::skip(!gputest::cudaUsable())) {
+  std::vector<Assembly> models;
+  for (const samples::SampleSpec& spec : samples::allSamples()) models.push_back(samples::buildSample(spec));
+  samples::SyntheticEngineParams sp;
+  sp.parts = 40;
+  models.push_back(buildAssembly(samples::syntheticEngineParts(sp), "synthetic_engine", "memory"));
+  models.back().parts[0].fixed = true;  // the crankcase
+  for (const Assembly& as : models) {
+    PreprocessParams params;
+    params.sigma = 0;
+    const StaticInfo ref = gputest::runBlockingOnly(as, params, computeBlockingCpu);
+    const StaticInfo got = gputest::runBlockingOnly(as, params, gpu::computeBlockingCuda);
+    INFO(as.file << ": " << as.parts.size() << " parts, " << gputest::relationCount(ref) << " relations");
+    const std::string diff = gputest::firstDifference(ref, got);
+    CHECK_MESSAGE(diff.empty(), diff);
+    CHECK(gputest::relationCount(ref) > 0);
+  }
 }
 
 TEST_CASE("CUDA blocking without a device is a clear error" * doctest::skip(gputest::cudaUsable())) {
