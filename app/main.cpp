@@ -22,6 +22,8 @@ int runInfo(const std::vector<std::string>& args);
 int runBlocking(const std::vector<std::string>& args);
 int runExport(const std::vector<std::string>& args);
 int runPlan(const std::vector<std::string>& args);
+int runRender(const std::vector<std::string>& args);
+int runWorkbenchCommand(const std::vector<std::string>& args);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
@@ -29,6 +31,7 @@ const std::vector<Command>& commands() {
       {"blocking", "FILE [--part NAME] [--json]", runBlocking},
       {"export", "FILE --shrunk|--original -o OUT.obj [--model PATH]", runExport},
       {"plan", "FILE --require NAME... [--designate NAME=ACTION] [--workspace W] [--json] (plan --help)", runPlan},
+      {"render", "FILE|WORKSPACE [--view planning|explosion|phase:K] -o OUT.png [--style S] [--camera iso|front|...] [--require NAME]... [--width W --height H]", runRender},
   };
   return table;
 }
@@ -38,7 +41,7 @@ const std::vector<Command>& commands() {
 namespace {
 
 void printUsage(std::FILE* to) {
-  std::fprintf(to, "usage: dismantle [MODEL|WORKSPACE] [--script FILE] [--screenshot OUT.png]\n");
+  std::fprintf(to, "usage: dismantle [MODEL|WORKSPACE] [--script FILE] [--screenshot OUT.png] [--headless] [--help-script]\n");
   for (const auto& c : dismantle::app::commands()) std::fprintf(to, "       dismantle %s %s\n", c.name, c.usage);
 }
 
@@ -60,11 +63,8 @@ int main(int argc, char** argv) {
       if (args[0] == c.name) command = &c;
   try {
     if (command) return command->run(std::vector<std::string>(args.begin() + 1, args.end()));
-    // No subcommand: the workbench. Until the GUI lands, describe the model headlessly.
-    std::vector<std::string> infoArgs = args;
-    if (infoArgs.empty()) infoArgs.push_back(defaultSamplePath());
-    std::fprintf(stderr, "dismantle: the workbench is not built yet; showing `dismantle info %s`\n", infoArgs[0].c_str());
-    return runInfo(infoArgs);
+    // No subcommand: the workbench (app/cmd_workbench.cpp).
+    return runWorkbenchCommand(args);
   } catch (const UsageError& e) {
     std::fprintf(stderr, "dismantle: %s\n", e.message.c_str());
     printUsage(stderr);

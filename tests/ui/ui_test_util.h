@@ -1,0 +1,23 @@
+#pragma once
+// Image helpers shared by the UI tests: where outputs go, and tolerant pixel comparisons.
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "ui/render/render_target.h"
+
+inline std::string testOutput(const std::string& name) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "dismantle_ui_tests";
+  fs::create_directories(dir);
+  return (dir / name).string();
+}
+
+// Fraction of pixels whose max channel difference exceeds tolerance.
+double fractionDifferent(const dismantle::ui::Image& a, const dismantle::ui::Image& b, int tolerance);
+
+// Fraction of pixels in the rectangle that are "red" (r high, g and b low) — required parts.
+double fractionRed(const dismantle::ui::Image& image, int x0, int y0, int x1, int y1);
+
+// Decodes a PNG file (stb_image); an empty image when it cannot be read.
+dismantle::ui::Image loadPng(const std::string& path);

@@ -1,0 +1,60 @@
+// Display settings: rendering style (§4.2.6), see-through amount, overlays, camera presets.
+#include <imgui.h>
+
+#include "ui/panels/panel.h"
+#include "ui/workbench/workbench.h"
+
+namespace dismantle::ui {
+namespace {
+
+class DisplayPanel final : public Panel {
+ public:
+  const char* id() const override { return "display"; }
+  std::string title() const override { return "Display"; }
+  DockEdge defaultEdge() const override { return DockEdge::Right; }
+
+  void draw(Workbench& wb) override {
+    ImGui::TextDisabled("Rendering style");
+    int style = int(wb.style());
+    const char* labels[] = {"Transparent  (T)", "Opaque  (O)", "Involved  (I)"};
+    for (int i = 0; i < 3; ++i)
+      if (ImGui::RadioButton(labels[i], &style, i)) wb.setStyle(RenderStyle(i));
+    ImGui::Spacing();
+    bool contacts = wb.contactGraphShown();
+    ImGui::BeginDisabled(!wb.document().info);
+    if (ImGui::Checkbox("Contact graph  (C)", &contacts)) wb.toggleContactGraph();
+    ImGui::EndDisabled();
+    if (!wb.document().info && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+      ImGui::SetTooltip("Contacts are known after preprocessing");
+    ImGui::Spacing();
+    ImGui::TextDisabled("Camera");
+    const struct {
+      const char* label;
+      ViewPreset preset;
+    } presets[] = {{"Iso", ViewPreset::Iso}, {"Front", ViewPreset::Front}, {"Right", ViewPreset::Right},
+                   {"Top", ViewPreset::Top}, {"Back", ViewPreset::Back},   {"Left", ViewPreset::Left}};
+    for (int i = 0; i < 6; ++i) {
+      if (i % 3) ImGui::SameLine();
+      if (ImGui::Button(presets[i].label, ImVec2(70, 0))) wb.setViewPreset(presets[i].preset);
+    }
+    if (ImGui::Button("Fit all  (F)", ImVec2(110, 0))) wb.fitView(false);
+    ImGui::SameLine();
+    if (ImGui::Button("Fit selection", ImVec2(110, 0))) wb.fitView(true);
+    ImGui::Spacing();
+    ImGui::TextDisabled("Background");
+    ViewLook& look = wb.scene().look();
+    ImGui::ColorEdit3("Top", look.backgroundTop.data(), ImGuiColorEditFlags_NoInputs);
+    ImGui::SameLine();
+    ImGui::ColorEdit3("Bottom", look.backgroundBottom.data(), ImGuiColorEditFlags_NoInputs);
+    ImGui::Spacing();
+    ImGui::Separator();
+    ImGui::TextDisabled("%s", wb.context().rendererName().c_str());
+    ImGui::TextDisabled("frame %.1f ms", wb.frameMs());
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Panel> makeDisplayPanel() { return std::make_unique<DisplayPanel>(); }
+
+}  // namespace dismantle::ui

@@ -1,0 +1,18 @@
+#pragma once
+// Small widgets shared by panels.
+#include <Eigen/Core>
+
+namespace dismantle::ui {
+
+class Workbench;
+struct Document;
+
+void colourSwatch(const Eigen::Vector4f& colour);
+// "required / fixed / separator" badges at the right end of the current row.
+void partBadges(const Document& doc, int part);
+// Menu items that toggle the flags of the current selection.
+void partFlagMenu(Workbench& wb);
+// A label column + value row helper for property tables.
+void propertyRow(const char* label, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
+
+}  // namespace dismantle::ui

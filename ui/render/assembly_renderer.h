@@ -1,0 +1,41 @@
+#pragma once
+// Instanced drawing of an assembly (SPEC §5): one vertex buffer per part group shape, one
+// instance per part (offset, colour, pick id, flags). Opaque and transparent members of each
+// group are kept in separate instance ranges so each pass is one draw call per group.
+#include <vector>
+
+#include "engine/assembly/assembly.h"
+#include "ui/gl/gl_object.h"
+#include "ui/render/part_appearance.h"
+
+namespace dismantle::ui {
+
+class AssemblyRenderer {
+ public:
+  // Uploads every group's shape; needs a current GL context.
+  explicit AssemblyRenderer(const Assembly& assembly);
+
+  void setAppearance(const std::vector<PartAppearance>& parts);
+  // Draw calls only; the caller binds the program and sets state.
+  void drawOpaque() const;
+  void drawTransparent() const;
+  void drawAll() const;  // for the ID buffer
+  bool hasTransparent() const { return transparentCount_ > 0; }
+  std::size_t triangleCount() const { return triangles_; }
+
+ private:
+  struct GroupDraw {
+    GlBuffer vertices;
+    GlVertexArray vao;
+    GLsizei vertexCount = 0;
+    GLuint opaqueFirst = 0, opaqueCount = 0;
+    GLuint transparentFirst = 0, transparentCount = 0;
+  };
+  const Assembly& assembly_;
+  std::vector<GroupDraw> groups_;
+  GlBuffer instances_;
+  std::size_t transparentCount_ = 0;
+  std::size_t triangles_ = 0;
+};
+
+}  // namespace dismantle::ui

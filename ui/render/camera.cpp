@@ -1,0 +1,94 @@
+#include "ui/render/camera.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+
+namespace dismantle::ui {
+namespace {
+constexpr float kPi = 3.14159265358979f;
+}
+
+Eigen::Vector3f OrbitCamera::forward() const {
+  const Eigen::Vector3f back(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
+  return -back;
+}
+Eigen::Vector3f OrbitCamera::eye() const { return target - distance * forward(); }
+Eigen::Vector3f OrbitCamera::right() const {
+  return forward().cross(Eigen::Vector3f::UnitY()).normalized();
+}
+Eigen::Vector3f OrbitCamera::up() const { return right().cross(forward()).normalized(); }
+
+Eigen::Matrix4f OrbitCamera::view() const {
+  const Eigen::Vector3f f = forward(), r = right(), u = up(), e = eye();
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m.block<1, 3>(0, 0) = r.transpose();
+  m.block<1, 3>(1, 0) = u.transpose();
+  m.block<1, 3>(2, 0) = -f.transpose();
+  m(0, 3) = -r.dot(e);
+  m(1, 3) = -u.dot(e);
+  m(2, 3) = f.dot(e);
+  return m;
+}
+
+Eigen::Matrix4f OrbitCamera::projection(float aspect) const {
+  // Near/far hug the scene so depth precision is spent where the parts are.
+  const float far = distance + 4.0f * sceneRadius;
+  const float near = std::max(far * 1e-4f, distance - 4.0f * sceneRadius);
+  const float t = 1.0f / std::tan(fovYDeg * kPi / 360.0f);
+  Eigen::Matrix4f p = Eigen::Matrix4f::Zero();
+  p(0, 0) = t / std::max(aspect, 1e-6f);
+  p(1, 1) = t;
+  p(2, 2) = -(far + near) / (far - near);
+  p(2, 3) = -2.0f * far * near / (far - near);
+  p(3, 2) = -1.0f;
+  return p;
+}
+
+void OrbitCamera::orbit(float dx, float dy) {
+  yaw -= dx * 0.008f;
+  pitch = std::clamp(pitch + dy * 0.008f, -1.55f, 1.55f);
+}
+
+void OrbitCamera::pan(float dx, float dy, float height) {
+  // One pixel moves the target by the size of a pixel at the target's depth.
+  const float perPixel = 2.0f * distance * std::tan(fovYDeg * kPi / 360.0f) / std::max(height, 1.0f);
+  target += (-dx * right() + dy * up()) * perPixel;
+}
+
+void OrbitCamera::zoom(float steps) { distance = std::max(distance * std::pow(0.88f, steps), 1e-5f); }
+
+void OrbitCamera::fit(const Aabb& box, float aspect) {
+  if (box.empty()) return;
+  const Vec3 c = box.center();
+  target = Eigen::Vector3f(float(c.x()), float(c.y()), float(c.z()));
+  const float radius = std::max(0.5f * float(box.diagonal()), 1e-6f);
+  const float halfFov = fovYDeg * kPi / 360.0f;
+  const float halfFovX = std::atan(std::tan(halfFov) * std::min(aspect, 1.0f));
+  // The bounding sphere of a box overestimates the model; 0.9 frames most assemblies snugly.
+  distance = 0.9f * radius / std::sin(std::min(halfFov, halfFovX));
+  sceneRadius = std::max(sceneRadius, radius);
+}
+
+void OrbitCamera::setPreset(ViewPreset preset) {
+  switch (preset) {
+    case ViewPreset::Iso: yaw = 0.6f, pitch = 0.45f; break;
+    case ViewPreset::Front: yaw = 0, pitch = 0; break;
+    case ViewPreset::Back: yaw = kPi, pitch = 0; break;
+    case ViewPreset::Left: yaw = -kPi / 2, pitch = 0; break;
+    case ViewPreset::Right: yaw = kPi / 2, pitch = 0; break;
+    case ViewPreset::Top: yaw = 0, pitch = 1.55f; break;
+    case ViewPreset::Bottom: yaw = 0, pitch = -1.55f; break;
+  }
+}
+
+bool OrbitCamera::project(const Eigen::Vector3f& p, float width, float height, Eigen::Vector2f& pixel) const {
+  const Eigen::Vector4f clip = projection(width / std::max(height, 1.0f)) * view() * p.homogeneous();
+  if (clip.w() <= 1e-9f) return false;
+  const Eigen::Vector3f ndc = clip.head<3>() / clip.w();
+  pixel = Eigen::Vector2f((ndc.x() * 0.5f + 0.5f) * width, (0.5f - ndc.y() * 0.5f) * height);
+  return true;
+}
+
+}  // namespace dismantle::ui

@@ -1,0 +1,40 @@
+#pragma once
+// The orbit camera of the planning view: orbit around a target, pan in the view plane, zoom
+// towards the target, fit a box (whole assembly or selection). Y is up. Angles in radians.
+#include <Eigen/Core>
+
+#include "engine/geometry/types.h"
+
+namespace dismantle::ui {
+
+enum class ViewPreset { Iso, Front, Back, Left, Right, Top, Bottom };
+
+class OrbitCamera {
+ public:
+  Eigen::Vector3f target = Eigen::Vector3f::Zero();
+  float yaw = 0.6f;     // around +Y, 0 looks along −Z
+  float pitch = 0.45f;  // above the horizon
+  float distance = 5.0f;
+  float fovYDeg = 35.0f;
+  float sceneRadius = 1.0f;  // for near/far planes
+
+  Eigen::Vector3f eye() const;
+  Eigen::Vector3f forward() const;  // unit, from eye to target
+  Eigen::Vector3f right() const;
+  Eigen::Vector3f up() const;
+  Eigen::Matrix4f view() const;
+  Eigen::Matrix4f projection(float aspect) const;
+
+  // dx, dy in pixels of a viewport `height` pixels tall.
+  void orbit(float dx, float dy);
+  void pan(float dx, float dy, float height);
+  void zoom(float steps);  // > 0 moves closer
+  // Frames `box` so its bounding sphere fills the view; keeps the viewing angle.
+  void fit(const Aabb& box, float aspect);
+  void setPreset(ViewPreset preset);
+
+  // World point → pixel (x right, y down) in a width×height viewport; false behind the eye.
+  bool project(const Eigen::Vector3f& p, float width, float height, Eigen::Vector2f& pixel) const;
+};
+
+}  // namespace dismantle::ui

@@ -1,0 +1,15 @@
+#pragma once
+// What the workbench tells the renderer about each part, every time something changes.
+#include <Eigen/Core>
+
+namespace dismantle::ui {
+
+struct PartAppearance {
+  Eigen::Vector4f colour{0.7f, 0.7f, 0.7f, 1.0f};  // sRGB; alpha < 1 goes to the transparent pass
+  Eigen::Vector3f displacement = Eigen::Vector3f::Zero();  // explosion / animation offset
+  bool visible = true;
+  bool selected = false;  // highlight rim (selection)
+  bool problem = false;   // orange rim (diagnosis, §3.4.3)
+};
+
+}  // namespace dismantle::ui

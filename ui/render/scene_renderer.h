@@ -1,0 +1,51 @@
+#pragma once
+// The planning view's renderer: background, opaque parts, overlays, transparent parts, into an
+// offscreen RenderTarget (windowed and headless alike); plus the ID-buffer pass for picking.
+#include <memory>
+#include <optional>
+
+#include "engine/assembly/assembly.h"
+#include "ui/gl/shader_program.h"
+#include "ui/render/assembly_renderer.h"
+#include "ui/render/camera.h"
+#include "ui/render/overlay_renderer.h"
+#include "ui/render/render_target.h"
+
+namespace dismantle::ui {
+
+struct ViewLook {
+  Eigen::Vector3f backgroundTop{0.30f, 0.33f, 0.38f};
+  Eigen::Vector3f backgroundBottom{0.11f, 0.12f, 0.14f};
+  Eigen::Vector3f highlight{0.25f, 0.85f, 1.0f};  // selection
+  int samples = 4;                                 // MSAA
+};
+
+class SceneRenderer {
+ public:
+  SceneRenderer();  // compiles the shaders; needs a current GL 4.5 context
+
+  // The renderer keeps a reference: `assembly` must outlive it or the next setAssembly.
+  void setAssembly(const Assembly* assembly);
+  AssemblyRenderer* parts() { return parts_.get(); }
+  OverlayRenderer& overlay() { return overlay_; }
+  ViewLook& look() { return look_; }
+
+  // Renders one frame of width×height pixels into target().
+  void render(const OrbitCamera& camera, int width, int height);
+  const RenderTarget& target() const { return target_; }
+  // The part under pixel (x, y) of a width×height view, by the ID buffer.
+  std::optional<int> pick(const OrbitCamera& camera, int width, int height, int x, int y);
+
+ private:
+  void setCommonUniforms(const ShaderProgram& program, const OrbitCamera& camera, float aspect) const;
+
+  ShaderProgram partProgram_, overlayProgram_, idProgram_, backgroundProgram_;
+  GlVertexArray emptyVao_;
+  std::unique_ptr<AssemblyRenderer> parts_;
+  OverlayRenderer overlay_;
+  RenderTarget target_;
+  PickTarget pickTarget_;
+  ViewLook look_;
+};
+
+}  // namespace dismantle::ui

@@ -1,0 +1,73 @@
+#include "ui/workbench/appearance.h"
+
+#include <array>
+#include <cmath>
+
+namespace dismantle::ui {
+
+const char* styleName(RenderStyle style) {
+  switch (style) {
+    case RenderStyle::Transparent: return "transparent";
+    case RenderStyle::Opaque: return "opaque";
+    case RenderStyle::Involved: return "involved";
+  }
+  return "?";
+}
+
+bool parseStyle(const std::string& name, RenderStyle& style) {
+  for (RenderStyle s : {RenderStyle::Transparent, RenderStyle::Opaque, RenderStyle::Involved})
+    if (name == styleName(s)) {
+      style = s;
+      return true;
+    }
+  return false;
+}
+
+Eigen::Vector4f groupColour(int group) {
+  // Muted engineering colours; none is close to the required red or the selection cyan.
+  static const std::array<Eigen::Vector4f, 12> palette = {{
+      {0.62f, 0.67f, 0.74f, 1}, {0.74f, 0.70f, 0.60f, 1}, {0.56f, 0.66f, 0.60f, 1}, {0.70f, 0.62f, 0.70f, 1},
+      {0.78f, 0.76f, 0.70f, 1}, {0.52f, 0.60f, 0.70f, 1}, {0.66f, 0.72f, 0.56f, 1}, {0.76f, 0.66f, 0.56f, 1},
+      {0.58f, 0.70f, 0.74f, 1}, {0.68f, 0.68f, 0.68f, 1}, {0.62f, 0.58f, 0.72f, 1}, {0.74f, 0.74f, 0.62f, 1},
+  }};
+  return palette[std::size_t(group) % palette.size()];
+}
+
+std::vector<PartAppearance> computeAppearance(const Document& doc, const AppearanceInput& in) {
+  std::vector<PartAppearance> out(std::size_t(doc.partCount()));
+  std::vector<char> selected(out.size(), 0);
+  for (int p : in.selection)
+    if (p >= 0 && p < int(out.size())) selected[std::size_t(p)] = 1;
+  for (int p = 0; p < doc.partCount(); ++p) {
+    PartAppearance& a = out[std::size_t(p)];
+    const bool required = doc.isRequired(p);
+    if (required)
+      a.colour = kRequiredRed;
+    else if (doc.isSeparator(p))
+      a.colour = {0.70f, 0.52f, 0.30f, 1};
+    else if (doc.isFixed(p))
+      a.colour = {0.38f, 0.41f, 0.45f, 1};
+    else
+      a.colour = groupColour(doc.assembly->parts[std::size_t(p)].group);
+    a.selected = selected[std::size_t(p)] != 0;
+    a.problem = !in.problem.empty() && in.problem[std::size_t(p)];
+    const bool emphasised = required || a.selected || a.problem;
+    bool seeThrough = false;
+    switch (in.style) {
+      case RenderStyle::Opaque: break;
+      case RenderStyle::Transparent: seeThrough = !emphasised; break;
+      case RenderStyle::Involved:
+        seeThrough = !emphasised && (in.involved.empty() || !in.involved[std::size_t(p)]);
+        break;
+    }
+    if (!in.inFocus.empty() && !in.inFocus[std::size_t(p)]) {
+      a.colour.w() = 0.08f;  // outside the focus partition: a faint ghost for context (§4.2.2)
+      a.selected = false;
+    } else if (seeThrough) {
+      a.colour.w() = in.transparentAlpha;
+    }
+  }
+  return out;
+}
+
+}  // namespace dismantle::ui

@@ -1,0 +1,31 @@
+#pragma once
+// How each part looks in the planning view: colour by part group (members of a group share a
+// hue, so groups are visible at a glance), required parts red (SPEC §5), fixed parts slate,
+// separators bronze, and the rendering styles of §4.2.6: transparent (everything see-through but
+// what matters), opaque, involved (only parts that take part in the disassembly stay opaque).
+#include <vector>
+
+#include "ui/render/part_appearance.h"
+#include "ui/workbench/document.h"
+
+namespace dismantle::ui {
+
+enum class RenderStyle { Transparent, Opaque, Involved };
+const char* styleName(RenderStyle style);
+bool parseStyle(const std::string& name, RenderStyle& style);
+
+struct AppearanceInput {
+  RenderStyle style = RenderStyle::Opaque;
+  std::vector<int> selection;      // part indices
+  std::vector<char> involved;      // per part: in the current disassembly path (empty: none yet)
+  std::vector<char> problem;       // per part: diagnosis highlight (empty: none)
+  std::vector<char> inFocus;       // per part: inside the focus partition (empty: all)
+  float transparentAlpha = 0.22f;
+};
+
+inline const Eigen::Vector4f kRequiredRed{0.86f, 0.13f, 0.11f, 1.0f};
+
+Eigen::Vector4f groupColour(int group);
+std::vector<PartAppearance> computeAppearance(const Document& doc, const AppearanceInput& in);
+
+}  // namespace dismantle::ui

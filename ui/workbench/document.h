@@ -1,0 +1,38 @@
+#pragma once
+// The disassembly problem being edited in the workbench (SPEC §2): the assembly, its static
+// information when preprocessing has run, the preprocessing parameters (which carry the fixed
+// parts and separators) and the required parts. Plain data; the Workbench changes it through
+// its commands and marks it modified.
+#include <algorithm>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/assembly/assembly.h"
+#include "engine/preprocess/params.h"
+#include "engine/preprocess/static_info.h"
+
+namespace dismantle::ui {
+
+struct Document {
+  std::string path;  // the model (or workspace) file
+  std::shared_ptr<const Assembly> assembly;
+  std::shared_ptr<const StaticInfo> info;  // null until preprocessed
+  PreprocessParams params;
+  std::vector<char> required;  // per part
+  bool modified = false;
+
+  bool hasModel() const { return assembly != nullptr; }
+  int partCount() const { return assembly ? int(assembly->parts.size()) : 0; }
+  const std::string& partName(int p) const { return assembly->parts[std::size_t(p)].name; }
+  bool isFixed(int p) const { return contains(params.fixed, partName(p)) || isSeparator(p); }
+  bool isSeparator(int p) const { return contains(params.separators, partName(p)); }
+  bool isRequired(int p) const { return p >= 0 && p < int(required.size()) && required[std::size_t(p)]; }
+
+ private:
+  static bool contains(const std::vector<std::string>& v, const std::string& s) {
+    return std::find(v.begin(), v.end(), s) != v.end();
+  }
+};
+
+}  // namespace dismantle::ui

@@ -1,0 +1,34 @@
+#pragma once
+// An ImGui-drawn file dialog (no native dialogs on a bare X server): folders first, files
+// filtered by extension, a path field that accepts typed paths, recent files on the side.
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace dismantle::ui {
+
+class FileDialog {
+ public:
+  enum class Mode { Open, Save };
+  // Opens the dialog; onChosen runs with the chosen path when the user confirms.
+  void open(Mode mode, std::string title, std::vector<std::string> extensions,
+            std::function<void(const std::string&)> onChosen, const std::vector<std::string>& recent = {});
+  // Draws the dialog when open; call once per frame.
+  void draw();
+  bool isOpen() const { return open_; }
+
+ private:
+  void refresh();
+  Mode mode_ = Mode::Open;
+  bool open_ = false, justOpened_ = false;
+  std::string title_;
+  std::vector<std::string> extensions_, recent_;
+  std::function<void(const std::string&)> onChosen_;
+  std::filesystem::path folder_;
+  std::string pathField_;
+  std::vector<std::filesystem::directory_entry> entries_;
+  std::string error_;
+};
+
+}  // namespace dismantle::ui

@@ -1,0 +1,204 @@
+#include "ui/workbench/script.h"
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "engine/core/error.h"
+#include "ui/render/png_writer.h"
+#include "ui/workbench/settings.h"
+#include "ui/workbench/workbench.h"
+
+namespace dismantle::ui {
+namespace {
+
+struct Spec {
+  int minArgs, maxArgs;  // maxArgs < 0: any number
+  const char* help;
+};
+
+const std::map<std::string, Spec>& specs() {
+  static const std::map<std::string, Spec> table = {
+      {"open", {1, 1, "open PATH                 load a model (waits until loaded)"}},
+      {"select", {1, -1, "select NAME...            select these parts (replaces the selection)"}},
+      {"select+", {1, -1, "select+ NAME...           add parts to the selection"}},
+      {"deselect", {0, 0, "deselect                  clear the selection"}},
+      {"require", {0, -1, "require [NAME...]         mark parts required (default: the selection)"}},
+      {"unrequire", {0, -1, "unrequire [NAME...]       clear the required mark"}},
+      {"fix", {0, -1, "fix [NAME...]             mark parts fixed"}},
+      {"unfix", {0, -1, "unfix [NAME...]           clear fixed (and separator)"}},
+      {"separator", {0, -1, "separator [NAME...]       mark parts as separators"}},
+      {"style", {1, 1, "style transparent|opaque|involved"}},
+      {"view", {1, 1, "view iso|front|back|left|right|top|bottom"}},
+      {"fit", {0, 1, "fit [selection]           frame the assembly (or the selection)"}},
+      {"contacts", {1, 1, "contacts on|off           contact-graph overlay"}},
+      {"panel", {1, 1, "panel ID                  show a docked panel's tab"}},
+      {"key", {1, 1, "key KEY                   press a shortcut (T, O, I, F, Escape, Ctrl+S ...)"}},
+      {"wait", {0, 0, "wait                      wait for background tasks"}},
+      {"frames", {1, 1, "frames N                  render N frames"}},
+      {"screenshot", {1, 1, "screenshot PATH           save the whole window as PNG"}},
+      {"screenshot-view", {1, 1, "screenshot-view PATH      save the 3D view only as PNG"}},
+      {"dump-state", {1, 1, "dump-state PATH           write what is shown (panels, selection, flags) as JSON"}},
+      {"quit", {0, 0, "quit                      close the workbench"}},
+  };
+  return table;
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool quoted = false, any = false;
+  for (char ch : line) {
+    if (ch == '"') {
+      quoted = !quoted;
+      any = true;
+    } else if (!quoted && (ch == ' ' || ch == '\t')) {
+      if (any) out.push_back(cur);
+      cur.clear();
+      any = false;
+    } else {
+      cur += ch;
+      any = true;
+    }
+  }
+  if (any) out.push_back(cur);
+  return out;
+}
+
+}  // namespace
+
+const char* scriptHelp() {
+  static const std::string text = [] {
+    std::string s;
+    for (const auto& [name, spec] : specs()) s += std::string("  ") + spec.help + "\n";
+    return s;
+  }();
+  return text.c_str();
+}
+
+std::vector<ScriptCommand> parseScriptText(const std::string& text, const std::string& file) {
+  std::vector<ScriptCommand> out;
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto words = split(line);
+    if (words.empty() || words[0][0] == '#') continue;
+    const auto it = specs().find(words[0]);
+    if (it == specs().end())
+      throw InputError(file, "line " + std::to_string(number) + ": unknown command '" + words[0] + "'");
+    const int n = int(words.size()) - 1;
+    if (n < it->second.minArgs || (it->second.maxArgs >= 0 && n > it->second.maxArgs))
+      throw InputError(file, "line " + std::to_string(number) + ": usage: " + it->second.help);
+    out.push_back({number, words[0], std::vector<std::string>(words.begin() + 1, words.end())});
+  }
+  return out;
+}
+
+std::vector<ScriptCommand> parseScript(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file, "cannot open script");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseScriptText(text.str(), file);
+}
+
+ScriptRunner::ScriptRunner(std::string file, std::vector<ScriptCommand> commands)
+    : file_(std::move(file)), commands_(std::move(commands)) {}
+
+void ScriptRunner::step(Workbench& wb) {
+  if (waitFrames_ > 0) {
+    if (--waitFrames_ == 0) {
+      // Screenshots are taken after the scene had frames to settle (ImGui lays out lazily).
+      for (const auto& p : pendingScreenshots_) wb.requestScreenshot(p);
+      for (const auto& p : pendingViewShots_) {
+        try {
+          writePng(p, wb.scene().target().read());
+          wb.log(LogEntry::Level::Info, "saved view " + p);
+        } catch (const std::exception& e) {
+          wb.log(LogEntry::Level::Error, e.what());
+          failed_ = true;
+        }
+      }
+      pendingScreenshots_.clear();
+      pendingViewShots_.clear();
+    }
+    return;
+  }
+  if (wb.busy() || next_ >= commands_.size()) return;
+  const ScriptCommand& c = commands_[next_++];
+  try {
+    run(wb, c);
+  } catch (const std::exception& e) {
+    wb.log(LogEntry::Level::Error, file_ + ": line " + std::to_string(c.line) + ": " + e.what());
+    failed_ = true;
+    next_ = commands_.size();  // stop at the first failure
+    wb.requestQuit();
+  }
+}
+
+void ScriptRunner::run(Workbench& wb, const ScriptCommand& c) {
+  const auto& a = c.args;
+  auto parts = [&]() {
+    std::vector<int> out;
+    if (a.empty()) return wb.selection();
+    for (const std::string& n : a) {
+      if (!wb.document().hasModel()) throw Error("no model is open");
+      const auto p = wb.document().assembly->findPart(n);
+      if (!p) throw Error("no part named '" + n + "'");
+      out.push_back(*p);
+    }
+    return out;
+  };
+  if (c.name == "open") {
+    wb.openFile(a[0]);
+  } else if (c.name == "select" || c.name == "select+") {
+    wb.selectByName(a, c.name == "select+");
+  } else if (c.name == "deselect") {
+    wb.clearSelection();
+  } else if (c.name == "require" || c.name == "unrequire") {
+    wb.setRequired(parts(), c.name == "require");
+  } else if (c.name == "fix" || c.name == "unfix") {
+    wb.setFixed(parts(), c.name == "fix");
+  } else if (c.name == "separator") {
+    wb.setSeparator(parts(), true);
+  } else if (c.name == "style") {
+    RenderStyle s;
+    if (!parseStyle(a[0], s)) throw Error("unknown style '" + a[0] + "' (transparent, opaque, involved)");
+    wb.setStyle(s);
+  } else if (c.name == "view") {
+    static const std::map<std::string, ViewPreset> presets = {
+        {"iso", ViewPreset::Iso},   {"front", ViewPreset::Front}, {"back", ViewPreset::Back},
+        {"left", ViewPreset::Left}, {"right", ViewPreset::Right}, {"top", ViewPreset::Top},
+        {"bottom", ViewPreset::Bottom}};
+    const auto it = presets.find(a[0]);
+    if (it == presets.end()) throw Error("unknown view '" + a[0] + "'");
+    wb.setViewPreset(it->second);
+  } else if (c.name == "fit") {
+    wb.fitView(!a.empty() && a[0] == "selection");
+  } else if (c.name == "contacts") {
+    if ((a[0] == "on") != wb.contactGraphShown()) wb.toggleContactGraph();
+  } else if (c.name == "panel") {
+    wb.showPanel(a[0]);
+  } else if (c.name == "key") {
+    if (!wb.runShortcut(a[0])) throw Error("unknown key '" + a[0] + "'");
+  } else if (c.name == "wait") {
+    // every command already waits for background tasks; this one just marks the point
+  } else if (c.name == "frames") {
+    waitFrames_ = std::max(1, std::atoi(a[0].c_str()));
+  } else if (c.name == "screenshot") {
+    pendingScreenshots_.push_back(a[0]);
+    waitFrames_ = 3;
+  } else if (c.name == "screenshot-view") {
+    pendingViewShots_.push_back(a[0]);
+    waitFrames_ = 3;
+  } else if (c.name == "dump-state") {
+    writeFileAtomically(a[0], wb.stateJson() + "\n");
+  } else if (c.name == "quit") {
+    wb.requestQuit();
+  }
+}
+
+}  // namespace dismantle::ui

@@ -1,0 +1,44 @@
+#pragma once
+// `dismantle --script FILE` (SPEC §6): replays UI actions, one command per line, so tests and
+// demos drive the real workbench. Commands run in order; each waits until background tasks
+// (loading, preprocessing) are done. Blank lines and lines starting with # are ignored. The
+// language is documented in docs/script.md (and `dismantle --help-script`).
+#include <string>
+#include <vector>
+
+namespace dismantle::ui {
+
+class Workbench;
+
+struct ScriptCommand {
+  int line = 0;
+  std::string name;
+  std::vector<std::string> args;
+};
+
+// Throws dismantle::InputError(file, "line N: ...") for unreadable files and unknown commands.
+std::vector<ScriptCommand> parseScript(const std::string& file);
+std::vector<ScriptCommand> parseScriptText(const std::string& text, const std::string& file);
+// The command reference, one line per command.
+const char* scriptHelp();
+
+class ScriptRunner {
+ public:
+  ScriptRunner(std::string file, std::vector<ScriptCommand> commands);
+  // Runs what is due this frame (at most one command that changes the scene).
+  void step(Workbench& wb);
+  bool finished() const { return next_ >= commands_.size() && waitFrames_ == 0; }
+  bool failed() const { return failed_; }
+
+ private:
+  void run(Workbench& wb, const ScriptCommand& c);
+  std::string file_;
+  std::vector<ScriptCommand> commands_;
+  std::size_t next_ = 0;
+  int waitFrames_ = 0;
+  std::vector<std::string> pendingScreenshots_;
+  std::vector<std::string> pendingViewShots_;
+  bool failed_ = false;
+};
+
+}  // namespace dismantle::ui

@@ -1,0 +1,84 @@
+#include "ui/workbench/settings.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "engine/core/error.h"
+
+namespace dismantle::ui {
+
+void Settings::addRecent(const std::string& path) {
+  std::string absolute = path;
+  std::error_code ec;
+  const auto abs = std::filesystem::absolute(path, ec);
+  if (!ec) absolute = abs.lexically_normal().string();
+  recentFiles.erase(std::remove(recentFiles.begin(), recentFiles.end(), absolute), recentFiles.end());
+  recentFiles.insert(recentFiles.begin(), absolute);
+  if (recentFiles.size() > 10) recentFiles.resize(10);
+}
+
+std::string settingsPath() {
+  namespace fs = std::filesystem;
+  fs::path dir;
+  if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg)
+    dir = xdg;
+  else if (const char* home = std::getenv("HOME"); home && *home)
+    dir = fs::path(home) / ".config";
+  else
+    dir = fs::temp_directory_path();
+  return (dir / "dismantle" / "workbench.json").string();
+}
+
+Settings loadSettings(const std::string& path) {
+  Settings s;
+  std::ifstream in(path);
+  if (!in) return s;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    if (j.contains("layout")) s.layout = DockLayout::fromJson(j["layout"]);
+    for (const auto& r : j.value("recent", nlohmann::json::array()))
+      if (r.is_string()) s.recentFiles.push_back(r.get<std::string>());
+    s.style = j.value("style", s.style);
+    s.windowWidth = std::clamp(j.value("window_width", s.windowWidth), 640, 8192);
+    s.windowHeight = std::clamp(j.value("window_height", s.windowHeight), 480, 8192);
+  } catch (const std::exception&) {
+    return Settings{};  // broken settings never stop the workbench
+  }
+  return s;
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path target(path);
+  if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
+  const std::string temp = path + ".tmp";
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error(path + ": cannot write (folder missing or not writable)");
+    out << text;
+    out.flush();
+    if (!out) throw Error(path + ": write failed (disk full?)");
+  }
+  fs::rename(temp, target, ec);
+  if (ec) {
+    fs::remove(temp, ec);
+    throw Error(path + ": cannot replace file: " + ec.message());
+  }
+}
+
+void saveSettings(const Settings& s, const std::string& path) {
+  nlohmann::json j;
+  j["layout"] = s.layout.toJson();
+  j["recent"] = s.recentFiles;
+  j["style"] = s.style;
+  j["window_width"] = s.windowWidth;
+  j["window_height"] = s.windowHeight;
+  writeFileAtomically(path, j.dump(2) + "\n");
+}
+
+}  // namespace dismantle::ui

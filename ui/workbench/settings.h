@@ -1,0 +1,32 @@
+#pragma once
+// What the workbench remembers between runs: the docked layout, recent files, the rendering
+// style and the window size. One JSON file in the user's config dir
+// ($XDG_CONFIG_HOME/dismantle/workbench.json, else ~/.config/...), written atomically. A missing
+// or broken file is not an error: defaults are used and the next save replaces it.
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+#include <vector>
+
+#include "ui/layout/dock_layout.h"
+
+namespace dismantle::ui {
+
+struct Settings {
+  DockLayout layout;
+  std::vector<std::string> recentFiles;  // most recent first, at most 10
+  std::string style = "opaque";
+  int windowWidth = 1600;
+  int windowHeight = 960;
+
+  void addRecent(const std::string& path);
+};
+
+std::string settingsPath();
+Settings loadSettings(const std::string& path);
+// Throws dismantle::Error when the file cannot be written.
+void saveSettings(const Settings& settings, const std::string& path);
+
+// Writes text to path through a temporary file in the same folder and a rename.
+void writeFileAtomically(const std::string& path, const std::string& text);
+
+}  // namespace dismantle::ui

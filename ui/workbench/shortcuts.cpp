@@ -1,0 +1,50 @@
+#include "ui/workbench/shortcuts.h"
+
+#include "ui/workbench/file_dialog.h"
+#include "ui/workbench/workbench.h"
+// GLFW after glad (pulled in by workbench.h): only key codes are used here.
+#include <GLFW/glfw3.h>
+
+namespace dismantle::ui {
+
+namespace {
+void openDialog(Workbench& wb);
+}
+
+const std::vector<Shortcut>& shortcuts() {
+  static const std::vector<Shortcut> table = {
+      {"Ctrl+O", GLFW_KEY_O, true, false, "Open a model", [](Workbench& wb) { openDialog(wb); }},
+      {"Ctrl+Q", GLFW_KEY_Q, true, false, "Quit", [](Workbench& wb) { wb.requestQuit(); }},
+      {"T", GLFW_KEY_T, false, false, "Style: transparent", [](Workbench& wb) { wb.setStyle(RenderStyle::Transparent); }},
+      {"O", GLFW_KEY_O, false, false, "Style: opaque", [](Workbench& wb) { wb.setStyle(RenderStyle::Opaque); }},
+      {"I", GLFW_KEY_I, false, false, "Style: involved", [](Workbench& wb) { wb.setStyle(RenderStyle::Involved); }},
+      {"F", GLFW_KEY_F, false, false, "Fit the assembly", [](Workbench& wb) { wb.fitView(false); }},
+      {"Shift+F", GLFW_KEY_F, false, true, "Fit the selection", [](Workbench& wb) { wb.fitView(true); }},
+      {"C", GLFW_KEY_C, false, false, "Contact graph on/off", [](Workbench& wb) { wb.toggleContactGraph(); }},
+      {"R", GLFW_KEY_R, false, false, "Required on/off for the selection",
+       [](Workbench& wb) {
+         if (wb.selection().empty()) return;
+         const bool on = !wb.document().isRequired(wb.selection().front());
+         wb.setRequired(wb.selection(), on);
+       }},
+      {"Escape", GLFW_KEY_ESCAPE, false, false, "Clear the selection", [](Workbench& wb) { wb.clearSelection(); }},
+      {"1", GLFW_KEY_1, false, false, "View: iso", [](Workbench& wb) { wb.setViewPreset(ViewPreset::Iso); }},
+      {"2", GLFW_KEY_2, false, false, "View: front", [](Workbench& wb) { wb.setViewPreset(ViewPreset::Front); }},
+      {"3", GLFW_KEY_3, false, false, "View: right", [](Workbench& wb) { wb.setViewPreset(ViewPreset::Right); }},
+      {"4", GLFW_KEY_4, false, false, "View: top", [](Workbench& wb) { wb.setViewPreset(ViewPreset::Top); }},
+      {"5", GLFW_KEY_5, false, false, "View: back", [](Workbench& wb) { wb.setViewPreset(ViewPreset::Back); }},
+      {"6", GLFW_KEY_6, false, false, "View: left", [](Workbench& wb) { wb.setViewPreset(ViewPreset::Left); }},
+      {"7", GLFW_KEY_7, false, false, "View: bottom", [](Workbench& wb) { wb.setViewPreset(ViewPreset::Bottom); }},
+  };
+  return table;
+}
+
+namespace {
+void openDialog(Workbench& wb) {
+  wb.fileDialog().open(
+      FileDialog::Mode::Open, "Open model", {".obj", ".iv", ".wrl", ".gltf", ".glb"},
+      [&wb](const std::string& path) { wb.openFile(path); }, wb.settings().recentFiles);
+}
+}  // namespace
+
+}  // namespace dismantle::ui
