@@ -55,5 +55,7 @@ std::size_t syntheticEngineTriangles(const SyntheticEngineParams& params);
 // Tessellation (segments, then piston levels) whose triangle total is closest to
 // targetTriangles for this part count (never below the coarsest: segments 24, one level).
 SyntheticEngineParams syntheticEngineParamsFor(int parts, std::size_t targetTriangles);
+// Only the segment count (multiple of 24, one piston level) closest to targetTriangles.
+int syntheticEngineSegmentsFor(int parts, std::size_t targetTriangles);
 
 }  // namespace dismantle::samples

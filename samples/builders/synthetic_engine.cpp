@@ -97,6 +97,18 @@ std::size_t syntheticEngineTriangles(const SyntheticEngineParams& params) {
          static_cast<std::size_t>(l.fillers) * m.dowel.triangleCount();
 }
 
+int syntheticEngineSegmentsFor(int parts, std::size_t targetTriangles) {
+  int best = 24;
+  double bestErr = -1;
+  for (int n = 24; n <= 24 * 64; n += 24) {
+    const double t = static_cast<double>(syntheticEngineTriangles({parts, n, 1}));
+    const double err = std::abs(t - static_cast<double>(targetTriangles));
+    if (bestErr < 0 || err < bestErr) best = n, bestErr = err;
+    if (t > static_cast<double>(targetTriangles)) break;  // counts grow with n
+  }
+  return best;
+}
+
 SyntheticEngineParams syntheticEngineParamsFor(int parts, std::size_t targetTriangles) {
   const double target = static_cast<double>(targetTriangles);
   SyntheticEngineParams p{parts, 24, 1};

@@ -37,6 +37,12 @@ TEST_CASE("synthetic engine: the tessellation reaches the requested triangle bud
     const double t = static_cast<double>(samples::syntheticEngineTriangles(p));
     CHECK(std::abs(t - static_cast<double>(c.triangles)) <= 0.01 * static_cast<double>(c.triangles));
   }
+  // The segments-only choice is the multiple of 24 closest to the budget.
+  const int seg = samples::syntheticEngineSegmentsFor(512, 537'385);
+  CHECK(seg % 24 == 0);
+  const auto err = [](int n) { return std::abs(static_cast<double>(samples::syntheticEngineTriangles({512, n, 1})) - 537'385.0); };
+  CHECK(err(seg) <= err(seg + 24));
+  if (seg > 24) CHECK(err(seg) <= err(seg - 24));
   // Below the coarsest tessellation the coarsest is used.
   const samples::SyntheticEngineParams coarse = samples::syntheticEngineParamsFor(10'000, 1000);
   CHECK(coarse.segments == 24);
