@@ -1,0 +1,107 @@
+// End to end on every committed sample: preprocess (CPU reference, default parameters), then plan
+// with each movable part required on its own; every solved plan must replay without collision
+// (exact sweep of the shrunk meshes against the parts present at each step). Plus the press's
+// known answer from samples/README.md.
+#include <doctest/doctest.h>
+
+#include <map>
+#include <memory>
+#include <set>
+
+#include "engine/core/task.h"
+#include "engine/plan/planner.h"
+#include "engine/preprocess/pipeline.h"
+#include "samples/builders/samples.h"
+#include "scene_util.h"
+
+using namespace dismantle;
+using namespace dismantle::test;
+
+namespace {
+
+struct Prepared {
+  Assembly as;
+  StaticInfo info;
+};
+
+// Preprocessing is the slow part: once per sample for the whole test binary.
+const Prepared& prepared(const std::string& name, double sigma = PreprocessParams{}.sigma) {
+  static std::map<std::pair<std::string, double>, std::unique_ptr<Prepared>> cache;
+  auto& slot = cache[{name, sigma}];
+  if (!slot) {
+    slot = std::make_unique<Prepared>();
+    slot->as = samples::buildSample(samples::sampleByName(name));
+    PreprocessParams params;
+    params.backend = "cpu";
+    params.sigma = sigma;
+    NullTaskContext ctx;
+    slot->info = preprocess(slot->as, params, ctx, "sample:" + name);
+  }
+  return *slot;
+}
+
+std::string names(const Planner& p, int x) {
+  std::string s;
+  for (int q : p.tree().node(x).parts) s += (s.empty() ? "" : "+") + p.assembly().parts[q].name;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("every plan on every sample replays without collision") {
+  for (const samples::SampleSpec& spec : samples::allSamples()) {
+    const Prepared& s = prepared(spec.name);
+    Planner planner(s.as, s.info);
+    int solved = 0;
+    for (const Part& part : s.as.parts) {
+      if (s.info.fixed[part.index]) continue;
+      Planner p(s.as, s.info);
+      int x = p.tree().leafOf(part.index);
+      p.setRequired(x, true);
+      const PlanResult& r = p.plan();
+      if (!r.solved) continue;
+      ++solved;
+      CHECK_MESSAGE(replayCollision(p, r).empty(), spec.name << " require " << part.name << ": " << replayCollision(p, r));
+      CHECK(r.sequence.size() <= r.peeledCount());
+    }
+    CHECK_MESSAGE(solved > 0, spec.name);
+    MESSAGE(spec.name << ": " << solved << " of " << s.as.parts.size() << " parts removable on their own");
+  }
+}
+
+// samples/README.md states this for the original meshes. With the default σ = 0.02 of each part's
+// own diagonal the tall columns shrink by up to 4.8 mm, their r15 shoulders then pass through the
+// crosshead's (equally widened) r10 holes, and the shorter plan "columns up, platen sideways" is
+// valid for that static information (it replays). A small σ keeps the shoulders.
+TEST_CASE("press: --require platen removes the chain above it and nothing else") {
+  const Prepared& s = prepared("press", 0.002);
+  Planner p(s.as, s.info);
+  p.setRequired(*p.partitionByPartName("platen"), true);
+  const PlanResult& r = p.plan();
+  REQUIRE(r.solved);
+  std::multiset<std::string> got;
+  for (const SequenceStep& st : r.sequence) {
+    std::string n = names(p, st.partition);
+    got.insert(n.substr(0, n.find('#')));
+  }
+  const std::multiset<std::string> expected{"handle_arm", "handle_arm", "handle_hub", "column_nut", "column_nut", "washer",
+                                            "washer",     "spindle_nut", "spindle",   "crosshead",  "platen"};
+  CHECK(got == expected);
+  CHECK(names(p, r.sequence.back().partition) == "platen");
+  CHECK(r.sequence.back().action.dir.isApprox(Vec3::UnitZ()));
+  CHECK(replayCollision(p, r).empty());
+}
+
+TEST_CASE("press: the anvil screws come out with a dual motion D(+z, ±y)") {
+  const Prepared& s = prepared("press");
+  Planner p(s.as, s.info);
+  const int screw = *p.partitionByPartName("anvil_screw");
+  p.setRequired(screw, true);
+  const PlanResult& r = p.plan();
+  REQUIRE(r.solved);
+  const ChosenAction& a = r.sequence.back().action;
+  CHECK(a.type == ActionType::Dual);
+  CHECK(a.primary.isApprox(Vec3::UnitZ()));
+  CHECK(std::abs(a.secondary.y()) == doctest::Approx(1.0));
+  CHECK(replayCollision(p, r).empty());
+}
