@@ -64,7 +64,24 @@ TEST_CASE("every plan on every sample replays without collision") {
       CHECK_MESSAGE(replayCollision(p, r).empty(), spec.name << " require " << part.name << ": " << replayCollision(p, r));
       CHECK(r.sequence.size() <= r.peeledCount());
     }
-    CHECK_MESSAGE(solved > 0, spec.name);
+    if (spec.name == "fused_pair") {
+      // Fig. 3.5: nothing comes out on its own; fusing the movable parts solves it.
+      CHECK(solved == 0);
+      Planner p(s.as, s.info);
+      std::vector<int> movable;
+      for (const Part& part : s.as.parts)
+        if (!s.info.fixed[part.index]) movable.push_back(p.tree().leafOf(part.index));
+      REQUIRE(movable.size() >= 2);
+      p.setRequired(movable[0], true);
+      CHECK_FALSE(p.plan().solved);
+      CHECK_FALSE(p.plan().problems.empty());
+      if (p.tree().node(movable[0]).parent == PartitionTree::kRoot) p.fuse(movable);
+      const PlanResult& r = p.plan();
+      CHECK(r.solved);
+      CHECK(replayCollision(p, r).empty());
+    } else {
+      CHECK_MESSAGE(solved > 0, spec.name);
+    }
     MESSAGE(spec.name << ": " << solved << " of " << s.as.parts.size() << " parts removable on their own");
   }
 }
