@@ -256,6 +256,8 @@ std::optional<ChosenAction> PeelingRun::evaluate(int x) const {
   }
   // Alg. 4.3: the free singular action with the best score (shortest way out of BB0), else the best
   // free dual one. Strict comparison keeps the first of equals (static-information order).
+  // Typo fixed: the printed dual loop (line 22) stores best_action ← S, the last singular motion;
+  // it must be D, the dual motion just scored, which is what `best = c` does below.
   std::optional<ChosenAction> best;
   for (ActionType type : {ActionType::Singular, ActionType::Dual}) {
     for (const PartitionAction& a : actions) {
