@@ -19,6 +19,7 @@ std::string defaultSamplePath() {
 }
 
 int runInfo(const std::vector<std::string>& args);
+int runPreprocess(const std::vector<std::string>& args);
 int runBlocking(const std::vector<std::string>& args);
 int runExport(const std::vector<std::string>& args);
 int runPlan(const std::vector<std::string>& args);
@@ -28,6 +29,10 @@ int runWorkbenchCommand(const std::vector<std::string>& args);
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"info", "FILE|MODEL [--json] [--part-level auto|shape|top|named]", runInfo},
+      {"preprocess",
+       "MODEL -o FILE [--sigma S] [--lambda N] [--fov DEG] [--res R] [--contact D] [--stops N] [--fixed NAME]... "
+       "[--separator NAME]... [--direction X,Y,Z]... [--backend auto|cpu|cuda] [--quiet]",
+       runPreprocess},
       {"blocking", "FILE [--part NAME] [--json]", runBlocking},
       {"export", "FILE --shrunk|--original -o OUT.obj [--model PATH]", runExport},
       {"plan", "FILE --require NAME... [--designate NAME=ACTION] [--workspace W] [--json] (plan --help)", runPlan},

@@ -1,0 +1,205 @@
+// Per-stage time, peak memory and output size of preprocessing (issue 3, SPEC §7), for the
+// samples, the tests/data models and the synthetic engine. Prints a markdown table for
+// tests/bench/RESULTS.md. Each stage cell is "wall / CPU seconds, peak RSS" (CPU = user + system
+// of all threads, the honest number on a shared machine). Runs the real pipeline (runPipeline with cpuStages()); stage times come
+// from the pipeline's own stage boundaries, peak RSS per stage from /proc (reset between stages).
+//
+//   preprocess_bench [--samples] [--data] [--engine 128,512,2048] [--segments N] [--stops N]
+//                    [--lambda N] [--keep DIR]
+// With no selection it runs --samples --data.
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "engine/core/error.h"
+#include "engine/io/load.h"
+#include "engine/preprocess/pipeline.h"
+#include "engine/store/static_info_file.h"
+#include "samples/builders/samples.h"
+
+using namespace dismantle;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Peak resident set size since the last reset, in MiB (Linux: VmHWM, reset via clear_refs).
+double peakRssMiB() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return 0;
+}
+void resetPeakRss() { std::ofstream("/proc/self/clear_refs") << "5"; }
+
+// User + system CPU time of the whole process (all threads), in seconds.
+double cpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+struct StageStats {
+  double seconds = 0;
+  double cpu = 0;
+  double peakMiB = 0;
+};
+
+// Records when each pipeline stage starts and ends (the pipeline labels every report "k/5 name").
+class TimingContext : public TaskContext {
+ public:
+  void progress(double fraction, std::string_view stage) override {
+    std::lock_guard lock(mutex_);
+    if (stage != current_) {
+      close();
+      current_ = std::string(stage);
+      resetPeakRss();
+      start_ = std::chrono::steady_clock::now();
+      cpuStart_ = cpuSeconds();
+    }
+    if (fraction >= 1.0) close();
+  }
+  bool cancelled() const override { return false; }
+  void warn(std::string message) override {
+    std::lock_guard lock(mutex_);
+    ++warnings;
+    (void)message;
+  }
+  std::map<std::string, StageStats> stats;  // by stage name without "k/5 "
+  int warnings = 0;
+
+ private:
+  void close() {
+    if (current_.empty()) return;
+    StageStats& s = stats[current_.substr(current_.find(' ') + 1)];
+    s.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    s.cpu += cpuSeconds() - cpuStart_;
+    s.peakMiB = std::max(s.peakMiB, peakRssMiB());
+    current_.clear();
+  }
+  std::mutex mutex_;
+  std::string current_;
+  std::chrono::steady_clock::time_point start_;
+  double cpuStart_ = 0;
+};
+
+struct Options {
+  bool samples = false, data = false;
+  std::vector<int> engineParts;
+  int segments = 0;
+  PreprocessParams params;
+  std::string keep;
+};
+
+void runCase(const std::string& name, const Assembly& as, const Options& opt) {
+  TimingContext ctx;
+  PreprocessParams params = opt.params;
+  params.backend = "cpu";
+  const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = cpuSeconds();
+  StaticInfo info;
+  try {
+    info = runPipeline(as, params, ctx, "bench", cpuStages(), "cpu");
+  } catch (const Error& e) {
+    std::printf("| %s | %zu | %zu | %zu | failed: %s |\n", name.c_str(), as.parts.size(), as.groups.size(),
+                as.triangleCount(), e.what());
+    std::fflush(stdout);
+    return;
+  }
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double totalCpu = cpuSeconds() - cpu0;
+  const auto te = std::chrono::steady_clock::now();
+  const std::string bytes = encodeStaticInfo(info);
+  const double encodeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - te).count();
+  StaticInfo noShapes = info;
+  for (Mesh& m : noShapes.shrunkShapes) m = Mesh{};
+  const std::size_t blockingBytes = encodeStaticInfo(noShapes).size();
+  std::size_t relations = 0;
+  for (const PartActions& a : info.actions) {
+    for (const SingularAction& s : a.singular) relations += s.blockers.size();
+    for (const DualAction& d : a.dual) relations += d.primaryBlockers.size() + d.secondaryBlockers.size();
+  }
+  if (!opt.keep.empty()) writeStaticInfo((fs::path(opt.keep) / (name + ".dsi")).string(), info);
+  auto cell = [&](const char* stage) {
+    const StageStats& s = ctx.stats[stage];
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.2f / %.2f s, %.0f MiB", s.seconds, s.cpu, s.peakMiB);
+    return std::string(buf);
+  };
+  std::printf("| %s | %zu | %zu | %zu | %s | %s | %s | %s | %s | %.2f / %.2f s | %.3f MB (%.3f MB blocking, %zu relations) | %.3f s | %zu |\n",
+              name.c_str(), as.parts.size(), as.groups.size(), as.triangleCount(), cell("shrinking").c_str(),
+              cell("contacts").c_str(), cell("directions").c_str(), cell("blocking").c_str(), cell("unities").c_str(), total, totalCpu,
+              bytes.size() / 1e6, blockingBytes / 1e6, relations, encodeSeconds, info.unities.size());
+  std::fflush(stdout);
+}
+
+std::vector<int> parseList(const char* text) {
+  std::vector<int> v;
+  std::stringstream s(text);
+  for (std::string item; std::getline(s, item, ',');) v.push_back(std::stoi(item));
+  return v;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options opt;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> const char* {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "%s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--samples") opt.samples = true;
+    else if (a == "--data") opt.data = true;
+    else if (a == "--engine") opt.engineParts = parseList(next());
+    else if (a == "--segments") opt.segments = std::stoi(next());
+    else if (a == "--stops") opt.params.stops = std::stoi(next());
+    else if (a == "--lambda") opt.params.lambda = std::stoi(next());
+    else if (a == "--keep") opt.keep = next();
+    else {
+      std::fprintf(stderr, "usage: %s [--samples] [--data] [--engine N,...] [--segments N] [--stops N] [--lambda N] [--keep DIR]\n", argv[0]);
+      return 2;
+    }
+  }
+  if (!opt.samples && !opt.data && opt.engineParts.empty()) opt.samples = opt.data = true;
+
+  std::printf("| model | parts | groups | triangles | shrinking | contacts | directions | blocking | unities | total (wall / CPU) | output | encode | unity pairs |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  if (opt.samples)
+    for (const samples::SampleSpec& spec : samples::allSamples()) runCase("sample " + spec.name, samples::buildSample(spec), opt);
+  if (opt.data) {
+    const fs::path data = fs::path(DISMANTLE_SOURCE_DIR) / "tests/data";
+    const char* models[] = {"brep_mal_nut_rod_screw/derived/mal_assembly.obj", "iv_simpleEngine/simpleEngine.iv",
+                            "iv_vise/vise.iv", "gltf_2CylinderEngine/2CylinderEngine.gltf",
+                            "step_as1-oc-214/derived/as1-oc-214.glb", "obj_asap_beam_assembly/derived/beam_assembly_from_viz_data.glb"};
+    for (const char* m : models) {
+      try {
+        runCase(fs::path(m).filename().string(), loadAssembly((data / m).string()), opt);
+      } catch (const Error& e) {
+        std::printf("| %s | load failed: %s |\n", m, e.what());
+      }
+    }
+  }
+  for (int parts : opt.engineParts) {
+    samples::SyntheticEngineParams p;
+    p.parts = parts;
+    if (opt.segments > 0) p.segments = opt.segments;
+    Assembly as = buildAssembly(samples::syntheticEngineParts(p), "engine", "memory");
+    for (Part& part : as.parts)
+      if (part.name.rfind("crankcase", 0) == 0) part.fixed = true;
+    runCase("synthetic engine " + std::to_string(parts), as, opt);
+  }
+  return 0;
+}
