@@ -75,6 +75,23 @@ double orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   return (b - a).cross(c - a).dot(d - a);
 }
 
+bool strictlyAbovePlane(const TriangleVerts& A, const TriangleVerts& B) {
+  // sign3(A0, A1, A2, B[k]) for k = 0..2, sharing the plane normal.
+  const Vec3 e1 = A[1] - A[0], e2 = A[2] - A[0];
+  const Vec3 n = e1.cross(e2);
+  const double len = e1.norm() * e2.norm();
+  int side = 0;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 d = B[k] - A[0];
+    const double det = n.dot(d);
+    if (std::abs(det) <= kRelTol * len * d.norm()) return false;
+    const int s = det > 0 ? 1 : -1;
+    if (side != 0 && s != side) return false;
+    side = s;
+  }
+  return true;
+}
+
 bool segmentIntersectsTriangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c) {
   const int s1 = sign3(a, b, c, p), s2 = sign3(a, b, c, q);
   if (s1 * s2 > 0) return false;

@@ -13,6 +13,10 @@ double orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 // Does the closed segment pq meet the closed triangle abc?
 bool segmentIntersectsTriangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c);
 
+// Are all vertices of B strictly on one side of A's plane (with the same tolerance as the tests
+// below)? Then A and B do not meet.
+bool strictlyAbovePlane(const TriangleVerts& A, const TriangleVerts& B);
+
 // Do the closed triangles meet (including touching in a point)?
 bool trianglesIntersect(const TriangleVerts& A, const TriangleVerts& B);
 

@@ -61,7 +61,9 @@ double segmentSegmentDistanceSq(const Vec3& p0, const Vec3& p1, const Vec3& q0, 
 }
 
 double triangleTriangleDistanceSq(const TriangleVerts& A, const TriangleVerts& B) {
-  if (trianglesIntersect(A, B)) return 0.0;
+  // Triangles whose planes do not separate each other's vertices cannot meet; only the others
+  // need the full intersection test (this keeps the common, nearly coplanar case cheap).
+  if (!strictlyAbovePlane(A, B) && !strictlyAbovePlane(B, A) && trianglesIntersect(A, B)) return 0.0;
   double best = std::numeric_limits<double>::infinity();
   for (int i = 0; i < 3; ++i) {
     best = std::min(best, pointTriangleDistanceSq(A[i], B[0], B[1], B[2]));
@@ -73,13 +75,26 @@ double triangleTriangleDistanceSq(const TriangleVerts& A, const TriangleVerts& B
   return best;
 }
 
-double boxDistanceSq(const Aabb& a, const Aabb& b) {
-  double s = 0;
-  for (int k = 0; k < 3; ++k) {
-    const double g = std::max({0.0, b.lo[k] - a.hi[k], a.lo[k] - b.hi[k]});
-    s += g * g;
+double triangleTriangleDistanceSqBelow(const TriangleVerts& A, const TriangleVerts& B, double boundSq) {
+  if (!strictlyAbovePlane(A, B) && !strictlyAbovePlane(B, A) && trianglesIntersect(A, B)) return 0.0;
+  const auto box = [](const Vec3& p, const Vec3& q) { return Aabb{p.cwiseMin(q), p.cwiseMax(q)}; };
+  Aabb boxA, boxB, edgeA[3], edgeB[3];
+  for (int i = 0; i < 3; ++i) {
+    boxA.extend(A[i]);
+    boxB.extend(B[i]);
+    edgeA[i] = box(A[i], A[(i + 1) % 3]);
+    edgeB[i] = box(B[i], B[(i + 1) % 3]);
   }
-  return s;
+  double best = boundSq;
+  for (int i = 0; i < 3; ++i) {
+    if (boxDistanceSq(Aabb{A[i], A[i]}, boxB) < best) best = std::min(best, pointTriangleDistanceSq(A[i], B[0], B[1], B[2]));
+    if (boxDistanceSq(Aabb{B[i], B[i]}, boxA) < best) best = std::min(best, pointTriangleDistanceSq(B[i], A[0], A[1], A[2]));
+  }
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (boxDistanceSq(edgeA[i], edgeB[j]) < best)
+        best = std::min(best, segmentSegmentDistanceSq(A[i], A[(i + 1) % 3], B[j], B[(j + 1) % 3]));
+  return best;
 }
 
 }  // namespace dismantle

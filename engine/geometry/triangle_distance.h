@@ -21,7 +21,21 @@ double segmentSegmentDistanceSq(const Vec3& p0, const Vec3& p1, const Vec3& q0, 
 // Squared distance between two closed triangles; 0 when they intersect or touch.
 double triangleTriangleDistanceSq(const TriangleVerts& A, const TriangleVerts& B);
 
-// Squared distance of two boxes (0 when they overlap).
-double boxDistanceSq(const Aabb& a, const Aabb& b);
+// The same distance when it is below boundSq; otherwise some value >= boundSq (sub-distances
+// that box bounds show cannot go below the running minimum are skipped). For branch-and-bound
+// minimum queries, whose result it leaves unchanged.
+double triangleTriangleDistanceSqBelow(const TriangleVerts& A, const TriangleVerts& B, double boundSq);
+
+// Squared distance of two boxes (0 when they overlap). Inline: it is the inner loop of every
+// proximity query.
+inline double boxDistanceSq(const Aabb& a, const Aabb& b) {
+  double s = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double g1 = b.lo[k] - a.hi[k], g2 = a.lo[k] - b.hi[k];
+    const double g = g1 > g2 ? g1 : g2;
+    if (g > 0) s += g * g;
+  }
+  return s;
+}
 
 }  // namespace dismantle

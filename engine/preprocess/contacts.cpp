@@ -81,21 +81,27 @@ std::vector<std::pair<int, int>> computeContacts(const Assembly& as, double D, T
 
   std::vector<std::uint8_t> touching(candidates.size(), 0);
   std::atomic<bool> stop{false};
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidates.size(), 4), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t k = r.begin(); k != r.end(); ++k) {
-      if (stop.load(std::memory_order_relaxed)) return;
-      if (ctx.cancelled()) {
-        stop.store(true);
-        return;
+  // Batches so that progress is reported from this (the calling) thread between them.
+  const std::size_t batch = 4096;
+  for (std::size_t b0 = 0; b0 < candidates.size(); b0 += batch) {
+    ctx.progress(double(b0) / double(candidates.size()), "contacts");
+    const std::size_t b1 = std::min(candidates.size(), b0 + batch);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(b0, b1, 4), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t k = r.begin(); k != r.end(); ++k) {
+        if (stop.load(std::memory_order_relaxed)) return;
+        if (ctx.cancelled()) {
+          stop.store(true);
+          return;
+        }
+        const auto [i, j] = candidates[k];
+        const Part& a = as.parts[i];
+        const Part& b = as.parts[j];
+        touching[k] = meshesCloserThan(as.groups[a.group].shape, trees[a.group], a.offset, as.groups[b.group].shape,
+                                       trees[b.group], b.offset, D);
       }
-      const auto [i, j] = candidates[k];
-      const Part& a = as.parts[i];
-      const Part& b = as.parts[j];
-      touching[k] = meshesCloserThan(as.groups[a.group].shape, trees[a.group], a.offset, as.groups[b.group].shape,
-                                     trees[b.group], b.offset, D);
-    }
-  });
-  if (stop.load()) throw Cancelled();
+    });
+    if (stop.load()) throw Cancelled();
+  }
   for (std::size_t k = 0; k < candidates.size(); ++k)
     if (touching[k]) result.push_back(candidates[k]);
   ctx.progress(1.0, "contacts");

@@ -120,6 +120,7 @@ class Shrinker {
     // Undo moves that fold a vertex star, until none does (each pass undoes at least one move).
     for (;;) {
       std::vector<std::atomic<std::uint8_t>> bad(nv);
+      for (auto& b : bad) b.store(0, std::memory_order_relaxed);
       parallelFor(nt, ctx_, [&](std::size_t f) { checkFace(f, bad); });
       parallelFor(nv, ctx_, [&](std::size_t u) { checkStar(static_cast<std::uint32_t>(u), bad); });
       std::size_t n = 0;
@@ -171,14 +172,13 @@ class Shrinker {
     const double reach = 2.0 * (most + hair_);  // farther faces cannot shorten any step
     const TriangleVerts F{pos_[t[0]], pos_[t[1]], pos_[t[2]]};
     double bestSq = reach * reach;
-    bvh.traverse([&](const Aabb& box) { return boxDistanceSq(boxes[f], box) < bestSq; },
-                 [&](std::uint32_t g) {
-                   const Tri& u = orig_.triangles[g];
-                   if (shareVertex(t, u) || boxDistanceSq(boxes[f], boxes[g]) >= bestSq) return true;
-                   const double d = triangleTriangleDistanceSq(F, {pos_[u[0]], pos_[u[1]], pos_[u[2]]});
-                   bestSq = std::min(bestSq, d);
-                   return bestSq > 0;
-                 });
+    bvh.nearestFirst([&](const Aabb& box) { return boxDistanceSq(boxes[f], box); },
+                     [&](std::uint32_t g) {
+                       const Tri& u = orig_.triangles[g];
+                       if (shareVertex(t, u) || boxDistanceSq(boxes[f], boxes[g]) >= bestSq) return;
+                       bestSq = std::min(bestSq, triangleTriangleDistanceSqBelow(F, {pos_[u[0]], pos_[u[1]], pos_[u[2]]}, bestSq));
+                     },
+                     bestSq);
     return std::sqrt(bestSq);
   }
 

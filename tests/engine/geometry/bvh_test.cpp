@@ -70,3 +70,27 @@ TEST_CASE("bvh of identical boxes stays a valid tree") {
   bvh.traverse([](const Aabb&) { return true; }, [&](std::uint32_t) { return ++count, true; });
   CHECK(count == 1000);
 }
+
+TEST_CASE("bvh nearest-first minimum equals brute force and prunes") {
+  std::mt19937 rng(12);
+  for (int n : {1, 3, 50, 2000}) {
+    const auto boxes = randomBoxes(rng, n);
+    const Bvh bvh(boxes);
+    for (int q = 0; q < 30; ++q) {
+      const Vec3 p = Vec3(rng() % 200 / 10.0 - 10, rng() % 200 / 10.0 - 10, rng() % 200 / 10.0 - 10);
+      const Aabb query{p, p};
+      double expected = 50.0 * 50.0;  // the starting bound, as a caller would pass a reach
+      for (const Aabb& b : boxes) expected = std::min(expected, boxDistanceSq(b, query));
+      double bound = 50.0 * 50.0;
+      int visits = 0;
+      bvh.nearestFirst([&](const Aabb& b) { return boxDistanceSq(b, query); },
+                       [&](std::uint32_t i) {
+                         ++visits;
+                         bound = std::min(bound, boxDistanceSq(boxes[i], query));
+                       },
+                       bound);
+      CHECK(bound == expected);
+      if (n == 2000) CHECK(visits < 200);
+    }
+  }
+}

@@ -138,3 +138,20 @@ TEST_CASE("box distance") {
   CHECK(boxDistanceSq(a, b) == doctest::Approx(1 + 4));
   CHECK(boxDistanceSq(a, a) == 0);
 }
+
+TEST_CASE("bounded triangle distance is exact below the bound and at least the bound above it") {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int trial = 0; trial < 3000; ++trial) {
+    const TriangleVerts A = randomTriangle(rng, Vec3::Zero(), 1.0);
+    const TriangleVerts B = randomTriangle(rng, randomPoint(rng, 2.0), 1.0);
+    const double exact = triangleTriangleDistanceSq(A, B);
+    const double bound = trial % 5 == 0 ? 1e300 : 4 * u(rng) * u(rng);
+    const double got = triangleTriangleDistanceSqBelow(A, B, bound);
+    if (exact < bound) {
+      CHECK(got == exact);
+    } else {
+      CHECK(got >= bound);
+    }
+  }
+}
