@@ -117,7 +117,8 @@ TriPoints CSpaceObject::points(const CPrim& p) const {
   return t;
 }
 
-CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, bool cull, CullStats* stats) {
+CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, bool cull, CullStats* stats,
+                                 bool buckets) {
   CSpaceObject cs;
   cs.a_ = &A;
   cs.b_ = &B;
@@ -125,32 +126,85 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
   CullStats st;
   std::vector<CPrim> raw;
 
+  st.candidateTriangles = static_cast<std::uint64_t>(B.triangles.size()) * A.vertexCount() +
+                          static_cast<std::uint64_t>(A.triangles.size()) * B.vertexCount();
+  st.candidateQuads = static_cast<std::uint64_t>(A.edges.size()) * B.edges.size();
+  // Vertices of Y that may pass rule 1 against face f of X: with the Gauss-map buckets, those
+  // whose normal-cone cap contains −n_f, plus Y's non-convex vertices (rule 1 needs n_f·e >= 0
+  // over Y's edges at the vertex, i.e. −n_f in the vertex's normal cone).
+  std::vector<std::uint32_t> cand;
+  auto vertexCandidates = [&](const MeshTopology& X, std::size_t f, const MeshTopology& Y) {
+    cand.clear();
+    const double* n = doCull ? &X.faceNormal[3 * f] : nullptr;
+    if (!doCull || !buckets || (n[0] == 0 && n[1] == 0 && n[2] == 0)) {
+      for (std::uint32_t v = 0; v < Y.vertexCount(); ++v) cand.push_back(v);
+      return;
+    }
+    const double neg[3] = {-n[0], -n[1], -n[2]};
+    const int cell = GaussBuckets::cellOf(neg);
+    cand.insert(cand.end(), Y.vertexBuckets.cellBegin(cell), Y.vertexBuckets.cellEnd(cell));
+    cand.insert(cand.end(), Y.vertexBuckets.always().begin(), Y.vertexBuckets.always().end());
+    cand.insert(cand.end(), Y.nonConvexVertices.begin(), Y.nonConvexVertices.end());
+    std::sort(cand.begin(), cand.end());
+  };
   // face(B) ⊕ vertex(−A)
-  for (const Tri& f : B.triangles) {
+  for (std::size_t fi = 0; fi < B.triangles.size(); ++fi) {
+    const Tri& f = B.triangles[fi];
     const FaceData fd = faceData(B, f);
-    for (std::uint32_t v = 0; v < A.vertexCount(); ++v) {
-      ++st.candidateTriangles;
+    vertexCandidates(B, fi, A);
+    for (std::uint32_t v : cand) {
       if (doCull && !rule1Keeps(B, f, fd, A, v)) continue;
       raw.push_back({{f[0], f[1], f[2]}, {v, v, v}, 0});
     }
   }
   // vertex(B) ⊕ face(−A)
-  for (const Tri& f : A.triangles) {
+  for (std::size_t fi = 0; fi < A.triangles.size(); ++fi) {
+    const Tri& f = A.triangles[fi];
     const FaceData fd = faceData(A, f);
-    for (std::uint32_t v = 0; v < B.vertexCount(); ++v) {
-      ++st.candidateTriangles;
+    vertexCandidates(A, fi, B);
+    for (std::uint32_t v : cand) {
       if (doCull && !rule1Keeps(A, f, fd, B, v)) continue;
       raw.push_back({{v, v, v}, {f[0], f[1], f[2]}, 0});
     }
   }
   st.keptTriangles = raw.size();
-  // edge(B) ⊕ edge(−A): parallelogram b0−a0, b1−a0, b1−a1, b0−a1 as two closed triangles
+  // edge(B) ⊕ edge(−A): parallelogram b0−a0, b1−a0, b1−a1, b0−a1 as two closed triangles. With
+  // culling, rule 2 can only pass where B's normal arc meets the negated arc of A's edge.
   std::size_t quads = 0;
-  for (const TopoEdge& ea : A.edges) {
-    for (const TopoEdge& eb : B.edges) {
-      ++st.candidateQuads;
+  std::vector<std::uint32_t> stamp(doCull ? B.edges.size() : 0, 0);
+  std::uint32_t epoch = 0;
+  for (std::size_t ia = 0; ia < A.edges.size(); ++ia) {
+    const TopoEdge& ea = A.edges[ia];
+    if (doCull && ea.reflex) continue;  // rule 3
+    cand.clear();
+    if (!doCull || !buckets || A.edgeCap[ia].radius >= kWholeSphere) {
+      for (std::uint32_t ib = 0; ib < B.edges.size(); ++ib) cand.push_back(ib);
+    } else {
+      ++epoch;
+      auto take = [&](std::uint32_t ib) {
+        if (stamp[ib] != epoch) stamp[ib] = epoch, cand.push_back(ib);
+      };
+      for (const std::uint32_t* c = A.edgeBuckets.cellsOfBegin(static_cast<std::uint32_t>(ia));
+           c != A.edgeBuckets.cellsOfEnd(static_cast<std::uint32_t>(ia)); ++c) {
+        const int anti = GaussBuckets::antipode(static_cast<int>(*c));
+        for (const std::uint32_t* b = B.edgeBuckets.cellBegin(anti); b != B.edgeBuckets.cellEnd(anti); ++b) take(*b);
+      }
+      for (std::uint32_t ib : B.edgeBuckets.always()) take(ib);
+      std::sort(cand.begin(), cand.end());
+    }
+    for (std::uint32_t ib : cand) {
+      const TopoEdge& eb = B.edges[ib];
       if (doCull) {
-        if (ea.reflex || eb.reflex) continue;  // rule 3
+        if (eb.reflex) continue;  // rule 3
+        const Cap& ca = A.edgeCap[ia];
+        const Cap& cb = B.edgeCap[ib];
+        if (buckets && ca.radius < kWholeSphere && cb.radius < kWholeSphere) {
+          const double neg[3] = {-ca.axis[0], -ca.axis[1], -ca.axis[2]};
+          const double reach = ca.radius + cb.radius + kCapMargin;
+          const bool meet = angleBetween(neg, cb.axis) <= reach ||
+                            ((ca.symmetric || cb.symmetric) && angleBetween(ca.axis, cb.axis) <= reach);
+          if (!meet) continue;  // arcs cannot meet
+        }
         if (!edgeEdgeMayContribute(A.vertex(ea.v0), A.vertex(ea.v1), A.vertex(ea.w0), A.vertex(ea.w1),
                                    B.vertex(eb.v0), B.vertex(eb.v1), B.vertex(eb.w0), B.vertex(eb.w1)))
           continue;  // rule 2

@@ -37,7 +37,10 @@ struct BvhNode {
 class CSpaceObject {
  public:
   // cull = false keeps every non-degenerate candidate (the reference for the culling test).
-  static CSpaceObject build(const MeshTopology& a, const MeshTopology& b, bool cull, CullStats* stats = nullptr);
+  // buckets = false applies the same rules to every candidate (the reference for the Gauss-map
+  // prefilter: both must keep exactly the same primitives).
+  static CSpaceObject build(const MeshTopology& a, const MeshTopology& b, bool cull, CullStats* stats = nullptr,
+                            bool buckets = true);
 
   std::size_t primitiveCount() const { return prims_.size(); }
   const std::vector<CPrim>& primitives() const { return prims_; }

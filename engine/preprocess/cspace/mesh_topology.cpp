@@ -10,6 +10,115 @@
 
 namespace dismantle::cspace {
 
+namespace {
+
+void unitNormal(const MeshTopology& t, const Tri& f, double* n) {
+  const double* a = t.vertex(f[0]);
+  const double* b = t.vertex(f[1]);
+  const double* c = t.vertex(f[2]);
+  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  n[0] = u[1] * v[2] - u[2] * v[1];
+  n[1] = u[2] * v[0] - u[0] * v[2];
+  n[2] = u[0] * v[1] - u[1] * v[0];
+  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  for (int k = 0; k < 3; ++k) n[k] = len > 0 ? t.orientation * n[k] / len : 0.0;
+}
+
+// Bounding cap of unit vectors (axis = normalised sum; whole sphere when that is ill-defined or
+// wider than a hemisphere quarter, where caps stop being convex enough to be useful).
+Cap boundingCap(const std::vector<const double*>& pts) {
+  Cap c;
+  double s[3] = {0, 0, 0};
+  for (const double* p : pts) {
+    if (p[0] == 0 && p[1] == 0 && p[2] == 0) {
+      c.radius = kWholeSphere;
+      return c;
+    }
+    for (int k = 0; k < 3; ++k) s[k] += p[k];
+  }
+  const double len = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+  if (pts.empty() || len < 1e-6) {
+    c.radius = kWholeSphere;
+    return c;
+  }
+  for (int k = 0; k < 3; ++k) c.axis[k] = s[k] / len;
+  double r = 0;
+  for (const double* p : pts) r = std::max(r, angleBetween(c.axis, p));
+  c.radius = r + kCapMargin;
+  if (c.radius >= kWholeSphere) c.radius = kWholeSphere;
+  return c;
+}
+
+void buildGaussData(MeshTopology& t) {
+  const std::size_t nf = t.triangles.size(), nv = t.vertexCount();
+  t.faceNormal.assign(3 * nf, 0);
+  for (std::size_t f = 0; f < nf; ++f) unitNormal(t, t.triangles[f], &t.faceNormal[3 * f]);
+  std::vector<std::vector<std::uint32_t>> faces(nv);
+  for (std::size_t f = 0; f < nf; ++f)
+    for (auto v : t.triangles[f]) faces[v].push_back(static_cast<std::uint32_t>(f));
+  std::vector<bool> reflexAt(nv, false);
+  for (const TopoEdge& e : t.edges)
+    if (e.reflex) reflexAt[e.v0] = reflexAt[e.v1] = true;
+  t.convexVertex.assign(nv, false);
+  std::vector<Cap> vcap(nv);
+  for (std::uint32_t v = 0; v < nv; ++v) {
+    bool convex = !reflexAt[v];
+    // every incident face's plane must support the whole star (then the normal cone is the
+    // conic hull of the incident face normals, enclosed by their cap)
+    for (std::uint32_t f : faces[v]) {
+      if (!convex) break;
+      const Tri& tri = t.triangles[f];
+      for (std::uint32_t k = t.nbrStart[v]; k < t.nbrStart[v + 1] && convex; ++k)
+        convex = t.orientation * pred::diffDet3Sign(t.vertex(tri[0]), t.vertex(tri[1]), t.vertex(tri[0]),
+                                                    t.vertex(tri[2]), t.vertex(v), t.vertex(t.nbr[k])) <= 0;
+    }
+    std::vector<const double*> pts;
+    for (std::uint32_t f : faces[v]) pts.push_back(&t.faceNormal[3 * f]);
+    vcap[v] = boundingCap(pts);
+    // flat vertex: every neighbour exactly in the plane of the first incident face
+    if (convex && !faces[v].empty()) {
+      const Tri& tri = t.triangles[faces[v][0]];
+      bool flat = true;
+      for (std::uint32_t k = t.nbrStart[v]; k < t.nbrStart[v + 1] && flat; ++k)
+        flat = pred::diffDet3Sign(t.vertex(tri[0]), t.vertex(tri[1]), t.vertex(tri[0]), t.vertex(tri[2]),
+                                  t.vertex(v), t.vertex(t.nbr[k])) == 0;
+      vcap[v].symmetric = flat;
+    }
+    t.convexVertex[v] = convex;
+    if (!convex) t.nonConvexVertices.push_back(v);
+  }
+  t.vertexBuckets.build(vcap, t.convexVertex);
+  t.edgeCap.assign(t.edges.size(), Cap{});
+  std::vector<bool> active(t.edges.size(), false);
+  // face 0 of an edge is the triangle containing v0 -> v1 with third vertex w0; find both faces'
+  // normals through the vertex star of v0
+  for (std::size_t i = 0; i < t.edges.size(); ++i) {
+    const TopoEdge& e = t.edges[i];
+    if (e.reflex) continue;
+    const double* n0 = nullptr;
+    const double* n1 = nullptr;
+    for (std::uint32_t f : faces[e.v0]) {
+      const Tri& tri = t.triangles[f];
+      bool hasV1 = false, hasW0 = false, hasW1 = false;
+      for (auto x : tri) hasV1 |= x == e.v1, hasW0 |= x == e.w0, hasW1 |= x == e.w1;
+      if (hasV1 && hasW0 && !n0) n0 = &t.faceNormal[3 * f];
+      else if (hasV1 && hasW1) n1 = &t.faceNormal[3 * f];
+    }
+    if (!n0 || !n1) {
+      t.edgeCap[i].radius = kWholeSphere;
+    } else {
+      t.edgeCap[i] = boundingCap({n0, n1});
+      // flat edge: w1 exactly in the plane of face 0
+      t.edgeCap[i].symmetric = pred::diffDet3Sign(t.vertex(e.v0), t.vertex(e.v1), t.vertex(e.v0), t.vertex(e.w0),
+                                                  t.vertex(e.v0), t.vertex(e.w1)) == 0;
+    }
+    active[i] = true;
+  }
+  t.edgeBuckets.build(t.edgeCap, active);
+}
+
+}  // namespace
+
 MeshTopology buildTopology(const Mesh& mesh) {
   MeshTopology t;
   const std::size_t nv = mesh.vertices.size();
@@ -90,6 +199,7 @@ MeshTopology buildTopology(const Mesh& mesh) {
       e.reflex = s * t.orientation > 0;
     }
   }
+  if (t.cullable) buildGaussData(t);
   return t;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/geometry/mesh.h"
+#include "engine/preprocess/cspace/gauss_map.h"
 
 namespace dismantle::cspace {
 
@@ -30,6 +31,16 @@ struct MeshTopology {
   // Closed, consistently oriented 2-manifold with a clear volume sign: only then are culling
   // rules applied (otherwise every candidate primitive is kept, which is always correct).
   bool cullable = false;
+
+  // Gauss-map prefilter data (only when cullable): unit outward face normals (zero for a face
+  // too small to have one); vertices that are locally convex (every incident face plane supports
+  // the vertex star, exact test) are bucketed by the cap of their normal cone, the others are
+  // always candidates; strictly convex-or-flat edges are bucketed by the cap of their normal arc.
+  std::vector<double> faceNormal;  // 3 per triangle
+  std::vector<bool> convexVertex;
+  std::vector<std::uint32_t> nonConvexVertices;
+  std::vector<Cap> edgeCap;
+  GaussBuckets vertexBuckets, edgeBuckets;
 
   const double* vertex(std::uint32_t v) const { return &xyz[3 * static_cast<std::size_t>(v)]; }
   std::size_t vertexCount() const { return xyz.size() / 3; }

@@ -5,10 +5,14 @@
 #include <doctest/doctest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <iterator>
 #include <random>
 
 #include "engine/preprocess/cspace/blocking.h"
 #include "engine/preprocess/cspace/cspace_object.h"
+#include "samples/builders/samples.h"
 #include "scene_util.h"
 
 using namespace dismantle;
@@ -44,6 +48,24 @@ SceneSpec touchingGrid(std::mt19937_64& rng) {
   }
   s.fixed.assign(s.parts.size(), false);
   return s;
+}
+
+// The Gauss-map buckets are only a prefilter: the kept primitive set must be the same.
+bool samePrimitives(const CSpaceObject& x, const CSpaceObject& y) {
+  auto key = [](const CSpaceObject& c) {
+    std::vector<std::array<std::uint32_t, 6>> k;
+    for (const CPrim& p : c.primitives()) k.push_back({p.b[0], p.b[1], p.b[2], p.a[0], p.a[1], p.a[2]});
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  const auto kx = key(x), ky = key(y);
+  if (kx == ky) return true;
+  std::vector<std::array<std::uint32_t, 6>> missing;
+  std::set_difference(ky.begin(), ky.end(), kx.begin(), kx.end(), std::back_inserter(missing));
+  for (std::size_t i = 0; i < missing.size() && i < 3; ++i)
+    MESSAGE("bucketed set lacks b(" << missing[i][0] << "," << missing[i][1] << "," << missing[i][2] << ") a(" << missing[i][3]
+                                    << "," << missing[i][4] << "," << missing[i][5] << ")");
+  return false;
 }
 
 bool sameActions(const StaticInfo& x, const StaticInfo& y) {
@@ -103,6 +125,8 @@ TEST_CASE("culled and unculled C-space objects give identical ray answers") {
         const int ga = ps.as.parts[a].group, gb = ps.as.parts[b].group;
         const CSpaceObject culled = CSpaceObject::build(topo[ga], topo[gb], true, &stats);
         const CSpaceObject full = CSpaceObject::build(topo[ga], topo[gb], false);
+        const CSpaceObject plain = CSpaceObject::build(topo[ga], topo[gb], true, nullptr, false);
+        CHECK(samePrimitives(culled, plain));
         const Vec3 o = ps.as.parts[a].offset - ps.as.parts[b].offset;
         for (int r = 0; r < 60; ++r) {
           Vec3 org = o, d;
@@ -183,4 +207,42 @@ TEST_CASE("rays that touch a C-space only at an edge or a vertex hit it (waterti
     const double inside[3] = {0.5, 0, 0};
     CHECK(c.firstBlockedStop(inside, p, 0.5, 100) == 1);
   }
+}
+
+TEST_CASE("culling with Gauss-map buckets keeps every contributing primitive on engine meshes") {
+  // curved meshes with many convex vertices and edges (the bucketed path), against the unculled set
+  samples::SyntheticEngineParams sp;
+  sp.parts = 12;
+  sp.segments = 24;
+  const Assembly as = buildAssembly(samples::syntheticEngineParts(sp), "engine", "memory");
+  std::vector<MeshTopology> topo;
+  for (const PartGroup& g : as.groups) topo.push_back(buildTopology(g.shape));
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> N(0, 1);
+  long rays = 0, hits = 0, bad = 0;
+  CullStats stats;
+  const std::size_t ng = as.groups.size();
+  for (std::size_t ga = 0; ga < ng; ++ga)
+    for (std::size_t gb = 0; gb < ng; ++gb) {
+      const CSpaceObject culled = CSpaceObject::build(topo[ga], topo[gb], true, &stats);
+      const CSpaceObject full = CSpaceObject::build(topo[ga], topo[gb], false);
+      const double reach = (as.groups[ga].box.diagonal() + as.groups[gb].box.diagonal()) * 0.3;
+      for (int r = 0; r < 150; ++r) {
+        const Vec3 org = Vec3(N(rng), N(rng), N(rng)) * reach;
+        Vec3 d = Vec3(N(rng), N(rng), N(rng)).normalized();
+        if (r % 3 == 0) d = Vec3::Unit(r % 9 / 3) * (r % 2 ? 1 : -1);
+        const bool h1 = culled.anyHit(origin(org), d.data());
+        const bool h2 = full.anyHit(origin(org), d.data());
+        ++rays;
+        hits += h1;
+        bad += h1 != h2;
+      }
+    }
+  MESSAGE("groups " << ng << ", rays " << rays << ", hits " << hits << ", disagreements " << bad
+                    << "; culled triangles "
+                    << 100.0 * (1 - static_cast<double>(stats.keptTriangles) / static_cast<double>(stats.candidateTriangles))
+                    << "%, quads "
+                    << 100.0 * (1 - static_cast<double>(stats.keptQuads) / static_cast<double>(stats.candidateQuads)) << "%");
+  CHECK(hits > rays / 10);
+  CHECK(bad == 0);
 }

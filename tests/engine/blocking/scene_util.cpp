@@ -1,6 +1,7 @@
 #include "scene_util.h"
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cmath>
 
 namespace dismantle::test {
@@ -30,6 +31,90 @@ Mesh tetraMesh(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   else
     m.triangles = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {0, 2, 3}};
   return m;
+}
+
+namespace {
+// Extrudes a simple polygon (counter-clockwise in x–y or x–z) given with a triangulation of its
+// cap; axis 2 = extrude along z (profile in x–y), axis 1 = along y (profile in x–z).
+Mesh extrude(const std::vector<std::array<double, 2>>& poly, const std::vector<std::array<int, 3>>& cap, double e0,
+             double e1, int axis) {
+  Mesh m;
+  const int n = static_cast<int>(poly.size());
+  auto place = [&](double a, double b, double e) { return axis == 2 ? Vec3(a, b, e) : Vec3(a, e, b); };
+  for (const auto& p : poly) m.vertices.push_back(place(p[0], p[1], e0));
+  for (const auto& p : poly) m.vertices.push_back(place(p[0], p[1], e1));
+  auto tri = [&](int a, int b, int c) {
+    m.triangles.push_back({static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(c)});
+  };
+  // for axis 1 the map (a, b, e) -> (a, e, b) is a reflection: flip every face
+  const bool flip = axis == 1;
+  for (const auto& f : cap) {
+    if (!flip) {
+      tri(n + f[0], n + f[1], n + f[2]);
+      tri(f[0], f[2], f[1]);
+    } else {
+      tri(n + f[0], n + f[2], n + f[1]);
+      tri(f[0], f[1], f[2]);
+    }
+  }
+  for (int k = 0; k < n; ++k) {
+    const int j = (k + 1) % n;
+    if (!flip) {
+      tri(k, j, n + j);
+      tri(k, n + j, n + k);
+    } else {
+      tri(k, n + j, j);
+      tri(k, n + k, n + j);
+    }
+  }
+  return m;
+}
+}  // namespace
+
+Mesh squareFrameMesh(double outer, double inner, double z0, double z1) {
+  Mesh m;
+  const double O = outer, I = inner;
+  const double ox[4] = {-O, O, O, -O}, oy[4] = {-O, -O, O, O}, ix[4] = {-I, I, I, -I}, iy[4] = {-I, -I, I, I};
+  // vertices: outer bottom 0-3, inner bottom 4-7, outer top 8-11, inner top 12-15
+  for (double z : {z0, z1}) {
+    for (int k = 0; k < 4; ++k) m.vertices.push_back(Vec3(ox[k], oy[k], z));
+    for (int k = 0; k < 4; ++k) m.vertices.push_back(Vec3(ix[k], iy[k], z));
+  }
+  auto tri = [&](int a, int b, int c) {
+    m.triangles.push_back({static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(c)});
+  };
+  for (int k = 0; k < 4; ++k) {
+    const int j = (k + 1) % 4;
+    // top annulus (normal +z): outer k, outer j, inner j, inner k
+    tri(8 + k, 8 + j, 12 + j);
+    tri(8 + k, 12 + j, 12 + k);
+    // bottom annulus (normal −z)
+    tri(k, 4 + j, j);
+    tri(k, 4 + k, 4 + j);
+    // outer wall (normal outwards)
+    tri(k, j, 8 + j);
+    tri(k, 8 + j, 8 + k);
+    // inner wall (normal towards the hole's axis)
+    tri(4 + k, 12 + j, 4 + j);
+    tri(4 + k, 12 + k, 12 + j);
+  }
+  return m;
+}
+
+Mesh hollowBoxMesh(const Vec3& lo, const Vec3& hi, const Vec3& innerLo, const Vec3& innerHi) {
+  Mesh m = boxMesh(lo, hi);
+  Mesh in = boxMesh(innerLo, innerHi);
+  for (Tri& t : in.triangles) std::swap(t[1], t[2]);
+  m.append(in);
+  return m;
+}
+
+Mesh tPrismMesh(double w, double z0, double z1, double headHalf, double headH) {
+  const double H = headHalf, zt = z1 + headH;
+  // counter-clockwise in (x, z)
+  const std::vector<std::array<double, 2>> poly = {{-w, z0}, {w, z0}, {w, z1}, {H, z1}, {H, zt}, {-H, zt}, {-H, z1}, {-w, z1}};
+  const std::vector<std::array<int, 3>> cap = {{0, 1, 2}, {0, 2, 7}, {7, 2, 4}, {2, 3, 4}, {7, 4, 5}, {7, 5, 6}};
+  return extrude(poly, cap, -w, w, 1);
 }
 
 Mesh lPrismMesh(double s, double h) {

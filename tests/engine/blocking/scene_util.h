@@ -13,6 +13,13 @@ namespace dismantle::test {
 
 Mesh boxMesh(const Vec3& lo, const Vec3& hi);
 Mesh tetraMesh(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);  // any orientation
+// Square frame (a plate or nut with a square hole): |x|,|y| <= outer minus |x|,|y| < inner, z in [z0, z1].
+Mesh squareFrameMesh(double outer, double inner, double z0, double z1);
+// Closed box with a closed box-shaped cavity (two shells: the inner one faces inwards).
+Mesh hollowBoxMesh(const Vec3& lo, const Vec3& hi, const Vec3& innerLo, const Vec3& innerHi);
+// T-shaped prism in the x–z plane, extruded over y in [−w, w]: shank |x| <= w, z in [z0, z1];
+// head |x| <= headHalf, z in [z1, z1 + headH].
+Mesh tPrismMesh(double w, double z0, double z1, double headHalf, double headH);
 // L-shaped prism: the profile (0,0),(2,0),(2,1),(1,1),(1,2),(0,2) scaled by s in x/y, height h in z.
 Mesh lPrismMesh(double s, double h);
 

@@ -1,0 +1,109 @@
+#include "engine/preprocess/cspace/gauss_map.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace dismantle::cspace {
+namespace {
+
+struct CellGeometry {
+  std::array<std::array<double, 3>, GaussBuckets::kCells> centre;
+  std::array<double, GaussBuckets::kCells> radius;
+};
+
+void facePoint(int f, double u, double w, double* out) {
+  const int axis = f / 2;
+  const double sign = f % 2 ? -1.0 : 1.0;
+  out[axis] = sign;
+  out[(axis + 1) % 3] = u;
+  out[(axis + 2) % 3] = w;
+  const double len = std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]);
+  for (int c = 0; c < 3; ++c) out[c] /= len;
+}
+
+const CellGeometry& geometry() {
+  static const CellGeometry g = [] {
+    CellGeometry cg;
+    constexpr int G = GaussBuckets::kG;
+    for (int f = 0; f < 6; ++f)
+      for (int i = 0; i < G; ++i)
+        for (int j = 0; j < G; ++j) {
+          const int c = (f * G + i) * G + j;
+          const double u0 = -1 + 2.0 * i / G, u1 = -1 + 2.0 * (i + 1) / G;
+          const double w0 = -1 + 2.0 * j / G, w1 = -1 + 2.0 * (j + 1) / G;
+          facePoint(f, 0.5 * (u0 + u1), 0.5 * (w0 + w1), cg.centre[c].data());
+          double r = 0, corner[3];
+          // the farthest point of a cell from its centre direction is one of its corners
+          for (double u : {u0, u1})
+            for (double w : {w0, w1}) {
+              facePoint(f, u, w, corner);
+              r = std::max(r, angleBetween(cg.centre[c].data(), corner));
+            }
+          cg.radius[c] = r;
+        }
+    return cg;
+  }();
+  return g;
+}
+
+}  // namespace
+
+double angleBetween(const double* a, const double* b) {
+  const double d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  return std::acos(std::max(-1.0, std::min(1.0, d)));
+}
+
+int GaussBuckets::cellOf(const double* v) {
+  int axis = 0;
+  for (int c = 1; c < 3; ++c)
+    if (std::abs(v[c]) > std::abs(v[axis])) axis = c;
+  const double m = std::abs(v[axis]);
+  const int f = 2 * axis + (v[axis] < 0 ? 1 : 0);
+  auto index = [&](double x) { return std::clamp(static_cast<int>(std::floor((x / m + 1) * 0.5 * kG)), 0, kG - 1); };
+  const int i = index(v[(axis + 1) % 3]), j = index(v[(axis + 2) % 3]);
+  return (f * kG + i) * kG + j;
+}
+
+int GaussBuckets::antipode(int c) {
+  const int f = c / (kG * kG), i = (c / kG) % kG, j = c % kG;
+  return ((f ^ 1) * kG + (kG - 1 - i)) * kG + (kG - 1 - j);
+}
+
+void GaussBuckets::build(const std::vector<Cap>& caps, const std::vector<bool>& active) {
+  const CellGeometry& g = geometry();
+  const std::size_t n = caps.size();
+  std::vector<std::vector<std::uint32_t>> perCell(kCells);
+  cellStart_.assign(n + 1, 0);
+  cells_.clear();
+  always_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    cellStart_[i] = static_cast<std::uint32_t>(cells_.size());
+    if (!active[i]) continue;
+    if (caps[i].radius >= kWholeSphere) {
+      always_.push_back(static_cast<std::uint32_t>(i));
+      continue;
+    }
+    std::vector<bool> hit(kCells, false);
+    for (int c = 0; c < kCells; ++c)
+      if (angleBetween(caps[i].axis, g.centre[c].data()) <= caps[i].radius + g.radius[c] + kCapMargin) {
+        hit[c] = true;
+        if (caps[i].symmetric) hit[antipode(c)] = true;
+      }
+    for (int c = 0; c < kCells; ++c)
+      if (hit[c]) {
+        perCell[c].push_back(static_cast<std::uint32_t>(i));
+        cells_.push_back(static_cast<std::uint32_t>(c));
+      }
+  }
+  cellStart_[n] = static_cast<std::uint32_t>(cells_.size());
+  start_.assign(kCells + 1, 0);
+  items_.clear();
+  for (int c = 0; c < kCells; ++c) {
+    start_[c] = static_cast<std::uint32_t>(items_.size());
+    items_.insert(items_.end(), perCell[c].begin(), perCell[c].end());
+  }
+  start_[kCells] = static_cast<std::uint32_t>(items_.size());
+}
+
+}  // namespace dismantle::cspace

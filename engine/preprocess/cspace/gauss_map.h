@@ -1,0 +1,52 @@
+#pragma once
+// Gauss-map buckets that make Li & McMains culling output-sensitive (§4.1.5.1). A convex vertex
+// can only pass rule 1 against faces whose (negated) normal lies in its normal cone, and a convex
+// edge pair can only pass rule 2 if their normal arcs meet (Li & McMains derive the rules from the
+// Gauss map). Cones and arcs are enclosed in spherical caps, caps are bucketed on a cube map, and
+// only candidates whose caps can meet are handed to the exact rule. The buckets are a
+// conservative prefilter: every decision is still the exact rule, with margins on the caps.
+#include <cstdint>
+#include <vector>
+
+namespace dismantle::cspace {
+
+struct Cap {
+  double axis[3] = {0, 0, 1};
+  double radius = 0;  // radians; >= kWholeSphere means "anywhere"
+  // The set is the cap and its antipode. A flat edge or flat vertex (all its faces coplanar with
+  // normal n) passes its rule for c = ±n alike, because zeros satisfy both sign cases.
+  bool symmetric = false;
+};
+inline constexpr double kWholeSphere = 1.5;  // caps this wide are not bucketed (kept always)
+
+class GaussBuckets {
+ public:
+  static constexpr int kG = 8;
+  static constexpr int kCells = 6 * kG * kG;
+
+  // items[i] with caps[i]; items with active[i] == false are not added at all.
+  void build(const std::vector<Cap>& caps, const std::vector<bool>& active);
+
+  // Items whose cap overlaps cell c (each once).
+  const std::uint32_t* cellBegin(int c) const { return items_.data() + start_[c]; }
+  const std::uint32_t* cellEnd(int c) const { return items_.data() + start_[c + 1]; }
+  // Cells overlapped by item i's cap (empty for "always" items).
+  const std::uint32_t* cellsOfBegin(std::uint32_t i) const { return cells_.data() + cellStart_[i]; }
+  const std::uint32_t* cellsOfEnd(std::uint32_t i) const { return cells_.data() + cellStart_[i + 1]; }
+  // Active items too wide to bucket: candidates for every query.
+  const std::vector<std::uint32_t>& always() const { return always_; }
+
+  static int cellOf(const double* dir);  // dir need not be unit; must be non-zero
+  static int antipode(int cell);         // the point-reflected cell
+
+ private:
+  std::vector<std::uint32_t> start_, items_;
+  std::vector<std::uint32_t> cellStart_, cells_;
+  std::vector<std::uint32_t> always_;
+};
+
+// Angle between unit vectors (clamped acos).
+double angleBetween(const double* a, const double* b);
+inline constexpr double kCapMargin = 1e-7;  // radians: covers every rounding of caps and normals
+
+}  // namespace dismantle::cspace
