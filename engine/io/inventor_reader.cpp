@@ -206,3 +206,9 @@ std::vector<RawPart> readInventorParts(const std::string& path, const LoadOption
 }
 
 }  // namespace dismantle
+
+#if defined(__SANITIZE_ADDRESS__)
+// SoDB::init allocates global fields it never frees (SoSFTime "realTime"): not our leak, and it
+// would turn every sanitizer run that touches Coin into an exit code 23.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libCoin.so\n"; }
+#endif
