@@ -162,7 +162,7 @@ TEST_CASE("export refuses a stale file and finds a model moved along with it") {
   CHECK(lost.err.find("cannot find the model") != std::string::npos);
 }
 
-info accepts a static-information file, corrupt files are refused cleanly) {
+TEST_CASE("info accepts a static-information file, corrupt files are refused cleanly") {
   Fixture f;
   RunResult text = runDismantle("info " + quote(f.info));
   REQUIRE_MESSAGE(text.exitCode == 0, text.err);

@@ -36,7 +36,7 @@ TEST_CASE("cuda backend: device status is reported, and skipped device tests say
   }
 }
 
-cuda backend: registered, auto falls back to cpu with a note, cuda without a device is an error) {
+TEST_CASE("cuda backend: registered, auto falls back to cpu with a note, cuda without a device is an error") {
   gpu::registerCudaBackend();
   gpu::registerCudaBackend();  // idempotent
   const std::vector<std::string> names = registeredPreprocessBackends();

@@ -77,7 +77,7 @@ TEST_CASE("fused_pair (Fig. 3.5): B and C are stuck alone and free together") {
   CHECK(blockerOf(as, "C", -Z, {"A"}) == "");
 }
 
-separator_stacks (Fig. 3.7/3.15): each stack top down, the stacks never meet) {
+TEST_CASE("separator_stacks (Fig. 3.7/3.15): each stack top down, the stacks never meet") {
   const Assembly as = sample("separator_stacks");
   CHECK(as.parts[id(as, "separator")].separator);
   for (const std::string side : {"left_", "right_"}) {

@@ -29,7 +29,7 @@ TEST_CASE("winding numbers separate inside from outside") {
   CHECK(testing::windingNumber(c, Vec3(0, 0, 5)) == doctest::Approx(0.0).epsilon(1e-9));
 }
 
-solidsOverlap: touching is not overlap, crossing, nesting and thin overlaps are) {
+TEST_CASE("solidsOverlap: touching is not overlap, crossing, nesting and thin overlaps are") {
   const Mesh a = box(Vec3(0, 0, 0), Vec3(10, 10, 10));
   CHECK_FALSE(testing::solidsOverlap(a, box(Vec3(10, 0, 0), Vec3(20, 10, 10)), 1e-6));  // face contact
   CHECK_FALSE(testing::solidsOverlap(a, box(Vec3(10, 10, 10), Vec3(20, 20, 20)), 1e-6));  // corner contact

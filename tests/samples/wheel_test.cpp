@@ -10,7 +10,7 @@
 using namespace dismantle;
 using testing::blockerOf;
 
-wheel: 33 parts, 4 meshes in memory, 25 groups, 25 meshes once rotations are baked into the OBJ) {
+TEST_CASE("wheel: 33 parts, 4 meshes in memory, 25 groups, 25 meshes once rotations are baked into the OBJ") {
   const Assembly as = samples::buildSample(samples::sampleByName("wheel"));
   CHECK(as.parts.size() == 33);
   CHECK(as.meshes.size() == 4);

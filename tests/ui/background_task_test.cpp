@@ -49,7 +49,7 @@ TEST_CASE("a finished task delivers its outcome through the queue, not from the 
   CHECK(task.progress().stages()[0].fraction == doctest::Approx(1.0));
 }
 
-cancel makes a polling task end as Cancelled, failures carry their message) {
+TEST_CASE("cancel makes a polling task end as Cancelled, failures carry their message") {
   MainThreadQueue queue;
   bool done = false;
   BackgroundTask::Outcome outcome = BackgroundTask::Outcome::Done;

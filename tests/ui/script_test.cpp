@@ -7,7 +7,7 @@
 using namespace dismantle;
 using namespace dismantle::ui;
 
-scripts parse into commands, unknown commands and bad arity name the line) {
+TEST_CASE("scripts parse into commands, unknown commands and bad arity name the line") {
   const auto cmds = parseScriptText("# demo\n\nopen \"my model.obj\"\nrequire a b\r\nstyle transparent\n", "s.txt");
   REQUIRE(cmds.size() == 3);
   CHECK(cmds[0].name == "open");

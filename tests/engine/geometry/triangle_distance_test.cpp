@@ -90,7 +90,7 @@ TEST_CASE("triangle-triangle distance: disjoint pairs against sampling both tria
   CHECK(disjoint > 50);
 }
 
-triangles through a common point intersect, triangles split by a plane do not) {
+TEST_CASE("triangles through a common point intersect, triangles split by a plane do not") {
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> u(0, 1);
   for (int trial = 0; trial < 500; ++trial) {

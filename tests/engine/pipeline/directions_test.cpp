@@ -172,7 +172,7 @@ TEST_CASE("user directions are normalised, deduplicated and paired with every pe
   CHECK(a.dual[25].secondary == a.directions[6]);
 }
 
-fixed parts and separators get no actions, unknown names are a clear error) {
+TEST_CASE("fixed parts and separators get no actions, unknown names are a clear error") {
   Assembly as = assemblyOf({{"base", box({5, 5, 1}), Mat3::Identity(), Vec3::Zero()},
                             {"wall", box({1, 5, 5}), Mat3::Identity(), Vec3(6, 0, 0)},
                             {"lid", box({1, 1, 1}), Mat3::Identity(), Vec3(0, 0, 3)}});
@@ -197,7 +197,7 @@ fixed parts and separators get no actions, unknown names are a clear error) {
   CHECK_THROWS_WITH_AS(resolveFixedParts(as, params), doctest::Contains("--separator"), InputError);
 }
 
-members of one group share the direction set, different groups get their own) {
+TEST_CASE("members of one group share the direction set, different groups get their own") {
   const Mat3 R = rotation(0.7, {0, 1, 1});
   Assembly as = assemblyOf({{"a", box({1, 2, 3}), R, Vec3::Zero()},
                             {"b", box({1, 2, 3}), R, Vec3(10, 0, 0)},

@@ -64,7 +64,7 @@ TEST_CASE("a designated action through a fixed part is futile") {
   CHECK(find(r, 1, "stuck"));
 }
 
-designated actions that block each other are a circular dependency, erasing a relation breaks it) {
+TEST_CASE("designated actions that block each other are a circular dependency, erasing a relation breaks it") {
   Hand h(3);
   h.singular(0, Vec3::UnitZ(), {1});
   h.singular(0, Vec3::UnitX(), {});

@@ -88,7 +88,7 @@ bool randomEdit(Planner& p, std::mt19937& rng) {
 
 }  // namespace
 
-replanning after random edits equals planning from scratch, undo/redo restore states) {
+TEST_CASE("replanning after random edits equals planning from scratch, undo/redo restore states") {
   std::mt19937 rng(3);
   for (int run = 0; run < 12; ++run) {
     SyntheticScene s = randomSynthetic(10 + static_cast<int>(rng() % 30), rng, 2);

@@ -68,7 +68,7 @@ TEST_CASE("explosion: each partition moves along its path, clear of the growing 
   CHECK(laidOut > 5);
 }
 
-workspace: save and load restore the whole problem, bad files get clear errors) {
+TEST_CASE("workspace: save and load restore the whole problem, bad files get clear errors") {
   std::mt19937 rng(8);
   SyntheticScene s = randomSynthetic(12, rng, 1);
   s.info.unities.clear();

@@ -22,7 +22,7 @@ Actor actor(int id) {
 
 }  // namespace
 
-Alg. 4.4: indirect blockers are not dependencies, layers are as late as possible) {
+TEST_CASE("Alg. 4.4: indirect blockers are not dependencies, layers are as late as possible") {
   PartitionTree tree(6);  // leaves 1..6
   // Peeling: phase 0 {1, 2, 5}, phase 1 {3}, phase 2 {4, 6}.
   std::vector<PeelingPhase> peeling{{{actor(1), actor(2), actor(5)}}, {{actor(3)}}, {{actor(4), actor(6)}}};

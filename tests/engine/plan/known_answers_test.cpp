@@ -44,7 +44,7 @@ std::vector<PartSpec> crate() {
 
 }  // namespace
 
-crate: the lid comes off first, then the item, loose parts are pruned) {
+TEST_CASE("crate: the lid comes off first, then the item, loose parts are pruned") {
   Fixture f(crate());
   Planner p(f.as, f.info);
   p.setRequired(partitionOf(p, "item"), true);
@@ -210,7 +210,7 @@ TEST_CASE("mecanum-like wheel: 32 removals in 4 phases, similar parts adjacent")
   CHECK(replayCollision(p, r).empty());
 }
 
-extended motion: the bolt's polyline is swept exactly, straight up is futile) {
+TEST_CASE("extended motion: the bolt's polyline is swept exactly, straight up is futile") {
   std::vector<PartSpec> parts = {
       {"base",
        {B(0, 0, 0, 10, 4, 0.4), B(0, 0, 0.4, 10, 1, 1), B(0, 3, 0.4, 10, 4, 1), B(0, 1, 0.4, 1, 3, 1), B(9, 1, 0.4, 10, 3, 1),

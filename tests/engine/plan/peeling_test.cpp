@@ -163,7 +163,7 @@ TEST_CASE("singular is preferred over dual, then the action that leaves BB0 soon
   CHECK(r.sequence[0].action.dir.isApprox(-Vec3::UnitX()));
 }
 
-only siblings block a child, fixed parts block only children of P0) {
+TEST_CASE("only siblings block a child, fixed parts block only children of P0") {
   Hand h;
   h.info.fixed[2] = true;
   h.info.actions[2] = {};

@@ -132,7 +132,7 @@ TEST_CASE("exact touching: contact at the very end of a segment is a hit, a hair
   CHECK_FALSE(firstContact(a, b, Vec3(0.5, 0, 0), SweepExtent::Segment));
 }
 
-touching counts as a hit (closed sets), a hair of clearance is free) {
+TEST_CASE("touching counts as a hit (closed sets), a hair of clearance is free") {
   const SweepShape floor(boxMesh(Vec3(5, 5, 0.5)), Vec3(0, 0, -0.5));  // top face z = 0
   const SweepShape resting(boxMesh(Vec3(0.5, 0.5, 0.5)), Vec3(0, 0, 0.5));  // bottom face z = 0
   CHECK(sweepHits(resting, floor, Vec3(0, 0, 1), SweepExtent::Ray));
