@@ -19,11 +19,7 @@ nlohmann::json blockingJson(const StaticInfo& info, const std::string& file, int
   j["model_hash"] = info.modelHash;
   j["parts"] = nlohmann::json::array();
   for (std::size_t p = 0; p < info.partNames.size(); ++p)
-    j["parts"].push_back({{"index", p},
-                          {"name", info.partNames[p]},
-                          {"group", info.partGroups[p]},
-                          {"fixed", static_cast<bool>(info.fixed[p])},
-                          {"separator", static_cast<bool>(info.separator[p])}});
+    j["parts"].push_back(partJson(info, p));
   j["params"] = paramsJson(info);
   j["samples"] = {{"res", info.params.res}, {"fov_deg", info.params.fovDeg}};
   nlohmann::json singular = nlohmann::json::array(), dual = nlohmann::json::array();

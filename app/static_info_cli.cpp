@@ -26,6 +26,14 @@ std::string maskHex(SampleMask mask) {
   return buf;
 }
 
+nlohmann::json partJson(const StaticInfo& info, std::size_t p) {
+  return {{"index", p},
+          {"name", info.partNames[p]},
+          {"group", info.partGroups[p]},
+          {"fixed", static_cast<bool>(info.fixed[p])},
+          {"separator", static_cast<bool>(info.separator[p])}};
+}
+
 nlohmann::json paramsJson(const StaticInfo& info) {
   const PreprocessParams& p = info.params;
   nlohmann::json directions = nlohmann::json::array();
@@ -84,14 +92,11 @@ int runInfoOnStaticInfo(const std::string& file, bool json) {
     j["model_file"] = info.modelFile;
     j["model_hash"] = info.modelHash;
     j["parts"] = nlohmann::json::array();
-    for (std::size_t p = 0; p < info.partNames.size(); ++p)
-      j["parts"].push_back({{"index", p},
-                            {"name", info.partNames[p]},
-                            {"group", info.partGroups[p]},
-                            {"fixed", static_cast<bool>(info.fixed[p])},
-                            {"separator", static_cast<bool>(info.separator[p])},
-                            {"singular", info.actions[p].singular.size()},
-                            {"dual", info.actions[p].dual.size()}});
+    for (std::size_t p = 0; p < info.partNames.size(); ++p) {
+      nlohmann::json part = partJson(info, p);
+      part.update(nlohmann::json{{"singular", info.actions[p].singular.size()}, {"dual", info.actions[p].dual.size()}});
+      j["parts"].push_back(std::move(part));
+    }
     j["groups"] = info.shrunkShapes.size();
     j["contacts"] = info.contacts.size();
     j["unities"] = info.unities.size();

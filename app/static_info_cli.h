@@ -17,6 +17,8 @@ std::vector<std::string> expandShortOptions(const std::vector<std::string>& argv
 nlohmann::json vecJson(const Vec3& v);
 std::string maskHex(SampleMask mask);  // "0x1ffffff"
 nlohmann::json paramsJson(const StaticInfo& info);
+// {"index","name","group","fixed","separator"} of part p (SPEC §6 `blocking --json` parts entry).
+nlohmann::json partJson(const StaticInfo& info, std::size_t p);
 
 // The model file the info was computed from: explicit (--model) if given, else the recorded
 // path, else a file of the same name next to infoFile. InputError(infoFile, ...) when none exists.
