@@ -51,10 +51,28 @@ TEST_CASE("preprocess refuses an unusable model, unknown part names and a missin
   expectRefused("MODEL -o OUT --fixed base --fixed nosuch", "no part named 'nosuch' (given to --fixed)", 1);
   expectRefused("MODEL -o OUT --separator lidd", "no part named 'lidd' (given to --separator)", 1);
   expectRefused("MODEL -o DIR/no/such/dir/out.dsi", "does not exist", 1);
-#ifndef DISMANTLE_HAS_CUDA
+#ifndef DISMANTLE_EXE_HAS_CUDA
   expectRefused("MODEL -o OUT --backend cuda", "this build has no cuda backend", 1);
 #endif
 }
+
+#ifdef DISMANTLE_EXE_HAS_CUDA
+TEST_CASE("preprocess --backend cuda runs on a device or says why it cannot") {
+  // A CUDA build on a machine without a usable driver/device (CI) must refuse by name; with a
+  // device the same command succeeds.
+  ScratchDir dir;
+  writeFile(dir.file("boxes.obj"), threeBoxObj());
+  RunResult r = runDismantle("preprocess " + quote(dir.file("boxes.obj")) + " -o " + quote(dir.file("out.dsi")) + " --backend cuda");
+  INFO(r.err);
+  if (r.exitCode == 0) {
+    CHECK(fs::exists(dir.file("out.dsi")));
+  } else {
+    CHECK(r.exitCode == 1);
+    CHECK(r.err.find("--backend cuda is not usable") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir.file("out.dsi")));
+  }
+}
+#endif
 
 TEST_CASE("preprocess refuses an empty or malformed model file") {
   ScratchDir dir;
