@@ -14,6 +14,7 @@ for b in "$build/tests/test_gpu" "$build/tests/gpu_blocking_bench"; do
   [ -x "$b" ] && bins+=("$b")
 done
 cp "${bins[@]}" "$dest/bin/"
+strip "$dest"/bin/* 2>/dev/null || true  # debug info would break the carry size limit
 cp gpu/device_run.sh "$dest/"
 # Every resolved library except the C runtime and the CUDA driver (the device has its own).
 for b in "${bins[@]}"; do ldd "$b"; done | awk '/=> \//{print $3}' | sort -u | while read -r lib; do
