@@ -11,6 +11,7 @@ else()
 endif()
 option(DISMANTLE_WITH_CUDA "Build the CUDA preprocessing backend (gpu/)" ${_cuda_default})
 option(DISMANTLE_BUILD_TESTS "Build the doctest suites under tests/" ON)
+option(DISMANTLE_BENCHMARKS "Build the benchmark programs under tests/bench/" ON)
 option(DISMANTLE_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 
 set(CMAKE_CXX_STANDARD 20)

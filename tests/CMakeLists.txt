@@ -55,7 +55,11 @@ foreach(n cli ui gpu samples)
 endforeach()
 
 # Benchmarks print tables (tests/bench/RESULTS.md); they are built, never run as timed tests.
+# DISMANTLE_BENCHMARKS=OFF (the sanitizer pass of .ci/run) skips building them.
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)
+if(NOT DISMANTLE_BENCHMARKS)
+  set(bench_srcs "")
+endif()
 foreach(src ${bench_srcs})
   get_filename_component(n ${src} NAME_WE)
   if(n MATCHES "^gpu_" AND NOT TARGET dismantle_gpu)
