@@ -31,6 +31,9 @@ endif()
 if(DISMANTLE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12 reports false -Wrestrict/-Wstringop-overflow in libstdc++'s std::string under ASan at
+  # -O2 (GCC bug 105329 and relatives); they stay warnings there, never errors.
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wno-error=restrict> $<$<COMPILE_LANGUAGE:CXX>:-Wno-error=stringop-overflow>)
 endif()
 
 # Warnings are errors for our own targets only (third-party headers are SYSTEM includes).

@@ -102,7 +102,7 @@ TEST_CASE("random scenes: hashed grouping equals the brute-force oracle") {
     const int n = 2 + int(rng() % 12);
     for (int i = 0; i < n; ++i) {
       RawPart p;
-      p.name = "p";
+      p.name.assign(1, 'p');  // (not = "p": GCC 12 + ASan warns falsely, bug 105329)
       Mesh m = bases[rng() % bases.size()];
       const double diag = m.bbox().diagonal();
       // Noise far below or far above the 1e-6 tolerance, so the expected partition is unambiguous.
