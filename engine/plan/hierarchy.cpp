@@ -15,8 +15,14 @@ void buildHierarchy(const HierarchyInput& in, PlanResult& out) {
   std::unordered_map<int, std::pair<int, const Actor*>> removedAt;  // partition -> (peeling phase, actor)
   for (std::size_t t = 0; t < in.peeling->size(); ++t)
     for (const Actor& a : (*in.peeling)[t].actors) removedAt[a.partition] = {static_cast<int>(t), &a};
+  std::unordered_map<int, std::vector<int>> computed;
   auto blockersOf = [&](int x) -> const std::vector<int>& {
     static const std::vector<int> none;
+    if (in.blockersOf) {
+      auto it = computed.find(x);
+      if (it == computed.end()) it = computed.emplace(x, in.blockersOf(x)).first;
+      return it->second;
+    }
     auto it = in.blockers->find(x);
     return it == in.blockers->end() ? none : it->second;
   };

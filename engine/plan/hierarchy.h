@@ -5,6 +5,7 @@
 // need first); every other partition sits one layer above its latest-removed dependent, i.e. it is
 // removed as late as possible. Animation phases are the layers in removal order, with similar
 // partitions (same part groups and same action) next to each other (§3.4.4.2).
+#include <functional>
 #include <map>
 #include <vector>
 
@@ -18,6 +19,9 @@ struct HierarchyInput {
   std::vector<int> required;                                  // required partitions that were removed
   const PartitionTree* tree = nullptr;
   const std::vector<int>* groupOfPart = nullptr;
+  // Instead of `blockers`: computes an actor's direct blockers on demand (only the partitions
+  // reachable from the required ones are asked, once each).
+  std::function<std::vector<int>(int)> blockersOf;
 };
 
 // Fills out.layers, out.phases and out.sequence.

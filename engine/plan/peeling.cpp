@@ -1,6 +1,7 @@
 #include "engine/plan/peeling.h"
 
 #include <algorithm>
+#include <iterator>
 #include <limits>
 
 namespace dismantle {
@@ -97,6 +98,10 @@ PeelingRun::PeelingRun(const BlockingIndex& index, const ProblemState& state) : 
   observedNode_.assign(nodes, 0);
   dirty_.assign(nodes, 0);
   observedOf_.assign(n, -1);
+  observedAt_.assign(nodes, -1);
+  outOfSync_.assign(nodes, 0);
+  actionCache_.resize(nodes);
+  boxCache_.resize(nodes);
 }
 
 Aabb PeelingRun::partitionBox(int x) const {
@@ -105,30 +110,43 @@ Aabb PeelingRun::partitionBox(int x) const {
   return b;
 }
 
+const Aabb& PeelingRun::partitionBoxCached(int x) const {
+  if (!boxCache_[x]) boxCache_[x] = partitionBox(x);
+  return *boxCache_[x];
+}
+
 std::vector<ActionKey> PeelingRun::actionKeys(int x) const {
   std::vector<ActionKey> keys;
-  for (const PartitionAction& a : actionsOf(x)) keys.push_back(a.key);
+  for (const PartitionAction& a : actionsOf(x).actions) keys.push_back(a.key());
   return keys;
 }
 
-bool PeelingRun::hasAnyAction(int x) const { return tree().node(x).extendedLegs || !actionsOf(x).empty(); }
+bool PeelingRun::hasAnyAction(int x) const { return tree().node(x).extendedLegs || !actionsOf(x).actions.empty(); }
 
-std::vector<PeelingRun::PartitionAction> PeelingRun::actionsOf(int x) const {
-  std::vector<PartitionAction> out;
+const PeelingRun::NodeActions& PeelingRun::actionsOf(int x) const {
+  if (actionCache_[x]) return *actionCache_[x];
+  NodeActions& out = actionCache_[x].emplace();
   if (fixedNode_[x]) return out;  // fixed parts have no actions (§3.3.1), nor anything containing one
   const auto& parts = tree().node(x).parts;
   if (parts.empty()) return out;
   for (const PartActionRef& r : index_->actionsOf(parts[0])) {
-    PartitionAction a{r.key, {{parts[0], r.index}}};
+    const int begin = static_cast<int>(out.more.size());
     bool all = true;
     for (std::size_t k = 1; k < parts.size() && all; ++k) {
       auto idx = index_->find(parts[k], r.key);
-      if (idx) a.members.push_back({parts[k], *idx});
+      if (idx) out.more.push_back({parts[k], *idx});
       else all = false;
     }
-    if (all) out.push_back(std::move(a));
+    if (all) out.actions.push_back({&r, begin, static_cast<int>(out.more.size())});
+    else out.more.resize(begin);
   }
   return out;
+}
+
+template <class F>
+void PeelingRun::forMembers(int x, const NodeActions& na, const PartitionAction& a, F&& f) const {
+  f(Member{tree().node(x).parts[0], a.ref->index});
+  for (int k = a.moreBegin; k < a.moreEnd; ++k) f(na.more[k]);
 }
 
 bool PeelingRun::isActive(int q, int x) const {
@@ -144,15 +162,24 @@ bool PeelingRun::erasedRel(int part, const ActionKey& key, int blocker) const {
   return std::binary_search(state_->erased.begin(), state_->erased.end(), ErasedRelation{part, key, blocker});
 }
 
-bool PeelingRun::singularFree(int x, const PartitionAction& a, const Designation* des, ChosenAction& chosen) const {
+bool PeelingRun::singularFree(int x, const NodeActions& na, const PartitionAction& a, const Designation* des,
+                              ChosenAction& chosen) const {
   const SampleMask full = fullMask(index_->res());
+  const StaticInfo& info = index_->info();
   SampleMask blocked = 0;
-  for (const Member& m : a.members)
-    for (const SingularBlocker& b : index_->info().actions[m.part].singular[m.index].blockers) {
-      if (!isActive(b.part, x) || erasedRel(m.part, a.key, b.part)) continue;
+  bool all = false;
+  forMembers(x, na, a, [&](const Member& m) {
+    if (all) return;
+    for (const SingularBlocker& b : info.actions[m.part].singular[m.index].blockers) {
+      if (!isActive(b.part, x) || erasedRel(m.part, a.key(), b.part)) continue;
       blocked |= b.mask;
-      if ((blocked & full) == full) return false;
+      if ((blocked & full) == full) {
+        all = true;
+        return;
+      }
     }
+  });
+  if (all) return false;
   int sample;
   if (des && des->sample) {
     sample = *des->sample;
@@ -160,39 +187,42 @@ bool PeelingRun::singularFree(int x, const PartitionAction& a, const Designation
   } else {
     sample = chooseSample(blocked, index_->res());
   }
-  const SingularAction& sa = index_->info().actions[a.members[0].part].singular[a.members[0].index];
+  const SingularAction& sa = info.actions[tree().node(x).parts[0]].singular[a.ref->index];
   chosen = ChosenAction{};
   chosen.type = ActionType::Singular;
-  chosen.key = a.key;
+  chosen.key = a.key();
   chosen.dir = sa.dir;
   chosen.sample = sample;
   chosen.sampleDir = index_->sampleDir(sa.dir, sample);
-  chosen.exitDistance = exitDistance(partitionBox(x), index_->assembly().bbox, chosen.sampleDir);
+  chosen.exitDistance = exitDistance(partitionBoxCached(x), index_->assembly().bbox, chosen.sampleDir);
   return true;
 }
 
-bool PeelingRun::dualFree(int x, const PartitionAction& a, const Designation* des, ChosenAction& chosen) const {
+bool PeelingRun::dualFree(int x, const NodeActions& na, const PartitionAction& a, const Designation* des,
+                          ChosenAction& chosen) const {
   const StaticInfo& info = index_->info();
   int limit = index_->stops();  // min over active primary blockers of the first blocked stop
-  for (const Member& m : a.members)
+  forMembers(x, na, a, [&](const Member& m) {
     for (const PrimaryBlocker& b : info.actions[m.part].dual[m.index].primaryBlockers)
-      if (b.firstBlockedStop < limit && isActive(b.part, x) && !erasedRel(m.part, a.key, b.part))
+      if (b.firstBlockedStop < limit && isActive(b.part, x) && !erasedRel(m.part, a.key(), b.part))
         limit = b.firstBlockedStop;
+  });
   if (limit <= 0) return false;
-  std::vector<std::uint64_t> covered((limit + 63) / 64, 0);
-  for (const Member& m : a.members) {
+  std::vector<std::uint64_t>& covered = covered_;
+  covered.assign((limit + 63) / 64, 0);
+  forMembers(x, na, a, [&](const Member& m) {
     const DualAction& da = info.actions[m.part].dual[m.index];
     const auto& order = index_->secondaryOrder(m.part, m.index);
     const auto& first = index_->secondaryFirstStop(m.part, m.index);
     for (std::size_t k = 0; k < order.size() && first[k] < limit; ++k) {
       const SecondaryBlocker& sb = da.secondaryBlockers[order[k]];
-      if (!isActive(sb.part, x) || erasedRel(m.part, a.key, sb.part)) continue;
+      if (!isActive(sb.part, x) || erasedRel(m.part, a.key(), sb.part)) continue;
       for (const StopRange& r : sb.stops) {
         if (r.first >= limit) break;
         setRange(covered, std::max(0, r.first), std::min(r.last, limit - 1));
       }
     }
-  }
+  });
   int stop;
   if (des && des->stop) {
     stop = *des->stop;
@@ -201,16 +231,16 @@ bool PeelingRun::dualFree(int x, const PartitionAction& a, const Designation* de
     stop = firstClear(covered, limit);
     if (stop < 0) return false;
   }
-  const DualAction& da = info.actions[a.members[0].part].dual[a.members[0].index];
+  const DualAction& da = info.actions[tree().node(x).parts[0]].dual[a.ref->index];
   chosen = ChosenAction{};
   chosen.type = ActionType::Dual;
-  chosen.key = a.key;
+  chosen.key = a.key();
   chosen.primary = da.primary;
   chosen.secondary = da.secondary;
   chosen.stop = stop;
   const Vec3 shift = da.primary * (stop * index_->delta());
   chosen.exitDistance = stop * index_->delta() +
-                        exitDistance(partitionBox(x).translated(shift), index_->assembly().bbox, da.secondary);
+                        exitDistance(partitionBoxCached(x).translated(shift), index_->assembly().bbox, da.secondary);
   return true;
 }
 
@@ -227,7 +257,7 @@ bool PeelingRun::extendedFree(int x, ChosenAction& chosen) const {
   chosen.type = ActionType::Extended;
   chosen.key = key;
   chosen.legs = *nd.extendedLegs;
-  Aabb box = partitionBox(x);
+  Aabb box = partitionBoxCached(x);
   double travelled = 0;
   for (std::size_t k = 0; k + 1 < chosen.legs.size(); ++k) {
     box = box.translated(chosen.legs[k]);
@@ -244,25 +274,26 @@ std::optional<ChosenAction> PeelingRun::evaluate(int x) const {
     if (nd.extendedLegs->empty() || fixedNode_[x]) return std::nullopt;
     return extendedFree(x, c) ? std::optional<ChosenAction>(c) : std::nullopt;
   }
-  const auto actions = actionsOf(x);
+  const NodeActions& na = actionsOf(x);
   if (nd.designated) {
-    for (const PartitionAction& a : actions)
-      if (a.key == nd.designated->key) {
-        const bool ok = a.key.type == ActionType::Singular ? singularFree(x, a, &*nd.designated, c)
-                                                           : dualFree(x, a, &*nd.designated, c);
+    for (const PartitionAction& a : na.actions)
+      if (a.key() == nd.designated->key) {
+        const bool ok = a.key().type == ActionType::Singular ? singularFree(x, na, a, &*nd.designated, c)
+                                                             : dualFree(x, na, a, &*nd.designated, c);
         return ok ? std::optional<ChosenAction>(c) : std::nullopt;
       }
     return std::nullopt;
   }
   // Alg. 4.3: the free singular action with the best score (shortest way out of BB0), else the best
-  // free dual one. Strict comparison keeps the first of equals (static-information order).
+  // free dual one (dual chains are only scanned when no singular action is free). Strict comparison
+  // keeps the first of equals (static-information order).
   // Typo fixed: the printed dual loop (line 22) stores best_action ← S, the last singular motion;
   // it must be D, the dual motion just scored, which is what `best = c` does below.
   std::optional<ChosenAction> best;
   for (ActionType type : {ActionType::Singular, ActionType::Dual}) {
-    for (const PartitionAction& a : actions) {
-      if (a.key.type != type) continue;
-      const bool ok = type == ActionType::Singular ? singularFree(x, a, nullptr, c) : dualFree(x, a, nullptr, c);
+    for (const PartitionAction& a : na.actions) {
+      if (a.key().type != type) continue;
+      const bool ok = type == ActionType::Singular ? singularFree(x, na, a, nullptr, c) : dualFree(x, na, a, nullptr, c);
       if (ok && (!best || c.exitDistance < best->exitDistance)) best = c;
     }
     if (best) return best;
@@ -270,32 +301,81 @@ std::optional<ChosenAction> PeelingRun::evaluate(int x) const {
   return std::nullopt;
 }
 
-void PeelingRun::observe(int x) {
+void PeelingRun::observe(int x, int phase, const PeelReuse* reuse) {
   observedNode_[x] = 1;
+  observedAt_[x] = phase;
   observedList_.push_back(x);
-  if (!dirty_[x]) dirty_[x] = 1;
   for (int q : tree().node(x).parts) observedOf_[q] = x;
   if (tree().node(x).extendedLegs) extendedObserved_.push_back(x);
+  // Out of sync: changed inputs, observed in another phase than before, or extended (its blockers
+  // are not in the watcher index, so their events are not tracked).
+  if (reuse) {
+    const auto& before = reuse->record->observedAt;
+    const bool samePhase = x < static_cast<int>(before.size()) && before[x] == phase;
+    if (!samePhase || (*reuse->changed)[x] || tree().node(x).extendedLegs) outOfSync_[x] = 1;
+  }
 }
 
-std::vector<PeelingPhase> PeelingRun::peel() {
+void PeelingRun::markDirty(int y, std::vector<int>& dirtyList) {
+  if (!dirty_[y]) {
+    dirty_[y] = 1;
+    dirtyList.push_back(y);
+  }
+}
+
+std::vector<PeelingPhase> PeelingRun::peel(const PeelReuse* reuse, PeelRecord* record) {
   std::vector<PeelingPhase> phases;
-  for (int c : tree().node(PartitionTree::kRoot).children) observe(c);
-  std::vector<int> dirtyList = observedList_;
-  while (requiredLeft_ > 0) {
+  evaluations_ = 0;
+  std::vector<int> dirtyList;
+  for (int c : tree().node(PartitionTree::kRoot).children) {
+    observe(c, 0, reuse);
+    markDirty(c, dirtyList);
+  }
+  const std::vector<PeelingPhase>* before = reuse ? reuse->phases : nullptr;
+  const PeelRecord* beforeRec = reuse ? reuse->record : nullptr;
+  const int beforeCount = before ? static_cast<int>(before->size()) : 0;
+  // Phase t of the earlier run is known if it ran, or if that run got stuck earlier (then it is empty).
+  auto known = [&](int t) { return before && (t < beforeCount || beforeRec->stuck); };
+  std::vector<int> eventCtx;  // per part: context of the earlier run's event in this phase, or −1
+  if (before) eventCtx.assign(index_->partCount(), -1);
+  constexpr int kMatched = -2;
+  if (record) {
+    record->eventStart.assign(1, 0);
+    record->events.clear();
+    record->stuck = false;
+  }
+  int t = 0;
+  for (; requiredLeft_ > 0; ++t) {
     // Alg. 4.2, first stage: every observed partition that may have changed since it was last
     // found blocked (extended ones each phase: their blockers are not in the watcher index).
-    dirtyList.insert(dirtyList.end(), extendedObserved_.begin(), extendedObserved_.end());
+    // In sync partitions take their outcome from the earlier run instead.
+    for (int x : extendedObserved_)
+      if (!removedNode_[x]) markDirty(x, dirtyList);
     std::sort(dirtyList.begin(), dirtyList.end());
-    dirtyList.erase(std::unique(dirtyList.begin(), dirtyList.end()), dirtyList.end());
     PeelingPhase phase;
+    const bool replay = known(t);
     for (int x : dirtyList) {
       dirty_[x] = 0;
       if (removedNode_[x] || !observedNode_[x]) continue;
+      if (replay && !outOfSync_[x]) continue;
+      ++evaluations_;
       if (auto c = evaluate(x)) phase.actors.push_back({x, std::move(*c)});
     }
     dirtyList.clear();
-    if (phase.actors.empty()) break;
+    if (replay && t < beforeCount) {
+      const std::size_t evaluated = phase.actors.size();
+      const int nodes = static_cast<int>(observedNode_.size());
+      for (const Actor& a : (*before)[t].actors)
+        if (a.partition < nodes && !outOfSync_[a.partition] && observedNode_[a.partition] && !removedNode_[a.partition])
+          phase.actors.push_back(a);
+      if (evaluated && evaluated < phase.actors.size())
+        std::inplace_merge(phase.actors.begin(), phase.actors.begin() + evaluated, phase.actors.end(),
+                           [](const Actor& l, const Actor& r) { return l.partition < r.partition; });
+    }
+    if (phase.actors.empty()) {
+      if (record) record->stuck = true;
+      break;
+    }
     // Second stage: remove the actors, observe their children that contain required partitions,
     // and wake the partitions that had a part of an actor among their blockers.
     for (const Actor& a : phase.actors) {
@@ -303,22 +383,58 @@ std::vector<PeelingPhase> PeelingRun::peel() {
       removedNode_[a.partition] = 1;
       if (nd.required) --requiredLeft_;
       for (int q : nd.parts) removedDepth_[q] = depth_[a.partition];
+      if (record)
+        for (int q : nd.parts) record->events.push_back({q, nd.parent});
+    }
+    if (record) record->eventStart.push_back(static_cast<int>(record->events.size()));
+    // Replay: a part whose removal event (part, context) differs from the earlier run's in this
+    // phase may be present for one run and not the other; every partition watching it goes out of
+    // sync (and is evaluated from the next phase on).
+    const bool replayNext = known(t + 1);
+    if (replayNext) {
+      auto diverge = [&](int q) {
+        auto [w0, w1] = index_->watchers(q);
+        for (const int* w = w0; w != w1; ++w) {
+          const int y = observedOf_[*w];
+          if (y >= 0 && !removedNode_[y] && !outOfSync_[y]) {
+            outOfSync_[y] = 1;
+            markDirty(y, dirtyList);
+          }
+        }
+      };
+      const bool hasBefore = t < beforeCount;
+      if (hasBefore)
+        for (int e = beforeRec->eventStart[t]; e < beforeRec->eventStart[t + 1]; ++e)
+          eventCtx[beforeRec->events[e].first] = beforeRec->events[e].second;
+      for (const Actor& a : phase.actors) {
+        const PartitionNode& nd = tree().node(a.partition);
+        for (int q : nd.parts) {
+          if (eventCtx[q] == nd.parent) eventCtx[q] = kMatched;
+          else diverge(q);
+        }
+      }
+      if (hasBefore)
+        for (int e = beforeRec->eventStart[t]; e < beforeRec->eventStart[t + 1]; ++e) {
+          const int q = beforeRec->events[e].first;
+          if (eventCtx[q] != kMatched) diverge(q);
+          eventCtx[q] = -1;
+        }
+      for (const Actor& a : phase.actors)
+        for (int q : tree().node(a.partition).parts) eventCtx[q] = -1;
     }
     for (const Actor& a : phase.actors) {
       const PartitionNode& nd = tree().node(a.partition);
       for (int c : nd.children)
         if (containsRequired_[c]) {
-          observe(c);
-          dirtyList.push_back(c);
+          observe(c, t + 1, reuse);
+          markDirty(c, dirtyList);
         }
       for (int q : nd.parts) {
         auto [w0, w1] = index_->watchers(q);
         for (const int* w = w0; w != w1; ++w) {
           const int y = observedOf_[*w];
-          if (y >= 0 && !removedNode_[y] && !dirty_[y]) {
-            dirty_[y] = 1;
-            dirtyList.push_back(y);
-          }
+          // In sync partitions need no wake while the earlier run knows their outcome.
+          if (y >= 0 && !removedNode_[y] && (!replayNext || outOfSync_[y])) markDirty(y, dirtyList);
         }
       }
     }
@@ -329,114 +445,49 @@ std::vector<PeelingPhase> PeelingRun::peel() {
   extendedObserved_.erase(std::remove_if(extendedObserved_.begin(), extendedObserved_.end(),
                                          [&](int x) { return removedNode_[x] != 0; }),
                           extendedObserved_.end());
+  for (int x : dirtyList) dirty_[x] = 0;
+  if (record) record->observedAt = observedAt_;
   return phases;
 }
 
-std::vector<int> PeelingRun::partsToPartitions(int x, const std::vector<int>& parts) const {
-  const int parent = tree().node(x).parent;
-  std::vector<int> out;
-  for (int q : parts) out.push_back(tree().childOfAncestorContaining(parent, tree().leafOf(q)));
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
-}
-
-std::vector<int> PeelingRun::instanceBlockers(int x, const ChosenAction& a) const {
-  const StaticInfo& info = index_->info();
-  const PartitionNode& nd = tree().node(x);
-  const int parent = nd.parent;
-  auto inContext = [&](int q) {
-    const int p = pos_[q];
-    if (p >= lo_[x] && p <= hi_[x]) return false;
-    return parent == PartitionTree::kRoot || (p >= lo_[parent] && p <= hi_[parent]);
+std::vector<char> changedPartitions(const ProblemState& before, const ProblemState& now) {
+  const auto& a = before.tree.nodes();
+  const auto& b = now.tree.nodes();
+  std::vector<char> changed(b.size(), 0);
+  // A node's own inputs: parts, parent, designation, extended motion (not `required` nor
+  // `children`: those change only what is observed, which replay compares by phase).
+  std::vector<char> partsChanged(b.size(), 0);
+  for (std::size_t id = 0; id < b.size(); ++id) {
+    const PartitionNode& n = b[id];
+    if (!n.alive) continue;
+    if (id >= a.size() || !a[id].alive) {
+      changed[id] = partsChanged[id] = 1;
+      continue;
+    }
+    const PartitionNode& o = a[id];
+    partsChanged[id] = o.parts != n.parts;
+    changed[id] = partsChanged[id] || o.parent != n.parent || o.designated != n.designated ||
+                  o.extendedLegs != n.extendedLegs || o.extendedBlockers != n.extendedBlockers;
+  }
+  // The context of a partition is its parent's parts.
+  for (std::size_t id = 0; id < b.size(); ++id)
+    if (b[id].alive && b[id].parent >= 0 && partsChanged[b[id].parent]) changed[id] = 1;
+  // Fixed flags and erased relations of a part change every partition containing it.
+  auto touchPart = [&](int q) {
+    if (q < 0 || q >= now.tree.partCount()) return;
+    for (int id = now.tree.leafOf(q); id >= 0; id = b[id].parent) changed[id] = 1;
   };
-  std::vector<int> parts;
-  if (a.type == ActionType::Extended) {
-    for (int q : nd.extendedBlockers) {
-      bool erased = true;
-      for (int p : nd.parts) erased = erased && erasedRel(p, a.key, q);
-      if (inContext(q) && !erased) parts.push_back(q);
-    }
-  } else {
-    for (int p : nd.parts) {
-      const auto idx = index_->find(p, a.key);
-      if (!idx) continue;
-      if (a.type == ActionType::Singular) {
-        for (const auto& b : info.actions[p].singular[*idx].blockers)
-          if (((b.mask >> a.sample) & 1) && inContext(b.part) && !erasedRel(p, a.key, b.part)) parts.push_back(b.part);
-      } else {
-        const DualAction& da = info.actions[p].dual[*idx];
-        for (const auto& b : da.primaryBlockers)
-          if (b.firstBlockedStop <= a.stop && inContext(b.part) && !erasedRel(p, a.key, b.part)) parts.push_back(b.part);
-        for (const auto& b : da.secondaryBlockers) {
-          bool hits = false;
-          for (const StopRange& r : b.stops) hits = hits || (r.first <= a.stop && a.stop <= r.last);
-          if (hits && inContext(b.part) && !erasedRel(p, a.key, b.part)) parts.push_back(b.part);
-        }
-      }
-    }
+  const std::size_t parts = std::max(before.plannerFixed.size(), now.plannerFixed.size());
+  for (std::size_t q = 0; q < parts; ++q) {
+    const bool f0 = q < before.plannerFixed.size() && before.plannerFixed[q];
+    const bool f1 = q < now.plannerFixed.size() && now.plannerFixed[q];
+    if (f0 != f1) touchPart(static_cast<int>(q));
   }
-  std::vector<int> out = partsToPartitions(x, parts);
-  if (parent != PartitionTree::kRoot) out.insert(std::lower_bound(out.begin(), out.end(), parent), parent);
-  return out;
-}
-
-std::vector<int> PeelingRun::blockingParts(int x, const PartitionAction& a, bool onlyFixed) const {
-  const StaticInfo& info = index_->info();
-  std::vector<int> parts;
-  auto take = [&](int m, int q) {
-    if (isActive(q, x) && !erasedRel(m, a.key, q) && (!onlyFixed || fixed_[q])) parts.push_back(q);
-  };
-  for (const Member& m : a.members) {
-    if (a.key.type == ActionType::Singular) {
-      for (const auto& b : info.actions[m.part].singular[m.index].blockers) take(m.part, b.part);
-    } else {
-      const DualAction& da = info.actions[m.part].dual[m.index];
-      for (const auto& b : da.primaryBlockers) take(m.part, b.part);
-      for (const auto& b : da.secondaryBlockers) take(m.part, b.part);
-    }
-  }
-  return parts;
-}
-
-std::vector<Problem::ActionBlockers> PeelingRun::activeBlockers(int x) const {
-  std::vector<Problem::ActionBlockers> out;
-  const PartitionNode& nd = tree().node(x);
-  if (nd.extendedLegs) {
-    std::vector<int> parts;
-    for (int q : nd.extendedBlockers)
-      if (isActive(q, x)) parts.push_back(q);
-    out.push_back({extendedKey(), partsToPartitions(x, parts)});
-    return out;
-  }
-  for (const PartitionAction& a : actionsOf(x)) {
-    if (nd.designated && !(nd.designated->key == a.key)) continue;
-    out.push_back({a.key, partsToPartitions(x, blockingParts(x, a, false))});
-  }
-  return out;
-}
-
-bool PeelingRun::blockedByFixedAlone(int x) const {
-  // Re-evaluate the designated (or extended) action as if only fixed parts were present.
-  const PartitionNode& nd = tree().node(x);
-  const ActionKey key = nd.extendedLegs ? extendedKey() : (nd.designated ? nd.designated->key : ActionKey{});
-  if (nd.extendedLegs) {
-    for (int q : nd.extendedBlockers)
-      if (fixed_[q] && isActive(q, x)) return true;
-    return false;
-  }
-  if (!nd.designated) return false;
-  for (const PartitionAction& a : actionsOf(x)) {
-    if (!(a.key == key)) continue;
-    PeelingRun onlyFixed = *this;
-    for (int q = 0; q < index_->partCount(); ++q)
-      if (!fixed_[q]) onlyFixed.removedDepth_[q] = std::numeric_limits<int>::max() / 2;
-    ChosenAction c;
-    const bool ok = a.key.type == ActionType::Singular ? onlyFixed.singularFree(x, a, &*nd.designated, c)
-                                                       : onlyFixed.dualFree(x, a, &*nd.designated, c);
-    return !ok;
-  }
-  return false;
+  std::vector<ErasedRelation> diff;
+  std::set_symmetric_difference(before.erased.begin(), before.erased.end(), now.erased.begin(), now.erased.end(),
+                                std::back_inserter(diff));
+  for (const ErasedRelation& e : diff) touchPart(e.part);
+  return changed;
 }
 
 }  // namespace dismantle

@@ -8,7 +8,17 @@
 // ancestor chain; removedDepth[q] (depth of the deepest removed one) answers "present for P" as
 // removedDepth[q] ≤ depth(P). Membership in P and X is an interval test on a DFS numbering of the
 // leaves. Only partitions that lost a blocker in the last phase are re-evaluated.
+//
+// Replay (incremental peeling): a run may reuse an earlier run of another state. A partition's
+// outcome in a phase (free, and with which action) is a function of its own evaluation inputs
+// (parts, parent's parts, designation, extended motion, fixed flags and erased relations of its
+// parts) and of which of its blocker parts are still present in its context. A partition is "in
+// sync" while its inputs are unchanged, it was observed in the same phase in both runs, and every
+// removal event (part, context, phase) it could see happened identically in both; its outcome is
+// then the earlier run's, and only the partitions out of sync are evaluated. The result equals a
+// fresh run exactly (the edits tests compare the two after every edit).
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "engine/plan/blocking_index.h"
@@ -16,13 +26,34 @@
 
 namespace dismantle {
 
+// What a run did beyond its phases, so that a later run can replay it.
+struct PeelRecord {
+  std::vector<int> observedAt;               // per node id: phase it was observed in, −1 never
+  std::vector<int> eventStart;               // per phase: first event (one more entry at the end)
+  std::vector<std::pair<int, int>> events;   // (part, context partition) removed in that phase
+  bool stuck = false;                        // ended on an empty phase: later phases stay empty
+};
+
+// An earlier run to reuse: its phases and record, and per node id of the new tree whether the
+// node's evaluation inputs changed (see changedPartitions).
+struct PeelReuse {
+  const std::vector<PeelingPhase>* phases = nullptr;
+  const PeelRecord* record = nullptr;
+  const std::vector<char>* changed = nullptr;
+};
+
+// Per node id of `now`: 1 where a partition's evaluation inputs differ from `before` (see above).
+std::vector<char> changedPartitions(const ProblemState& before, const ProblemState& now);
+
 class PeelingRun {
  public:
   PeelingRun(const BlockingIndex& index, const ProblemState& state);
 
   // Runs Alg. 4.1 to the end; returns the phases (the last phase removed the last required one, or
-  // peeling got stuck).
-  std::vector<PeelingPhase> peel();
+  // peeling got stuck). With `reuse`, replays that run where it is in sync; with `record`, fills it.
+  std::vector<PeelingPhase> peel(const PeelReuse* reuse = nullptr, PeelRecord* record = nullptr);
+  // Partitions evaluated in the last peel (a measure of the work done).
+  std::size_t evaluations() const { return evaluations_; }
   bool solved() const { return requiredLeft_ == 0; }
 
   // The free action X would be removed with right now (designated one only, if set), chosen by
@@ -53,21 +84,34 @@ class PeelingRun {
     int part;
     int index;  // into the part's singular or dual list
   };
+  // An action all parts of X have: the first part's entry, and the other parts' members in
+  // NodeActions::more[moreBegin, moreEnd).
   struct PartitionAction {
-    ActionKey key;
-    std::vector<Member> members;
+    const PartActionRef* ref;
+    int moreBegin, moreEnd;
+    const ActionKey& key() const { return ref->key; }
   };
-  std::vector<PartitionAction> actionsOf(int x) const;
+  struct NodeActions {
+    std::vector<PartitionAction> actions;
+    std::vector<Member> more;
+  };
+  // Built once per run and partition, on first use.
+  const NodeActions& actionsOf(int x) const;
+  template <class F>
+  void forMembers(int x, const NodeActions& na, const PartitionAction& a, F&& f) const;
   bool isActive(int q, int x) const;
   bool erasedRel(int part, const ActionKey& key, int blocker) const;
   // Evaluations of one action at the current state; fill `chosen` when free.
-  bool singularFree(int x, const PartitionAction& a, const Designation* des, ChosenAction& chosen) const;
-  bool dualFree(int x, const PartitionAction& a, const Designation* des, ChosenAction& chosen) const;
+  bool singularFree(int x, const NodeActions& na, const PartitionAction& a, const Designation* des,
+                    ChosenAction& chosen) const;
+  bool dualFree(int x, const NodeActions& na, const PartitionAction& a, const Designation* des, ChosenAction& chosen) const;
   bool extendedFree(int x, ChosenAction& chosen) const;
   // Blocking parts of an action at the current state; `onlyFixed` restricts to fixed parts.
-  std::vector<int> blockingParts(int x, const PartitionAction& a, bool onlyFixed) const;
+  std::vector<int> blockingParts(int x, const NodeActions& na, const PartitionAction& a, bool onlyFixed) const;
   std::vector<int> partsToPartitions(int x, const std::vector<int>& parts) const;
-  void observe(int x);
+  const Aabb& partitionBoxCached(int x) const;
+  void observe(int x, int phase, const PeelReuse* reuse);
+  void markDirty(int y, std::vector<int>& dirtyList);
 
   const BlockingIndex* index_;
   const ProblemState* state_;
@@ -81,6 +125,14 @@ class PeelingRun {
   std::vector<int> observedList_;
   std::vector<int> extendedObserved_;
   int requiredLeft_ = 0;
+  // Replay: per node, the phase it was observed in and whether it is out of sync.
+  std::vector<int> observedAt_;
+  std::vector<char> outOfSync_;
+  std::size_t evaluations_ = 0;
+  // Per-run caches and scratch (mutable: filled by const evaluations).
+  mutable std::vector<std::optional<NodeActions>> actionCache_;
+  mutable std::vector<std::optional<Aabb>> boxCache_;
+  mutable std::vector<std::uint64_t> covered_;
 };
 
 // Distance a box moving along unit d travels until it no longer overlaps bb (0 if it doesn't).

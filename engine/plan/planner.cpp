@@ -25,32 +25,68 @@ const PartShapes& Planner::shapes() const {
   return *shapes_;
 }
 
-PlanResult Planner::planState(const ProblemState& state) const {
+struct Planner::Memo {
+  ProblemState state;
+  PeelRecord record;
+  std::optional<std::vector<PeelingPhase>> phases;  // moved out of the plan when an edit drops it
+};
+
+Planner::~Planner() = default;
+Planner::Planner(Planner&&) noexcept = default;
+Planner& Planner::operator=(Planner&&) noexcept = default;
+
+namespace {
+
+// Peels `state` (replaying `reuse` where given), then diagnoses or builds the hierarchy.
+PlanResult planWith(const BlockingIndex& index, const ProblemState& state, const std::vector<int>& groupOfPart,
+                    const PeelReuse* reuse, PeelRecord* record, std::size_t* evaluations = nullptr) {
   PlanResult res;
-  PeelingRun run(index_, state);
-  res.peeling = run.peel();
+  PeelingRun run(index, state);
+  res.peeling = run.peel(reuse, record);
+  if (evaluations) *evaluations = run.evaluations();
   res.solved = run.solved();
   if (!res.solved) {
     res.problems = diagnose(run);
     return res;
   }
-  std::map<int, std::vector<int>> blockers;
-  for (const PeelingPhase& ph : res.peeling)
-    for (const Actor& a : ph.actors) blockers[a.partition] = run.instanceBlockers(a.partition, a.action);
   HierarchyInput in;
   in.peeling = &res.peeling;
-  in.blockers = &blockers;
+  std::vector<const Actor*> actorOf(state.tree.nodes().size(), nullptr);
+  for (const PeelingPhase& ph : res.peeling)
+    for (const Actor& a : ph.actors) actorOf[a.partition] = &a;
+  in.blockersOf = [&](int x) { return actorOf[x] ? run.instanceBlockers(x, actorOf[x]->action) : std::vector<int>{}; };
   for (const PartitionNode& nd : state.tree.nodes())
     if (nd.alive && nd.required && nd.id != PartitionTree::kRoot) in.required.push_back(nd.id);
   in.tree = &state.tree;
-  in.groupOfPart = &groupOfPart_;
+  in.groupOfPart = &groupOfPart;
   buildHierarchy(in, res);
   return res;
 }
 
+}  // namespace
+
+PlanResult Planner::planState(const ProblemState& state) const { return planWith(index_, state, groupOfPart_, nullptr, nullptr); }
+
 const PlanResult& Planner::plan() {
-  if (!cached_) cached_ = planState(state_);
+  if (cached_) return *cached_;
+  auto memo = std::make_unique<Memo>();
+  if (memo_ && memo_->phases) {
+    const std::vector<char> changed = changedPartitions(memo_->state, state_);
+    const PeelReuse reuse{&*memo_->phases, &memo_->record, &changed};
+    cached_ = planWith(index_, state_, groupOfPart_, &reuse, &memo->record, &stats_.evaluations);
+    stats_.replayed = true;
+  } else {
+    cached_ = planWith(index_, state_, groupOfPart_, nullptr, &memo->record, &stats_.evaluations);
+    stats_.replayed = false;
+  }
+  memo->state = state_;
+  memo_ = std::move(memo);
   return *cached_;
+}
+
+void Planner::invalidate() {
+  if (cached_ && memo_ && !memo_->phases) memo_->phases = std::move(cached_->peeling);
+  cached_.reset();
 }
 
 void Planner::requireValid(int partition, const char* what) const {
@@ -82,7 +118,7 @@ void Planner::edit(std::vector<int> touched, bool fixedFlags, bool erasedSet, F&
   if (erasedSet) r.erasedAfter = state_.erased;
   undo_.push_back(std::move(r));
   redo_.clear();
-  cached_.reset();
+  invalidate();
 }
 
 void Planner::restore(const EditRecord& r, bool forward) {
@@ -94,7 +130,7 @@ void Planner::restore(const EditRecord& r, bool forward) {
   if (fixed) state_.plannerFixed = *fixed;
   const auto& erased = forward ? r.erasedAfter : r.erasedBefore;
   if (erased) state_.erased = *erased;
-  cached_.reset();
+  invalidate();
 }
 
 bool Planner::undo() {

@@ -21,14 +21,26 @@ class Planner {
   // Initial partitioning (§4.2.1, SPEC §4.1): one partition per part under P0, then the unity
   // clusters fused. The assembly and info must outlive the planner.
   Planner(const Assembly& as, const StaticInfo& info);
+  ~Planner();
+  Planner(Planner&&) noexcept;
+  Planner& operator=(Planner&&) noexcept;
 
   const Assembly& assembly() const { return *as_; }
   const StaticInfo& info() const { return *info_; }
   const ProblemState& state() const { return state_; }
   const PartitionTree& tree() const { return state_.tree; }
 
-  // The plan of the current state (computed on first use after an edit).
+  // The plan of the current state (computed on first use after an edit). Replays the previous
+  // plan's peel where the edits since cannot have changed it; equal to planState(state()).
   const PlanResult& plan();
+  // How the last plan() was computed: whether it replayed the previous plan's peel, and how many
+  // partition evaluations its peel needed (a fresh peel evaluates every observed partition once
+  // in the first phase, then the ones that lost a blocker).
+  struct PlanStats {
+    bool replayed = false;
+    std::size_t evaluations = 0;
+  };
+  const PlanStats& lastPlanStats() const { return stats_; }
   // The plan of any state, with this planner's prepared structures (no cache involved).
   PlanResult planState(const ProblemState& state) const;
 
@@ -77,6 +89,8 @@ class Planner {
   void edit(std::vector<int> touched, bool fixedFlags, bool erasedSet, F&& change);
   void restore(const EditRecord& r, bool forward);
   void requireValid(int partition, const char* what) const;
+  // Drops the plan after an edit, keeping its peel for the next plan() to replay.
+  void invalidate();
 
   const Assembly* as_;
   const StaticInfo* info_;
@@ -84,6 +98,10 @@ class Planner {
   ProblemState state_;
   std::vector<EditRecord> undo_, redo_;
   std::optional<PlanResult> cached_;
+  // The last plan() and the state it was for, with its peel record (replayed by the next plan()).
+  struct Memo;
+  std::unique_ptr<Memo> memo_;
+  PlanStats stats_;
   mutable std::unique_ptr<PartShapes> shapes_;
   std::vector<int> groupOfPart_;
 };

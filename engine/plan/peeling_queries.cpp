@@ -1,0 +1,121 @@
+// Queries on a peeling run's current state: the direct blockers of a chosen removal (Alg. 4.4
+// input) and the blockers of each action for failure diagnosis (§3.4.3).
+#include <algorithm>
+#include <limits>
+
+#include "engine/plan/peeling.h"
+
+namespace dismantle {
+
+std::vector<int> PeelingRun::partsToPartitions(int x, const std::vector<int>& parts) const {
+  const int parent = tree().node(x).parent;
+  std::vector<int> out;
+  for (int q : parts) out.push_back(tree().childOfAncestorContaining(parent, tree().leafOf(q)));
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+std::vector<int> PeelingRun::instanceBlockers(int x, const ChosenAction& a) const {
+  const StaticInfo& info = index_->info();
+  const PartitionNode& nd = tree().node(x);
+  const int parent = nd.parent;
+  auto inContext = [&](int q) {
+    const int p = pos_[q];
+    if (p >= lo_[x] && p <= hi_[x]) return false;
+    return parent == PartitionTree::kRoot || (p >= lo_[parent] && p <= hi_[parent]);
+  };
+  std::vector<int> parts;
+  if (a.type == ActionType::Extended) {
+    for (int q : nd.extendedBlockers) {
+      bool erased = true;
+      for (int p : nd.parts) erased = erased && erasedRel(p, a.key, q);
+      if (inContext(q) && !erased) parts.push_back(q);
+    }
+  } else {
+    for (int p : nd.parts) {
+      const auto idx = index_->find(p, a.key);
+      if (!idx) continue;
+      if (a.type == ActionType::Singular) {
+        for (const auto& b : info.actions[p].singular[*idx].blockers)
+          if (((b.mask >> a.sample) & 1) && inContext(b.part) && !erasedRel(p, a.key, b.part)) parts.push_back(b.part);
+      } else {
+        const DualAction& da = info.actions[p].dual[*idx];
+        for (const auto& b : da.primaryBlockers)
+          if (b.firstBlockedStop <= a.stop && inContext(b.part) && !erasedRel(p, a.key, b.part)) parts.push_back(b.part);
+        for (const auto& b : da.secondaryBlockers) {
+          bool hits = false;
+          for (const StopRange& r : b.stops) hits = hits || (r.first <= a.stop && a.stop <= r.last);
+          if (hits && inContext(b.part) && !erasedRel(p, a.key, b.part)) parts.push_back(b.part);
+        }
+      }
+    }
+  }
+  std::vector<int> out = partsToPartitions(x, parts);
+  if (parent != PartitionTree::kRoot) out.insert(std::lower_bound(out.begin(), out.end(), parent), parent);
+  return out;
+}
+
+std::vector<int> PeelingRun::blockingParts(int x, const NodeActions& na, const PartitionAction& a, bool onlyFixed) const {
+  const StaticInfo& info = index_->info();
+  std::vector<int> parts;
+  auto take = [&](int m, int q) {
+    if (isActive(q, x) && !erasedRel(m, a.key(), q) && (!onlyFixed || fixed_[q])) parts.push_back(q);
+  };
+  auto member = [&](const Member& m) {
+    if (a.key().type == ActionType::Singular) {
+      for (const auto& b : info.actions[m.part].singular[m.index].blockers) take(m.part, b.part);
+    } else {
+      const DualAction& da = info.actions[m.part].dual[m.index];
+      for (const auto& b : da.primaryBlockers) take(m.part, b.part);
+      for (const auto& b : da.secondaryBlockers) take(m.part, b.part);
+    }
+  };
+  member(Member{tree().node(x).parts[0], a.ref->index});
+  for (int k = a.moreBegin; k < a.moreEnd; ++k) member(na.more[k]);
+  return parts;
+}
+
+std::vector<Problem::ActionBlockers> PeelingRun::activeBlockers(int x) const {
+  std::vector<Problem::ActionBlockers> out;
+  const PartitionNode& nd = tree().node(x);
+  if (nd.extendedLegs) {
+    std::vector<int> parts;
+    for (int q : nd.extendedBlockers)
+      if (isActive(q, x)) parts.push_back(q);
+    out.push_back({extendedKey(), partsToPartitions(x, parts)});
+    return out;
+  }
+  const NodeActions& na = actionsOf(x);
+  for (const PartitionAction& a : na.actions) {
+    if (nd.designated && !(nd.designated->key == a.key())) continue;
+    out.push_back({a.key(), partsToPartitions(x, blockingParts(x, na, a, false))});
+  }
+  return out;
+}
+
+bool PeelingRun::blockedByFixedAlone(int x) const {
+  // Re-evaluate the designated (or extended) action as if only fixed parts were present.
+  const PartitionNode& nd = tree().node(x);
+  const ActionKey key = nd.extendedLegs ? extendedKey() : (nd.designated ? nd.designated->key : ActionKey{});
+  if (nd.extendedLegs) {
+    for (int q : nd.extendedBlockers)
+      if (fixed_[q] && isActive(q, x)) return true;
+    return false;
+  }
+  if (!nd.designated) return false;
+  const NodeActions& na = actionsOf(x);
+  for (const PartitionAction& a : na.actions) {
+    if (!(a.key() == key)) continue;
+    PeelingRun onlyFixed = *this;
+    for (int q = 0; q < index_->partCount(); ++q)
+      if (!fixed_[q]) onlyFixed.removedDepth_[q] = std::numeric_limits<int>::max() / 2;
+    ChosenAction c;
+    const bool ok = a.key().type == ActionType::Singular ? onlyFixed.singularFree(x, na, a, &*nd.designated, c)
+                                                         : onlyFixed.dualFree(x, na, a, &*nd.designated, c);
+    return !ok;
+  }
+  return false;
+}
+
+}  // namespace dismantle
