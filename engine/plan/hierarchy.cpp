@@ -12,7 +12,8 @@ void buildHierarchy(const HierarchyInput& in, PlanResult& out) {
   out.phases.clear();
   out.sequence.clear();
   // Where each actor was removed.
-  std::unordered_map<int, std::pair<int, const Actor*>> removedAt;  // partition -> (peeling phase, actor)
+  // Per partition id: (peeling phase, actor) where it was removed, (−1, null) if never.
+  std::vector<std::pair<int, const Actor*>> removedAt(in.tree->nodes().size(), {-1, nullptr});
   for (std::size_t t = 0; t < in.peeling->size(); ++t)
     for (const Actor& a : (*in.peeling)[t].actors) removedAt[a.partition] = {static_cast<int>(t), &a};
   std::unordered_map<int, std::vector<int>> computed;
@@ -31,8 +32,9 @@ void buildHierarchy(const HierarchyInput& in, PlanResult& out) {
   std::vector<int> nodes;
   std::unordered_map<int, int> slot;
   std::vector<int> stack;
+  auto removed = [&](int x) { return x >= 0 && x < static_cast<int>(removedAt.size()) && removedAt[x].second; };
   for (int r : in.required)
-    if (removedAt.count(r) && !slot.count(r)) {
+    if (removed(r) && !slot.count(r)) {
       slot[r] = -1;
       stack.push_back(r);
     }
@@ -41,7 +43,7 @@ void buildHierarchy(const HierarchyInput& in, PlanResult& out) {
     stack.pop_back();
     nodes.push_back(x);
     for (int b : blockersOf(x))
-      if (removedAt.count(b) && !slot.count(b)) {
+      if (removed(b) && !slot.count(b)) {
         slot[b] = -1;
         stack.push_back(b);
       }

@@ -312,8 +312,24 @@ void PeelingRun::observe(int x, int phase, const PeelReuse* reuse) {
   if (reuse) {
     const auto& before = reuse->record->observedAt;
     const bool samePhase = x < static_cast<int>(before.size()) && before[x] == phase;
-    if (!samePhase || (*reuse->changed)[x] || tree().node(x).extendedLegs) outOfSync_[x] = 1;
+    if (!samePhase || (*reuse->changed)[x] || tree().node(x).extendedLegs) setOutOfSync(x);
   }
+}
+
+void PeelingRun::setOutOfSync(int x) {
+  outOfSync_[x] = 1;
+  const StaticInfo& info = index_->info();
+  const NodeActions& na = actionsOf(x);
+  for (const PartitionAction& a : na.actions)
+    forMembers(x, na, a, [&](const Member& m) {
+      if (a.key().type == ActionType::Singular) {
+        for (const auto& b : info.actions[m.part].singular[m.index].blockers) watched_[b.part] = 1;
+      } else {
+        const DualAction& da = info.actions[m.part].dual[m.index];
+        for (const auto& b : da.primaryBlockers) watched_[b.part] = 1;
+        for (const auto& b : da.secondaryBlockers) watched_[b.part] = 1;
+      }
+    });
 }
 
 void PeelingRun::markDirty(int y, std::vector<int>& dirtyList) {
@@ -327,17 +343,20 @@ std::vector<PeelingPhase> PeelingRun::peel(const PeelReuse* reuse, PeelRecord* r
   std::vector<PeelingPhase> phases;
   evaluations_ = 0;
   std::vector<int> dirtyList;
-  for (int c : tree().node(PartitionTree::kRoot).children) {
-    observe(c, 0, reuse);
-    markDirty(c, dirtyList);
-  }
   const std::vector<PeelingPhase>* before = reuse ? reuse->phases : nullptr;
   const PeelRecord* beforeRec = reuse ? reuse->record : nullptr;
   const int beforeCount = before ? static_cast<int>(before->size()) : 0;
   // Phase t of the earlier run is known if it ran, or if that run got stuck earlier (then it is empty).
   auto known = [&](int t) { return before && (t < beforeCount || beforeRec->stuck); };
   std::vector<int> eventCtx;  // per part: context of the earlier run's event in this phase, or −1
-  if (before) eventCtx.assign(index_->partCount(), -1);
+  if (before) {
+    eventCtx.assign(index_->partCount(), -1);
+    watched_.assign(index_->partCount(), 0);
+  }
+  for (int c : tree().node(PartitionTree::kRoot).children) {
+    observe(c, 0, reuse);
+    markDirty(c, dirtyList);
+  }
   constexpr int kMatched = -2;
   if (record) {
     record->eventStart.assign(1, 0);
@@ -397,7 +416,7 @@ std::vector<PeelingPhase> PeelingRun::peel(const PeelReuse* reuse, PeelRecord* r
         for (const int* w = w0; w != w1; ++w) {
           const int y = observedOf_[*w];
           if (y >= 0 && !removedNode_[y] && !outOfSync_[y]) {
-            outOfSync_[y] = 1;
+            setOutOfSync(y);
             markDirty(y, dirtyList);
           }
         }
@@ -430,10 +449,12 @@ std::vector<PeelingPhase> PeelingRun::peel(const PeelReuse* reuse, PeelRecord* r
           markDirty(c, dirtyList);
         }
       for (int q : nd.parts) {
+        // In sync partitions need no wake while the earlier run knows their outcome: then only
+        // parts that block an out-of-sync partition matter.
+        if (replayNext && !watched_[q]) continue;
         auto [w0, w1] = index_->watchers(q);
         for (const int* w = w0; w != w1; ++w) {
           const int y = observedOf_[*w];
-          // In sync partitions need no wake while the earlier run knows their outcome.
           if (y >= 0 && !removedNode_[y] && (!replayNext || outOfSync_[y])) markDirty(y, dirtyList);
         }
       }

@@ -112,6 +112,8 @@ class PeelingRun {
   const Aabb& partitionBoxCached(int x) const;
   void observe(int x, int phase, const PeelReuse* reuse);
   void markDirty(int y, std::vector<int>& dirtyList);
+  // Marks X out of sync, and its blocker parts as watched (their removals must wake X).
+  void setOutOfSync(int x);
 
   const BlockingIndex* index_;
   const ProblemState* state_;
@@ -128,6 +130,7 @@ class PeelingRun {
   // Replay: per node, the phase it was observed in and whether it is out of sync.
   std::vector<int> observedAt_;
   std::vector<char> outOfSync_;
+  std::vector<char> watched_;  // per part: blocks some out-of-sync partition (empty until one is)
   std::size_t evaluations_ = 0;
   // Per-run caches and scratch (mutable: filled by const evaluations).
   mutable std::vector<std::optional<NodeActions>> actionCache_;
