@@ -64,9 +64,15 @@ std::vector<Problem> diagnose(const PeelingRun& run) {
     } else if (!isStuckRequired) {
       report({x, run.hasAnyAction(x) ? "problem" : "no_actions", blockers, per});
     } else {
-      // Name the partitions that hold a stuck required one in place (e.g. a stuck pair, Fig. 3.5).
+      // Name the partitions that hold a stuck required one in place (e.g. a stuck pair, Fig. 3.5);
+      // a blocker with a designated action is followed instead (its blockers, futile or circular),
+      // since problem partitions are the irremovable ones without one (§3.4.3).
       for (int b : blockers) {
         if (run.removed(b) || visited.count(b)) continue;
+        if (hasDesignation(tree.node(b))) {
+          queue.push_back(b);
+          continue;
+        }
         visited.insert(b);
         const auto bper = run.activeBlockers(b);
         bool fixedOnly = !run.hasAnyAction(b);

@@ -111,3 +111,27 @@ TEST_CASE("following designated blockers leads to the irremovable partition with
   CHECK(pr->blockers == std::vector<int>{4});
   CHECK_FALSE(find(r, 2, "problem"));  // 2 has a designated action: followed, not blamed
 }
+
+TEST_CASE("a stuck required partition without a designation: designated blockers are followed, not blamed") {
+  Hand h(4);
+  h.fix(3);
+  h.singular(0, Vec3::UnitZ(), {1, 2});  // required 0 (no designation) is held by 1 and 2
+  h.singular(1, Vec3::UnitZ(), {3});     // 1 designated +z through the fixed part 3: futile
+  h.singular(1, Vec3::UnitX(), {});
+  h.singular(2, Vec3::UnitZ(), {0});     // 2 has no designation and is stuck behind 0
+  Planner p(h.as, h.info);
+  p.setRequired(1, true);
+  CHECK_FALSE(p.plan().solved);  // 2 holds 0 and 0 holds 2
+  p.designate(2, Designation{singularKey(Vec3::UnitZ()), std::nullopt, std::nullopt});
+  const PlanResult& r = p.plan();
+  CHECK_FALSE(r.solved);
+  const Problem* stuck = find(r, 1, "stuck");
+  REQUIRE(stuck);
+  CHECK(stuck->blockers == std::vector<int>{2, 3});
+  const Problem* futile = find(r, 2, "futile");
+  REQUIRE(futile);
+  CHECK(futile->blockers == std::vector<int>{4});
+  CHECK_FALSE(find(r, 2, "problem"));
+  CHECK(find(r, 3, "problem"));  // undesignated and irremovable behind the required one
+  CHECK(r == p.planState(p.state()));
+}
