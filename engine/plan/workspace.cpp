@@ -155,6 +155,7 @@ Workspace loadWorkspace(const std::string& path, const Planner& planner) {
 
 Workspace peekWorkspace(const std::string& path) {
   const std::string text = store::readWholeFile(path, kMaxWorkspaceBytes);
+  if (text.empty()) throw InputError(path, "empty file (neither a workspace nor static information)");
   Workspace ws;
   try {
     const json j = json::parse(text);
