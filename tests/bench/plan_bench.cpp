@@ -10,7 +10,12 @@
 // cells of the secondary columns of the first three rows along the primary direction, each with
 // the stops at which the shifted part overlaps that row.
 //
-// Usage: plan_bench [nx ny nz edits] ... (default: the 512 and 10,000 part rows)
+// Each replan is Planner::plan(), which replays the previous plan's peel where the edit cannot
+// have changed it; "evaluations" counts the partition evaluations of that peel (a fresh plan of
+// the same state needs about as many as the first plan). With --verify K, every K-th replan is
+// compared with a fresh plan of the same state (Planner::planState) and mismatches are counted.
+//
+// Usage: plan_bench [--verify K] [nx ny nz edits] ... (default: the 512 and 10,000 part rows)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -130,7 +135,7 @@ double percentile(std::vector<double> v, double q) {
   return v[std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5))];
 }
 
-void row(int nx, int ny, int nz, int edits) {
+void row(int nx, int ny, int nz, int edits, int verifyEvery) {
   const auto t0 = Clock::now();
   Scene s = makeScene(nx, ny, nz);
   const auto t1 = Clock::now();
@@ -144,8 +149,9 @@ void row(int nx, int ny, int nz, int edits) {
   const auto t3 = Clock::now();
   const PlanResult first = planner.plan();
   const auto t4 = Clock::now();
+  const std::size_t firstEvaluations = planner.lastPlanStats().evaluations;
   std::vector<double> replan;
-  std::size_t peeled = 0, steps = 0, solved = 0;
+  std::size_t peeled = 0, steps = 0, solved = 0, evaluations = 0, verified = 0, mismatches = 0;
   for (int e = 0; e < edits; ++e) {
     const int part = g.id(1 + rng() % (nx - 2), 1 + rng() % (ny - 2), 1 + rng() % (nz - 1));
     const int leaf = planner.tree().leafOf(part);
@@ -169,6 +175,11 @@ void row(int nx, int ny, int nz, int edits) {
     const auto a = Clock::now();
     const PlanResult& r = planner.plan();
     replan.push_back(ms(Clock::now() - a));
+    evaluations += planner.lastPlanStats().evaluations;
+    if (verifyEvery > 0 && e % verifyEvery == 0) {
+      ++verified;
+      mismatches += !(planner.planState(planner.state()) == r);
+    }
     peeled += r.peeledCount();
     steps += r.sequence.size();
     solved += r.solved;
@@ -184,23 +195,31 @@ void row(int nx, int ny, int nz, int edits) {
     planner.explosion();
     expl.push_back(ms(Clock::now() - a));
   }
-  std::printf("| %d (%dx%dx%d) | %.1f M | %.0f | %.0f | %.2f (%zu peeled, %zu steps) | %d | %.2f | %.2f | %.2f | %.0f%% | %zu / %zu | %.2f |\n", n,
-              nx, ny, nz, s.relations / 1e6, ms(t1 - t0), ms(t2 - t1), ms(t4 - t3), first.peeledCount(), first.sequence.size(),
+  std::printf("| %d (%dx%dx%d) | %.1f M | %.0f | %.0f | %.2f (%zu peeled, %zu steps) | %d | %.2f | %.2f | %.2f | %.0f%% | %zu / %zu | %zu / %zu | %s | %.2f |\n",
+              n, nx, ny, nz, s.relations / 1e6, ms(t1 - t0), ms(t2 - t1), ms(t4 - t3), first.peeledCount(), first.sequence.size(),
               edits, percentile(replan, 0.5), percentile(replan, 0.9), percentile(replan, 1.0), 100.0 * solved / edits,
-              peeled / edits, steps / edits, percentile(expl, 0.5));
+              peeled / edits, steps / edits, evaluations / edits, firstEvaluations,
+              verified ? (std::to_string(verified - mismatches) + " of " + std::to_string(verified)).c_str() : "-",
+              percentile(expl, 0.5));
   std::fflush(stdout);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::printf("| parts | relations | build info ms | load planner ms | first plan ms | edits | replan median ms | p90 | max | solved | peeled / steps (mean) | explosion ms |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  if (argc >= 5) {
-    for (int k = 1; k + 3 < argc; k += 4) row(std::atoi(argv[k]), std::atoi(argv[k + 1]), std::atoi(argv[k + 2]), std::atoi(argv[k + 3]));
+  int verifyEvery = 0, k = 1;
+  if (argc >= 3 && std::string(argv[1]) == "--verify") {
+    verifyEvery = std::max(1, std::atoi(argv[2]));
+    k = 3;
+  }
+  std::printf("| parts | relations | build info ms | load planner ms | first plan ms | edits | replan median ms | p90 | max | solved | peeled / steps (mean) | evaluations: replan mean / first plan | equal to fresh plan | explosion ms |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  if (argc - k >= 4) {
+    for (; k + 3 < argc; k += 4)
+      row(std::atoi(argv[k]), std::atoi(argv[k + 1]), std::atoi(argv[k + 2]), std::atoi(argv[k + 3]), verifyEvery);
     return 0;
   }
-  row(8, 8, 8, 400);
-  row(25, 20, 20, 60);
+  row(8, 8, 8, 400, verifyEvery);
+  row(25, 20, 20, 60, verifyEvery);
   return 0;
 }
