@@ -62,19 +62,26 @@ ExplosionLayout layoutExplosion(const ExplosionInput& in, const ExplosionParams&
       Vec3 offset = Vec3::Zero();
       for (std::size_t k = 0; k + 1 < path.size(); ++k) offset += path[k];
       const Vec3 u = path.empty() ? Vec3::UnitZ() : path.back().normalized();
-      const Aabb box = in.boxes.at(x).translated(offset);
+      // The partition as displayed so far: its parts moved by the partitions below it, which are
+      // in lower layers and placed already (partOffset holds exactly their offsets).
+      Aabb home;
+      if (in.partBoxes.empty()) {
+        home = in.boxes.at(x);
+      } else {
+        for (int q : in.parts.at(x)) home.extend(in.partBoxes[q].translated(out.partOffset[q]));
+      }
+      const Aabb box = home.translated(offset);
       std::vector<Aabb> obstacles{Aabb{bb.lo - g, bb.hi + g}};
       for (const Aabb& p : placed) obstacles.push_back({p.lo - g, p.hi + g});
       offset += firstClearTravel(box, u, obstacles) * u;
       out.partitionOffset[x] = offset;
-      placed.push_back(in.boxes.at(x).translated(offset));
+      placed.push_back(home.translated(offset));
       grown.extend(placed.back());
+      for (int q : in.parts.at(x)) out.partOffset[q] += offset;
     }
     bb = grown;
   }
   out.bounds = bb;
-  for (const auto& [x, off] : out.partitionOffset)
-    for (int q : in.parts.at(x)) out.partOffset[q] += off;
   return out;
 }
 

@@ -2,6 +2,12 @@
 // Explosion layout (§3.4.4.1, §4.2.4.1): layer by layer from layer 0, each partition moves along
 // its removal path until its box clears the growing box BB (initially BB0) and the boxes already
 // placed in the same layer, with a gap of `spacing`·L; then BB grows by the layer's boxes.
+//
+// Nested partitions: a child is removed after its parent, so it sits in a lower layer and is
+// placed first, relative to the parent; the parent then moves with its exploded children, so its
+// box is that of its parts where they are displayed (each part's box plus the offsets of the
+// partitions below the parent that hold it). Displayed boxes of different sequence partitions
+// never overlap, nor those of parts that stay behind (tested on nested random problems).
 #include <map>
 #include <vector>
 
@@ -23,6 +29,9 @@ struct ExplosionInput {
   const PlanResult* plan = nullptr;
   std::map<int, Aabb> boxes;                      // per sequence partition, at its original place
   std::map<int, std::vector<int>> parts;          // per sequence partition
+  // Per part, at its original place. When given, a partition's box is its parts' displayed boxes
+  // (see above); else `boxes` (consistent only when no sequence partition is nested in another).
+  std::vector<Aabb> partBoxes;
   int partCount = 0;
   Aabb bb0;
   double diameter = 0;

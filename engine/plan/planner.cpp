@@ -307,6 +307,7 @@ ExplosionLayout Planner::explosion(const ExplosionParams& params) {
     in.parts[s.partition] = state_.tree.node(s.partition).parts;
   }
   in.partCount = static_cast<int>(as_->parts.size());
+  for (int q = 0; q < in.partCount; ++q) in.partBoxes.push_back(index_.partBox(q));
   in.bb0 = as_->bbox;
   in.diameter = as_->diameter;
   in.delta = info_->delta;

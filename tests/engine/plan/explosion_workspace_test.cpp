@@ -68,6 +68,80 @@ TEST_CASE("explosion: each partition moves along its path, clear of the growing 
   CHECK(laidOut > 5);
 }
 
+// Laying a parent out with its parts' original boxes (ignoring where its exploded children are
+// displayed) let a child stick out of its parent's placed box; this found one such overlap in
+// these 1,800 nested layouts before the layout used displayed boxes.
+TEST_CASE("explosion of nested partitions: displayed boxes of different partitions never overlap") {
+  std::mt19937 rng(12);
+  int nestedLayouts = 0, deepLayouts = 0;
+  for (int it = 0; it < 3000; ++it) {
+    SyntheticScene s = randomSynthetic(10 + static_cast<int>(rng() % 20), rng, 1);
+    Planner p(s.as, s.info);
+    // Fuse a few groups of root children, sometimes a group holding a fused one (deeper nesting),
+    // and require leaves inside them.
+    for (int g = 0; g < 3; ++g) {
+      const auto roots = p.tree().node(PartitionTree::kRoot).children;
+      if (roots.size() < 4) break;
+      std::vector<int> pick;
+      for (int k = 0; k < 2 + static_cast<int>(rng() % 3); ++k) pick.push_back(roots[rng() % roots.size()]);
+      std::sort(pick.begin(), pick.end());
+      pick.erase(std::unique(pick.begin(), pick.end()), pick.end());
+      if (pick.size() < 2) continue;
+      try {
+        p.fuse(pick);
+      } catch (const Error&) {
+      }
+    }
+    for (int k = 0; k < 2; ++k) {
+      const int q = static_cast<int>(rng() % s.as.parts.size());
+      if (!s.info.fixed[q]) p.setRequired(p.tree().leafOf(q), true);
+    }
+    const PlanResult& r = p.plan();
+    if (!r.solved) continue;
+    bool nested = false, deep = false;
+    for (const SequenceStep& st : r.sequence) {
+      const int parent = p.tree().node(st.partition).parent;
+      nested = nested || parent != PartitionTree::kRoot;
+      deep = deep || (parent != PartitionTree::kRoot && p.tree().node(parent).parent != PartitionTree::kRoot);
+    }
+    if (!nested) continue;
+    ++nestedLayouts;
+    deepLayouts += deep;
+    const ExplosionParams params{0.03};
+    const ExplosionLayout lay = p.explosion(params);
+    const int n = static_cast<int>(s.as.parts.size());
+    // Each part's offset is the sum of the offsets of the sequence partitions holding it; its
+    // deepest such partition (or −1) says which parts move as one.
+    std::vector<int> deepest(n, -1);
+    std::vector<Vec3> sum(n, Vec3::Zero());
+    for (const SequenceStep& st : r.sequence)
+      for (int q : p.tree().node(st.partition).parts) {
+        sum[q] += lay.partitionOffset.at(st.partition);
+        if (deepest[q] < 0 || p.tree().depth(st.partition) > p.tree().depth(deepest[q])) deepest[q] = st.partition;
+      }
+    for (int q = 0; q < n; ++q) CHECK((lay.partOffset[q] - sum[q]).norm() <= 1e-9 * (1 + sum[q].norm()));
+    // Parts that move differently are apart where they are displayed.
+    for (int q = 0; q < n; ++q)
+      for (int o = q + 1; o < n; ++o) {
+        if (deepest[q] == deepest[o]) continue;
+        const Aabb a = p.index().partBox(q).translated(lay.partOffset[q]);
+        const Aabb b = p.index().partBox(o).translated(lay.partOffset[o]);
+        CHECK_MESSAGE(!strictlyOverlap(a, b), "parts " << q << " and " << o << " overlap in the explosion (it " << it << ")");
+      }
+    // Each partition's own offset runs along its removal path (finite legs, then the last leg).
+    for (const SequenceStep& st : r.sequence) {
+      const auto path = st.action.path(s.info.delta);
+      Vec3 rest = lay.partitionOffset.at(st.partition);
+      for (std::size_t k = 0; k + 1 < path.size(); ++k) rest -= path[k];
+      CHECK(rest.cross(path.back()).norm() <= 1e-9 * (1 + rest.norm()));
+      CHECK(rest.dot(path.back()) >= 0);
+    }
+  }
+  MESSAGE(nestedLayouts << " layouts with nested partitions, " << deepLayouts << " nested two deep");
+  CHECK(nestedLayouts >= 1000);
+  CHECK(deepLayouts >= 100);
+}
+
 TEST_CASE("workspace: save and load restore the whole problem, bad files get clear errors") {
   std::mt19937 rng(8);
   SyntheticScene s = randomSynthetic(12, rng, 1);
