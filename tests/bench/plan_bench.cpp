@@ -15,11 +15,14 @@
 // the same state needs about as many as the first plan). With --verify K, every K-th replan is
 // compared with a fresh plan of the same state (Planner::planState) and mismatches are counted.
 //
+// PLAN_BENCH_TRACE=1 prints each replan's edit kind, time and evaluations on stderr.
+//
 // Usage: plan_bench [--verify K] [nx ny nz edits] ... (default: the 512 and 10,000 part rows)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <string>
 #include <vector>
@@ -150,7 +153,7 @@ void row(int nx, int ny, int nz, int edits, int verifyEvery) {
   const PlanResult first = planner.plan();
   const auto t4 = Clock::now();
   const std::size_t firstEvaluations = planner.lastPlanStats().evaluations;
-  std::vector<double> replan;
+  std::vector<double> replan, freshTimes;
   std::size_t peeled = 0, steps = 0, solved = 0, evaluations = 0, verified = 0, mismatches = 0;
   for (int e = 0; e < edits; ++e) {
     const int part = g.id(1 + rng() % (nx - 2), 1 + rng() % (ny - 2), 1 + rng() % (nz - 1));
@@ -176,9 +179,13 @@ void row(int nx, int ny, int nz, int edits, int verifyEvery) {
     const PlanResult& r = planner.plan();
     replan.push_back(ms(Clock::now() - a));
     evaluations += planner.lastPlanStats().evaluations;
+    if (std::getenv("PLAN_BENCH_TRACE")) std::fprintf(stderr, "edit %d kind %d: %.2f ms, %zu evaluations, %zu phases\n", e, e % 4, replan.back(), planner.lastPlanStats().evaluations, r.peeling.size());
     if (verifyEvery > 0 && e % verifyEvery == 0) {
       ++verified;
-      mismatches += !(planner.planState(planner.state()) == r);
+      const auto f0 = Clock::now();
+      const PlanResult fresh = planner.planState(planner.state());
+      freshTimes.push_back(ms(Clock::now() - f0));
+      mismatches += !(fresh == r);
     }
     peeled += r.peeledCount();
     steps += r.sequence.size();
@@ -195,12 +202,27 @@ void row(int nx, int ny, int nz, int edits, int verifyEvery) {
     planner.explosion();
     expl.push_back(ms(Clock::now() - a));
   }
-  std::printf("| %d (%dx%dx%d) | %.1f M | %.0f | %.0f | %.2f (%zu peeled, %zu steps) | %d | %.2f | %.2f | %.2f | %.0f%% | %zu / %zu | %zu / %zu | %s | %.2f |\n",
+  // Everything movable required: the plan keeps every removal, so the explosion lays out all of
+  // them (its cost grows with the square of a layer's size).
+  ProblemState all = planner.state();
+  for (int q = 0; q < n; ++q)
+    if (!s.info.fixed[q]) all.tree.node(all.tree.leafOf(q)).required = true;
+  planner.setState(all);
+  const auto a0 = Clock::now();
+  const PlanResult& full = planner.plan();
+  const auto a1 = Clock::now();
+  planner.explosion();
+  const auto a2 = Clock::now();
+  char freshText[64] = "";
+  if (verified) std::snprintf(freshText, sizeof freshText, " (fresh: median %.2f ms)", percentile(freshTimes, 0.5));
+  const std::string verifiedText =
+      verified ? std::to_string(verified - mismatches) + " of " + std::to_string(verified) + freshText : "-";
+  std::printf("| %d (%dx%dx%d) | %.1f M | %.0f | %.0f | %.2f (%zu peeled, %zu steps) | %d | %.2f | %.2f | %.2f | %.0f%% | %zu / %zu | %zu / %zu | %s | %.2f | %.0f / %.0f (%zu steps, %zu layers) |\n",
               n, nx, ny, nz, s.relations / 1e6, ms(t1 - t0), ms(t2 - t1), ms(t4 - t3), first.peeledCount(), first.sequence.size(),
               edits, percentile(replan, 0.5), percentile(replan, 0.9), percentile(replan, 1.0), 100.0 * solved / edits,
               peeled / edits, steps / edits, evaluations / edits, firstEvaluations,
-              verified ? (std::to_string(verified - mismatches) + " of " + std::to_string(verified)).c_str() : "-",
-              percentile(expl, 0.5));
+              verifiedText.c_str(),
+              percentile(expl, 0.5), ms(a1 - a0), ms(a2 - a1), full.sequence.size(), full.layers.size());
   std::fflush(stdout);
 }
 
@@ -212,8 +234,8 @@ int main(int argc, char** argv) {
     verifyEvery = std::max(1, std::atoi(argv[2]));
     k = 3;
   }
-  std::printf("| parts | relations | build info ms | load planner ms | first plan ms | edits | replan median ms | p90 | max | solved | peeled / steps (mean) | evaluations: replan mean / first plan | equal to fresh plan | explosion ms |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| parts | relations | build info ms | load planner ms | first plan ms | edits | replan median ms | p90 | max | solved | peeled / steps (mean) | evaluations: replan mean / first plan | equal to fresh plan (its time) | explosion ms | all required: plan / explosion ms |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   if (argc - k >= 4) {
     for (; k + 3 < argc; k += 4)
       row(std::atoi(argv[k]), std::atoi(argv[k + 1]), std::atoi(argv[k + 2]), std::atoi(argv[k + 3]), verifyEvery);
