@@ -86,6 +86,40 @@ TEST_CASE("every plan on every sample replays without collision") {
   }
 }
 
+TEST_CASE("replanning on the samples: one planner through many edits equals fresh plans, plans replay") {
+  for (const samples::SampleSpec& spec : samples::allSamples()) {
+    const Prepared& s = prepared(spec.name);
+    Planner p(s.as, s.info);
+    int plans = 0, replayed = 0;
+    for (const Part& part : s.as.parts) {
+      if (s.info.fixed[part.index]) continue;
+      const int x = p.tree().leafOf(part.index);
+      p.setRequired(x, true);
+      const PlanResult& r = p.plan();
+      ++plans;
+      replayed += p.lastPlanStats().replayed;
+      REQUIRE_MESSAGE(r == p.planState(p.state()), spec.name << " require " << part.name);
+      if (r.solved && part.index % 3 == 0)
+        CHECK_MESSAGE(replayCollision(p, r).empty(), spec.name << " require " << part.name << ": " << replayCollision(p, r));
+      // Designate what planning chose for the last step (it must stay solved), then drop the part
+      // again every other time, so required sets grow and shrink.
+      if (r.solved && !r.sequence.empty() && r.sequence.back().action.type != ActionType::Extended) {
+        const SequenceStep& last = r.sequence.back();
+        Designation d{last.action.key, std::nullopt, std::nullopt};
+        if (last.action.type == ActionType::Singular) d.sample = last.action.sample;
+        else d.stop = last.action.stop;
+        const int who = last.partition;
+        p.designate(who, d);
+        CHECK(p.plan().solved);
+        CHECK(p.plan() == p.planState(p.state()));
+        p.clearDesignation(who);
+      }
+      if (part.index % 2) p.setRequired(x, false);
+    }
+    CHECK(replayed >= plans - 1);
+  }
+}
+
 // samples/README.md states this for the original meshes. With the default σ = 0.02 of each part's
 // own diagonal the tall columns shrink by up to 4.8 mm, their r15 shoulders then pass through the
 // crosshead's (equally widened) r10 holes, and the shorter plan "columns up, platen sideways" is
