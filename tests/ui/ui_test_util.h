@@ -21,3 +21,8 @@ double fractionRed(const dismantle::ui::Image& image, int x0, int y0, int x1, in
 
 // Decodes a PNG file (stb_image); an empty image when it cannot be read.
 dismantle::ui::Image loadPng(const std::string& path);
+
+#include <fstream>
+inline void writeFileForTest(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}

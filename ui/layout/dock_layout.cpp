@@ -51,7 +51,7 @@ void drawRegion(DockLayout& layout, DockEdge edge, Rect r, const std::function<s
   if (ImGui::BeginTabBar("tabs", ImGuiTabBarFlags_Reorderable | ImGuiTabBarFlags_FittingPolicyScroll)) {
     for (const std::string& id : region.tabs) {
       const std::string label = title(id) + "###" + id;
-      const ImGuiTabItemFlags flags = region.active == id && ImGui::GetFrameCount() <= 2 ? ImGuiTabItemFlags_SetSelected : 0;
+      const ImGuiTabItemFlags flags = region.active == id && region.selectRequested ? ImGuiTabItemFlags_SetSelected : 0;
       const bool open = ImGui::BeginTabItem(label.c_str(), nullptr, flags);
       if (ImGui::BeginPopupContextItem()) {
         ImGui::TextDisabled("Dock %s", title(id).c_str());
@@ -61,7 +61,8 @@ void drawRegion(DockLayout& layout, DockEdge edge, Rect r, const std::function<s
         ImGui::EndPopup();
       }
       if (open) {
-        region.active = id;
+        // While a tab was asked for, the tab open until ImGui switches must not take it back.
+        if (!region.selectRequested || region.active == id) region.active = id, region.selectRequested = false;
         ImGui::BeginChild("body", ImVec2(0, 0), false);
         draw(id);
         ImGui::EndChild();
@@ -78,9 +79,12 @@ void drawRegion(DockLayout& layout, DockEdge edge, Rect r, const std::function<s
 
 const char* edgeName(DockEdge edge) {
   switch (edge) {
-    case DockEdge::Left: return "left";
-    case DockEdge::Right: return "right";
-    case DockEdge::Bottom: return "bottom";
+    case DockEdge::Left:
+      return "left";
+    case DockEdge::Right:
+      return "right";
+    case DockEdge::Bottom:
+      return "bottom";
   }
   return "?";
 }
@@ -109,6 +113,8 @@ void DockLayout::reconcile(const std::vector<std::pair<std::string, DockEdge>>& 
     region(edge).tabs.push_back(id);
     if (region(edge).active.empty()) region(edge).active = id;
   }
+  // The remembered tabs are to open first (ImGui would open each bar's first tab).
+  for (DockRegion& r : regions) r.selectRequested = !r.active.empty();
 }
 
 void DockLayout::move(const std::string& panel, DockEdge to) {
@@ -119,6 +125,7 @@ void DockLayout::move(const std::string& panel, DockEdge to) {
   region(to).tabs.push_back(panel);
   region(to).active = panel;
   region(to).hidden = false;
+  region(to).selectRequested = true;
 }
 
 bool DockLayout::show(const std::string& panel) {
@@ -126,6 +133,7 @@ bool DockLayout::show(const std::string& panel) {
     if (std::find(r.tabs.begin(), r.tabs.end(), panel) != r.tabs.end()) {
       r.active = panel;
       r.hidden = false;
+      r.selectRequested = true;
       return true;
     }
   return false;

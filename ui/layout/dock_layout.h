@@ -19,6 +19,7 @@ struct DockRegion {
   std::string active;             // the shown tab
   float size = 300;               // width (left/right) or height (bottom) in pixels
   bool hidden = false;
+  bool selectRequested = false;  // show()/move() asked for `active` to become the open tab (not saved)
 };
 
 struct DockLayout {

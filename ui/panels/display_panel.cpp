@@ -26,8 +26,16 @@ class DisplayPanel final : public Panel {
     ImGui::EndDisabled();
     if (!wb.document().info && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
       ImGui::SetTooltip("Contacts are known after preprocessing");
+    bool problems = wb.showProblems();
+    if (ImGui::Checkbox("Outline diagnosis problems", &problems)) wb.setShowProblems(problems);
+    bool explode = wb.explosionShown();
+    if (ImGui::Checkbox("Explosion preview  (E)", &explode)) wb.setExplosion(explode);
     ImGui::Spacing();
     ImGui::TextDisabled("Camera");
+    int up = int(wb.upAxis());
+    const char* ups[] = {"Up axis: from the model", "Up axis: +Y", "Up axis: +Z"};
+    ImGui::SetNextItemWidth(220);
+    if (ImGui::Combo("##up", &up, ups, 3)) wb.setUpAxis(UpAxis(up));
     const struct {
       const char* label;
       ViewPreset preset;

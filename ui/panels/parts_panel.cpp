@@ -1,5 +1,6 @@
-// Partition tree (§3.4.1.1, §4.2.2): P0 at the root with its parts below, flat or by part group.
-// Selecting here selects in the view; the context menu sets required / fixed / separator.
+// Partition tree (§3.4.1.1, §4.2.2). Once there is static information, the planner's tree with
+// its editing (partition_tree_view.cpp); before that, P0 with its parts below, flat or by part
+// group. Selecting here selects in the view; the context menu sets required / fixed / separator.
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
@@ -8,6 +9,7 @@
 
 #include "ui/panels/panel.h"
 #include "ui/panels/panel_widgets.h"
+#include "ui/panels/partition_tree_view.h"
 #include "ui/workbench/workbench.h"
 
 namespace dismantle::ui {
@@ -41,13 +43,19 @@ class PartsPanel final : public Panel {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Show parts under their part groups (§3.3.3)");
     ImGui::Separator();
     ImGui::BeginChild("tree");
+    if (PlanSession* session = wb.planSession(); session && filter_.empty() && !byGroup_) {
+      drawPartitionTree(wb, *session);
+      ImGui::EndChild();
+      return;
+    }
     const Assembly& as = *doc.assembly;
     const std::string rootLabel = "P0  whole assembly  (" + std::to_string(as.parts.size()) + " parts)";
     ImGui::SetNextItemOpen(true, ImGuiCond_Once);
     if (ImGui::TreeNodeEx(rootLabel.c_str(), ImGuiTreeNodeFlags_SpanAvailWidth)) {
       if (byGroup_) {
         for (const PartGroup& g : as.groups) {
-          if (std::none_of(g.members.begin(), g.members.end(), [&](int p) { return matches(as.parts[p].name, filter_); }))
+          if (std::none_of(g.members.begin(), g.members.end(),
+                           [&](int p) { return matches(as.parts[p].name, filter_); }))
             continue;
           if (g.members.size() == 1) {
             partRow(wb, g.members.front());

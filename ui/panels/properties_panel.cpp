@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "ui/panels/action_editor.h"
 #include "ui/panels/panel.h"
 #include "ui/panels/panel_widgets.h"
 #include "ui/workbench/workbench.h"
@@ -30,6 +31,11 @@ class PropertiesPanel final : public Panel {
       return;
     }
     const auto& sel = wb.selection();
+    if (wb.planSession() && wb.focusPartition() > 0 &&
+        !wb.planSession()->planner().tree().isLeaf(wb.focusPartition())) {
+      partitionDetails(wb, wb.focusPartition());  // a fused partition
+      return;
+    }
     if (sel.empty()) {
       assemblySummary(doc);
       ImGui::Spacing();
@@ -77,7 +83,25 @@ class PropertiesPanel final : public Panel {
     if (ImGui::Checkbox("Separator", &sep)) wb.setSeparator(sel, sep);
   }
 
-  static void partDetails(Workbench& wb, int p) {
+  void partitionDetails(Workbench& wb, int x) {
+    PlanSession& s = *wb.planSession();
+    const PartitionNode& n = s.planner().tree().node(x);
+    colourSwatch(n.required ? kRequiredRed : Eigen::Vector4f(0.85f, 0.85f, 0.85f, 1));
+    ImGui::SameLine();
+    ImGui::Text("Partition P%d", x);
+    ImGui::TextWrapped("%s", s.partNames(x, 12).c_str());
+    ImGui::Separator();
+    bool req = n.required;
+    if (ImGui::Checkbox("Required", &req)) wb.setPartitionRequired(x, req);
+    ImGui::SameLine();
+    if (ImGui::Button("Collapse")) wb.collapsePartition(x);
+    ImGui::SameLine();
+    if (ImGui::Button("Flatten")) wb.flattenPartition(x);
+    ImGui::TextDisabled("%zu parts, %zu children", n.parts.size(), n.children.size());
+    if (ImGui::CollapsingHeader("Removal actions", ImGuiTreeNodeFlags_DefaultOpen)) editor_.draw(wb, x);
+  }
+
+  void partDetails(Workbench& wb, int p) {
     const Document& doc = wb.document();
     const Assembly& as = *doc.assembly;
     const Part& part = as.parts[std::size_t(p)];
@@ -112,6 +136,13 @@ class PropertiesPanel final : public Panel {
       for (int q : touching)
         if (ImGui::Selectable(as.parts[std::size_t(q)].name.c_str())) wb.selectPart(q, false);
     }
+    if (PlanSession* s = wb.planSession(); s && wb.focusPartition() > 0) {
+      // The partition a click acts on: the part itself, or the fused partition holding it.
+      const int x = wb.focusPartition();
+      if (x != s->planner().tree().leafOf(p)) ImGui::TextDisabled("In partition %s", s->label(x).c_str());
+      if (ImGui::CollapsingHeader("Removal actions", ImGuiTreeNodeFlags_DefaultOpen)) editor_.draw(wb, x);
+      return;
+    }
     if (std::size_t(p) >= info.actions.size()) return;
     const PartActions& acts = info.actions[std::size_t(p)];
     if (ImGui::CollapsingHeader("Removal actions", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -126,6 +157,7 @@ class PropertiesPanel final : public Panel {
       }
     }
   }
+  ActionEditor editor_;
 };
 
 }  // namespace

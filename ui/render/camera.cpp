@@ -1,7 +1,6 @@
 #include "ui/render/camera.h"
 
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 
@@ -10,14 +9,35 @@ namespace {
 constexpr float kPi = 3.14159265358979f;
 }
 
+const char* upAxisName(UpAxis up) {
+  switch (up) {
+    case UpAxis::Auto:
+      return "auto";
+    case UpAxis::Y:
+      return "y";
+    case UpAxis::Z:
+      return "z";
+  }
+  return "?";
+}
+
+bool parseUpAxis(const std::string& name, UpAxis& up) {
+  for (UpAxis u : {UpAxis::Auto, UpAxis::Y, UpAxis::Z})
+    if (name == upAxisName(u)) {
+      up = u;
+      return true;
+    }
+  return false;
+}
+
 Eigen::Vector3f OrbitCamera::forward() const {
+  // In the Y-up frame; for Z-up the frame maps (x, y, z) to (x, −z, y): front looks along +Y.
   const Eigen::Vector3f back(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
+  if (zUp) return -Eigen::Vector3f(back.x(), -back.z(), back.y());
   return -back;
 }
 Eigen::Vector3f OrbitCamera::eye() const { return target - distance * forward(); }
-Eigen::Vector3f OrbitCamera::right() const {
-  return forward().cross(Eigen::Vector3f::UnitY()).normalized();
-}
+Eigen::Vector3f OrbitCamera::right() const { return forward().cross(worldUp()).normalized(); }
 Eigen::Vector3f OrbitCamera::up() const { return right().cross(forward()).normalized(); }
 
 Eigen::Matrix4f OrbitCamera::view() const {
@@ -73,13 +93,27 @@ void OrbitCamera::fit(const Aabb& box, float aspect) {
 
 void OrbitCamera::setPreset(ViewPreset preset) {
   switch (preset) {
-    case ViewPreset::Iso: yaw = 0.6f, pitch = 0.45f; break;
-    case ViewPreset::Front: yaw = 0, pitch = 0; break;
-    case ViewPreset::Back: yaw = kPi, pitch = 0; break;
-    case ViewPreset::Left: yaw = -kPi / 2, pitch = 0; break;
-    case ViewPreset::Right: yaw = kPi / 2, pitch = 0; break;
-    case ViewPreset::Top: yaw = 0, pitch = 1.55f; break;
-    case ViewPreset::Bottom: yaw = 0, pitch = -1.55f; break;
+    case ViewPreset::Iso:
+      yaw = 0.6f, pitch = 0.45f;
+      break;
+    case ViewPreset::Front:
+      yaw = 0, pitch = 0;
+      break;
+    case ViewPreset::Back:
+      yaw = kPi, pitch = 0;
+      break;
+    case ViewPreset::Left:
+      yaw = -kPi / 2, pitch = 0;
+      break;
+    case ViewPreset::Right:
+      yaw = kPi / 2, pitch = 0;
+      break;
+    case ViewPreset::Top:
+      yaw = 0, pitch = 1.55f;
+      break;
+    case ViewPreset::Bottom:
+      yaw = 0, pitch = -1.55f;
+      break;
   }
 }
 

@@ -1,18 +1,25 @@
 #pragma once
 // The orbit camera of the planning view: orbit around a target, pan in the view plane, zoom
-// towards the target, fit a box (whole assembly or selection). Y is up. Angles in radians.
+// towards the target, fit a box (whole assembly or selection). Angles in radians. The world's up
+// axis is +Y or +Z (CAD exports are often Z-up): yaw and pitch are measured in a frame whose
+// "up" is that axis, so presets, orbiting and the horizon stay upright either way.
 #include <Eigen/Core>
+#include <string>
 
 #include "engine/geometry/types.h"
 
 namespace dismantle::ui {
 
 enum class ViewPreset { Iso, Front, Back, Left, Right, Top, Bottom };
+enum class UpAxis { Auto, Y, Z };  // Auto: chosen from the model (see upAxisFor)
+const char* upAxisName(UpAxis up);
+bool parseUpAxis(const std::string& name, UpAxis& up);
 
 class OrbitCamera {
  public:
   Eigen::Vector3f target = Eigen::Vector3f::Zero();
-  float yaw = 0.6f;     // around +Y, 0 looks along −Z
+  bool zUp = false;     // world up is +Z (else +Y)
+  float yaw = 0.6f;     // around the up axis; 0 looks along −Z (Y-up) or +Y (Z-up)
   float pitch = 0.45f;  // above the horizon
   float distance = 5.0f;
   float fovYDeg = 35.0f;
@@ -22,6 +29,7 @@ class OrbitCamera {
   Eigen::Vector3f forward() const;  // unit, from eye to target
   Eigen::Vector3f right() const;
   Eigen::Vector3f up() const;
+  Eigen::Vector3f worldUp() const { return zUp ? Eigen::Vector3f::UnitZ() : Eigen::Vector3f::UnitY(); }
   Eigen::Matrix4f view() const;
   Eigen::Matrix4f projection(float aspect) const;
 

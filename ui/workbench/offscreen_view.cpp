@@ -8,6 +8,7 @@
 #include "ui/render/png_writer.h"
 #include "ui/render/scene_renderer.h"
 #include "ui/workbench/appearance.h"
+#include "ui/workbench/up_axis.h"
 
 namespace dismantle::ui {
 
@@ -16,13 +17,15 @@ void renderViewToPng(const ViewRequest& r) {
   if (r.width < 16 || r.height < 16 || r.width > 8192 || r.height > 8192)
     throw Error("render: image size must be between 16 and 8192 pixels");
   if (r.view != "planning")
-    throw Error("render: --view " + r.view + " needs the planner's disassembly path, which this build does not have yet");
+    throw Error("render: --view " + r.view +
+                " needs the planner's disassembly path, which this build does not have yet");
   RenderStyle style;
-  if (!parseStyle(r.style, style)) throw Error("render: unknown style '" + r.style + "' (transparent, opaque, involved)");
-  static const std::map<std::string, ViewPreset> presets = {
-      {"iso", ViewPreset::Iso},   {"front", ViewPreset::Front}, {"back", ViewPreset::Back},
-      {"left", ViewPreset::Left}, {"right", ViewPreset::Right}, {"top", ViewPreset::Top},
-      {"bottom", ViewPreset::Bottom}};
+  if (!parseStyle(r.style, style))
+    throw Error("render: unknown style '" + r.style + "' (transparent, opaque, involved)");
+  static const std::map<std::string, ViewPreset> presets = {{"iso", ViewPreset::Iso},      {"front", ViewPreset::Front},
+                                                            {"back", ViewPreset::Back},    {"left", ViewPreset::Left},
+                                                            {"right", ViewPreset::Right},  {"top", ViewPreset::Top},
+                                                            {"bottom", ViewPreset::Bottom}};
   const auto preset = presets.find(r.camera);
   if (preset == presets.end()) throw Error("render: unknown camera '" + r.camera + "'");
 
@@ -49,6 +52,7 @@ void renderViewToPng(const ViewRequest& r) {
   scene.setAssembly(doc.assembly.get());
   scene.parts()->setAppearance(computeAppearance(doc, in));
   OrbitCamera camera;
+  camera.zUp = upAxisFor(*doc.assembly) == UpAxis::Z;  // upright, as the workbench shows it
   camera.sceneRadius = float(doc.assembly->diameter * 0.5);
   camera.setPreset(preset->second);
   camera.fit(doc.assembly->bbox, float(r.width) / float(r.height));

@@ -1,10 +1,12 @@
 #include "ui/workbench/script.h"
 
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
 
 #include "engine/core/error.h"
+#include "engine/plan/action_syntax.h"
 #include "ui/render/png_writer.h"
 #include "ui/workbench/settings.h"
 #include "ui/workbench/workbench.h"
@@ -39,6 +41,22 @@ const std::map<std::string, Spec>& specs() {
       {"screenshot", {1, 1, "screenshot PATH           save the whole window as PNG"}},
       {"screenshot-view", {1, 1, "screenshot-view PATH      save the 3D view only as PNG"}},
       {"dump-state", {1, 1, "dump-state PATH           write what is shown (panels, selection, flags) as JSON"}},
+      {"preprocess", {0, 0, "preprocess                run preprocessing now (waits until done)"}},
+      {"cancel", {0, 0, "cancel                    cancel preprocessing right away (does not wait)"}},
+      {"param", {2, 2, "param NAME VALUE          sigma|lambda|fov|res|contact|stops|backend"}},
+      {"autopreprocess", {1, 1, "autopreprocess on|off     preprocess models as they open (default on)"}},
+      {"designate", {2, 2, "designate NAME ACTION     designate S(+z), S(+z)#k, D(+z,+y)@stop for NAME's partition"}},
+      {"undesignate", {1, 1, "undesignate NAME          clear the designated action of NAME's partition"}},
+      {"fuse", {2, -1, "fuse NAME NAME...         fuse the partitions holding these parts (siblings)"}},
+      {"collapse", {1, 1, "collapse NAME             collapse the fused partition holding NAME"}},
+      {"flatten", {1, 1, "flatten NAME              flatten the fused partition holding NAME"}},
+      {"select-partition", {1, 1, "select-partition NAME     select the partition holding NAME (as a click does)"}},
+      {"undo", {0, 0, "undo                      undo the last planning edit"}},
+      {"redo", {0, 0, "redo                      redo it"}},
+      {"plan", {0, 1, "plan [solved|unsolved]    replan now (it also runs after every edit); fail unless as given"}},
+      {"explode", {1, 1, "explode on|off            explosion preview of the plan"}},
+      {"up", {1, 1, "up auto|y|z               the view's up axis"}},
+      {"save", {1, 1, "save PATH                 save the workspace (atomically)"}},
       {"quit", {0, 0, "quit                      close the workbench"}},
   };
   return table;
@@ -127,7 +145,9 @@ void ScriptRunner::step(Workbench& wb) {
     }
     return;
   }
-  if (wb.busy() || next_ >= commands_.size()) return;
+  if (next_ >= commands_.size()) return;
+  // Every command waits for background work, except cancel, which is meant to interrupt it.
+  if (wb.busy() && commands_[next_].name != "cancel") return;
   const ScriptCommand& c = commands_[next_++];
   try {
     run(wb, c);
@@ -170,8 +190,8 @@ void ScriptRunner::run(Workbench& wb, const ScriptCommand& c) {
     wb.setStyle(s);
   } else if (c.name == "view") {
     static const std::map<std::string, ViewPreset> presets = {
-        {"iso", ViewPreset::Iso},   {"front", ViewPreset::Front}, {"back", ViewPreset::Back},
-        {"left", ViewPreset::Left}, {"right", ViewPreset::Right}, {"top", ViewPreset::Top},
+        {"iso", ViewPreset::Iso},      {"front", ViewPreset::Front}, {"back", ViewPreset::Back},
+        {"left", ViewPreset::Left},    {"right", ViewPreset::Right}, {"top", ViewPreset::Top},
         {"bottom", ViewPreset::Bottom}};
     const auto it = presets.find(a[0]);
     if (it == presets.end()) throw Error("unknown view '" + a[0] + "'");
@@ -196,6 +216,89 @@ void ScriptRunner::run(Workbench& wb, const ScriptCommand& c) {
     waitFrames_ = 3;
   } else if (c.name == "dump-state") {
     writeFileAtomically(a[0], wb.stateJson() + "\n");
+  } else if (c.name == "preprocess") {
+    wb.runPreprocess();
+  } else if (c.name == "cancel") {
+    wb.cancelPreprocess();
+  } else if (c.name == "param") {
+    PreprocessParams& p = wb.mutableDocument().params;
+    const std::string& v = a[1];
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    const bool number = end && *end == '\0' && !v.empty();
+    if (a[0] == "backend")
+      p.backend = v;
+    else if (!number)
+      throw Error("param " + a[0] + ": '" + v + "' is not a number");
+    else if (a[0] == "sigma")
+      p.sigma = x;
+    else if (a[0] == "lambda")
+      p.lambda = int(x);
+    else if (a[0] == "fov")
+      p.fovDeg = x;
+    else if (a[0] == "res")
+      p.res = int(x);
+    else if (a[0] == "contact")
+      p.contactD = x;
+    else if (a[0] == "stops")
+      p.stops = int(x);
+    else
+      throw Error("unknown parameter '" + a[0] + "'");
+  } else if (c.name == "autopreprocess") {
+    if (a[0] != "on" && a[0] != "off") throw Error("autopreprocess on|off, got '" + a[0] + "'");
+    wb.setAutoPreprocess(a[0] == "on");
+  } else if (c.name == "designate" || c.name == "undesignate" || c.name == "collapse" || c.name == "flatten" ||
+             c.name == "fuse" || c.name == "select-partition") {
+    PlanSession* s = wb.planSession();
+    if (!s) throw Error(c.name + ": no static information yet (preprocess first)");
+    // The partition a click on the part would select: the one removed as a piece (§3.4.1.1).
+    auto partition = [&](const std::string& name) {
+      const auto p = wb.document().assembly->findPart(name);
+      if (!p) throw Error("no part named '" + name + "'");
+      return s->topPartitionOf(*p);
+    };
+    const std::uint64_t before = wb.planEdits();
+    if (c.name == "designate") {
+      const int x = partition(a[0]);
+      const ActionText t = parseActionText(a[1]);
+      if (t.type == ActionType::Extended) throw Error("designate: extended motions are not scriptable yet");
+      const auto key = s->planner().findAction(x, t.type, t.vectors);
+      if (!key) throw Error("designate: " + a[0] + " has no evaluated removal action " + a[1]);
+      wb.designate(x, Designation{*key, t.sample, t.stop});
+    } else if (c.name == "undesignate") {
+      wb.clearDesignation(partition(a[0]));
+    } else if (c.name == "collapse") {
+      wb.collapsePartition(partition(a[0]));
+    } else if (c.name == "flatten") {
+      wb.flattenPartition(partition(a[0]));
+    } else if (c.name == "select-partition") {
+      wb.selectPartition(partition(a[0]), false);
+      return;
+    } else {
+      std::vector<int> ids;
+      for (const std::string& n : a) ids.push_back(partition(n));
+      wb.fusePartitions(ids);
+    }
+    if (wb.planEdits() == before) throw Error(c.name + " was refused (see the log)");
+  } else if (c.name == "undo" || c.name == "redo") {
+    const std::uint64_t before = wb.planEdits();
+    c.name == "undo" ? wb.undo() : wb.redo();
+    if (wb.planEdits() == before) throw Error("nothing to " + c.name);
+  } else if (c.name == "plan") {
+    PlanSession* s = wb.planSession();
+    if (!s) throw Error("plan: no static information yet (preprocess first)");
+    const bool solved = s->plan().solved;
+    if (!a.empty() && a[0] != "solved" && a[0] != "unsolved") throw Error("plan solved|unsolved, got '" + a[0] + "'");
+    if (!a.empty() && solved != (a[0] == "solved"))
+      throw Error(std::string("the plan is ") + (solved ? "solved" : "not solved"));
+  } else if (c.name == "explode") {
+    wb.setExplosion(a[0] == "on");
+  } else if (c.name == "up") {
+    UpAxis up;
+    if (!parseUpAxis(a[0], up)) throw Error("up auto|y|z, got '" + a[0] + "'");
+    wb.setUpAxis(up);
+  } else if (c.name == "save") {
+    if (!wb.saveWorkspaceAs(a[0])) throw Error("save " + a[0] + " failed (see the log)");
   } else if (c.name == "quit") {
     wb.requestQuit();
   }

@@ -9,13 +9,21 @@ namespace dismantle::ui {
 
 namespace {
 void openDialog(Workbench& wb);
-}
+void saveDialog(Workbench& wb, bool as);
+}  // namespace
 
 const std::vector<Shortcut>& shortcuts() {
   static const std::vector<Shortcut> table = {
       {"Ctrl+O", GLFW_KEY_O, true, false, "Open a model", [](Workbench& wb) { openDialog(wb); }},
-      {"Ctrl+Q", GLFW_KEY_Q, true, false, "Quit", [](Workbench& wb) { wb.requestQuit(); }},
-      {"T", GLFW_KEY_T, false, false, "Style: transparent", [](Workbench& wb) { wb.setStyle(RenderStyle::Transparent); }},
+      {"Ctrl+Q", GLFW_KEY_Q, true, false, "Quit", [](Workbench& wb) { wb.requestQuitChecked(); }},
+      {"Ctrl+S", GLFW_KEY_S, true, false, "Save the workspace", [](Workbench& wb) { saveDialog(wb, false); }},
+      {"Ctrl+Shift+S", GLFW_KEY_S, true, true, "Save the workspace as", [](Workbench& wb) { saveDialog(wb, true); }},
+      {"Ctrl+Z", GLFW_KEY_Z, true, false, "Undo a planning edit", [](Workbench& wb) { wb.undo(); }},
+      {"Ctrl+Y", GLFW_KEY_Y, true, false, "Redo", [](Workbench& wb) { wb.redo(); }},
+      {"E", GLFW_KEY_E, false, false, "Explosion preview on/off",
+       [](Workbench& wb) { wb.setExplosion(!wb.explosionShown()); }},
+      {"T", GLFW_KEY_T, false, false, "Style: transparent",
+       [](Workbench& wb) { wb.setStyle(RenderStyle::Transparent); }},
       {"O", GLFW_KEY_O, false, false, "Style: opaque", [](Workbench& wb) { wb.setStyle(RenderStyle::Opaque); }},
       {"I", GLFW_KEY_I, false, false, "Style: involved", [](Workbench& wb) { wb.setStyle(RenderStyle::Involved); }},
       {"F", GLFW_KEY_F, false, false, "Fit the assembly", [](Workbench& wb) { wb.fitView(false); }},
@@ -41,9 +49,21 @@ const std::vector<Shortcut>& shortcuts() {
 
 namespace {
 void openDialog(Workbench& wb) {
-  wb.fileDialog().open(
-      FileDialog::Mode::Open, "Open model", {".obj", ".iv", ".wrl", ".gltf", ".glb"},
-      [&wb](const std::string& path) { wb.openFile(path); }, wb.settings().recentFiles);
+  wb.guardUnsaved("opening another file", [&wb] {
+    wb.fileDialog().open(
+        FileDialog::Mode::Open, "Open model or workspace", {".obj", ".iv", ".wrl", ".gltf", ".glb", ".json"},
+        [&wb](const std::string& path) { wb.openFile(path); }, wb.settings().recentFiles);
+  });
+}
+
+void saveDialog(Workbench& wb, bool as) {
+  if (!wb.planSession()) return;
+  if (!as && !wb.document().workspacePath.empty()) {
+    wb.saveWorkspaceAs(wb.document().workspacePath);
+    return;
+  }
+  wb.fileDialog().open(FileDialog::Mode::Save, "Save workspace", {".json"},
+                       [&wb](const std::string& path) { wb.saveWorkspaceAs(path); });
 }
 }  // namespace
 

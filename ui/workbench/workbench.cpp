@@ -14,10 +14,18 @@
 
 #include "engine/core/error.h"
 #include "engine/io/load.h"
+#include "engine/plan/workspace.h"
+#include "engine/preprocess/pipeline.h"
+#include "engine/store/content_hash.h"
+#include "engine/store/static_info_file.h"
+#include "ui/plan/action_arrows.h"
+#include "ui/plan/action_text.h"
 #include "ui/render/png_writer.h"
 #include "ui/workbench/file_dialog.h"
 #include "ui/workbench/script.h"
+#include "ui/workbench/static_info_cache.h"
 #include "ui/workbench/theme.h"
+#include "ui/workbench/up_axis.h"
 
 namespace dismantle::ui {
 namespace {
@@ -64,7 +72,9 @@ Workbench::Workbench(GlContext& context, std::string settingsFile)
 }
 
 Workbench::~Workbench() {
-  loadTask_.reset();  // cancel and join before anything the task reports to goes away
+  // Cancel and join before anything the tasks report to goes away.
+  preprocessTask_.reset();
+  loadTask_.reset();
   saveSettingsQuietly();
   scene_.reset();
   ImGui_ImplOpenGL3_Shutdown();
@@ -94,7 +104,7 @@ void Workbench::saveSettingsQuietly() {
   }
 }
 
-bool Workbench::busy() const { return loadTask_ && loadTask_->running(); }
+bool Workbench::busy() const { return (loadTask_ && loadTask_->running()) || preprocessing(); }
 
 bool Workbench::settled() const { return doc_.hasModel() && !busy(); }
 
@@ -109,32 +119,128 @@ bool Workbench::scriptFailed() const { return script_ && script_->failed(); }
 void Workbench::openFile(const std::string& path) {
   log(LogEntry::Level::Info, "opening " + path);
   loadFailed_ = false;
-  auto result = std::make_shared<std::shared_ptr<Assembly>>();
+  pendingWorkspace_.clear();
+  std::string model = path, namedInfo;
+  if (isWorkspacePath(path)) {
+    try {
+      const Workspace ws = peekWorkspace(path);  // InputError naming the file when it is not one
+      if (ws.modelFile.empty()) throw InputError(path, "the workspace names no model file");
+      model = ws.modelFile;
+      namedInfo = ws.staticInfoFile;
+    } catch (const std::exception& e) {
+      loadFailed_ = true;
+      log(LogEntry::Level::Error, e.what());
+      return;
+    }
+    pendingWorkspace_ = path;
+  }
+  struct Loaded {
+    std::shared_ptr<Assembly> assembly;
+    std::string hash, cacheFile, cacheNote;
+    std::shared_ptr<StaticInfo> cached;
+  };
+  auto result = std::make_shared<Loaded>();
   loadTask_ = std::make_unique<BackgroundTask>(
-      "Loading " + std::filesystem::path(path).filename().string(), queue_,
-      [path, result](TaskContext& ctx) {
+      "Loading " + std::filesystem::path(model).filename().string(), queue_,
+      [model, namedInfo, result](TaskContext& ctx) {
         ctx.progress(0.0, "loading");
-        *result = std::make_shared<Assembly>(loadAssembly(path));
+        result->assembly = std::make_shared<Assembly>(loadAssembly(model));
+        ctx.progress(0.8, "loading");
+        // Static information computed before for this very file loads at once: from the cache,
+        // else from the file a workspace names (when it still matches the model).
+        result->hash = store::modelContentHash(model);
+        result->cacheFile = staticInfoCachePath(result->hash);
+        result->cached = loadCachedStaticInfo(result->cacheFile, result->hash, *result->assembly, result->cacheNote);
+        if (!result->cached && !namedInfo.empty()) {
+          result->cached = loadCachedStaticInfo(namedInfo, result->hash, *result->assembly, result->cacheNote);
+          if (result->cached) result->cacheFile = namedInfo;
+        }
         ctx.progress(1.0, "loading");
       },
-      [this, path, result](BackgroundTask::Outcome outcome, const std::string& message) {
+      [this, model, result](BackgroundTask::Outcome outcome, const std::string& message) {
         if (outcome == BackgroundTask::Outcome::Done)
-          onModelLoaded(*result, path);
+          onModelLoaded(result->assembly, model, result->hash, result->cached, result->cacheFile);
         else {
           loadFailed_ = true;
+          pendingWorkspace_.clear();
           log(LogEntry::Level::Error, message);  // the previous document stays as it was
         }
       });
 }
 
-void Workbench::onModelLoaded(std::shared_ptr<Assembly> assembly, const std::string& path) {
+void Workbench::runPreprocess() {
+  if (!doc_.hasModel()) return;
+  if (const std::string problem = doc_.params.validate(); !problem.empty()) {
+    log(LogEntry::Level::Error, "preprocessing: " + problem);
+    return;
+  }
+  auto assembly = doc_.assembly;
+  const PreprocessParams params = doc_.params;
+  const std::string hash = doc_.modelHash;
+  auto result = std::make_shared<std::shared_ptr<StaticInfo>>();
+  auto seconds = std::make_shared<double>(0.0);
+  log(LogEntry::Level::Info, "preprocessing " + std::filesystem::path(doc_.path).filename().string());
+  preprocessTask_ = std::make_unique<BackgroundTask>(
+      "Preprocessing", queue_,
+      [assembly, params, hash, result, seconds](TaskContext& ctx) {
+        const auto t0 = std::chrono::steady_clock::now();
+        auto info = std::make_shared<StaticInfo>(preprocess(*assembly, params, ctx, hash));
+        *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        try {
+          const std::filesystem::path cache = staticInfoCachePath(hash);
+          std::filesystem::create_directories(cache.parent_path());
+          writeStaticInfo(cache.string(), *info);
+        } catch (const std::exception& e) {
+          ctx.warn(std::string("cannot cache static information: ") + e.what());
+        }
+        *result = std::move(info);
+      },
+      [this, assembly, result, seconds](BackgroundTask::Outcome outcome, const std::string& message) {
+        if (assembly != doc_.assembly) return;  // a different model was opened meanwhile
+        if (outcome == BackgroundTask::Outcome::Done)
+          onPreprocessed(*result, *seconds);
+        else if (outcome == BackgroundTask::Outcome::Cancelled)
+          log(LogEntry::Level::Info, "preprocessing cancelled; the previous results stay in use");
+        else
+          log(LogEntry::Level::Error, "preprocessing failed: " + message);
+      });
+}
+
+void Workbench::cancelPreprocess() {
+  if (preprocessTask_) preprocessTask_->cancel();
+}
+
+void Workbench::onPreprocessed(std::shared_ptr<StaticInfo> info, double seconds) {
+  doc_.info = std::move(info);
+  startPlanner();  // keeps the edits made so far when they fit the new information
+  lastPreprocessSeconds_ = seconds;
+  staticInfoFile_ = staticInfoCachePath(doc_.modelHash);
+  sceneDirty_ = true;
+  char line[200];
+  std::snprintf(line, sizeof line, "preprocessed in %.2f s (%s): %zu contacts, %zu unities", seconds,
+                doc_.info->backendUsed.c_str(), doc_.info->contacts.size(), doc_.info->unities.size());
+  log(LogEntry::Level::Info, line);
+  for (const std::string& w : doc_.info->warnings) log(LogEntry::Level::Warning, w);
+  if (preprocessTask_)
+    for (const std::string& w : preprocessTask_->progress().warnings())
+      if (std::find(doc_.info->warnings.begin(), doc_.info->warnings.end(), w) == doc_.info->warnings.end())
+        log(LogEntry::Level::Warning, w);
+}
+
+void Workbench::onModelLoaded(std::shared_ptr<Assembly> assembly, const std::string& path, const std::string& hash,
+                              std::shared_ptr<StaticInfo> cached, const std::string& cacheFile) {
+  preprocessTask_.reset();  // it was for the previous model
+  doc_.plan.reset();        // before the assembly and information it points into
   doc_ = Document{};
+  selectedPartitions_.clear();
   doc_.path = path;
+  doc_.modelHash = hash;
   doc_.assembly = std::move(assembly);
   doc_.required.assign(doc_.assembly->parts.size(), 0);
   selection_.clear();
   scene_->setAssembly(doc_.assembly.get());
   camera_ = OrbitCamera{};
+  applyUpAxis();
   camera_.sceneRadius = float(std::max(doc_.assembly->diameter, 1e-9) * 0.5);
   fitPending_ = true;
   sceneDirty_ = true;
@@ -146,12 +252,25 @@ void Workbench::onModelLoaded(std::shared_ptr<Assembly> assembly, const std::str
                 as.groups.size(), as.triangleCount());
   log(LogEntry::Level::Info, line);
   for (const std::string& w : as.warnings) log(LogEntry::Level::Warning, w);
+  if (cached) {
+    doc_.info = std::move(cached);
+    doc_.params = doc_.info->params;
+    staticInfoFile_ = cacheFile;
+    log(LogEntry::Level::Info, "static information loaded from " + cacheFile);
+    startPlanner();
+  } else if (autoPreprocess_) {
+    runPreprocess();
+  }
 }
 
 void Workbench::closeDocument() {
+  preprocessTask_.reset();
   loadTask_.reset();
+  doc_.plan.reset();
   doc_ = Document{};
   selection_.clear();
+  selectedPartitions_.clear();
+  pendingWorkspace_.clear();
   scene_->setAssembly(nullptr);
   sceneDirty_ = true;
 }
@@ -168,6 +287,7 @@ void Workbench::selectPart(int part, bool additive) {
   } else {
     selection_.push_back(part);
   }
+  syncPartitionSelection();
   sceneDirty_ = true;
 }
 
@@ -179,15 +299,34 @@ void Workbench::selectByName(const std::vector<std::string>& names, bool additiv
     if (!p) throw Error("select: no part named '" + n + "' in " + doc_.path);
     if (std::find(selection_.begin(), selection_.end(), *p) == selection_.end()) selection_.push_back(*p);
   }
+  syncPartitionSelection();
   sceneDirty_ = true;
 }
 
 void Workbench::clearSelection() {
   selection_.clear();
+  selectedPartitions_.clear();
   sceneDirty_ = true;
 }
 
 void Workbench::setRequired(const std::vector<int>& parts, bool required) {
+  if (doc_.plan) {
+    // A required part makes its leaf partition required; clearing it clears every partition
+    // holding it, so it is no longer red anywhere.
+    planEdit(required ? "required" : "not required", [&](Planner& planner) {
+      for (int p : parts) {
+        if (p < 0 || p >= doc_.partCount()) continue;
+        int x = planner.tree().leafOf(p);
+        if (required) {
+          if (!planner.tree().node(x).required) planner.setRequired(x, true);
+          continue;
+        }
+        for (; x > PartitionTree::kRoot; x = planner.tree().node(x).parent)
+          if (planner.tree().node(x).required) planner.setRequired(x, false);
+      }
+    });
+    return;
+  }
   for (int p : parts)
     if (p >= 0 && p < doc_.partCount()) doc_.required[std::size_t(p)] = required;
   doc_.modified = true;
@@ -208,6 +347,12 @@ void Workbench::setFixed(const std::vector<int>& parts, bool fixed) {
     setName(doc_.params.fixed, doc_.partName(p), fixed);
     if (!fixed) setName(doc_.params.separators, doc_.partName(p), false);  // a separator is fixed
   }
+  // In the planner at once (the parameters take effect at the next preprocessing run).
+  if (doc_.plan)
+    planEdit("fixed", [&](Planner& planner) {
+      for (int p : parts)
+        if (p >= 0 && p < doc_.partCount() && !doc_.info->fixed[std::size_t(p)]) planner.setPlannerFixed(p, fixed);
+    });
   doc_.modified = true;
   sceneDirty_ = true;
 }
@@ -215,6 +360,14 @@ void Workbench::setFixed(const std::vector<int>& parts, bool fixed) {
 void Workbench::setSeparator(const std::vector<int>& parts, bool separator) {
   for (int p : parts)
     if (p >= 0 && p < doc_.partCount()) setName(doc_.params.separators, doc_.partName(p), separator);
+  if (doc_.plan && separator) {
+    // A separator is a fixed part for planning now; its occlusion culling needs preprocessing.
+    planEdit("separator", [&](Planner& planner) {
+      for (int p : parts)
+        if (p >= 0 && p < doc_.partCount() && !doc_.info->fixed[std::size_t(p)]) planner.setPlannerFixed(p, true);
+    });
+    log(LogEntry::Level::Info, "separators take full effect when preprocessing runs again");
+  }
   doc_.modified = true;
   sceneDirty_ = true;
 }
@@ -232,6 +385,18 @@ void Workbench::fitView(bool selectionOnly) {
   else
     box = doc_.assembly->bbox;
   camera_.fit(box, viewportRect_.h > 0 ? viewportRect_.w / viewportRect_.h : 1.6f);
+}
+
+void Workbench::applyUpAxis() {
+  const UpAxis up = upAxis_ != UpAxis::Auto ? upAxis_ : doc_.hasModel() ? upAxisFor(*doc_.assembly) : UpAxis::Y;
+  camera_.zUp = up == UpAxis::Z;
+}
+
+void Workbench::setUpAxis(UpAxis up) {
+  upAxis_ = up;
+  applyUpAxis();
+  fitView(false);
+  sceneDirty_ = true;
 }
 
 void Workbench::setViewPreset(ViewPreset preset) {
@@ -260,6 +425,55 @@ std::string Workbench::stateJson() const {
   j["selection"] = nlohmann::json::array();
   for (int p : selection_) j["selection"].push_back(doc_.partName(p));
   j["viewport"] = {viewportRect_.x, viewportRect_.y, viewportRect_.w, viewportRect_.h};
+  j["modified"] = doc_.modified;
+  j["workspace"] = doc_.workspacePath;
+  j["up"] = camera_.zUp ? "z" : "y";
+  j["explosion"] = explosion_;
+  // Where the required parts are on screen (window pixels), so tests can look for their red.
+  if (doc_.hasModel() && viewportRect_.w > 0) {
+    float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+    for (int p = 0; p < doc_.partCount(); ++p) {
+      if (!doc_.isRequired(p)) continue;
+      const Aabb b = doc_.assembly->partBox(p);
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3f corner(float(c & 1 ? b.hi.x() : b.lo.x()), float(c & 2 ? b.hi.y() : b.lo.y()),
+                                     float(c & 4 ? b.hi.z() : b.lo.z()));
+        Eigen::Vector2f px;
+        if (!camera_.project(corner, viewportRect_.w, viewportRect_.h, px)) continue;
+        x0 = std::min(x0, px.x()), y0 = std::min(y0, px.y()), x1 = std::max(x1, px.x()), y1 = std::max(y1, px.y());
+      }
+    }
+    if (x1 >= x0)
+      j["required_screen_box"] = {viewportRect_.x + x0, viewportRect_.y + y0, viewportRect_.x + x1,
+                                  viewportRect_.y + y1};
+  }
+  if (doc_.plan) {
+    PlanSession& s = *doc_.plan;
+    const PlanResult& plan = s.plan();
+    nlohmann::json pj;
+    pj["solved"] = plan.solved;
+    pj["phases"] = plan.phases.size();
+    pj["steps"] = plan.sequence.size();
+    pj["problems"] = nlohmann::json::array();
+    for (const Problem& pr : plan.problems)
+      pj["problems"].push_back({{"partition", s.label(pr.partition)}, {"reason", pr.reason}});
+    pj["sequence"] = nlohmann::json::array();
+    for (const SequenceStep& st : plan.sequence) pj["sequence"].push_back(s.label(st.partition));
+    nlohmann::json fused = nlohmann::json::array(), designated = nlohmann::json::array();
+    for (const PartitionNode& n : s.planner().tree().nodes()) {
+      if (!n.alive) continue;
+      if (n.id > doc_.partCount()) fused.push_back(s.partNames(n.id, 1000));
+      if (n.designated)
+        designated.push_back({{"partition", s.label(n.id)}, {"action", actionKeyText(n.designated->key)}});
+    }
+    pj["fused"] = fused;
+    pj["designated"] = designated;
+    pj["can_undo"] = s.planner().canUndo();
+    j["plan"] = pj;
+  }
+  j["selected_partitions"] = nlohmann::json::array();
+  for (int x : selectedPartitions_)
+    j["selected_partitions"].push_back(doc_.plan ? doc_.plan->label(x) : std::to_string(x));
   j["frame"] = frameIndex_;
   return j.dump(2);
 }
@@ -271,9 +485,19 @@ void Workbench::rebuildScene() {
   AppearanceInput in;
   in.style = style_;
   in.selection = selection_;
-  scene_->parts()->setAppearance(computeAppearance(doc_, in));
+  std::vector<Vec3> offsets;  // explosion preview (§3.4.4.1), per part
+  if (doc_.plan) {
+    in.involved = doc_.plan->involvedParts();
+    if (showProblems_) in.problem = doc_.plan->problemParts();  // the diagnosis, outlined
+    if (explosion_) offsets = doc_.plan->planner().explosion().partOffset;
+  }
+  auto appearance = computeAppearance(doc_, in);
+  for (std::size_t p = 0; p < offsets.size() && p < appearance.size(); ++p)
+    appearance[p].displacement = offsets[p].cast<float>();
+  scene_->parts()->setAppearance(appearance);
   OverlayRenderer& overlay = scene_->overlay();
   overlay.clear();
+  if (doc_.plan) addPlanArrows(overlay, *doc_.plan, selectedPartitions_, offsets);
   if (showContacts_ && doc_.info) {
     // Contact graph (§3.3.2): a tube between the box centres of touching parts.
     const Assembly& as = *doc_.assembly;
@@ -290,7 +514,13 @@ void Workbench::rebuildScene() {
 void Workbench::beginFrame() {
   if (context_.window()) {
     glfwPollEvents();
-    if (glfwWindowShouldClose(context_.window())) quit_ = true;
+    if (glfwWindowShouldClose(context_.window())) {
+      glfwSetWindowShouldClose(context_.window(), GLFW_FALSE);
+      if (script_ && !script_->finished())
+        quit_ = true;  // a scripted run is not asked
+      else
+        requestQuitChecked();
+    }
     ImGui_ImplGlfw_NewFrame();
   } else {
     ImGuiIO& io = ImGui::GetIO();
@@ -323,6 +553,7 @@ bool Workbench::frame() {
     sceneDirty_ = false;
   }
   drawUi();
+  drawUnsavedPrompt();
   ImGui::Render();
   endFrame();
   frameMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -345,8 +576,10 @@ void Workbench::endFrame() {
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   for (const std::string& path : screenshotRequests_) {
     try {
-      if (!context_.window()) glReadBuffer(GL_COLOR_ATTACHMENT0);
-      else glReadBuffer(GL_BACK);
+      if (!context_.window())
+        glReadBuffer(GL_COLOR_ATTACHMENT0);
+      else
+        glReadBuffer(GL_BACK);
       writePng(path, readFramebuffer(fbo, s.width, s.height));
       log(LogEntry::Level::Info, "saved screenshot " + path);
     } catch (const std::exception& e) {

@@ -5,6 +5,7 @@
 // the same code drives the window and the headless (EGL) screenshots and scripts.
 #include <chrono>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,6 +25,9 @@ namespace dismantle::ui {
 class FileDialog;
 class ScriptRunner;
 
+bool isWorkspacePath(const std::string& path);  // a workspace (.json) rather than a model
+enum class UnsavedChoice { Save, Discard, Cancel };
+
 struct LogEntry {
   enum class Level { Info, Warning, Error } level = Level::Info;
   std::string text;
@@ -41,7 +45,13 @@ class Workbench {
   bool quitRequested() const { return quit_; }
 
   // ---- commands (menus, shortcuts, panels and scripts all go through these) ----
-  void openFile(const std::string& path);  // in the background; errors go to the log
+  // A model, or a workspace (its model, then its edits); in the background; errors go to the log.
+  void openFile(const std::string& path);
+  // Preprocessing with the document's parameters, in the background (SPEC §1.3). The previous
+  // static information stays in use until the new one is complete; cancel keeps it.
+  void runPreprocess();
+  void cancelPreprocess();
+  void setAutoPreprocess(bool on) { autoPreprocess_ = on; }
   void closeDocument();
   void selectPart(int part, bool additive);
   void selectByName(const std::vector<std::string>& names, bool additive);
@@ -54,7 +64,37 @@ class Workbench {
   void setViewPreset(ViewPreset preset);
   void toggleContactGraph() { showContacts_ = !showContacts_, sceneDirty_ = true; }
   void requestScreenshot(const std::string& path);
-  void requestQuit() { quit_ = true; }
+  void requestQuit() { quit_ = true; }  // no questions (scripts)
+  void requestQuitChecked();            // asks first when there are unsaved edits
+
+  // ---- planning (SPEC §1.4, §4): each edit replans at once; errors go to the log ----
+  PlanSession* planSession() { return doc_.plan.get(); }
+  const std::vector<int>& selectedPartitions() const { return selectedPartitions_; }
+  int focusPartition() const;  // the one selected partition, else −1
+  void selectPartition(int partition, bool additive);
+  void setPartitionRequired(int partition, bool required);
+  void designate(int partition, const Designation& d);
+  void clearDesignation(int partition);
+  bool fusePartitions(const std::vector<int>& partitions);
+  void collapsePartition(int partition);
+  void flattenPartition(int partition);
+  void undo();
+  void redo();
+  std::uint64_t planEdits() const { return planEdits_; }  // grows with every change of the problem
+  bool explosionShown() const { return explosion_; }
+  void setExplosion(bool on) { explosion_ = on, sceneDirty_ = true; }
+  bool showProblems() const { return showProblems_; }
+  void setShowProblems(bool on) { showProblems_ = on, sceneDirty_ = true; }
+  UpAxis upAxis() const { return upAxis_; }  // as chosen (Auto: from the model)
+  void setUpAxis(UpAxis up);
+
+  // ---- workspace (SPEC §1.6) ----
+  bool saveWorkspaceAs(const std::string& path);  // atomic; false (and a log entry) on failure
+  bool hasUnsavedEdits() const;
+  // Runs `proceed` now, or after the user chose Save or Discard in the unsaved-changes prompt.
+  void guardUnsaved(const std::string& what, std::function<void()> proceed);
+  bool unsavedPromptOpen() const { return unsavedProceed_ != nullptr; }
+  void resolveUnsaved(UnsavedChoice choice);
   // Runs a keyboard shortcut by name ("T", "Ctrl+O", "F", "Escape"...); false if unknown.
   bool runShortcut(const std::string& key);
   void showPanel(const std::string& id) { settings_.layout.show(id); }
@@ -69,6 +109,11 @@ class Workbench {
   bool busy() const;  // a background task is running
   bool lastLoadFailed() const { return loadFailed_; }
   const BackgroundTask* loadTask() const { return loadTask_.get(); }
+  const BackgroundTask* preprocessTask() const { return preprocessTask_.get(); }
+  bool preprocessing() const { return preprocessTask_ && preprocessTask_->running(); }
+  // Seconds the last completed preprocessing took, and where its result is cached.
+  double lastPreprocessSeconds() const { return lastPreprocessSeconds_; }
+  const std::string& staticInfoFile() const { return staticInfoFile_; }
   const std::deque<LogEntry>& logEntries() const { return log_; }
   const Settings& settings() const { return settings_; }
   GlContext& context() { return context_; }
@@ -99,7 +144,23 @@ class Workbench {
   void handleShortcuts();
   void handleDrops();
   void rebuildScene();
-  void onModelLoaded(std::shared_ptr<Assembly> assembly, const std::string& path);
+  std::string taskLine() const;  // "Preprocessing  2/5 contacts 40%"
+
+  void onModelLoaded(std::shared_ptr<Assembly> assembly, const std::string& path, const std::string& hash,
+                     std::shared_ptr<StaticInfo> cached, const std::string& cacheFile);
+  void onPreprocessed(std::shared_ptr<StaticInfo> info, double seconds);
+  // Runs one edit on the planner; a refused edit is logged and changes nothing.
+  bool planEdit(const std::string& what, const std::function<void(Planner&)>& change);
+  void afterPlanEdit();
+  void replan();
+  void startPlanner();
+  void addSelectedPartition(int partition);
+  void syncPartitionSelection();
+  void applyPendingWorkspace();
+  std::string viewJson() const;
+  void applyViewJson(const std::string& text);
+  void drawUnsavedPrompt();
+  void applyUpAxis();
   void saveSettingsQuietly();
   double now() const;
 
@@ -120,6 +181,10 @@ class Workbench {
   std::deque<LogEntry> log_;
   MainThreadQueue queue_;  // declared before the tasks: tasks post into it until joined
   std::unique_ptr<BackgroundTask> loadTask_;
+  std::unique_ptr<BackgroundTask> preprocessTask_;
+  bool autoPreprocess_ = true;
+  double lastPreprocessSeconds_ = 0;
+  std::string staticInfoFile_;
   std::unique_ptr<FileDialog> fileDialog_;
   std::unique_ptr<ScriptRunner> script_;
   std::vector<std::string> screenshotRequests_;
@@ -130,6 +195,15 @@ class Workbench {
   std::size_t frameIndex_ = 0;
   Rect viewportRect_;
   std::vector<std::string> drawnPanels_, drawingPanels_;
+  std::vector<int> selectedPartitions_;
+  std::string pendingWorkspace_;  // applied once the opened model has static information
+  std::string lastPlanLine_;
+  std::uint64_t planEdits_ = 0;
+  bool explosion_ = false, showProblems_ = true;
+  UpAxis upAxis_ = UpAxis::Auto;
+  std::string unsavedWhat_;
+  std::function<void()> unsavedProceed_;
+  bool unsavedPromptPending_ = false;
 };
 
 }  // namespace dismantle::ui

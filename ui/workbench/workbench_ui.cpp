@@ -21,6 +21,20 @@ std::string fileName(const std::string& path) { return std::filesystem::path(pat
 
 }  // namespace
 
+std::string Workbench::taskLine() const {
+  const BackgroundTask* task = preprocessing() ? preprocessTask_.get() : loadTask_.get();
+  if (!task) return "";
+  std::string line = task->name();
+  const auto stages = task->progress().stages();
+  if (!stages.empty()) {
+    char pct[32];
+    std::snprintf(pct, sizeof pct, " %.0f%%", 100.0 * stages.back().fraction);
+    line += "  " + stages.back().name + pct;
+  }
+  if (task->cancelRequested()) line += "  (cancelling)";
+  return line;
+}
+
 bool Workbench::runShortcut(const std::string& key) {
   for (const Shortcut& s : shortcuts())
     if (s.name == key) {
@@ -51,19 +65,29 @@ void Workbench::drawMenuBar() {
       std::string chosen;
       for (const std::string& r : settings_.recentFiles)
         if (ImGui::MenuItem(r.c_str())) chosen = r;
-      if (!chosen.empty()) openFile(chosen);
+      if (!chosen.empty()) guardUnsaved("opening another file", [this, chosen] { openFile(chosen); });
       ImGui::EndMenu();
     }
     ImGui::Separator();
+    if (ImGui::MenuItem("Save Workspace", "Ctrl+S", false, doc_.plan != nullptr)) runShortcut("Ctrl+S");
+    if (ImGui::MenuItem("Save Workspace As...", "Ctrl+Shift+S", false, doc_.plan != nullptr))
+      runShortcut("Ctrl+Shift+S");
     if (ImGui::MenuItem("Save Screenshot...", nullptr, false, doc_.hasModel()))
       fileDialog_->open(FileDialog::Mode::Save, "Save screenshot", {".png"},
                         [this](const std::string& p) { requestScreenshot(p); });
-    if (ImGui::MenuItem("Close", nullptr, false, doc_.hasModel())) closeDocument();
+    if (ImGui::MenuItem("Close", nullptr, false, doc_.hasModel())) guardUnsaved("closing", [this] { closeDocument(); });
     ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit();
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuitChecked();
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
+    const bool canUndo = doc_.plan && doc_.plan->planner().canUndo();
+    const bool canRedo = doc_.plan && doc_.plan->planner().canRedo();
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, canUndo)) undo();
+    if (ImGui::MenuItem("Redo", "Ctrl+Y", false, canRedo)) redo();
+    if (ImGui::MenuItem("Fuse Selected Partitions", nullptr, false, selectedPartitions_.size() >= 2))
+      fusePartitions(selectedPartitions_);
+    ImGui::Separator();
     const bool any = !selection_.empty();
     const bool req = any && doc_.isRequired(selection_.front());
     if (ImGui::MenuItem("Required", "R", req, any)) setRequired(selection_, !req);
@@ -136,8 +160,7 @@ void Workbench::drawStatusBar(float y, float height) {
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
                    ImGuiWindowFlags_NoBringToFrontOnFocus);
   if (busy()) {
-    const auto stages = loadTask_->progress().stages();
-    ImGui::Text("%s...", loadTask_->name().c_str());
+    ImGui::Text("%s", taskLine().c_str());
   } else if (!log_.empty()) {
     const LogEntry& e = log_.back();
     const ImVec4 colour = e.level == LogEntry::Level::Error     ? ImVec4(1, 0.45f, 0.4f, 1)
@@ -199,9 +222,9 @@ void Workbench::drawViewport(const Rect& r) {
   }
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   // Input first, so this frame already shows its effect.
-  ImGui::InvisibleButton("##view", ImVec2(float(w), float(h)),
-                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
-                             ImGuiButtonFlags_MouseButtonMiddle);
+  ImGui::InvisibleButton(
+      "##view", ImVec2(float(w), float(h)),
+      ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight | ImGuiButtonFlags_MouseButtonMiddle);
   const ImGuiIO& io = ImGui::GetIO();
   if (ImGui::IsItemActive()) {
     const ImVec2 d = io.MouseDelta;
@@ -248,10 +271,11 @@ void Workbench::drawViewport(const Rect& r) {
     dl->AddText(ImVec2(origin.x + (w - size.x) / 2, origin.y + (h - size.y) / 2), dim, hint);
   }
   if (busy()) {
-    const std::string text = loadTask_->name() + "...";
+    const std::string text = taskLine();
     const ImVec2 size = ImGui::CalcTextSize(text.c_str());
     const ImVec2 p(origin.x + (w - size.x) / 2, origin.y + h - 60);
-    dl->AddRectFilled(ImVec2(p.x - 14, p.y - 8), ImVec2(p.x + size.x + 14, p.y + size.y + 8), IM_COL32(20, 22, 26, 210), 4);
+    dl->AddRectFilled(ImVec2(p.x - 14, p.y - 8), ImVec2(p.x + size.x + 14, p.y + size.y + 8), IM_COL32(20, 22, 26, 210),
+                      4);
     dl->AddText(p, IM_COL32(235, 238, 242, 255), text.c_str());
   }
   ImGui::End();

@@ -1,0 +1,143 @@
+// The Workbench in process on EGL: frames run with no window; closing during a background task
+// neither crashes nor hangs; a failed open keeps the previous model; preprocessing runs in the
+// background (frames keep coming), cancel keeps the previous results, and a model preprocessed
+// before loads its cached static information at once. Small samples only: the 2-core CI machine
+// takes minutes for the big test models.
+#include <doctest/doctest.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+
+#include "ui/render/gl_context.h"
+#include "ui/workbench/workbench.h"
+#include "ui_test_util.h"
+
+using namespace dismantle::ui;
+
+namespace {
+const std::string kBlocks = DISMANTLE_SOURCE_DIR "/samples/blocks_3x2x2.obj";
+const std::string kPress = DISMANTLE_SOURCE_DIR "/samples/press.obj";
+const std::string kVise = DISMANTLE_TEST_DATA "/iv_vise/derived/vise.obj";
+
+// A private, empty static-information cache for each test.
+void freshCache(const std::string& name) {
+  const std::string dir = testOutput(name);
+  std::filesystem::remove_all(dir);
+  setenv("XDG_CACHE_HOME", dir.c_str(), 1);
+}
+
+void frameUntilIdle(Workbench& wb, int seconds = 120) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
+  do wb.frame();
+  while (wb.busy() && std::chrono::steady_clock::now() < end);
+  wb.frame();
+}
+
+bool logged(const Workbench& wb, const std::string& text) {
+  for (const auto& e : wb.logEntries())
+    if (e.text.find(text) != std::string::npos) return true;
+  return false;
+}
+}  // namespace
+
+TEST_CASE("closing the workbench while a model loads or preprocesses neither crashes nor hangs") {
+  freshCache("cache_close");
+  auto context = createHeadlessContext(800, 600);
+  const auto t0 = std::chrono::steady_clock::now();
+  {
+    Workbench wb(*context, "");
+    wb.openFile(kPress);
+    wb.frame();
+  }  // destroyed with the load task possibly running
+  {
+    Workbench wb(*context, "");
+    wb.openFile(kPress);
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (!wb.preprocessing() && std::chrono::steady_clock::now() < end) wb.frame();
+    CHECK(wb.preprocessing());
+  }  // destroyed midway through preprocessing
+  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60));
+}
+
+TEST_CASE("a failed open keeps the previous model and says why") {
+  freshCache("cache_failed_open");
+  auto context = createHeadlessContext(800, 600);
+  Workbench wb(*context, "");
+  wb.setAutoPreprocess(false);
+  wb.openFile(kVise);
+  frameUntilIdle(wb);
+  REQUIRE(wb.document().hasModel());
+  const int parts = wb.document().partCount();
+  wb.selectByName({"T04__S016_Cube"}, false);
+  for (const std::string& bad : {std::string("/nonexistent/other.obj"), testOutput("garbage.obj")}) {
+    if (bad != "/nonexistent/other.obj") writeFileForTest(bad, "v 1 2\nf 1 2 3 4 5\nnot obj at all\n");
+    wb.openFile(bad);
+    frameUntilIdle(wb);
+    CHECK(wb.lastLoadFailed());
+    CHECK(wb.document().partCount() == parts);
+    CHECK(wb.selection().size() == 1);
+    bool named = false;
+    for (const auto& e : wb.logEntries())
+      named |= e.level == LogEntry::Level::Error && e.text.find(bad) != std::string::npos;
+    CHECK_MESSAGE(named, "no error naming " << bad);
+  }
+  // Opening a second model replaces the first.
+  wb.openFile(kBlocks);
+  frameUntilIdle(wb);
+  CHECK(wb.document().path == kBlocks);
+  CHECK(wb.selection().empty());
+}
+
+TEST_CASE("preprocessing runs in the background; cancel keeps the previous results") {
+  freshCache("cache_preprocess");
+  auto context = createHeadlessContext(800, 600);
+  Workbench wb(*context, "");
+  wb.openFile(kPress);
+  // Frames keep coming while preprocessing runs: the UI never waits for it.
+  int framesWhileBusy = 0;
+  double worstMs = 0;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(180);
+  do {
+    const bool wasRunning = wb.preprocessing();  // the frame that loads the model uploads its meshes
+    wb.frame();
+    if (wasRunning && wb.preprocessing()) ++framesWhileBusy, worstMs = std::max(worstMs, wb.frameMs());
+  } while (wb.busy() && std::chrono::steady_clock::now() < end);
+  wb.frame();
+  REQUIRE(wb.document().info != nullptr);
+  CHECK(framesWhileBusy > 5);
+  MESSAGE("frames while preprocessing: " << framesWhileBusy << ", worst frame " << worstMs << " ms");
+  const auto* first = wb.document().info.get();
+  REQUIRE(std::filesystem::exists(wb.staticInfoFile()));
+
+  // Re-run with another σ, cancel midway: the first results stay in use.
+  wb.mutableDocument().params.sigma = 0.03;
+  wb.runPreprocess();
+  for (int i = 0; i < 3; ++i) wb.frame();
+  REQUIRE(wb.preprocessing());
+  wb.cancelPreprocess();
+  frameUntilIdle(wb, 60);
+  CHECK_FALSE(wb.preprocessing());
+  CHECK(wb.document().info.get() == first);
+  CHECK(logged(wb, "preprocessing cancelled"));
+}
+
+TEST_CASE("a model preprocessed before loads its cached static information at once") {
+  freshCache("cache_reopen");
+  auto context = createHeadlessContext(800, 600);
+  {
+    Workbench wb(*context, "");
+    wb.openFile(kBlocks);
+    frameUntilIdle(wb);
+    REQUIRE(wb.document().info != nullptr);
+  }
+  // A second workbench (one ImGui context at a time) opening the same model finds the cache.
+  Workbench wb2(*context, "");
+  wb2.openFile(kBlocks);
+  const auto t0 = std::chrono::steady_clock::now();
+  frameUntilIdle(wb2, 60);
+  CHECK(wb2.document().info != nullptr);
+  CHECK(logged(wb2, "static information loaded from"));
+  CHECK_FALSE(logged(wb2, "preprocessing blocks"));
+  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(10));
+}

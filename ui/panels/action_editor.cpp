@@ -1,0 +1,113 @@
+// The removal-action editor (§3.4.1.2, §4.2.2; SPEC §4.8): every evaluated action of the focus
+// partition with its free / blocked state in the assembly as it stands and its blockers;
+// designate or clear, the stop of a designated dual action and the sample of a singular one.
+// Evaluating every action costs one peeling state each, so the list is cached until an edit.
+#include "ui/panels/action_editor.h"
+
+#include <imgui.h>
+
+#include "ui/plan/action_text.h"
+#include "ui/workbench/workbench.h"
+
+namespace dismantle::ui {
+namespace {
+
+const ImVec4 kFree(0.45f, 0.85f, 0.5f, 1), kBlocked(1, 0.45f, 0.4f, 1);
+
+std::string blockerNames(PlanSession& s, const std::vector<int>& blockers) {
+  std::string names;
+  for (int b : blockers) names += (names.empty() ? "" : ", ") + s.label(b);
+  return names.empty() ? "-" : names;
+}
+
+}  // namespace
+
+void ActionEditor::draw(Workbench& wb, int x) {
+  PlanSession& s = *wb.planSession();
+  const Planner& planner = s.planner();
+  const PartitionNode& node = planner.tree().node(x);
+  if (x != cachedPartition_ || wb.planEdits() != cachedEdits_) {
+    states_ = s.actionStates(x);
+    cachedPartition_ = x;
+    cachedEdits_ = wb.planEdits();
+  }
+  if (const SequenceStep* step = s.stepOf(x))
+    ImGui::Text("Removed in phase %d with %s", step->phase, chosenActionText(step->action).c_str());
+  else
+    ImGui::TextDisabled("Not part of the current plan.");
+  if (node.designated) {
+    ImGui::Text("Designated: %s", actionKeyText(node.designated->key).c_str());
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Clear")) wb.clearDesignation(x);
+  }
+  if (states_.empty()) {
+    ImGui::TextDisabled("No evaluated removal action (a fixed part, or parts that share none).");
+    return;
+  }
+  int freeCount = 0;
+  for (const auto& st : states_) freeCount += st.free.has_value();
+  ImGui::TextDisabled("%zu actions, %d free with every sibling in place", states_.size(), freeCount);
+  if (!ImGui::BeginTable("actions", 4,
+                         ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_ScrollY,
+                         ImVec2(0, std::min(320.0f, 26.0f * float(states_.size() + 1)))))
+    return;
+  ImGui::TableSetupColumn("action", ImGuiTableColumnFlags_WidthFixed, 120);
+  ImGui::TableSetupColumn("now", ImGuiTableColumnFlags_WidthFixed, 56);
+  ImGui::TableSetupColumn("blockers");
+  ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthFixed, 74);
+  ImGui::TableSetupScrollFreeze(0, 1);
+  ImGui::TableHeadersRow();
+  const int stops = planner.info().params.stops, res = planner.info().params.res;
+  for (std::size_t i = 0; i < states_.size(); ++i) {
+    const PlanSession::ActionState& st = states_[i];
+    ImGui::PushID(int(i));
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    if (st.designated)
+      ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "%s *", actionKeyText(st.key).c_str());
+    else
+      ImGui::TextUnformatted(actionKeyText(st.key).c_str());
+    ImGui::TableNextColumn();
+    ImGui::TextColored(st.free ? kFree : kBlocked, st.free ? "free" : "blocked");
+    ImGui::TableNextColumn();
+    const std::string names = blockerNames(s, st.blockers);
+    ImGui::TextUnformatted(names.c_str());
+    if (ImGui::IsItemHovered() && names.size() > 30) ImGui::SetTooltip("%s", names.c_str());
+    ImGui::TableNextColumn();
+    if (!st.designated) {
+      if (ImGui::SmallButton("Designate")) wb.designate(x, Designation{st.key, std::nullopt, std::nullopt});
+    } else if (ImGui::SmallButton("Clear")) {
+      wb.clearDesignation(x);
+    }
+    if (st.designated && node.designated) {
+      // The stop of a dual action (its first arrow's length) or the sample of a singular one;
+      // applied when the slider is released, so one drag is one undo step.
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TableNextColumn();
+      ImGui::TableNextColumn();
+      ImGui::SetNextItemWidth(-1);
+      const bool dual = st.key.type == ActionType::Dual;
+      if (!sliderActive_)
+        sliderValue_ =
+            dual ? node.designated->stop.value_or(st.free ? st.free->stop : 0) : node.designated->sample.value_or(-1);
+      if (dual)
+        ImGui::SliderInt("##stop", &sliderValue_, 0, stops - 1, "stop %d");
+      else
+        ImGui::SliderInt("##sample", &sliderValue_, -1, res * res - 1, sliderValue_ < 0 ? "any sample" : "sample %d");
+      sliderActive_ = ImGui::IsItemActive();
+      if (ImGui::IsItemDeactivatedAfterEdit()) {
+        Designation d{st.key, std::nullopt, std::nullopt};
+        if (dual)
+          d.stop = sliderValue_;
+        else if (sliderValue_ >= 0)
+          d.sample = sliderValue_;
+        wb.designate(x, d);
+      }
+    }
+    ImGui::PopID();
+  }
+  ImGui::EndTable();
+}
+
+}  // namespace dismantle::ui

@@ -1,0 +1,24 @@
+#pragma once
+// The removal-action editor shown in Properties for the focus partition (see action_editor.cpp).
+#include <cstdint>
+#include <vector>
+
+#include "ui/plan/plan_session.h"
+
+namespace dismantle::ui {
+
+class Workbench;
+
+class ActionEditor {
+ public:
+  void draw(Workbench& wb, int partition);
+
+ private:
+  std::vector<PlanSession::ActionState> states_;
+  int cachedPartition_ = -1;
+  std::uint64_t cachedEdits_ = ~std::uint64_t{0};
+  int sliderValue_ = 0;
+  bool sliderActive_ = false;
+};
+
+}  // namespace dismantle::ui

@@ -1,0 +1,99 @@
+// The partition tree as the planner holds it (§3.4.1.1, §4.2.2): P0 at the root, fused
+// partitions with their children, leaves are parts. Click selects a partition (Ctrl adds),
+// the context menu edits: required, fuse the selected siblings, collapse, flatten, clear the
+// designated action, and the part flags fixed / separator.
+#include "ui/panels/partition_tree_view.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+
+#include "ui/panels/panel_widgets.h"
+#include "ui/workbench/workbench.h"
+
+namespace dismantle::ui {
+namespace {
+
+// The selected partitions, when they can be fused: two or more siblings below P0 or below one
+// fused partition.
+bool fusable(const PartitionTree& t, const std::vector<int>& sel) {
+  if (sel.size() < 2) return false;
+  const int parent = t.node(sel.front()).parent;
+  return std::all_of(sel.begin(), sel.end(), [&](int x) { return t.valid(x) && t.node(x).parent == parent; });
+}
+
+void contextMenu(Workbench& wb, PlanSession& s, int x) {
+  const PartitionTree& t = s.planner().tree();
+  const PartitionNode& n = t.node(x);
+  if (x != PartitionTree::kRoot && ImGui::MenuItem("Required", "R", n.required))
+    wb.setPartitionRequired(x, !n.required);
+  const auto& sel = wb.selectedPartitions();
+  if (ImGui::MenuItem("Fuse selected", nullptr, false, fusable(t, sel))) wb.fusePartitions(sel);
+  const bool inner = x != PartitionTree::kRoot && !t.isLeaf(x);
+  if (ImGui::MenuItem("Collapse", nullptr, false, inner)) wb.collapsePartition(x);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Its children move up to its parent; the partition goes");
+  if (ImGui::MenuItem("Flatten", nullptr, false, inner || x == PartitionTree::kRoot)) wb.flattenPartition(x);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Every part below becomes its direct child");
+  if (ImGui::MenuItem("Clear designated action", nullptr, false, n.designated.has_value())) wb.clearDesignation(x);
+  ImGui::Separator();
+  partFlagMenu(wb);
+}
+
+}  // namespace
+
+void drawPartitionTree(Workbench& wb, PlanSession& s) {
+  const PartitionTree& t = s.planner().tree();
+  // Iterative depth-first walk with an explicit stack: deep trees cannot overflow anything.
+  struct Item {
+    int id;
+    bool pop;
+  };
+  std::vector<Item> stack{{PartitionTree::kRoot, false}};
+  const auto& sel = wb.selectedPartitions();
+  while (!stack.empty()) {
+    const Item it = stack.back();
+    stack.pop_back();
+    if (it.pop) {
+      ImGui::TreePop();
+      continue;
+    }
+    const int x = it.id;
+    const PartitionNode& n = t.node(x);
+    const bool leaf = t.isLeaf(x);
+    const bool selected = std::find(sel.begin(), sel.end(), x) != sel.end();
+    ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_SpanAvailWidth | ImGuiTreeNodeFlags_OpenOnArrow;
+    if (leaf) flags |= ImGuiTreeNodeFlags_Leaf | ImGuiTreeNodeFlags_NoTreePushOnOpen;
+    if (selected) flags |= ImGuiTreeNodeFlags_Selected;
+    bool required = x != PartitionTree::kRoot;
+    for (int q : n.parts) required = required && wb.document().isRequired(q);
+    colourSwatch(required ? kRequiredRed
+                 : leaf   ? groupColour(s.assembly().parts[std::size_t(x - 1)].group)
+                          : Eigen::Vector4f(0.85f, 0.85f, 0.85f, 1));
+    ImGui::SameLine();
+    if (x == PartitionTree::kRoot) ImGui::SetNextItemOpen(true, ImGuiCond_Once);  // after the swatch's item
+    std::string label = x == PartitionTree::kRoot ? "P0  whole assembly" : s.label(x);
+    if (!leaf) label += "  (" + std::to_string(n.parts.size()) + ")";
+    const bool open = ImGui::TreeNodeEx(reinterpret_cast<void*>(std::intptr_t(x)), flags, "%s", label.c_str());
+    if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen())
+      wb.selectPartition(x, ImGui::GetIO().KeyCtrl || ImGui::GetIO().KeyShift);
+    if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(0)) wb.fitView(true);
+    if (ImGui::BeginPopupContextItem()) {
+      if (!selected) wb.selectPartition(x, false);
+      contextMenu(wb, s, x);
+      ImGui::EndPopup();
+    }
+    if (n.required || n.designated) {
+      const char* badge = n.required && n.designated ? "required  designated" : n.required ? "required" : "designated";
+      ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - ImGui::CalcTextSize(badge).x - 4);
+      ImGui::TextColored(n.required ? ImVec4(0.95f, 0.35f, 0.30f, 1) : ImVec4(1, 0.8f, 0.3f, 1), "%s", badge);
+    } else if (leaf) {
+      partBadges(wb.document(), x - 1);
+    }
+    if (open && !leaf) {
+      stack.push_back({x, true});
+      for (auto c = n.children.rbegin(); c != n.children.rend(); ++c) stack.push_back({*c, false});
+    }
+  }
+}
+
+}  // namespace dismantle::ui

@@ -1,0 +1,127 @@
+// Plan (SPEC §1.4, §4; thesis §3.4.2–3.4.3, §4.2.2): recomputed after every edit, so this panel
+// only reads: solved or not, phase and step counts, the pruned sequence in removal order, and —
+// when it fails — the diagnosis, whose partitions are outlined in the view. Undo / redo and the
+// explosion preview live here too.
+#include <imgui.h>
+
+#include "ui/panels/panel.h"
+#include "ui/plan/action_text.h"
+#include "ui/workbench/workbench.h"
+
+namespace dismantle::ui {
+namespace {
+
+class PlanPanel final : public Panel {
+ public:
+  const char* id() const override { return "plan"; }
+  std::string title() const override { return "Plan"; }
+  DockEdge defaultEdge() const override { return DockEdge::Right; }
+
+  void draw(Workbench& wb) override {
+    PlanSession* session = wb.planSession();
+    if (!wb.document().hasModel()) {
+      ImGui::TextDisabled("No model open.");
+      return;
+    }
+    if (!session) {
+      ImGui::TextDisabled(wb.preprocessing() ? "Planning starts when preprocessing is done."
+                                             : "Preprocess the model to plan its disassembly.");
+      return;
+    }
+    const Planner& planner = session->planner();
+    ImGui::BeginDisabled(!planner.canUndo());
+    if (ImGui::Button("Undo")) wb.undo();
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!planner.canRedo());
+    if (ImGui::Button("Redo")) wb.redo();
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    bool explode = wb.explosionShown();
+    if (ImGui::Checkbox("Explosion", &explode)) wb.setExplosion(explode);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Preview the plan as an explosion diagram (§3.4.4.1)");
+
+    const PlanResult& plan = session->plan();
+    int required = 0;
+    for (const PartitionNode& n : planner.tree().nodes()) required += n.alive && n.required;
+    ImGui::Separator();
+    if (required == 0) {
+      ImGui::TextDisabled("Mark required parts (R, or the Partitions panel).");
+      return;
+    }
+    if (plan.solved)
+      ImGui::TextColored(ImVec4(0.45f, 0.85f, 0.5f, 1), "Solved");
+    else
+      ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "Not solved");
+    ImGui::SameLine();
+    ImGui::TextDisabled("  %zu phases, %zu steps, %zu removals peeled", plan.phases.size(), plan.sequence.size(),
+                        plan.peeledCount());
+    if (!plan.problems.empty() && ImGui::CollapsingHeader("Diagnosis", ImGuiTreeNodeFlags_DefaultOpen))
+      problems(wb, *session, plan);
+    if (ImGui::CollapsingHeader("Sequence", ImGuiTreeNodeFlags_DefaultOpen)) sequence(wb, *session, plan);
+  }
+
+ private:
+  static void partitionLink(Workbench& wb, PlanSession& s, int x, const char* id) {
+    const bool selected = wb.focusPartition() == x;
+    ImGui::PushID(id);
+    ImGui::PushID(x);
+    if (ImGui::Selectable(s.label(x).c_str(), selected, ImGuiSelectableFlags_SpanAllColumns))
+      wb.selectPartition(x, false);
+    ImGui::PopID();
+    ImGui::PopID();
+  }
+
+  static void problems(Workbench& wb, PlanSession& s, const PlanResult& plan) {
+    for (std::size_t i = 0; i < plan.problems.size(); ++i) {
+      const Problem& p = plan.problems[i];
+      ImGui::PushID(int(i));
+      ImGui::TextColored(ImVec4(1, 0.62f, 0.25f, 1), "%s", p.reason.c_str());
+      ImGui::SameLine();
+      partitionLink(wb, s, p.partition, "p");
+      ImGui::Indent();
+      if (!p.blockers.empty()) {
+        std::string names;
+        for (int b : p.blockers) names += (names.empty() ? "" : ", ") + s.label(b);
+        ImGui::TextWrapped("blocked by %s", names.c_str());
+      }
+      for (const Problem::ActionBlockers& a : p.perAction) {
+        if (a.blockers.empty()) continue;
+        std::string names;
+        for (int b : a.blockers) names += (names.empty() ? "" : ", ") + s.label(b);
+        ImGui::TextDisabled("%s: %s", actionKeyText(a.key).c_str(), names.c_str());
+      }
+      ImGui::Unindent();
+      ImGui::PopID();
+    }
+  }
+
+  static void sequence(Workbench& wb, PlanSession& s, const PlanResult& plan) {
+    if (!ImGui::BeginTable("sequence", 3,
+                           ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_ScrollY,
+                           ImVec2(0, 0)))
+      return;
+    ImGui::TableSetupColumn("phase", ImGuiTableColumnFlags_WidthFixed, 44);
+    ImGui::TableSetupColumn("partition");
+    ImGui::TableSetupColumn("action");
+    ImGui::TableSetupScrollFreeze(0, 1);
+    ImGui::TableHeadersRow();
+    for (std::size_t i = 0; i < plan.sequence.size(); ++i) {
+      const SequenceStep& st = plan.sequence[i];
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::Text("%d", st.phase);
+      ImGui::TableNextColumn();
+      partitionLink(wb, s, st.partition, "s");
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(chosenActionText(st.action).c_str());
+    }
+    ImGui::EndTable();
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Panel> makePlanPanel() { return std::make_unique<PlanPanel>(); }
+
+}  // namespace dismantle::ui

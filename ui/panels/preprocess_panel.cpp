@@ -1,0 +1,144 @@
+// Preprocessing (SPEC §1.3, §3): the parameters σ, λ, α, res, D, stops, directions and backend;
+// run / cancel; one progress bar per pipeline stage; what the last run produced.
+#include <imgui.h>
+
+#include <cmath>
+
+#include "engine/preprocess/backend.h"
+#include "engine/preprocess/pipeline.h"
+#include "ui/panels/panel.h"
+#include "ui/workbench/workbench.h"
+
+namespace dismantle::ui {
+namespace {
+
+class PreprocessPanel final : public Panel {
+ public:
+  const char* id() const override { return "preprocess"; }
+  std::string title() const override { return "Preprocessing"; }
+  DockEdge defaultEdge() const override { return DockEdge::Right; }
+
+  void draw(Workbench& wb) override {
+    Document& doc = wb.mutableDocument();
+    if (!doc.hasModel()) {
+      ImGui::TextDisabled("No model open.");
+      return;
+    }
+    const bool running = wb.preprocessing();
+    PreprocessParams& p = doc.params;
+    ImGui::BeginDisabled(running);
+    ImGui::PushItemWidth(-130);
+    bool changed = false;
+    float sigma = float(p.sigma), fov = float(p.fovDeg);
+    changed |= ImGui::SliderFloat("shrink limit  σ", &sigma, 0.0f, 0.1f, "%.3f");
+    changed |= ImGui::SliderInt("iterations  λ", &p.lambda, 0, 60);
+    changed |= ImGui::SliderFloat("frustum angle  α°", &fov, 0.0f, 10.0f, "%.2f");
+    int res = p.res;
+    if (ImGui::SliderInt("samples  res", &res, 1, 7)) {
+      p.res = res % 2 ? res : res + 1;  // odd, so the centre sample is the direction itself
+      changed = true;
+    }
+    bool autoD = p.contactD < 0;
+    if (ImGui::Checkbox("contact D = 0.001·L", &autoD)) {
+      p.contactD = autoD ? -1.0 : 0.001 * doc.assembly->diameter;
+      changed = true;
+    }
+    if (!autoD) {
+      float d = float(p.contactD);
+      if (ImGui::InputFloat("contact  D", &d, 0, 0, "%.5g")) p.contactD = std::max(0.0f, d), changed = true;
+    }
+    changed |= ImGui::SliderInt("stops  n", &p.stops, 2, 1023);
+    const char* backends[] = {"auto", "cpu", "cuda"};
+    int backend = p.backend == "cpu" ? 1 : p.backend == "cuda" ? 2 : 0;
+    if (ImGui::Combo("backend", &backend, backends, 3)) p.backend = backends[backend], changed = true;
+    ImGui::PopItemWidth();
+    p.sigma = sigma;
+    p.fovDeg = fov;
+    if (ImGui::TreeNode("Extra directions")) {
+      int erase = -1;
+      for (std::size_t i = 0; i < p.extraDirections.size(); ++i) {
+        const Vec3& d = p.extraDirections[i];
+        ImGui::Text("(%.3f, %.3f, %.3f)", d.x(), d.y(), d.z());
+        ImGui::SameLine();
+        ImGui::PushID(int(i));
+        if (ImGui::SmallButton("remove")) erase = int(i);
+        ImGui::PopID();
+      }
+      if (erase >= 0) p.extraDirections.erase(p.extraDirections.begin() + erase), changed = true;
+      ImGui::SetNextItemWidth(-60);
+      ImGui::InputFloat3("##newdir", newDirection_);
+      ImGui::SameLine();
+      const Vec3 v(newDirection_[0], newDirection_[1], newDirection_[2]);
+      ImGui::BeginDisabled(v.norm() < 1e-9);
+      if (ImGui::Button("add")) p.extraDirections.push_back(v.normalized()), changed = true;
+      ImGui::EndDisabled();
+      ImGui::TreePop();
+    }
+    ImGui::TextDisabled("%zu fixed, %zu separators (mark them in Partitions)", p.fixed.size(), p.separators.size());
+    ImGui::EndDisabled();
+    if (changed) doc.modified = true;
+    const std::string problem = p.validate();
+    if (!problem.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", problem.c_str());
+
+    ImGui::Spacing();
+    if (running) {
+      if (ImGui::Button("Cancel", ImVec2(120, 0))) wb.cancelPreprocess();
+    } else {
+      ImGui::BeginDisabled(!problem.empty());
+      if (ImGui::Button(doc.info ? "Run again" : "Run preprocessing", ImVec2(160, 0))) wb.runPreprocess();
+      ImGui::EndDisabled();
+    }
+    stageBars(wb);
+    result(wb);
+  }
+
+ private:
+  static void stageBars(Workbench& wb) {
+    const BackgroundTask* task = wb.preprocessTask();
+    if (!task) return;
+    const auto stages = task->progress().stages();
+    for (int i = 0; i < kPipelineStageCount; ++i) {
+      const std::string name = kPipelineStages[i];
+      double f = 0;
+      bool seen = false;
+      for (const auto& s : stages)
+        if (s.name.size() >= name.size() && s.name.compare(s.name.size() - name.size(), name.size(), name) == 0)
+          f = s.fraction, seen = true;
+      // Stages after the one running are at 0; stages before it are complete.
+      if (!task->running() && seen) f = std::max(f, 0.0);
+      char label[64];
+      std::snprintf(label, sizeof label, "%s  %3.0f%%", name.c_str(), 100 * f);
+      ImGui::ProgressBar(float(f), ImVec2(-1, 0), label);
+    }
+  }
+
+  static void result(Workbench& wb) {
+    const Document& doc = wb.document();
+    if (!doc.info) {
+      ImGui::TextDisabled("Not preprocessed yet.");
+      return;
+    }
+    const StaticInfo& info = *doc.info;
+    ImGui::Separator();
+    std::size_t singular = 0, dual = 0;
+    for (const PartActions& a : info.actions) singular += a.singular.size(), dual += a.dual.size();
+    ImGui::Text("backend %s", info.backendUsed.c_str());
+    if (wb.lastPreprocessSeconds() > 0) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("  %.2f s", wb.lastPreprocessSeconds());
+    }
+    ImGui::Text("%zu contacts, %zu unities", info.contacts.size(), info.unities.size());
+    ImGui::Text("%zu singular + %zu dual actions", singular, dual);
+    ImGui::TextDisabled("σ %.3f  λ %d  α %.2f°  res %d  D %.4g  n %d", info.params.sigma, info.params.lambda,
+                        info.params.fovDeg, info.params.res, info.params.contactD, info.params.stops);
+    for (const std::string& w : info.warnings) ImGui::TextColored(ImVec4(1, 0.8f, 0.35f, 1), "%s", w.c_str());
+  }
+
+  float newDirection_[3] = {0, 0, 1};
+};
+
+}  // namespace
+
+std::unique_ptr<Panel> makePreprocessPanel() { return std::make_unique<PreprocessPanel>(); }
+
+}  // namespace dismantle::ui

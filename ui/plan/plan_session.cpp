@@ -1,0 +1,85 @@
+#include "ui/plan/plan_session.h"
+
+#include "engine/plan/peeling.h"
+
+namespace dismantle::ui {
+
+PlanSession::PlanSession(std::shared_ptr<const Assembly> assembly, std::shared_ptr<const StaticInfo> info)
+    : assembly_(std::move(assembly)), info_(std::move(info)), planner_(std::make_unique<Planner>(*assembly_, *info_)) {}
+
+int PlanSession::topPartitionOf(int part) const {
+  const PartitionTree& t = planner_->tree();
+  return t.childOfAncestorContaining(PartitionTree::kRoot, t.leafOf(part));
+}
+
+std::string PlanSession::partNames(int partition, std::size_t max) const {
+  const auto& parts = planner_->tree().node(partition).parts;
+  std::string s;
+  for (std::size_t i = 0; i < parts.size() && i < max; ++i)
+    s += (i ? ", " : "") + assembly_->parts[std::size_t(parts[i])].name;
+  if (parts.size() > max) s += " +" + std::to_string(parts.size() - max);
+  return s;
+}
+
+std::string PlanSession::label(int partition) const {
+  const PartitionTree& t = planner_->tree();
+  if (partition == PartitionTree::kRoot) return "P0";
+  if (t.isLeaf(partition)) return assembly_->parts[std::size_t(partition - 1)].name;
+  return "P" + std::to_string(partition) + "  " + partNames(partition);
+}
+
+std::vector<char> PlanSession::requiredParts() const {
+  const PartitionTree& t = planner_->tree();
+  std::vector<char> out(assembly_->parts.size(), 0);
+  for (const PartitionNode& n : t.nodes())
+    if (n.alive && n.required)
+      for (int q : n.parts) out[std::size_t(q)] = 1;
+  return out;
+}
+
+std::vector<char> PlanSession::involvedParts() {
+  std::vector<char> out = requiredParts();
+  for (const SequenceStep& s : plan().sequence)
+    for (int q : planner_->tree().node(s.partition).parts) out[std::size_t(q)] = 1;
+  return out;
+}
+
+std::vector<char> PlanSession::problemParts() {
+  std::vector<char> out(assembly_->parts.size(), 0);
+  for (const Problem& p : plan().problems)
+    if (planner_->tree().valid(p.partition))
+      for (int q : planner_->tree().node(p.partition).parts) out[std::size_t(q)] = 1;
+  return out;
+}
+
+const SequenceStep* PlanSession::stepOf(int partition) {
+  for (const SequenceStep& s : plan().sequence)
+    if (s.partition == partition) return &s;
+  return nullptr;
+}
+
+std::vector<PlanSession::ActionState> PlanSession::actionStates(int partition) const {
+  std::vector<ActionState> out;
+  const PartitionTree& t = planner_->tree();
+  if (!t.valid(partition) || partition == PartitionTree::kRoot) return out;
+  const auto designated = t.node(partition).designated;
+  // Each action is evaluated as if it were designated: PeelingRun::evaluate then answers for
+  // that action alone, with the engine's own freedom rules (sample masks, dual chains).
+  for (const ActionKey& key : planner_->actionsOf(partition)) {
+    ActionState s;
+    s.key = key;
+    s.designated = designated && designated->key == key;
+    ProblemState state = planner_->state();
+    PartitionNode& nd = state.tree.node(partition);
+    nd.extendedLegs.reset();
+    nd.designated = s.designated ? *designated : Designation{key, std::nullopt, std::nullopt};
+    PeelingRun run(planner_->index(), state);
+    s.free = run.evaluate(partition);
+    const auto blockers = run.activeBlockers(partition);
+    if (!blockers.empty()) s.blockers = blockers.front().blockers;
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace dismantle::ui

@@ -1,0 +1,60 @@
+#pragma once
+// The planner of the open document (SPEC §4, thesis §4.2): the engine's stateful Planner plus
+// what the workbench derives from it for drawing — which parts are required, involved in the
+// path or named by the diagnosis, how partitions are labelled, and the free/blocked state of
+// every evaluated action of a partition in the assembly as it stands (the removal-action editor).
+// Owns shared references to the assembly and static information the planner points into.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/plan/planner.h"
+
+namespace dismantle::ui {
+
+class PlanSession {
+ public:
+  PlanSession(std::shared_ptr<const Assembly> assembly, std::shared_ptr<const StaticInfo> info);
+
+  Planner& planner() { return *planner_; }
+  const Planner& planner() const { return *planner_; }
+  const Assembly& assembly() const { return *assembly_; }
+  const StaticInfo& info() const { return *info_; }
+  // The plan of the current state; replanned on first use after an edit (the planner caches it).
+  const PlanResult& plan() { return planner_->plan(); }
+
+  // The partition a click on `part` acts on: the child of P0 holding it, the piece that is
+  // removed as one from the assembly (§3.4.1.1).
+  int topPartitionOf(int part) const;
+  // "P12  anvil_screw +3" for fused partitions, the part name for leaves.
+  std::string label(int partition) const;
+  std::string partNames(int partition, std::size_t max = 3) const;
+
+  // Per part: inside a required partition.
+  std::vector<char> requiredParts() const;
+  // Per part: in a partition of the pruned plan's sequence (or required).
+  std::vector<char> involvedParts();
+  // Per part: in a partition the diagnosis names (stuck, problem, futile, circular, no actions).
+  std::vector<char> problemParts();
+  // The plan's step for this partition, if the pruned plan removes it.
+  const SequenceStep* stepOf(int partition);
+
+  // One evaluated action of a partition, evaluated against its siblings all in place: free
+  // (with the motion planning would use) or blocked, and the partitions it has blocking relations
+  // with. The designated action is evaluated with its designated sample / stop.
+  struct ActionState {
+    ActionKey key;
+    bool designated = false;
+    std::optional<ChosenAction> free;  // empty: blocked
+    std::vector<int> blockers;         // partitions
+  };
+  std::vector<ActionState> actionStates(int partition) const;
+
+ private:
+  std::shared_ptr<const Assembly> assembly_;
+  std::shared_ptr<const StaticInfo> info_;
+  std::unique_ptr<Planner> planner_;
+};
+
+}  // namespace dismantle::ui

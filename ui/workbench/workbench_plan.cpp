@@ -1,0 +1,150 @@
+// The workbench's planning commands (SPEC §1.4, §4; thesis §4.2.2): every edit goes to the
+// engine's Planner, is undoable there, and the plan is recomputed at once (the view and the
+// Plan panel read it the same frame). An edit the planner refuses leaves the state unchanged
+// and says why in the log.
+#include <algorithm>
+
+#include "engine/core/error.h"
+#include "ui/workbench/workbench.h"
+
+namespace dismantle::ui {
+
+bool Workbench::planEdit(const std::string& what, const std::function<void(Planner&)>& change) {
+  if (!doc_.plan) {
+    log(LogEntry::Level::Warning, what + ": the plan needs static information; preprocess first");
+    return false;
+  }
+  try {
+    change(doc_.plan->planner());
+  } catch (const std::exception& e) {
+    log(LogEntry::Level::Error, what + ": " + e.what());
+    return false;
+  }
+  afterPlanEdit();
+  return true;
+}
+
+void Workbench::afterPlanEdit() {
+  doc_.required = doc_.plan->requiredParts();
+  // Partitions may have been fused or deleted: keep only the selected ones that still exist.
+  const PartitionTree& t = doc_.plan->planner().tree();
+  std::erase_if(selectedPartitions_, [&](int x) { return !t.valid(x); });
+  doc_.modified = true;
+  sceneDirty_ = true;
+  ++planEdits_;
+  replan();
+}
+
+void Workbench::replan() {
+  if (!doc_.plan) return;
+  const PlanResult& plan = doc_.plan->plan();
+  const auto& nodes = doc_.plan->planner().tree().nodes();
+  if (std::none_of(nodes.begin(), nodes.end(), [](const PartitionNode& n) { return n.alive && n.required; })) return;
+  char line[160];
+  std::snprintf(line, sizeof line, "plan: %s, %zu steps in %zu phases", plan.solved ? "solved" : "not solved",
+                plan.sequence.size(), plan.phases.size());
+  if (line != lastPlanLine_) log(plan.solved ? LogEntry::Level::Info : LogEntry::Level::Warning, line);
+  lastPlanLine_ = line;
+}
+
+void Workbench::startPlanner() {
+  std::optional<ProblemState> previous;
+  if (doc_.plan && int(doc_.plan->assembly().parts.size()) == doc_.partCount()) previous = doc_.plan->planner().state();
+  doc_.plan = std::make_unique<PlanSession>(doc_.assembly, doc_.info);
+  Planner& planner = doc_.plan->planner();
+  bool restored = false;
+  if (previous) {
+    try {
+      planner.setState(*previous);  // the edits survive re-preprocessing when they still fit
+      restored = true;
+    } catch (const std::exception& e) {
+      log(LogEntry::Level::Warning,
+          std::string("the previous edits do not fit the new static information: ") + e.what());
+    }
+  }
+  if (!restored) {
+    for (int p = 0; p < doc_.partCount(); ++p)
+      if (doc_.required[std::size_t(p)]) planner.setRequired(planner.tree().leafOf(p), true);
+    for (int p = 0; p < doc_.partCount(); ++p)
+      if (doc_.isFixed(p) && !doc_.info->fixed[std::size_t(p)]) planner.setPlannerFixed(p, true);
+  }
+  selectedPartitions_.clear();
+  for (int p : selection_) addSelectedPartition(doc_.plan->topPartitionOf(p));
+  if (!pendingWorkspace_.empty()) applyPendingWorkspace();
+  doc_.required = doc_.plan->requiredParts();
+  lastPlanLine_.clear();
+  sceneDirty_ = true;
+  ++planEdits_;
+  replan();
+}
+
+void Workbench::addSelectedPartition(int x) {
+  if (std::find(selectedPartitions_.begin(), selectedPartitions_.end(), x) == selectedPartitions_.end())
+    selectedPartitions_.push_back(x);
+}
+
+void Workbench::syncPartitionSelection() {
+  if (!doc_.plan) return;
+  selectedPartitions_.clear();
+  for (int p : selection_) addSelectedPartition(doc_.plan->topPartitionOf(p));
+}
+
+void Workbench::selectPartition(int x, bool additive) {
+  if (!doc_.plan || !doc_.plan->planner().tree().valid(x)) return;
+  if (!additive) selectedPartitions_.clear();
+  auto it = std::find(selectedPartitions_.begin(), selectedPartitions_.end(), x);
+  if (it != selectedPartitions_.end() && additive)
+    selectedPartitions_.erase(it);
+  else if (it == selectedPartitions_.end())
+    selectedPartitions_.push_back(x);
+  selection_.clear();
+  for (int y : selectedPartitions_)
+    for (int q : doc_.plan->planner().tree().node(y).parts)
+      if (std::find(selection_.begin(), selection_.end(), q) == selection_.end()) selection_.push_back(q);
+  sceneDirty_ = true;
+}
+
+int Workbench::focusPartition() const { return selectedPartitions_.size() == 1 ? selectedPartitions_.front() : -1; }
+
+void Workbench::setPartitionRequired(int x, bool on) {
+  planEdit("required", [&](Planner& p) { p.setRequired(x, on); });
+}
+
+void Workbench::designate(int x, const Designation& d) {
+  planEdit("designate", [&](Planner& p) { p.designate(x, d); });
+}
+
+void Workbench::clearDesignation(int x) {
+  planEdit("clear designation", [&](Planner& p) { p.clearDesignation(x); });
+}
+
+bool Workbench::fusePartitions(const std::vector<int>& ids) {
+  int fused = -1;
+  if (!planEdit("fuse", [&](Planner& p) { fused = p.fuse(ids); })) return false;
+  selectPartition(fused, false);
+  log(LogEntry::Level::Info, "fused into " + doc_.plan->label(fused));
+  return true;
+}
+
+void Workbench::collapsePartition(int x) {
+  const int parent = doc_.plan ? doc_.plan->planner().tree().node(x).parent : -1;
+  if (planEdit("collapse", [&](Planner& p) { p.collapse(x); }) && parent > 0) selectPartition(parent, false);
+}
+
+void Workbench::flattenPartition(int x) {
+  planEdit("flatten", [&](Planner& p) { p.flatten(x); });
+}
+
+void Workbench::undo() {
+  planEdit("undo", [&](Planner& p) {
+    if (!p.undo()) throw Error("nothing to undo");
+  });
+}
+
+void Workbench::redo() {
+  planEdit("redo", [&](Planner& p) {
+    if (!p.redo()) throw Error("nothing to redo");
+  });
+}
+
+}  // namespace dismantle::ui
