@@ -9,7 +9,9 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "engine/store/content_hash.h"
 #include "ui/render/gl_context.h"
+#include "ui/workbench/static_info_cache.h"
 #include "ui/workbench/workbench.h"
 #include "ui_test_util.h"
 
@@ -140,4 +142,41 @@ TEST_CASE("a model preprocessed before loads its cached static information at on
   CHECK(logged(wb2, "static information loaded from"));
   CHECK_FALSE(logged(wb2, "preprocessing blocks"));
   CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(10));
+}
+
+TEST_CASE("a broken cached static-information file is ignored: preprocessing runs again") {
+  freshCache("cache_broken");
+  const std::string cached = staticInfoCachePath(dismantle::store::modelContentHash(kBlocks));
+  std::filesystem::create_directories(std::filesystem::path(cached).parent_path());
+  writeFileForTest(cached, "DSTAT this is not a static-information file");
+  auto context = createHeadlessContext(800, 600);
+  Workbench wb(*context, "");
+  wb.openFile(kBlocks);
+  frameUntilIdle(wb);
+  CHECK(wb.document().info != nullptr);
+  CHECK(logged(wb, "preprocessed in"));
+}
+
+TEST_CASE("the up axis: the press stands on its base (+Z); a choice in Display is remembered per model") {
+  freshCache("cache_up");
+  const std::string settings = testOutput("up_settings/workbench.json");
+  std::filesystem::remove_all(testOutput("up_settings"));
+  auto context = createHeadlessContext(800, 600);
+  {
+    Workbench wb(*context, settings);
+    wb.setAutoPreprocess(false);
+    wb.openFile(kPress);
+    frameUntilIdle(wb);
+    CHECK(wb.camera().zUp);
+    wb.setUpAxis(UpAxis::Y);
+    CHECK_FALSE(wb.camera().zUp);
+  }
+  Workbench wb(*context, settings);
+  wb.setAutoPreprocess(false);
+  wb.openFile(kPress);
+  frameUntilIdle(wb);
+  CHECK_FALSE(wb.camera().zUp);  // remembered for this model
+  wb.openFile(kBlocks);
+  frameUntilIdle(wb);
+  CHECK(wb.upAxis() == UpAxis::Auto);  // not for another one
 }

@@ -66,6 +66,22 @@ TEST_CASE("planning edits in the workbench: required, designate, fuse, undo, act
   CHECK(s.plan().solved);
   MESSAGE("solved with a blocked designated action: " << solvedWithBlocked);
 
+  // Erasing every blocking relation of a blocked action frees it (§3.4.3); undo brings them back.
+  {
+    const auto now = s.actionStates(x);
+    const auto it =
+        std::find_if(now.begin(), now.end(), [](const auto& st) { return !st.free && !st.blockers.empty(); });
+    REQUIRE(it != now.end());
+    const ActionKey key = it->key;
+    for (int blocker : it->blockers) wb.eraseRelation(x, key, blocker);
+    bool freed = false;
+    for (const auto& st : s.actionStates(x)) freed |= st.key == key && st.free.has_value();
+    CHECK(freed);
+    for (std::size_t i = 0; i < it->blockers.size(); ++i) wb.undo();
+    for (const auto& st : s.actionStates(x))
+      if (st.key == key) CHECK_FALSE(st.free.has_value());
+  }
+
   // Fuse two siblings; refusing to fuse a partition with itself changes nothing.
   const int a = s.topPartitionOf(part(wb, "block_0_0_1")), b = s.topPartitionOf(part(wb, "block_0_1_1"));
   const auto edits = wb.planEdits();

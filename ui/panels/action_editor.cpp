@@ -71,8 +71,15 @@ void ActionEditor::draw(Workbench& wb, int x) {
     ImGui::TextColored(st.free ? kFree : kBlocked, st.free ? "free" : "blocked");
     ImGui::TableNextColumn();
     const std::string names = blockerNames(s, st.blockers);
-    ImGui::TextUnformatted(names.c_str());
-    if (ImGui::IsItemHovered() && names.size() > 30) ImGui::SetTooltip("%s", names.c_str());
+    ImGui::Selectable(names.c_str(), false);
+    if (ImGui::IsItemHovered() && !st.blockers.empty())
+      ImGui::SetTooltip("%s\nRight-click to erase a blocking relation (§3.4.3)", names.c_str());
+    if (!st.blockers.empty() && ImGui::BeginPopupContextItem("erase")) {
+      ImGui::TextDisabled("%s of %s is not blocked by ...", actionKeyText(st.key).c_str(), s.label(x).c_str());
+      for (int b : st.blockers)
+        if (ImGui::MenuItem(s.label(b).c_str())) wb.eraseRelation(x, st.key, b);
+      ImGui::EndPopup();
+    }
     ImGui::TableNextColumn();
     if (!st.designated) {
       if (ImGui::SmallButton("Designate")) wb.designate(x, Designation{st.key, std::nullopt, std::nullopt});

@@ -51,6 +51,7 @@ const std::map<std::string, Spec>& specs() {
       {"collapse", {1, 1, "collapse NAME             collapse the fused partition holding NAME"}},
       {"flatten", {1, 1, "flatten NAME              flatten the fused partition holding NAME"}},
       {"select-partition", {1, 1, "select-partition NAME     select the partition holding NAME (as a click does)"}},
+      {"erase", {3, 3, "erase NAME ACTION BLOCKER  NAME's partition moving with ACTION is not blocked by BLOCKER's"}},
       {"undo", {0, 0, "undo                      undo the last planning edit"}},
       {"redo", {0, 0, "redo                      redo it"}},
       {"plan", {0, 1, "plan [solved|unsolved]    replan now (it also runs after every edit); fail unless as given"}},
@@ -248,7 +249,7 @@ void ScriptRunner::run(Workbench& wb, const ScriptCommand& c) {
     if (a[0] != "on" && a[0] != "off") throw Error("autopreprocess on|off, got '" + a[0] + "'");
     wb.setAutoPreprocess(a[0] == "on");
   } else if (c.name == "designate" || c.name == "undesignate" || c.name == "collapse" || c.name == "flatten" ||
-             c.name == "fuse" || c.name == "select-partition") {
+             c.name == "fuse" || c.name == "select-partition" || c.name == "erase") {
     PlanSession* s = wb.planSession();
     if (!s) throw Error(c.name + ": no static information yet (preprocess first)");
     // The partition a click on the part would select: the one removed as a piece (§3.4.1.1).
@@ -265,6 +266,12 @@ void ScriptRunner::run(Workbench& wb, const ScriptCommand& c) {
       const auto key = s->planner().findAction(x, t.type, t.vectors);
       if (!key) throw Error("designate: " + a[0] + " has no evaluated removal action " + a[1]);
       wb.designate(x, Designation{*key, t.sample, t.stop});
+    } else if (c.name == "erase") {
+      const int x = partition(a[0]);
+      const ActionText t = parseActionText(a[1]);
+      const auto key = s->planner().findAction(x, t.type, t.vectors);
+      if (!key) throw Error("erase: " + a[0] + " has no evaluated removal action " + a[1]);
+      wb.eraseRelation(x, *key, partition(a[2]));
     } else if (c.name == "undesignate") {
       wb.clearDesignation(partition(a[0]));
     } else if (c.name == "collapse") {

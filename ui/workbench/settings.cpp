@@ -45,6 +45,9 @@ Settings loadSettings(const std::string& path) {
     s.style = j.value("style", s.style);
     s.windowWidth = std::clamp(j.value("window_width", s.windowWidth), 640, 8192);
     s.windowHeight = std::clamp(j.value("window_height", s.windowHeight), 480, 8192);
+    if (j.contains("up_axis_by_model") && j["up_axis_by_model"].is_object())
+      for (const auto& [hash, up] : j["up_axis_by_model"].items())
+        if (up == "y" || up == "z") s.upAxisByModel[hash] = up.get<std::string>();
   } catch (const std::exception&) {
     return Settings{};  // broken settings never stop the workbench
   }
@@ -78,6 +81,7 @@ void saveSettings(const Settings& s, const std::string& path) {
   j["style"] = s.style;
   j["window_width"] = s.windowWidth;
   j["window_height"] = s.windowHeight;
+  j["up_axis_by_model"] = s.upAxisByModel;
   writeFileAtomically(path, j.dump(2) + "\n");
 }
 

@@ -3,6 +3,7 @@
 // style and the window size. One JSON file in the user's config dir
 // ($XDG_CONFIG_HOME/dismantle/workbench.json, else ~/.config/...), written atomically. A missing
 // or broken file is not an error: defaults are used and the next save replaces it.
+#include <map>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
@@ -17,6 +18,9 @@ struct Settings {
   std::string style = "opaque";
   int windowWidth = 1600;
   int windowHeight = 960;
+  // The up axis the user chose in Display for a model ("y" or "z"), by model content hash: the
+  // automatic choice cannot be right for every file (OBJ has no convention).
+  std::map<std::string, std::string> upAxisByModel;
 
   void addRecent(const std::string& path);
 };

@@ -240,6 +240,9 @@ void Workbench::onModelLoaded(std::shared_ptr<Assembly> assembly, const std::str
   selection_.clear();
   scene_->setAssembly(doc_.assembly.get());
   camera_ = OrbitCamera{};
+  upAxis_ = UpAxis::Auto;  // unless the user chose one for this model before
+  if (const auto it = settings_.upAxisByModel.find(hash); it != settings_.upAxisByModel.end())
+    parseUpAxis(it->second, upAxis_);
   applyUpAxis();
   camera_.sceneRadius = float(std::max(doc_.assembly->diameter, 1e-9) * 0.5);
   fitPending_ = true;
@@ -394,6 +397,12 @@ void Workbench::applyUpAxis() {
 
 void Workbench::setUpAxis(UpAxis up) {
   upAxis_ = up;
+  if (doc_.hasModel() && !doc_.modelHash.empty()) {
+    if (up == UpAxis::Auto)
+      settings_.upAxisByModel.erase(doc_.modelHash);
+    else if (settings_.upAxisByModel.size() < 500)
+      settings_.upAxisByModel[doc_.modelHash] = upAxisName(up);
+  }
   applyUpAxis();
   fitView(false);
   sceneDirty_ = true;

@@ -80,6 +80,8 @@ class Workbench {
   void flattenPartition(int partition);
   void undo();
   void redo();
+  // "partition, moving with `key`, is not blocked by `blocker`" from now on (§3.4.3).
+  void eraseRelation(int partition, const ActionKey& key, int blocker);
   std::uint64_t planEdits() const { return planEdits_; }  // grows with every change of the problem
   bool explosionShown() const { return explosion_; }
   void setExplosion(bool on) { explosion_ = on, sceneDirty_ = true; }

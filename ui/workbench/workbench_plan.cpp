@@ -135,6 +135,12 @@ void Workbench::flattenPartition(int x) {
   planEdit("flatten", [&](Planner& p) { p.flatten(x); });
 }
 
+void Workbench::eraseRelation(int x, const ActionKey& key, int blocker) {
+  if (planEdit("erase relation", [&](Planner& p) { p.eraseRelation(x, key, blocker); }))
+    log(LogEntry::Level::Info,
+        "erased: " + doc_.plan->label(x) + " is no longer blocked by " + doc_.plan->label(blocker));
+}
+
 void Workbench::undo() {
   planEdit("undo", [&](Planner& p) {
     if (!p.undo()) throw Error("nothing to undo");
