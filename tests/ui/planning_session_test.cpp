@@ -60,7 +60,7 @@ TEST_CASE("scripted planning session under Xvfb: require, compute, designate, fu
   fs::remove_all(home);
   fs::create_directories(home);
   const std::string shotOpen = home + "/1_open.png", shotRequired = home + "/2_required.png",
-                    shotEdited = home + "/3_edited.png";
+                    shotEdited = home + "/3_edited.png", shotExploded = home + "/4_exploded.png";
   const std::string stateRequired = home + "/2_required.json", stateEdited = home + "/3_edited.json";
   const std::string workspace = home + "/press_workspace.json";
   const std::string script = home + "/session.txt";
@@ -82,6 +82,8 @@ TEST_CASE("scripted planning session under Xvfb: require, compute, designate, fu
                         << "save " << workspace << "\n"
                         << "screenshot " << shotEdited << "\n"
                         << "dump-state " << stateEdited << "\n"
+                        << "explode on\n"
+                        << "screenshot " << shotExploded << "\n"
                         << "quit\n";
   const RunResult r = underXvfb(home, "--script " + script);
   INFO(r.err);
@@ -128,6 +130,9 @@ TEST_CASE("scripted planning session under Xvfb: require, compute, designate, fu
   CHECK(after.outside < 0.01);
   CHECK(fractionDifferent(a, b, 20) > 0.005);
   CHECK(fractionDifferent(b, c, 20) > 0.005);
+  const auto d = loadPng(shotExploded);  // the explosion preview moves the plan's parts apart
+  REQUIRE(d.width == 1360);
+  CHECK(fractionDifferent(c, d, 20) > 0.02);
 
   // Reopening the workspace restores the problem at once: static information from the cache.
   const std::string stateReopened = home + "/4_reopened.json";

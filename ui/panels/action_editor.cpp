@@ -6,6 +6,9 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+#include <utility>
+
 #include "ui/plan/action_text.h"
 #include "ui/workbench/workbench.h"
 
@@ -28,6 +31,10 @@ void ActionEditor::draw(Workbench& wb, int x) {
   const PartitionNode& node = planner.tree().node(x);
   if (x != cachedPartition_ || wb.planEdits() != cachedEdits_) {
     states_ = s.actionStates(x);
+    // The designated action first (its slider with it), then the free ones, then the blocked.
+    std::stable_sort(states_.begin(), states_.end(), [](const auto& a, const auto& b) {
+      return std::make_pair(!a.designated, !a.free.has_value()) < std::make_pair(!b.designated, !b.free.has_value());
+    });
     cachedPartition_ = x;
     cachedEdits_ = wb.planEdits();
   }

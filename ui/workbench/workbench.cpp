@@ -385,8 +385,11 @@ void Workbench::fitView(bool selectionOnly) {
   Aabb box;
   if (selectionOnly && !selection_.empty())
     for (int p : selection_) box.extend(doc_.assembly->partBox(p));
+  else if (explosion_ && doc_.plan)
+    box = doc_.plan->planner().explosion().bounds;  // the exploded parts, all of them
   else
     box = doc_.assembly->bbox;
+  if (box.empty()) box = doc_.assembly->bbox;
   camera_.fit(box, viewportRect_.h > 0 ? viewportRect_.w / viewportRect_.h : 1.6f);
 }
 

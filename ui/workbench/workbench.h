@@ -84,7 +84,7 @@ class Workbench {
   void eraseRelation(int partition, const ActionKey& key, int blocker);
   std::uint64_t planEdits() const { return planEdits_; }  // grows with every change of the problem
   bool explosionShown() const { return explosion_; }
-  void setExplosion(bool on) { explosion_ = on, sceneDirty_ = true; }
+  void setExplosion(bool on);  // and frames what is then shown
   bool showProblems() const { return showProblems_; }
   void setShowProblems(bool on) { showProblems_ = on, sceneDirty_ = true; }
   UpAxis upAxis() const { return upAxis_; }  // as chosen (Auto: from the model)

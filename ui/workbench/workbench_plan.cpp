@@ -135,6 +135,12 @@ void Workbench::flattenPartition(int x) {
   planEdit("flatten", [&](Planner& p) { p.flatten(x); });
 }
 
+void Workbench::setExplosion(bool on) {
+  explosion_ = on;
+  sceneDirty_ = true;
+  fitView(false);
+}
+
 void Workbench::eraseRelation(int x, const ActionKey& key, int blocker) {
   if (planEdit("erase relation", [&](Planner& p) { p.eraseRelation(x, key, blocker); }))
     log(LogEntry::Level::Info,
