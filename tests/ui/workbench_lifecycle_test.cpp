@@ -5,9 +5,11 @@
 // takes minutes for the big test models.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <vector>
 
 #include "engine/store/content_hash.h"
 #include "ui/render/gl_context.h"
@@ -99,16 +101,22 @@ TEST_CASE("preprocessing runs in the background; cancel keeps the previous resul
   // Frames keep coming while preprocessing runs: the UI never waits for it.
   int framesWhileBusy = 0;
   double worstMs = 0;
+  std::vector<double> frameMs;
   const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(180);
   do {
     const bool wasRunning = wb.preprocessing();  // the frame that loads the model uploads its meshes
     wb.frame();
-    if (wasRunning && wb.preprocessing()) ++framesWhileBusy, worstMs = std::max(worstMs, wb.frameMs());
+    if (wasRunning && wb.preprocessing())
+      ++framesWhileBusy, worstMs = std::max(worstMs, wb.frameMs()), frameMs.push_back(wb.frameMs());
   } while (wb.busy() && std::chrono::steady_clock::now() < end);
   wb.frame();
   REQUIRE(wb.document().info != nullptr);
   CHECK(framesWhileBusy > 5);
-  MESSAGE("frames while preprocessing: " << framesWhileBusy << ", worst frame " << worstMs << " ms");
+  std::sort(frameMs.begin(), frameMs.end());
+  // Reported, not asserted: frame times on a shared 2-core CI machine with llvmpipe say little.
+  MESSAGE("frames while preprocessing: " << framesWhileBusy << ", median " << frameMs[frameMs.size() / 2]
+                                         << " ms, 90th percentile " << frameMs[frameMs.size() * 9 / 10] << " ms, worst "
+                                         << worstMs << " ms");
   const auto* first = wb.document().info.get();
   REQUIRE(std::filesystem::exists(wb.staticInfoFile()));
 

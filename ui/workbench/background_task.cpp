@@ -1,5 +1,9 @@
 #include "ui/workbench/background_task.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include "engine/core/error.h"
 
 namespace dismantle::ui {
@@ -57,6 +61,11 @@ BackgroundTask::BackgroundTask(std::string name, MainThreadQueue& queue, std::fu
       alive_(std::make_shared<std::atomic<bool>>(true)) {
   worker_ = std::thread([&queue, work = std::move(work), finish = std::move(finish), progress = progress_,
                          running = running_, alive = alive_] {
+    // Background work yields to the UI thread: on a machine with few cores the frames (and
+    // llvmpipe's render threads) would otherwise wait behind it. Linux nice values are per
+    // thread and inherited by threads it starts (the parallel stages' worker pool, when it
+    // first starts here); failure to renice is harmless.
+    setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
     Outcome outcome = Outcome::Done;
     std::string message;
     try {
