@@ -4,10 +4,15 @@
 // of all threads, the honest number on a shared machine). Runs the real pipeline (runPipeline with cpuStages()); stage times come
 // from the pipeline's own stage boundaries, peak RSS per stage from /proc (reset between stages).
 //
-//   preprocess_bench [--samples] [--data] [--engine 128,512,2048] [--segments N] [--stops N]
-//                    [--lambda N] [--keep DIR]
+//   preprocess_bench [--samples] [--data] [--engine 128,512,2048] [--triangles-per-part T]
+//                    [--segments N] [--stops N] [--lambda N] [--keep DIR] [--cull]
+// --cull adds a culling report like the thesis's Table 4.1: Li & McMains candidates and kept
+// primitives summed over every ordered pair of shrunk group representatives.
+// The engine is tessellated to about T triangles per part (default 1050: 512 parts ≈ 537K
+// triangles, the Aviation Engine's scale); --segments N fixes the round-feature tessellation instead.
 // With no selection it runs --samples --data.
 #include <sys/resource.h>
+#include <tbb/parallel_for.h>
 
 #include <chrono>
 #include <cstdio>
@@ -22,6 +27,7 @@
 
 #include "engine/core/error.h"
 #include "engine/io/load.h"
+#include "engine/preprocess/cspace/cspace_object.h"
 #include "engine/preprocess/pipeline.h"
 #include "engine/store/static_info_file.h"
 #include "samples/builders/samples.h"
@@ -95,9 +101,48 @@ struct Options {
   bool samples = false, data = false;
   std::vector<int> engineParts;
   int segments = 0;
+  double trianglesPerPart = 1050;
   PreprocessParams params;
   std::string keep;
+  bool cull = false;
 };
+
+std::vector<std::string> cullRows;
+
+// Table 4.1: candidates (#V_A·#T_B + #V_B·#T_A triangles, #E_A·#E_B quads) and what culling keeps.
+void cullReport(const std::string& name, const StaticInfo& info) {
+  const std::size_t ng = info.shrunkShapes.size();
+  std::vector<cspace::MeshTopology> topo(ng);
+  tbb::parallel_for(std::size_t{0}, ng, [&](std::size_t g) { topo[g] = cspace::buildTopology(info.shrunkShapes[g]); });
+  std::vector<cspace::CullStats> st(ng * ng);
+  std::vector<std::size_t> prims(ng * ng);
+  const auto t0 = std::chrono::steady_clock::now();
+  tbb::parallel_for(std::size_t{0}, ng * ng, [&](std::size_t k) {
+    const cspace::CSpaceObject cs = cspace::CSpaceObject::build(topo[k / ng], topo[k % ng], true, &st[k]);
+    prims[k] = cs.primitiveCount();
+  });
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  cspace::CullStats sum;
+  std::size_t primSum = 0, primMax = 0;
+  for (std::size_t k = 0; k < ng * ng; ++k) {
+    sum.candidateTriangles += st[k].candidateTriangles;
+    sum.keptTriangles += st[k].keptTriangles;
+    sum.candidateQuads += st[k].candidateQuads;
+    sum.keptQuads += st[k].keptQuads;
+    primSum += prims[k];
+    primMax = std::max(primMax, prims[k]);
+  }
+  std::size_t tris = 0;
+  for (const Mesh& m : info.shrunkShapes) tris += m.triangles.size();
+  auto pct = [](std::uint64_t kept, std::uint64_t cand) { return cand ? 100.0 * (1.0 - double(kept) / double(cand)) : 0.0; };
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "| %s | %zu | %zu | %zu | %llu | %llu | %.2f%% | %llu | %llu | %.2f%% | %zu (max %zu) | %.2f s |",
+                name.c_str(), ng, tris, ng * ng, static_cast<unsigned long long>(sum.candidateTriangles),
+                static_cast<unsigned long long>(sum.keptTriangles), pct(sum.keptTriangles, sum.candidateTriangles),
+                static_cast<unsigned long long>(sum.candidateQuads), static_cast<unsigned long long>(sum.keptQuads),
+                pct(sum.keptQuads, sum.candidateQuads), primSum, primMax, secs);
+  cullRows.push_back(buf);
+}
 
 void runCase(const std::string& name, const Assembly& as, const Options& opt) {
   TimingContext ctx;
@@ -128,6 +173,7 @@ void runCase(const std::string& name, const Assembly& as, const Options& opt) {
     for (const DualAction& d : a.dual) relations += d.primaryBlockers.size() + d.secondaryBlockers.size();
   }
   if (!opt.keep.empty()) writeStaticInfo((fs::path(opt.keep) / (name + ".dsi")).string(), info);
+  if (opt.cull) cullReport(name, info);
   auto cell = [&](const char* stage) {
     const StageStats& s = ctx.stats[stage];
     char buf[64];
@@ -165,11 +211,13 @@ int main(int argc, char** argv) {
     else if (a == "--data") opt.data = true;
     else if (a == "--engine") opt.engineParts = parseList(next());
     else if (a == "--segments") opt.segments = std::stoi(next());
+    else if (a == "--triangles-per-part") opt.trianglesPerPart = std::stod(next());
     else if (a == "--stops") opt.params.stops = std::stoi(next());
     else if (a == "--lambda") opt.params.lambda = std::stoi(next());
     else if (a == "--keep") opt.keep = next();
+    else if (a == "--cull") opt.cull = true;
     else {
-      std::fprintf(stderr, "usage: %s [--samples] [--data] [--engine N,...] [--segments N] [--stops N] [--lambda N] [--keep DIR]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--samples] [--data] [--engine N,...] [--triangles-per-part T] [--segments N] [--stops N] [--lambda N] [--keep DIR] [--cull]\n", argv[0]);
       return 2;
     }
   }
@@ -193,13 +241,18 @@ int main(int argc, char** argv) {
     }
   }
   for (int parts : opt.engineParts) {
-    samples::SyntheticEngineParams p;
-    p.parts = parts;
-    if (opt.segments > 0) p.segments = opt.segments;
+    samples::SyntheticEngineParams p =
+        samples::syntheticEngineParamsFor(parts, static_cast<std::size_t>(opt.trianglesPerPart * parts));
+    if (opt.segments > 0) p = samples::SyntheticEngineParams{parts, opt.segments, 1};
     Assembly as = buildAssembly(samples::syntheticEngineParts(p), "engine", "memory");
     for (Part& part : as.parts)
       if (part.name.rfind("crankcase", 0) == 0) part.fixed = true;
     runCase("synthetic engine " + std::to_string(parts), as, opt);
+  }
+  if (opt.cull) {
+    std::printf("\n| model | groups | group triangles | group pairs | candidate triangles | kept | Cull_T | candidate quads | kept | Cull_Q | C-space triangles (largest pair) | build time (wall) |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (const std::string& r : cullRows) std::printf("%s\n", r.c_str());
   }
   return 0;
 }

@@ -58,7 +58,7 @@ void appendStop(std::vector<StopRange>& r, int k) {
 class Evaluator {
  public:
   Evaluator(const Assembly& as, const StaticInfo& info, const std::vector<Rays>& rays)
-      : as_(as), info_(info), rays_(rays), n_(info.params.stops), res2_(info.params.res * info.params.res) {}
+      : as_(as), info_(info), rays_(rays), n_(info.params.stops) {}
 
   // Exact where live, conservative (box candidate) where dead.
   PairResult evaluate(const CSpaceObject& cs, const PairTask& t, const DeadInfo* dead, BlockingStats& st) const {
@@ -73,14 +73,9 @@ class Evaluator {
       const SampleMask d = dead ? dead->sing[k] : 0;
       SampleMask m = cand & d;
       st.deadSkipped += static_cast<std::uint64_t>(__builtin_popcountll(cand & d));
-      RayOrigin ro;
-      for (int c = 0; c < 3; ++c) ro.o[c] = o[c], ro.p[c] = 0;
-      ro.T = 0;
-      for (int j = 0; j < res2_; ++j) {
-        if (!((cand & ~d) >> j & 1)) continue;
-        ++st.raysCast;
-        if (cs.anyHit(ro, &rays_[t.a].samples[k][3 * j])) m |= SampleMask{1} << j;
-      }
+      const SampleMask live = cand & ~d;
+      st.raysCast += static_cast<std::uint64_t>(__builtin_popcountll(live));
+      m |= cs.sampleHits(o, rays_[t.a].samples[k].data(), live);
       r.masks[k] = m;
     }
     r.first.assign(acts.dual.size(), -1);
@@ -151,7 +146,7 @@ class Evaluator {
   const Assembly& as_;
   const StaticInfo& info_;
   const std::vector<Rays>& rays_;
-  int n_, res2_;
+  int n_;
 };
 
 // Box prefilter for every ordered pair (§3.3.5.4); tasks sorted by (A, B).

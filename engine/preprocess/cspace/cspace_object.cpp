@@ -124,7 +124,6 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
   cs.b_ = &B;
   const bool doCull = cull && A.cullable && B.cullable;
   CullStats st;
-  std::vector<CPrim> raw;
 
   st.candidateTriangles = static_cast<std::uint64_t>(B.triangles.size()) * A.vertexCount() +
                           static_cast<std::uint64_t>(A.triangles.size()) * B.vertexCount();
@@ -145,7 +144,15 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
     cand.insert(cand.end(), Y.vertexBuckets.cellBegin(cell), Y.vertexBuckets.cellEnd(cell));
     cand.insert(cand.end(), Y.vertexBuckets.always().begin(), Y.vertexBuckets.always().end());
     cand.insert(cand.end(), Y.nonConvexVertices.begin(), Y.nonConvexVertices.end());
-    std::sort(cand.begin(), cand.end());
+  };
+  // Degenerate primitives (zero area) are covered by the closures of their neighbours. The order
+  // of primitives does not matter: the BVH reorders them and every query is order-independent.
+  std::uint64_t kept = 0;
+  auto keep = [&](const CPrim& q) {
+    ++kept;
+    CPrim p = q;
+    p.dropAxis = chooseDropAxis(A, B, p);
+    if (p.dropAxis >= 0) cs.prims_.push_back(p);
   };
   // face(B) ⊕ vertex(−A)
   for (std::size_t fi = 0; fi < B.triangles.size(); ++fi) {
@@ -154,7 +161,7 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
     vertexCandidates(B, fi, A);
     for (std::uint32_t v : cand) {
       if (doCull && !rule1Keeps(B, f, fd, A, v)) continue;
-      raw.push_back({{f[0], f[1], f[2]}, {v, v, v}, 0});
+      keep({{f[0], f[1], f[2]}, {v, v, v}, 0});
     }
   }
   // vertex(B) ⊕ face(−A)
@@ -164,10 +171,10 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
     vertexCandidates(A, fi, B);
     for (std::uint32_t v : cand) {
       if (doCull && !rule1Keeps(A, f, fd, B, v)) continue;
-      raw.push_back({{v, v, v}, {f[0], f[1], f[2]}, 0});
+      keep({{v, v, v}, {f[0], f[1], f[2]}, 0});
     }
   }
-  st.keptTriangles = raw.size();
+  st.keptTriangles = kept;
   // edge(B) ⊕ edge(−A): parallelogram b0−a0, b1−a0, b1−a1, b0−a1 as two closed triangles. With
   // culling, rule 2 can only pass where B's normal arc meets the negated arc of A's edge.
   std::size_t quads = 0;
@@ -190,7 +197,6 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
         for (const std::uint32_t* b = B.edgeBuckets.cellBegin(anti); b != B.edgeBuckets.cellEnd(anti); ++b) take(*b);
       }
       for (std::uint32_t ib : B.edgeBuckets.always()) take(ib);
-      std::sort(cand.begin(), cand.end());
     }
     for (std::uint32_t ib : cand) {
       const TopoEdge& eb = B.edges[ib];
@@ -210,18 +216,12 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
           continue;  // rule 2
       }
       ++quads;
-      raw.push_back({{eb.v0, eb.v1, eb.v1}, {ea.v0, ea.v0, ea.v1}, 0});
-      raw.push_back({{eb.v0, eb.v1, eb.v0}, {ea.v0, ea.v1, ea.v1}, 0});
+      keep({{eb.v0, eb.v1, eb.v1}, {ea.v0, ea.v0, ea.v1}, 0});
+      keep({{eb.v0, eb.v1, eb.v0}, {ea.v0, ea.v1, ea.v1}, 0});
     }
   }
   st.keptQuads = quads;
 
-  // Degenerate primitives (zero area) are covered by the closures of their neighbours.
-  cs.prims_.reserve(raw.size());
-  for (CPrim p : raw) {
-    p.dropAxis = chooseDropAxis(A, B, p);
-    if (p.dropAxis >= 0) cs.prims_.push_back(p);
-  }
   double scale = 0;
   for (double x : A.xyz) scale = std::max(scale, std::abs(x));
   for (double x : B.xyz) scale = std::max(scale, std::abs(x));
@@ -240,43 +240,50 @@ void CSpaceObject::buildBvh() {
   nodes_.clear();
   const std::size_t n = prims_.size();
   if (n == 0) return;
-  std::vector<double> lo(3 * n), hi(3 * n), cen(3 * n);
+  // Boxes travel with their index through the median splits, so every pass reads memory in order.
+  struct PrimBox {
+    double lo[3], hi[3];
+    std::uint32_t idx;
+  };
+  std::vector<PrimBox> pb(n);
   for (std::size_t k = 0; k < n; ++k) {
+    const CPrim& q = prims_[k];
+    PrimBox& x = pb[k];
+    x.idx = static_cast<std::uint32_t>(k);
     for (int c = 0; c < 3; ++c) {
       double l = std::numeric_limits<double>::infinity(), h = -l;
       for (int i = 0; i < 3; ++i) {
-        const double q = b_->vertex(prims_[k].b[i])[c] - a_->vertex(prims_[k].a[i])[c];
-        l = std::min(l, q);
-        h = std::max(h, q);
+        const double v = b_->vertex(q.b[i])[c] - a_->vertex(q.a[i])[c];
+        l = std::min(l, v);
+        h = std::max(h, v);
       }
-      lo[3 * k + c] = l;
-      hi[3 * k + c] = h;
-      cen[3 * k + c] = 0.5 * (l + h);
+      x.lo[c] = l;
+      x.hi[c] = h;
     }
   }
-  std::vector<std::uint32_t> idx(n);
-  for (std::size_t k = 0; k < n; ++k) idx[k] = static_cast<std::uint32_t>(k);
   struct Job {
     int node, first, count;
   };
-  nodes_.reserve(2 * n / 2 + 1);
+  nodes_.reserve(n + 1);
   nodes_.push_back({});
   std::vector<Job> stack{{0, 0, static_cast<int>(n)}};
   while (!stack.empty()) {
     const Job j = stack.back();
     stack.pop_back();
     BvhNode nd;
+    double clo[3], chi[3];
     for (int c = 0; c < 3; ++c) {
-      nd.lo[c] = std::numeric_limits<double>::infinity();
-      nd.hi[c] = -nd.lo[c];
+      nd.lo[c] = clo[c] = std::numeric_limits<double>::infinity();
+      nd.hi[c] = chi[c] = -nd.lo[c];
     }
-    double clo[3] = {nd.lo[0], nd.lo[1], nd.lo[2]}, chi[3] = {nd.hi[0], nd.hi[1], nd.hi[2]};
     for (int k = j.first; k < j.first + j.count; ++k) {
+      const PrimBox& x = pb[k];
       for (int c = 0; c < 3; ++c) {
-        nd.lo[c] = std::min(nd.lo[c], lo[3 * idx[k] + c]);
-        nd.hi[c] = std::max(nd.hi[c], hi[3 * idx[k] + c]);
-        clo[c] = std::min(clo[c], cen[3 * idx[k] + c]);
-        chi[c] = std::max(chi[c], cen[3 * idx[k] + c]);
+        nd.lo[c] = std::min(nd.lo[c], x.lo[c]);
+        nd.hi[c] = std::max(nd.hi[c], x.hi[c]);
+        const double cen = x.lo[c] + x.hi[c];  // twice the centre: same order
+        clo[c] = std::min(clo[c], cen);
+        chi[c] = std::max(chi[c], cen);
       }
     }
     if (j.count <= 4) {
@@ -289,8 +296,10 @@ void CSpaceObject::buildBvh() {
     for (int c = 1; c < 3; ++c)
       if (chi[c] - clo[c] > chi[axis] - clo[axis]) axis = c;
     const int mid = j.first + j.count / 2;
-    std::nth_element(idx.begin() + j.first, idx.begin() + mid, idx.begin() + j.first + j.count,
-                     [&](std::uint32_t x, std::uint32_t y) { return cen[3 * x + axis] < cen[3 * y + axis]; });
+    std::nth_element(pb.begin() + j.first, pb.begin() + mid, pb.begin() + j.first + j.count,
+                     [axis](const PrimBox& x, const PrimBox& y) {
+                       return x.lo[axis] + x.hi[axis] < y.lo[axis] + y.hi[axis];
+                     });
     nd.left = static_cast<int>(nodes_.size());
     nd.right = nd.left + 1;
     nodes_.push_back({});
@@ -300,8 +309,27 @@ void CSpaceObject::buildBvh() {
     stack.push_back({nd.right, mid, j.first + j.count - mid});
   }
   std::vector<CPrim> sorted(n);
-  for (std::size_t k = 0; k < n; ++k) sorted[k] = prims_[idx[k]];
+  for (std::size_t k = 0; k < n; ++k) sorted[k] = prims_[pb[k].idx];
   prims_.swap(sorted);
+}
+
+bool CSpaceObject::rayEntersNode(const BvhNode& nd, const double* ro, const double* d, double tMax, double pad,
+                                 double& tEnter) const {
+  double tmin = 0, tmax = tMax;
+  for (int c = 0; c < 3; ++c) {
+    const double l = nd.lo[c] - pad, h = nd.hi[c] + pad;
+    if (d[c] == 0) {
+      if (ro[c] < l || ro[c] > h) return false;
+      continue;
+    }
+    double t1 = (l - ro[c]) / d[c], t2 = (h - ro[c]) / d[c];
+    if (t1 > t2) std::swap(t1, t2);
+    tmin = std::max(tmin, t1);
+    tmax = std::min(tmax, t2);
+    if (tmin > tmax) return false;
+  }
+  tEnter = tmin;
+  return true;
 }
 
 bool CSpaceObject::rayMayHitNode(const BvhNode& nd, const double* ro, const double* d, double tMax,
@@ -322,17 +350,15 @@ bool CSpaceObject::rayMayHitNode(const BvhNode& nd, const double* ro, const doub
   return true;
 }
 
-namespace {
-double queryPad(double scale, const RayOrigin& r) {
-  double m = scale;
+double CSpaceObject::queryPad(const RayOrigin& r) const {
+  double m = scale_;
   for (int c = 0; c < 3; ++c) m = std::max(m, std::abs(r.o[c]) + std::abs(r.T * r.p[c]));
-  return 1e-9 * (2 * scale + m) + 1e-300;
+  return 1e-9 * (2 * scale_ + m) + 1e-300;
 }
-}  // namespace
 
 bool CSpaceObject::anyHit(const RayOrigin& r, const double* d) const {
   if (nodes_.empty()) return false;
-  const double pad = queryPad(scale_, r);
+  const double pad = queryPad(r);
   double ro[3];
   for (int c = 0; c < 3; ++c) ro[c] = r.o[c] + r.T * r.p[c];
   const double inf = std::numeric_limits<double>::infinity();
@@ -353,6 +379,10 @@ bool CSpaceObject::anyHit(const RayOrigin& r, const double* d) const {
   return false;
 }
 
+// Near-first traversal with a shrinking bound: a node is entered only if the ray can reach it
+// before the current best stop, and each primitive's own first blocked stop is searched from the
+// rounded hit parameter (a guess; every step is the exact segment test, monotone in k). The
+// result is the minimum over primitives, so the visiting order changes only the work.
 int CSpaceObject::firstBlockedStop(const double* o, const double* p, double delta, int lastStop) const {
   if (nodes_.empty() || lastStop < 1) return -1;
   RayOrigin r0;
@@ -362,46 +392,67 @@ int CSpaceObject::firstBlockedStop(const double* o, const double* p, double delt
   }
   r0.T = 0;
   const double tLast = stopDistance(lastStop, delta);
-  const double pad = queryPad(scale_, r0) + 1e-9 * tLast;
-  struct Cand {
-    double t;
-    int prim;
-  };
-  std::vector<Cand> cands;
-  int stack[128];
-  int sp = 0;
-  stack[sp++] = 0;
-  while (sp > 0) {
-    const BvhNode& nd = nodes_[stack[--sp]];
-    if (!rayMayHitNode(nd, o, p, tLast * (1 + 1e-9) + pad, pad)) continue;
-    if (nd.count > 0) {
-      for (int k = nd.first; k < nd.first + nd.count; ++k) {
-        const TriPoints tp = points(prims_[k]);
-        if (openRayHitsTriangle(tp, r0, p)) cands.push_back({approxHitParameter(tp, r0, p), k});
-      }
-    } else {
-      stack[sp++] = nd.left;
-      stack[sp++] = nd.right;
-    }
-  }
-  std::sort(cands.begin(), cands.end(), [](const Cand& x, const Cand& y) {
-    return x.t < y.t || (x.t == y.t && x.prim < y.prim);
-  });
+  const double pad = queryPad(r0) + 1e-9 * tLast;
+  auto reach = [&](int upper) { return stopDistance(upper, delta) * (1 + 1e-9) + pad; };
+  int upper = lastStop;  // only stops <= upper can still lower the answer
   int best = -1;
-  for (const Cand& cd : cands) {
-    const int upper = best < 0 ? lastStop : best - 1;
-    if (upper < 1) break;
-    const TriPoints tp = points(prims_[cd.prim]);
-    if (!segmentHitsTriangle(tp, o, p, stopDistance(upper, delta))) continue;
-    int lo = 1, hi = upper;  // smallest k in [lo, hi] whose segment hits (monotone in k)
-    while (lo < hi) {
-      const int mid = (lo + hi) / 2;
-      if (segmentHitsTriangle(tp, o, p, stopDistance(mid, delta)))
-        hi = mid;
-      else
-        lo = mid + 1;
+  struct Item {
+    int node;
+    double tEnter;
+  };
+  Item stack[128];
+  int sp = 0;
+  double t0;
+  if (!rayEntersNode(nodes_[0], o, p, reach(upper), pad, t0)) return -1;
+  stack[sp++] = {0, t0};
+  while (sp > 0 && upper >= 1) {
+    const Item it = stack[--sp];
+    if (it.tEnter > reach(upper)) continue;
+    const BvhNode& nd = nodes_[it.node];
+    if (nd.count == 0) {
+      double tl, tr;
+      const bool hl = rayEntersNode(nodes_[nd.left], o, p, reach(upper), pad, tl);
+      const bool hr = rayEntersNode(nodes_[nd.right], o, p, reach(upper), pad, tr);
+      if (hl && hr) {
+        const bool leftFirst = tl <= tr;
+        stack[sp++] = leftFirst ? Item{nd.right, tr} : Item{nd.left, tl};
+        stack[sp++] = leftFirst ? Item{nd.left, tl} : Item{nd.right, tr};
+      } else if (hl) {
+        stack[sp++] = {nd.left, tl};
+      } else if (hr) {
+        stack[sp++] = {nd.right, tr};
+      }
+      continue;
     }
-    best = lo;
+    for (int k = nd.first; k < nd.first + nd.count && upper >= 1; ++k) {
+      const TriPoints tp = points(prims_[k]);
+      if (!openRayHitsTriangle(tp, r0, p)) continue;
+      if (!segmentHitsTriangle(tp, o, p, stopDistance(upper, delta))) continue;
+      // smallest k in [1, upper] whose segment hits; the segment test is monotone in k
+      int lo = 1, hi = upper;  // invariant: hi hits; every stop below lo misses
+      const double t = approxHitParameter(tp, r0, p) / delta;
+      if (t > 0 && t < upper) {
+        const int g = std::max(1, static_cast<int>(std::ceil(t)));
+        if (g < hi) {
+          if (segmentHitsTriangle(tp, o, p, stopDistance(g, delta))) {
+            hi = g;
+            if (g - 1 >= lo && !segmentHitsTriangle(tp, o, p, stopDistance(g - 1, delta))) lo = g;
+            else hi = std::max(lo, g - 1);
+          } else {
+            lo = g + 1;
+          }
+        }
+      }
+      while (lo < hi) {
+        const int mid = (lo + hi) / 2;
+        if (segmentHitsTriangle(tp, o, p, stopDistance(mid, delta)))
+          hi = mid;
+        else
+          lo = mid + 1;
+      }
+      best = lo;
+      upper = best - 1;
+    }
   }
   return best;
 }

@@ -53,8 +53,17 @@ class CSpaceObject {
   // -1 when there is none (first contact beyond the last stop, or no contact at all).
   int firstBlockedStop(const double* o, const double* p, double delta, int lastStop) const;
 
+  // The rays {o + t·dirs[j] : t > 0} for every bit j of `want` (j < 64), in one traversal:
+  // bit j of the result iff anyHit for that ray.
+  std::uint64_t sampleHits(const double* o, const double* dirs, std::uint64_t want) const;
+
  private:
   bool rayMayHitNode(const BvhNode& n, const double* ro, const double* d, double tMax, double pad) const;
+  // rayMayHitNode that also gives the entry parameter (for near-first traversal).
+  bool rayEntersNode(const BvhNode& n, const double* ro, const double* d, double tMax, double pad,
+                     double& tEnter) const;
+  // Box padding for a query from r: covers every rounding of the node tests (1e-9 relative).
+  double queryPad(const RayOrigin& r) const;
   void buildBvh();
 
   const MeshTopology* a_ = nullptr;
@@ -63,8 +72,5 @@ class CSpaceObject {
   std::vector<BvhNode> nodes_;
   double scale_ = 0;  // max |coordinate| of both meshes (for conservative box padding)
 };
-
-// Stop k of a dual chain lies at distance k·Δ (rounded once; every backend uses this).
-DISMANTLE_HD inline double stopDistance(int k, double delta) { return static_cast<double>(k) * delta; }
 
 }  // namespace dismantle::cspace

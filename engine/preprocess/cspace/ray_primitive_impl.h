@@ -31,6 +31,9 @@ struct TriPoints {
   int dropAxis;
 };
 
+// Stop k of a dual chain lies at distance k·Δ (rounded once; every backend uses this).
+DISMANTLE_HD inline double stopDistance(int k, double delta) { return static_cast<double>(k) * delta; }
+
 namespace detail {
 
 // Filtered data of P_i = b_i − a_i − r (rounded) and M_i, a bound on |P_i| per coordinate.
