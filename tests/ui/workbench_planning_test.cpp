@@ -94,6 +94,16 @@ TEST_CASE("planning edits in the workbench: required, designate, fuse, undo, act
   wb.collapsePartition(fused);
   CHECK_FALSE(s.planner().tree().valid(fused));
 
+  // An extended motion is swept in the background, then lands as an edit.
+  const int y = s.topPartitionOf(part(wb, "block_1_0_0"));
+  const double L = wb.document().assembly->diameter;
+  wb.setExtendedMotion(y, {Vec3(0, -0.5 * L, 0), Vec3(0, 0, 1)});
+  frameUntilIdle(wb);
+  REQUIRE(s.planner().tree().node(y).extendedLegs.has_value());
+  CHECK(s.planner().tree().node(y).extendedLegs->size() == 2);
+  wb.clearExtendedMotion(y);
+  CHECK_FALSE(s.planner().tree().node(y).extendedLegs.has_value());
+
   // Clearing the required part clears the red.
   wb.setRequired({part(wb, "block_1_0_0")}, false);
   CHECK_FALSE(wb.document().isRequired(part(wb, "block_1_0_0")));

@@ -25,6 +25,36 @@ std::string blockerNames(PlanSession& s, const std::vector<int>& blockers) {
 
 }  // namespace
 
+// Extended motion entry (§3.4.1.3): legs typed as vectors, the last one goes on to infinity.
+void ActionEditor::extendedMotion(Workbench& wb, int x) {
+  const PartitionNode& node = wb.planSession()->planner().tree().node(x);
+  if (legsFor_ != x) legs_ = node.extendedLegs.value_or(std::vector<Vec3>{}), legsFor_ = x;
+  if (node.extendedLegs) {
+    ImGui::Text("Extended motion: %zu legs, %zu blocking parts", node.extendedLegs->size(),
+                node.extendedBlockers.size());
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Clear##ext")) wb.clearExtendedMotion(x), legs_.clear();
+  }
+  if (!ImGui::TreeNode("Extended motion entry")) return;
+  for (std::size_t i = 0; i < legs_.size(); ++i)
+    ImGui::TextDisabled("leg %zu: (%.4g, %.4g, %.4g)%s", i + 1, legs_[i].x(), legs_[i].y(), legs_[i].z(),
+                        i + 1 == legs_.size() ? " then on" : "");
+  ImGui::SetNextItemWidth(-110);
+  ImGui::InputFloat3("##leg", leg_);
+  ImGui::SameLine();
+  const Vec3 v(leg_[0], leg_[1], leg_[2]);
+  ImGui::BeginDisabled(!(v.squaredNorm() > 0) || !v.allFinite());
+  if (ImGui::Button("Add leg")) legs_.push_back(v);
+  ImGui::EndDisabled();
+  ImGui::BeginDisabled(legs_.empty() || wb.sweeping());
+  if (ImGui::Button("Apply")) wb.setExtendedMotion(x, legs_);
+  ImGui::SameLine();
+  if (ImGui::Button("Remove last")) legs_.pop_back();
+  ImGui::EndDisabled();
+  if (wb.sweeping()) ImGui::TextDisabled("sweeping...");
+  ImGui::TreePop();
+}
+
 void ActionEditor::draw(Workbench& wb, int x) {
   PlanSession& s = *wb.planSession();
   const Planner& planner = s.planner();
@@ -47,6 +77,7 @@ void ActionEditor::draw(Workbench& wb, int x) {
     ImGui::SameLine();
     if (ImGui::SmallButton("Clear")) wb.clearDesignation(x);
   }
+  extendedMotion(wb, x);
   if (states_.empty()) {
     ImGui::TextDisabled("No evaluated removal action (a fixed part, or parts that share none).");
     return;

@@ -17,6 +17,10 @@ class ActionEditor {
   std::vector<PlanSession::ActionState> states_;
   int cachedPartition_ = -1;
   std::uint64_t cachedEdits_ = ~std::uint64_t{0};
+  void extendedMotion(Workbench& wb, int partition);
+  std::vector<Vec3> legs_;  // the extended motion being entered
+  float leg_[3] = {0, 0, 1};
+  int legsFor_ = -1;
   int sliderValue_ = 0;
   bool sliderActive_ = false;
 };

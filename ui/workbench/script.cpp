@@ -1,5 +1,6 @@
 #include "ui/workbench/script.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -52,6 +53,7 @@ const std::map<std::string, Spec>& specs() {
       {"flatten", {1, 1, "flatten NAME              flatten the fused partition holding NAME"}},
       {"select-partition", {1, 1, "select-partition NAME     select the partition holding NAME (as a click does)"}},
       {"erase", {3, 3, "erase NAME ACTION BLOCKER  NAME's partition moving with ACTION is not blocked by BLOCKER's"}},
+      {"extended", {2, -1, "extended NAME X,Y,Z...     extended motion for NAME's partition (legs; the last goes on)"}},
       {"undo", {0, 0, "undo                      undo the last planning edit"}},
       {"redo", {0, 0, "redo                      redo it"}},
       {"plan", {0, 1, "plan [solved|unsolved]    replan now (it also runs after every edit); fail unless as given"}},
@@ -249,7 +251,7 @@ void ScriptRunner::run(Workbench& wb, const ScriptCommand& c) {
     if (a[0] != "on" && a[0] != "off") throw Error("autopreprocess on|off, got '" + a[0] + "'");
     wb.setAutoPreprocess(a[0] == "on");
   } else if (c.name == "designate" || c.name == "undesignate" || c.name == "collapse" || c.name == "flatten" ||
-             c.name == "fuse" || c.name == "select-partition" || c.name == "erase") {
+             c.name == "fuse" || c.name == "select-partition" || c.name == "erase" || c.name == "extended") {
     PlanSession* s = wb.planSession();
     if (!s) throw Error(c.name + ": no static information yet (preprocess first)");
     // The partition a click on the part would select: the one removed as a piece (§3.4.1.1).
@@ -272,6 +274,17 @@ void ScriptRunner::run(Workbench& wb, const ScriptCommand& c) {
       const auto key = s->planner().findAction(x, t.type, t.vectors);
       if (!key) throw Error("erase: " + a[0] + " has no evaluated removal action " + a[1]);
       wb.eraseRelation(x, *key, partition(a[2]));
+    } else if (c.name == "extended") {
+      std::vector<Vec3> legs;
+      for (std::size_t i = 1; i < a.size(); ++i) {
+        double x = 0, y = 0, z = 0;
+        char tail = 0;
+        if (std::sscanf(a[i].c_str(), "%lf,%lf,%lf%c", &x, &y, &z, &tail) != 3)
+          throw Error("extended: leg '" + a[i] + "' is not X,Y,Z");
+        legs.emplace_back(x, y, z);
+      }
+      wb.setExtendedMotion(partition(a[0]), legs);
+      return;  // the edit lands when the sweep is done; the next command waits for it
     } else if (c.name == "undesignate") {
       wb.clearDesignation(partition(a[0]));
     } else if (c.name == "collapse") {

@@ -73,6 +73,7 @@ Workbench::Workbench(GlContext& context, std::string settingsFile)
 
 Workbench::~Workbench() {
   // Cancel and join before anything the tasks report to goes away.
+  sweepTask_.reset();
   preprocessTask_.reset();
   loadTask_.reset();
   saveSettingsQuietly();
@@ -104,7 +105,7 @@ void Workbench::saveSettingsQuietly() {
   }
 }
 
-bool Workbench::busy() const { return (loadTask_ && loadTask_->running()) || preprocessing(); }
+bool Workbench::busy() const { return (loadTask_ && loadTask_->running()) || preprocessing() || sweeping(); }
 
 bool Workbench::settled() const { return doc_.hasModel() && !busy(); }
 
@@ -230,7 +231,8 @@ void Workbench::onPreprocessed(std::shared_ptr<StaticInfo> info, double seconds)
 void Workbench::onModelLoaded(std::shared_ptr<Assembly> assembly, const std::string& path, const std::string& hash,
                               std::shared_ptr<StaticInfo> cached, const std::string& cacheFile) {
   preprocessTask_.reset();  // it was for the previous model
-  doc_.plan.reset();        // before the assembly and information it points into
+  sweepTask_.reset();
+  doc_.plan.reset();  // before the assembly and information it points into
   doc_ = Document{};
   selectedPartitions_.clear();
   doc_.path = path;
@@ -269,6 +271,7 @@ void Workbench::onModelLoaded(std::shared_ptr<Assembly> assembly, const std::str
 void Workbench::closeDocument() {
   preprocessTask_.reset();
   loadTask_.reset();
+  sweepTask_.reset();
   doc_.plan.reset();
   doc_ = Document{};
   selection_.clear();

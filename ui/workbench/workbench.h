@@ -82,6 +82,11 @@ class Workbench {
   void redo();
   // "partition, moving with `key`, is not blocked by `blocker`" from now on (§3.4.3).
   void eraseRelation(int partition, const ActionKey& key, int blocker);
+  // An extended motion (§3.4.1.3): the exact sweep runs in the background; the edit lands when
+  // it is done (one at a time; a new one replaces a running one).
+  void setExtendedMotion(int partition, std::vector<Vec3> legs);
+  void clearExtendedMotion(int partition);
+  bool sweeping() const { return sweepTask_ && sweepTask_->running(); }
   std::uint64_t planEdits() const { return planEdits_; }  // grows with every change of the problem
   bool explosionShown() const { return explosion_; }
   void setExplosion(bool on);  // and frames what is then shown
@@ -184,6 +189,7 @@ class Workbench {
   MainThreadQueue queue_;  // declared before the tasks: tasks post into it until joined
   std::unique_ptr<BackgroundTask> loadTask_;
   std::unique_ptr<BackgroundTask> preprocessTask_;
+  std::unique_ptr<BackgroundTask> sweepTask_;  // reads the planner's shapes: reset before the planner goes
   bool autoPreprocess_ = true;
   double lastPreprocessSeconds_ = 0;
   std::string staticInfoFile_;

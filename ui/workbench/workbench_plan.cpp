@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "engine/core/error.h"
+#include "engine/plan/extended_motion.h"
 #include "ui/workbench/workbench.h"
 
 namespace dismantle::ui {
@@ -50,6 +51,7 @@ void Workbench::replan() {
 void Workbench::startPlanner() {
   std::optional<ProblemState> previous;
   if (doc_.plan && int(doc_.plan->assembly().parts.size()) == doc_.partCount()) previous = doc_.plan->planner().state();
+  sweepTask_.reset();  // it reads the planner being replaced
   doc_.plan = std::make_unique<PlanSession>(doc_.assembly, doc_.info);
   Planner& planner = doc_.plan->planner();
   bool restored = false;
@@ -139,6 +141,30 @@ void Workbench::setExplosion(bool on) {
   explosion_ = on;
   sceneDirty_ = true;
   fitView(false);
+}
+
+void Workbench::setExtendedMotion(int x, std::vector<Vec3> legs) {
+  if (!doc_.plan || !doc_.plan->planner().tree().valid(x) || x == PartitionTree::kRoot) return;
+  PlanSession* session = doc_.plan.get();
+  const PartShapes& shapes = session->planner().shapes();  // built here, on the main thread
+  const std::vector<int> parts = session->planner().tree().node(x).parts;
+  auto blockers = std::make_shared<std::vector<int>>();
+  sweepTask_.reset();  // joins a previous sweep first
+  sweepTask_ = std::make_unique<BackgroundTask>(
+      "Sweeping " + session->label(x), queue_,
+      [&shapes, parts, legs, blockers](TaskContext&) { *blockers = extendedBlockers(shapes, parts, legs); },
+      [this, session, x, legs, blockers](BackgroundTask::Outcome outcome, const std::string& message) {
+        if (doc_.plan.get() != session) return;  // the planner was replaced meanwhile
+        if (outcome != BackgroundTask::Outcome::Done) {
+          log(LogEntry::Level::Error, "extended motion: " + message);
+          return;
+        }
+        planEdit("extended motion", [&](Planner& p) { p.setExtendedMotion(x, legs, *blockers); });
+      });
+}
+
+void Workbench::clearExtendedMotion(int x) {
+  planEdit("clear extended motion", [&](Planner& p) { p.clearExtendedMotion(x); });
 }
 
 void Workbench::eraseRelation(int x, const ActionKey& key, int blocker) {
