@@ -1,7 +1,8 @@
 // Blocking relations with the polyhedral C-space (§3.3.5, §4.1.5): box prefilter per part pair and
 // action (§3.3.5.4), exact fixed-part relations first, then the others on live samples/stops only
 // (fixed-part occlusion, SPEC §3.8). One C-space object per group pair, built in a TBB task,
-// evaluated for all its part pairs and dropped: memory stays proportional to one pair per thread.
+// evaluated for all its part pairs and dropped; each pair's prefilter and result live only while
+// it is evaluated, so memory is the C-spaces of the running jobs plus the relations themselves.
 #include "engine/preprocess/cspace/blocking.h"
 
 #include <tbb/parallel_for.h>
@@ -9,7 +10,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <map>
 #include <mutex>
 
 #include "engine/core/error.h"
@@ -149,91 +149,157 @@ class Evaluator {
   int n_;
 };
 
-// Box prefilter for every ordered pair (§3.3.5.4); tasks sorted by (A, B).
-std::vector<PairTask> prefilter(const Assembly& as, const StaticInfo& info, const std::vector<Rays>& rays,
-                                const std::vector<Aabb>& boxes, double pad, TaskContext& ctx) {
-  const int np = static_cast<int>(as.parts.size());
+// Box prefilter of one ordered pair (§3.3.5.4); false when no action has a candidate.
+bool prefilterPair(const StaticInfo& info, const std::vector<Rays>& rays, const std::vector<Aabb>& boxes, double pad,
+                   int a, int b, PairTask& t) {
   const int n = info.params.stops, res2 = info.params.res * info.params.res;
-  std::vector<std::vector<PairTask>> perA(np);
-  std::atomic<bool> cancelled{false};
-  tbb::parallel_for(0, np, [&](int a) {
-    if (info.fixed[a] || cancelled.load()) return;
-    if (ctx.cancelled()) {
-      cancelled = true;
-      return;
-    }
-    const PartActions& acts = info.actions[a];
-    const double zero[3] = {0, 0, 0};
-    for (int b = 0; b < np; ++b) {
-      if (b == a) continue;
-      const BoxC c = boxCSpace(boxes[a].lo.data(), boxes[a].hi.data(), boxes[b].lo.data(), boxes[b].hi.data(), pad);
-      PairTask t;
-      t.a = a;
-      t.b = b;
-      bool any = false;
-      t.sing.assign(acts.singular.size(), 0);
-      for (std::size_t k = 0; k < acts.singular.size(); ++k) {
-        const double* dir = acts.singular[k].dir.data();
-        // the whole frustum lies within α of d: one padded test of the centre ray is not enough,
-        // so test each sample (cheap slab tests)
-        (void)dir;
-        for (int j = 0; j < res2; ++j)
-          if (boxRayHits(c, zero, &rays[a].samples[k][3 * j])) t.sing[k] |= SampleMask{1} << j;
-        any = any || t.sing[k];
-      }
-      t.prim.assign(acts.dual.size(), 0);
-      t.sec.assign(acts.dual.size(), {1, 0});
-      for (std::size_t k = 0; k < acts.dual.size(); ++k) {
-        const double* p = acts.dual[k].primary.data();
-        const double* s = acts.dual[k].secondary.data();
-        t.prim[k] = boxRayHits(c, zero, p) ? 1 : 0;
-        int k0, k1;
-        if (boxStopRange(c, p, s, info.delta, n, pad, k0, k1)) t.sec[k] = {k0, k1};
-        any = any || t.prim[k] || t.sec[k].first <= t.sec[k].second;
-      }
-      if (any) perA[a].push_back(std::move(t));
-    }
-  });
-  if (cancelled) throw Cancelled();
-  std::vector<PairTask> all;
-  for (auto& v : perA)
-    for (auto& t : v) all.push_back(std::move(t));
-  return all;
+  const PartActions& acts = info.actions[a];
+  const double zero[3] = {0, 0, 0};
+  const BoxC c = boxCSpace(boxes[a].lo.data(), boxes[a].hi.data(), boxes[b].lo.data(), boxes[b].hi.data(), pad);
+  t.a = a;
+  t.b = b;
+  bool any = false;
+  t.sing.assign(acts.singular.size(), 0);
+  for (std::size_t k = 0; k < acts.singular.size(); ++k) {
+    // the frustum's samples are tested one by one (cheap slab tests)
+    for (int j = 0; j < res2; ++j)
+      if (boxRayHits(c, zero, &rays[a].samples[k][3 * j])) t.sing[k] |= SampleMask{1} << j;
+    any = any || t.sing[k];
+  }
+  t.prim.assign(acts.dual.size(), 0);
+  t.sec.assign(acts.dual.size(), {1, 0});
+  for (std::size_t k = 0; k < acts.dual.size(); ++k) {
+    const double* p = acts.dual[k].primary.data();
+    const double* s = acts.dual[k].secondary.data();
+    t.prim[k] = boxRayHits(c, zero, p) ? 1 : 0;
+    int k0, k1;
+    if (boxStopRange(c, p, s, info.delta, n, pad, k0, k1)) t.sec[k] = {k0, k1};
+    any = any || t.prim[k] || t.sec[k].first <= t.sec[k].second;
+  }
+  return any;
 }
 
-// Evaluates the selected tasks, one C-space per group pair, in parallel; results[i] for tasks[i].
-void evaluateTasks(const Assembly& as, const std::vector<MeshTopology>& topo,
-                   const Evaluator& ev, const std::vector<PairTask>& tasks, const std::vector<int>& selected,
-                   const std::vector<DeadInfo>* dead, const BlockingOptions& opt, std::vector<PairResult>& results,
-                   BlockingStats& stats, TaskContext& ctx, double progressBase, double progressSpan) {
-  std::map<std::pair<int, int>, std::vector<int>> byGroups;
-  for (int i : selected) {
-    const PairTask& t = tasks[i];
-    const DeadInfo* d = dead ? &(*dead)[t.a] : nullptr;
-    if (!ev.hasLiveWork(t, d)) {
-      results[i] = ev.deadOnly(t, *d, stats);
-      continue;
+// The relations found so far, per moving part, in the order they arrive; sorted by blocker at the
+// end. A pair's result goes in as soon as it is known, so no pair's task or result is kept.
+class Collector {
+ public:
+  explicit Collector(const StaticInfo& info) : locks_(info.actions.size()), acts_(info.actions.size()) {
+    for (std::size_t a = 0; a < info.actions.size(); ++a) {
+      acts_[a].singular.resize(info.actions[a].singular.size());
+      acts_[a].dual.resize(info.actions[a].dual.size());
     }
-    byGroups[{as.parts[t.a].group, as.parts[t.b].group}].push_back(i);
   }
-  std::vector<std::pair<std::pair<int, int>, std::vector<int>>> jobs(byGroups.begin(), byGroups.end());
+  void add(int a, int b, const PairResult& r) {
+    std::lock_guard lock(locks_[a]);
+    PartActions& acts = acts_[a];
+    for (std::size_t k = 0; k < acts.singular.size(); ++k)
+      if (r.masks[k]) acts.singular[k].blockers.push_back({b, r.masks[k]});
+    for (std::size_t k = 0; k < acts.dual.size(); ++k) {
+      if (r.first[k] >= 1) acts.dual[k].primaryBlockers.push_back({b, r.first[k]});
+      if (!r.stops[k].empty()) acts.dual[k].secondaryBlockers.push_back({b, r.stops[k]});
+    }
+  }
+  // Moves the relations into info, blockers ascending.
+  void finish(StaticInfo& info) {
+    auto byPart = [](const auto& x, const auto& y) { return x.part < y.part; };
+    for (std::size_t a = 0; a < acts_.size(); ++a) {
+      for (std::size_t k = 0; k < acts_[a].singular.size(); ++k) {
+        auto& v = info.actions[a].singular[k].blockers;
+        v = std::move(acts_[a].singular[k].blockers);
+        std::sort(v.begin(), v.end(), byPart);
+      }
+      for (std::size_t k = 0; k < acts_[a].dual.size(); ++k) {
+        auto& p = info.actions[a].dual[k].primaryBlockers;
+        p = std::move(acts_[a].dual[k].primaryBlockers);
+        std::sort(p.begin(), p.end(), byPart);
+        auto& s = info.actions[a].dual[k].secondaryBlockers;
+        s = std::move(acts_[a].dual[k].secondaryBlockers);
+        std::sort(s.begin(), s.end(), byPart);
+      }
+    }
+  }
+
+ private:
+  std::vector<std::mutex> locks_;
+  std::vector<PartActions> acts_;
+};
+
+struct PassInput {
+  const Assembly& as;
+  const StaticInfo& info;
+  const std::vector<MeshTopology>& topo;
+  const std::vector<Rays>& rays;
+  const std::vector<Aabb>& boxes;
+  double pad;
+  const Evaluator& ev;
+  const BlockingOptions& opt;
+};
+
+// One pass over the ordered pairs (A, B) with A movable and wantB(B): per group pair, the box
+// prefilter of each part pair, then — only if some pair has live work — one C-space shared by
+// all of them (built in the job, dropped at its end; at most one per running job). onResult gets
+// every pair's result (in parallel, any order).
+template <class WantB, class OnResult>
+void runPass(const PassInput& in, WantB&& wantB, const std::vector<DeadInfo>* dead, BlockingStats& stats,
+             TaskContext& ctx, double progressBase, double progressSpan, OnResult&& onResult) {
+  const int ng = static_cast<int>(in.as.groups.size());
+  std::vector<std::vector<int>> movers(ng), blockers(ng);
+  for (int p = 0; p < static_cast<int>(in.as.parts.size()); ++p) {
+    if (!in.info.fixed[p]) movers[in.as.parts[p].group].push_back(p);
+    if (wantB(p)) blockers[in.as.parts[p].group].push_back(p);
+  }
+  std::vector<std::pair<int, int>> jobs;
+  for (int ga = 0; ga < ng; ++ga)
+    for (int gb = 0; gb < ng; ++gb)
+      if (!movers[ga].empty() && !blockers[gb].empty()) jobs.emplace_back(ga, gb);
   std::atomic<bool> cancelled{false};
   std::atomic<std::size_t> done{0};
   std::mutex statsMutex, progressMutex;
   tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
     if (cancelled.load()) return;
-    if (ctx.cancelled()) {
-      cancelled = true;
-      return;
+    const auto [ga, gb] = jobs[j];
+    const std::vector<int>& movA = movers[ga];
+    const std::vector<int>& blkB = blockers[gb];
+    // Does any pair need the exact C-space? (stops at the first that does)
+    bool need = false;
+    {
+      PairTask t;
+      for (std::size_t i = 0; i < movA.size() && !need; ++i)
+        for (int b : blkB)
+          if (b != movA[i] && prefilterPair(in.info, in.rays, in.boxes, in.pad, movA[i], b, t) &&
+              in.ev.hasLiveWork(t, dead ? &(*dead)[movA[i]] : nullptr)) {
+            need = true;
+            break;
+          }
     }
-    const auto& [groups, idx] = jobs[j];
     BlockingStats local;
-    const CSpaceObject cs = CSpaceObject::build(topo[groups.first], topo[groups.second], opt.cull, &local.cull);
-    ++local.groupPairsBuilt;
-    for (int i : idx) {
-      const DeadInfo* d = dead ? &(*dead)[tasks[i].a] : nullptr;
-      results[i] = ev.evaluate(cs, tasks[i], d, local);
+    CSpaceObject cs;
+    if (need) {
+      cs = CSpaceObject::build(in.topo[ga], in.topo[gb], in.opt.cull, &local.cull);
+      ++local.groupPairsBuilt;
     }
+    std::mutex localMutex;
+    tbb::parallel_for(std::size_t{0}, movA.size(), [&](std::size_t i) {
+      if (cancelled.load()) return;
+      if (ctx.cancelled()) {
+        cancelled = true;
+        return;
+      }
+      const int a = movA[i];
+      const DeadInfo* d = dead ? &(*dead)[a] : nullptr;
+      BlockingStats mine;
+      PairTask t;
+      for (int b : blkB) {
+        if (b == a || !prefilterPair(in.info, in.rays, in.boxes, in.pad, a, b, t)) continue;
+        ++mine.partPairs;
+        const PairResult r = in.ev.hasLiveWork(t, d) ? in.ev.evaluate(cs, t, d, mine) : in.ev.deadOnly(t, *d, mine);
+        onResult(t, r);
+      }
+      std::lock_guard lock(localMutex);
+      local.partPairs += mine.partPairs;
+      local.raysCast += mine.raysCast;
+      local.deadSkipped += mine.deadSkipped;
+    });
     {
       std::lock_guard lock(statsMutex);
       stats.cull.candidateTriangles += local.cull.candidateTriangles;
@@ -241,6 +307,7 @@ void evaluateTasks(const Assembly& as, const std::vector<MeshTopology>& topo,
       stats.cull.candidateQuads += local.cull.candidateQuads;
       stats.cull.keptQuads += local.cull.keptQuads;
       stats.groupPairsBuilt += local.groupPairsBuilt;
+      stats.partPairs += local.partPairs;
       stats.raysCast += local.raysCast;
       stats.deadSkipped += local.deadSkipped;
     }
@@ -314,38 +381,31 @@ void computeBlocking(const Assembly& as, StaticInfo& info, TaskContext& ctx, con
   }
   const double pad = 1e-9 * (info.diameter + maxAbs) + 1e-300;
 
-  ctx.progress(0.0, "blocking: prefilter");
-  const std::vector<PairTask> tasks = prefilter(as, info, rays, boxes, pad, ctx);
-  stats.partPairs = tasks.size();
+  ctx.progress(0.0, "blocking");
   const Evaluator ev(as, info, rays);
-  std::vector<PairResult> results(tasks.size());
-
-  std::vector<int> fixedSel, otherSel;
-  for (int i = 0; i < static_cast<int>(tasks.size()); ++i)
-    (info.fixed[tasks[i].b] && opt.occlusion ? fixedSel : otherSel).push_back(i);
+  const PassInput in{as, info, topo, rays, boxes, pad, ev, opt};
+  Collector out(info);
   std::vector<DeadInfo> dead;
   if (opt.occlusion) {
-    evaluateTasks(as, topo, ev, tasks, fixedSel, nullptr, opt, results, stats, ctx, 0.05, 0.15);
+    // Fixed blockers first, exactly: what they block is dead for the others (SPEC §3.8).
     dead.resize(np);
     for (int a = 0; a < np; ++a)
       if (!info.fixed[a]) dead[a] = deadFromFixed(info.actions[a], n);
-    for (int i : fixedSel) addFixedResult(dead[tasks[i].a], results[i]);
+    std::vector<std::mutex> deadLocks(np);
+    runPass(
+        in, [&](int b) { return static_cast<bool>(info.fixed[b]); }, nullptr, stats, ctx, 0.0, 0.2,
+        [&](const PairTask& t, const PairResult& r) {
+          {
+            std::lock_guard lock(deadLocks[t.a]);
+            addFixedResult(dead[t.a], r);
+          }
+          out.add(t.a, t.b, r);
+        });
   }
-  evaluateTasks(as, topo, ev, tasks, otherSel, opt.occlusion ? &dead : nullptr, opt, results, stats, ctx,
-                0.2, 0.8);
-
-  // Assemble sparse relations; tasks are sorted by (A, B), so blockers come out ascending.
-  for (std::size_t i = 0; i < tasks.size(); ++i) {
-    const PairTask& t = tasks[i];
-    const PairResult& r = results[i];
-    PartActions& acts = info.actions[t.a];
-    for (std::size_t k = 0; k < acts.singular.size(); ++k)
-      if (r.masks[k]) acts.singular[k].blockers.push_back({t.b, r.masks[k]});
-    for (std::size_t k = 0; k < acts.dual.size(); ++k) {
-      if (r.first[k] >= 1) acts.dual[k].primaryBlockers.push_back({t.b, r.first[k]});
-      if (!r.stops[k].empty()) acts.dual[k].secondaryBlockers.push_back({t.b, r.stops[k]});
-    }
-  }
+  runPass(
+      in, [&](int b) { return !(opt.occlusion && info.fixed[b]); }, opt.occlusion ? &dead : nullptr, stats, ctx, 0.2,
+      0.8, [&](const PairTask& t, const PairResult& r) { out.add(t.a, t.b, r); });
+  out.finish(info);
   ctx.progress(1.0, "blocking");
   if (statsOut) *statsOut = stats;
 }
