@@ -138,6 +138,12 @@ class PeelingRun {
   mutable std::vector<std::uint64_t> covered_;
 };
 
+template <class F>
+void PeelingRun::forMembers(int x, const NodeActions& na, const PartitionAction& a, F&& f) const {
+  f(Member{tree().node(x).parts[0], a.ref->index});
+  for (int k = a.moreBegin; k < a.moreEnd; ++k) f(na.more[k]);
+}
+
 // Distance a box moving along unit d travels until it no longer overlaps bb (0 if it doesn't).
 double exitDistance(const Aabb& box, const Aabb& bb, const Vec3& d);
 
