@@ -20,20 +20,8 @@ namespace {
 // to the left, the others by random near neighbours; some blockers mask only part of the
 // frustum, dual chains have near primary blockers and secondary stop ranges.
 SyntheticScene chainSynthetic(int n, std::mt19937& rng, int fixedCount) {
-  std::vector<PartSpec> specs;
-  for (int i = 0; i < n; ++i)
-    specs.push_back({"c" + std::to_string(i), {{Vec3(2.0 * i, 0, 0), Vec3(2.0 * i + 1, 1, 1)}}, i < fixedCount});
-  SyntheticScene s{buildScene(specs), {}};
+  SyntheticScene s = rowOfCubes(n, fixedCount, "c", 24);
   StaticInfo& info = s.info;
-  info.params.res = 3;
-  info.params.stops = 24;
-  info.diameter = s.as.diameter;
-  info.delta = info.diameter / info.params.stops;
-  for (const Part& p : s.as.parts) {
-    info.fixed.push_back(p.fixed);
-    info.separator.push_back(false);
-  }
-  info.actions.resize(n);
   std::uniform_real_distribution<double> u(0, 1);
   std::uniform_int_distribution<int> stop(0, info.params.stops - 1), f(1, info.params.stops);
   const std::vector<Vec3> dirs = {Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};

@@ -163,16 +163,16 @@ int partitionOf(const Planner& p, const std::string& partName) {
   return x;
 }
 
-SyntheticScene randomSynthetic(int n, std::mt19937& rng, int fixedCount) {
+SyntheticScene rowOfCubes(int n, int fixedCount, const std::string& prefix, int stops) {
   std::vector<PartSpec> specs;
   for (int i = 0; i < n; ++i) {
     const double x = 2.0 * i;
-    specs.push_back({"p" + std::to_string(i), {{Vec3(x, 0, 0), Vec3(x + 1, 1, 1)}}, i < fixedCount});
+    specs.push_back({prefix + std::to_string(i), {{Vec3(x, 0, 0), Vec3(x + 1, 1, 1)}}, i < fixedCount});
   }
   SyntheticScene s{buildScene(specs), {}};
   StaticInfo& info = s.info;
   info.params.res = 3;
-  info.params.stops = 40;
+  info.params.stops = stops;
   info.diameter = s.as.diameter;
   info.delta = info.diameter / info.params.stops;
   for (const Part& p : s.as.parts) {
@@ -180,6 +180,12 @@ SyntheticScene randomSynthetic(int n, std::mt19937& rng, int fixedCount) {
     info.separator.push_back(false);
   }
   info.actions.resize(n);
+  return s;
+}
+
+SyntheticScene randomSynthetic(int n, std::mt19937& rng, int fixedCount) {
+  SyntheticScene s = rowOfCubes(n, fixedCount, "p", 40);
+  StaticInfo& info = s.info;
   std::uniform_real_distribution<double> u(0, 1);
   std::uniform_int_distribution<int> part(0, n - 1), stop(0, info.params.stops - 1), f(1, info.params.stops);
   const std::vector<Vec3> dirs = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ(), -Vec3::UnitZ()};

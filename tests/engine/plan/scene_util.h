@@ -42,6 +42,9 @@ struct SyntheticScene {
   Assembly as;
   StaticInfo info;
 };
+// n unit cubes in a row along x (gaps of 1), the first fixedCount fixed, static information with
+// res 3 and `stops` stops but no actions yet (the callers add their own).
+SyntheticScene rowOfCubes(int n, int fixedCount, const std::string& prefix, int stops);
 SyntheticScene randomSynthetic(int n, std::mt19937& rng, int fixedCount = 1);
 
 }  // namespace dismantle::test
