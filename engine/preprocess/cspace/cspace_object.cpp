@@ -334,20 +334,8 @@ bool CSpaceObject::rayEntersNode(const BvhNode& nd, const double* ro, const doub
 
 bool CSpaceObject::rayMayHitNode(const BvhNode& nd, const double* ro, const double* d, double tMax,
                                  double pad) const {
-  double tmin = 0, tmax = tMax;
-  for (int c = 0; c < 3; ++c) {
-    const double l = nd.lo[c] - pad, h = nd.hi[c] + pad;
-    if (d[c] == 0) {
-      if (ro[c] < l || ro[c] > h) return false;
-      continue;
-    }
-    double t1 = (l - ro[c]) / d[c], t2 = (h - ro[c]) / d[c];
-    if (t1 > t2) std::swap(t1, t2);
-    tmin = std::max(tmin, t1);
-    tmax = std::min(tmax, t2);
-    if (tmin > tmax) return false;
-  }
-  return true;
+  double tEnter;  // the same slab test; only whether the ray enters matters here
+  return rayEntersNode(nd, ro, d, tMax, pad, tEnter);
 }
 
 double CSpaceObject::queryPad(const RayOrigin& r) const {
