@@ -5,7 +5,10 @@
 // from the pipeline's own stage boundaries, peak RSS per stage from /proc (reset between stages).
 //
 //   preprocess_bench [--samples] [--data] [--engine 128,512,2048] [--triangles-per-part T]
-//                    [--segments N] [--stops N] [--lambda N] [--keep DIR] [--cull]
+//                    [--segments N] [--stops N] [--lambda N] [--keep DIR] [--cull] [--runs N]
+//                    [--model PATH]...
+// --runs N prints the median of N pipeline runs per stage (peak RSS: the largest); --model adds any
+// loadable model file.
 // --cull adds a culling report like the thesis's Table 4.1: Li & McMains candidates and kept
 // primitives summed over every ordered pair of shrunk group representatives.
 // The engine is tessellated to about T triangles per part (default 1050: 512 parts ≈ 537K
@@ -14,6 +17,7 @@
 #include <sys/resource.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -105,6 +109,8 @@ struct Options {
   PreprocessParams params;
   std::string keep;
   bool cull = false;
+  int runs = 1;                     // stage times are the median of this many pipeline runs
+  std::vector<std::string> models;  // --model PATH: any loadable file, in addition to the sets
 };
 
 std::vector<std::string> cullRows;
@@ -144,23 +150,56 @@ void cullReport(const std::string& name, const StaticInfo& info) {
   cullRows.push_back(buf);
 }
 
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Median over runs of each stage's wall and CPU time; the peak is the largest of the runs.
+std::map<std::string, StageStats> medianStats(const std::vector<std::map<std::string, StageStats>>& runs) {
+  std::map<std::string, StageStats> out;
+  for (const auto& [stage, unused] : runs.front()) {
+    std::vector<double> wall, cpu;
+    StageStats& m = out[stage];
+    for (const auto& r : runs) {
+      const auto it = r.find(stage);
+      if (it == r.end()) continue;
+      wall.push_back(it->second.seconds);
+      cpu.push_back(it->second.cpu);
+      m.peakMiB = std::max(m.peakMiB, it->second.peakMiB);
+    }
+    m.seconds = median(wall);
+    m.cpu = median(cpu);
+  }
+  return out;
+}
+
 void runCase(const std::string& name, const Assembly& as, const Options& opt) {
-  TimingContext ctx;
   PreprocessParams params = opt.params;
   params.backend = "cpu";
-  const auto t0 = std::chrono::steady_clock::now();
-  const double cpu0 = cpuSeconds();
   StaticInfo info;
-  try {
-    info = runPipeline(as, params, ctx, "bench", cpuStages(), "cpu");
-  } catch (const Error& e) {
-    std::printf("| %s | %zu | %zu | %zu | failed: %s |\n", name.c_str(), as.parts.size(), as.groups.size(),
-                as.triangleCount(), e.what());
-    std::fflush(stdout);
-    return;
+  std::vector<std::map<std::string, StageStats>> runStats;
+  std::vector<double> totals, totalCpus;
+  for (int run = 0; run < opt.runs; ++run) {
+    TimingContext ctx;
+    const auto t0 = std::chrono::steady_clock::now();
+    const double cpu0 = cpuSeconds();
+    try {
+      info = runPipeline(as, params, ctx, "bench", cpuStages(), "cpu");
+    } catch (const Error& e) {
+      std::printf("| %s | %zu | %zu | %zu | failed: %s |\n", name.c_str(), as.parts.size(), as.groups.size(),
+                  as.triangleCount(), e.what());
+      std::fflush(stdout);
+      return;
+    }
+    totals.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    totalCpus.push_back(cpuSeconds() - cpu0);
+    runStats.push_back(ctx.stats);
   }
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double totalCpu = cpuSeconds() - cpu0;
+  const double total = median(totals);
+  const double totalCpu = median(totalCpus);
+  const std::map<std::string, StageStats> stats = medianStats(runStats);
   const auto te = std::chrono::steady_clock::now();
   const std::string bytes = encodeStaticInfo(info);
   const double encodeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - te).count();
@@ -175,7 +214,8 @@ void runCase(const std::string& name, const Assembly& as, const Options& opt) {
   if (!opt.keep.empty()) writeStaticInfo((fs::path(opt.keep) / (name + ".dsi")).string(), info);
   if (opt.cull) cullReport(name, info);
   auto cell = [&](const char* stage) {
-    const StageStats& s = ctx.stats[stage];
+    const auto it = stats.find(stage);
+    const StageStats s = it == stats.end() ? StageStats{} : it->second;
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.2f / %.2f s, %.0f MiB", s.seconds, s.cpu, s.peakMiB);
     return std::string(buf);
@@ -216,12 +256,14 @@ int main(int argc, char** argv) {
     else if (a == "--lambda") opt.params.lambda = std::stoi(next());
     else if (a == "--keep") opt.keep = next();
     else if (a == "--cull") opt.cull = true;
+    else if (a == "--runs") opt.runs = std::max(1, std::stoi(next()));
+    else if (a == "--model") opt.models.push_back(next());
     else {
-      std::fprintf(stderr, "usage: %s [--samples] [--data] [--engine N,...] [--triangles-per-part T] [--segments N] [--stops N] [--lambda N] [--keep DIR] [--cull]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--samples] [--data] [--engine N,...] [--triangles-per-part T] [--segments N] [--stops N] [--lambda N] [--keep DIR] [--cull] [--runs N] [--model PATH]...\n", argv[0]);
       return 2;
     }
   }
-  if (!opt.samples && !opt.data && opt.engineParts.empty()) opt.samples = opt.data = true;
+  if (!opt.samples && !opt.data && opt.engineParts.empty() && opt.models.empty()) opt.samples = opt.data = true;
 
   std::printf("| model | parts | groups | triangles | shrinking | contacts | directions | blocking | unities | total (wall / CPU) | output | encode | unity pairs |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
@@ -238,6 +280,13 @@ int main(int argc, char** argv) {
       } catch (const Error& e) {
         std::printf("| %s | load failed: %s |\n", m, e.what());
       }
+    }
+  }
+  for (const std::string& m : opt.models) {
+    try {
+      runCase(fs::path(m).filename().string(), loadAssembly(m), opt);
+    } catch (const Error& e) {
+      std::printf("| %s | load failed: %s |\n", m.c_str(), e.what());
     }
   }
   for (int parts : opt.engineParts) {

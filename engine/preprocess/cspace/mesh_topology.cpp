@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include "engine/geometry/mesh_topology.h"
 #include "engine/geometry/predicates_impl.h"
 
 namespace dismantle::cspace {
@@ -119,7 +120,14 @@ void buildGaussData(MeshTopology& t) {
 
 }  // namespace
 
-MeshTopology buildTopology(const Mesh& mesh) {
+MeshTopology buildTopology(const Mesh& input) {
+  // Loaders and CAD exports give each face patch its own copies of the shared vertices (glTF and
+  // OBJ from STEP tessellators, Inventor per-face normals). Unwelded, such a solid has open
+  // boundaries everywhere and culling would be switched off for it (100 % of the candidates kept:
+  // as1-oc-214 needed 170M primitives). Bit-identical positions are the same point, so welding
+  // them gives the same solid, the same primitive point sets (duplicates collapse) and hence the
+  // same ray answers.
+  const Mesh mesh = weldIdenticalVertices(input, nullptr);
   MeshTopology t;
   const std::size_t nv = mesh.vertices.size();
   t.xyz.resize(3 * nv);

@@ -46,6 +46,7 @@ struct MeshTopology {
   std::size_t vertexCount() const { return xyz.size() / 3; }
 };
 
+// Welds bit-identical vertices first (see the .cpp), so vertex indices are those of the welded mesh.
 MeshTopology buildTopology(const Mesh& mesh);
 
 }  // namespace dismantle::cspace

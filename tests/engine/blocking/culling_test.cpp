@@ -246,3 +246,111 @@ TEST_CASE("culling with Gauss-map buckets keeps every contributing primitive on 
   CHECK(hits > rays / 10);
   CHECK(bad == 0);
 }
+
+namespace {
+// Every triangle with its own three vertex copies, as CAD exports and glTF/OBJ files from STEP
+// tessellators give them: the same solid with open boundaries everywhere until it is welded.
+Mesh triangleSoup(const Mesh& m) {
+  Mesh soup;
+  for (const Tri& t : m.triangles) {
+    const auto base = static_cast<std::uint32_t>(soup.vertices.size());
+    for (int k = 0; k < 3; ++k) soup.vertices.push_back(m.vertices[t[k]]);
+    soup.triangles.push_back({base, base + 1, base + 2});
+  }
+  return soup;
+}
+}  // namespace
+
+TEST_CASE("a triangle soup is welded for culling and blocks exactly like the welded solid") {
+  std::mt19937_64 rng(2024);
+  int scenes = 0;
+  for (int s = 0; s < 40; ++s) {
+    SceneSpec spec = s % 3 == 2 ? touchingGrid(rng) : randomScene(rng, 4);
+    if (spec.parts.size() < 2) continue;
+    ++scenes;
+    PreparedScene welded = prepareScene(spec, 3, 10.0, 15);
+    PreparedScene soup = welded;
+    for (Mesh& m : soup.info.shrunkShapes) {
+      m = triangleSoup(m);
+      const MeshTopology topo = buildTopology(m);
+      CHECK(topo.cullable);  // culling applies to the soup (it did not before welding)
+      CHECK(topo.vertexCount() < m.vertices.size());
+    }
+    NullTaskContext ctx;
+    computeBlocking(welded.as, welded.info, ctx, {true, false});
+    computeBlocking(soup.as, soup.info, ctx, {true, false});
+    CHECK_MESSAGE(sameActions(welded.info, soup.info), "scene " << s);
+  }
+  CHECK(scenes > 20);
+}
+
+namespace {
+// Stop k of a dual is free of blocker `part` iff the primary reaches it (k below the first blocked
+// stop) and the secondary ray from there misses.
+std::vector<bool> freeStops(const DualAction& d, int part, int stops) {
+  std::vector<bool> free(stops + 1, true);
+  for (const PrimaryBlocker& pb : d.primaryBlockers)
+    if (pb.part == part)
+      for (int k = std::max(1, pb.firstBlockedStop); k <= stops; ++k) free[k] = false;
+  for (const SecondaryBlocker& sb : d.secondaryBlockers)
+    if (sb.part == part)
+      for (const auto& r : sb.stops)
+        for (int k = r.first; k <= r.last; ++k) free[k] = false;
+  return free;
+}
+}  // namespace
+
+// When two parts interpenetrate (the origin lies inside C, which shrinking normally prevents),
+// the culled set has only boundary-side primitives left near the origin, so the stored first
+// blocked stop of the primary can be the exit from C instead of stop 1. Every stop before it
+// starts inside C, so its secondary ray is blocked (a ray from inside a closed C always meets its
+// boundary): the masks, the secondary stops and therefore every free stop are the same.
+TEST_CASE("interpenetrating parts: culled and unculled agree on masks, secondary stops and free stops") {
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> U(0, 1);
+  int scenes = 0, overlapping = 0;
+  for (int s = 0; s < 30; ++s) {
+    SceneSpec spec;
+    for (int k = 0; k < 3; ++k) {
+      RawPart p;
+      p.name = "p" + std::to_string(k);
+      p.mesh = k == 2 ? lPrismMesh(0.5, 1.0) : boxMesh(Vec3::Zero(), Vec3(1.0, 0.7, 0.4 + 0.5 * k));
+      p.t = Vec3(U(rng), U(rng), U(rng)) * 0.9;  // close enough to overlap often
+      spec.parts.push_back(p);
+    }
+    spec.fixed.assign(spec.parts.size(), false);
+    PreparedScene culled = prepareScene(spec, 3, 10.0, 15);
+    PreparedScene full = culled;
+    NullTaskContext ctx;
+    computeBlocking(culled.as, culled.info, ctx, {true, false});
+    computeBlocking(full.as, full.info, ctx, {false, false});
+    ++scenes;
+    for (std::size_t p = 0; p < culled.info.actions.size(); ++p) {
+      const PartActions &a = culled.info.actions[p], &b = full.info.actions[p];
+      for (std::size_t k = 0; k < a.singular.size(); ++k) {
+        REQUIRE(a.singular[k].blockers.size() == b.singular[k].blockers.size());
+        for (std::size_t i = 0; i < a.singular[k].blockers.size(); ++i) {
+          CHECK(a.singular[k].blockers[i].part == b.singular[k].blockers[i].part);
+          CHECK(a.singular[k].blockers[i].mask == b.singular[k].blockers[i].mask);
+        }
+      }
+      for (std::size_t k = 0; k < a.dual.size(); ++k) {
+        const DualAction &da = a.dual[k], &db = b.dual[k];
+        REQUIRE(da.secondaryBlockers.size() == db.secondaryBlockers.size());
+        for (std::size_t i = 0; i < da.secondaryBlockers.size(); ++i) {
+          CHECK(da.secondaryBlockers[i].part == db.secondaryBlockers[i].part);
+          CHECK(da.secondaryBlockers[i].stops.size() == db.secondaryBlockers[i].stops.size());
+        }
+        for (std::size_t q = 0; q < culled.info.actions.size(); ++q) {
+          if (q == p) continue;
+          const bool same = freeStops(da, int(q), 15) == freeStops(db, int(q), 15);
+          CHECK_MESSAGE(same, "scene " << s << " part " << p << " dual " << k << " blocker " << q);
+        }
+        for (std::size_t i = 0; i < da.primaryBlockers.size() && i < db.primaryBlockers.size(); ++i)
+          overlapping += da.primaryBlockers[i].firstBlockedStop != db.primaryBlockers[i].firstBlockedStop;
+      }
+    }
+  }
+  MESSAGE(scenes << " scenes, " << overlapping << " primary stops that differ between culled and unculled");
+  CHECK(overlapping > 0);  // the scenes do exercise the case
+}
