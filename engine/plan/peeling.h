@@ -45,6 +45,10 @@ struct PeelReuse {
 // Per node id of `now`: 1 where a partition's evaluation inputs differ from `before` (see above).
 std::vector<char> changedPartitions(const ProblemState& before, const ProblemState& now);
 
+// A stop of a dual chain: past the nearest active primary blocker (unreachable), reachable but
+// with a non-empty active secondary set (blocked), or free to turn into the secondary direction.
+enum class StopState : std::uint8_t { Unreachable, Blocked, Free };
+
 class PeelingRun {
  public:
   PeelingRun(const BlockingIndex& index, const ProblemState& state);
@@ -69,6 +73,9 @@ class PeelingRun {
   bool hasAnyAction(int x) const;
   // Keys of the evaluated actions X has (those every part of X has; none if X holds a fixed part).
   std::vector<ActionKey> actionKeys(int x) const;
+  // Per stop k of X's dual action `key` at the current state (§3.3.5.3, Fig. 3.17): which stops
+  // of the dual chain the removal-action editor can offer. Empty when X has no such dual action.
+  std::vector<StopState> dualStopStates(int x, const ActionKey& key) const;
 
   bool removed(int x) const { return removedNode_[x] != 0; }
   bool observed(int x) const { return observedNode_[x] != 0; }
@@ -105,6 +112,9 @@ class PeelingRun {
   bool singularFree(int x, const NodeActions& na, const PartitionAction& a, const Designation* des,
                     ChosenAction& chosen) const;
   bool dualFree(int x, const NodeActions& na, const PartitionAction& a, const Designation* des, ChosenAction& chosen) const;
+  // The dual chain at the current state: returns the first unreachable stop (min over active
+  // primary blockers) and, for limit > 0, sets bit k of covered_ for each reachable blocked stop.
+  int dualChain(int x, const NodeActions& na, const PartitionAction& a) const;
   bool extendedFree(int x, ChosenAction& chosen) const;
   // Blocking parts of an action at the current state; `onlyFixed` restricts to fixed parts.
   std::vector<int> blockingParts(int x, const NodeActions& na, const PartitionAction& a, bool onlyFixed) const;

@@ -141,8 +141,7 @@ bool PeelingRun::singularFree(int x, const NodeActions& na, const PartitionActio
   return true;
 }
 
-bool PeelingRun::dualFree(int x, const NodeActions& na, const PartitionAction& a, const Designation* des,
-                          ChosenAction& chosen) const {
+int PeelingRun::dualChain(int x, const NodeActions& na, const PartitionAction& a) const {
   const StaticInfo& info = index_->info();
   int limit = index_->stops();  // min over active primary blockers of the first blocked stop
   forMembers(x, na, a, [&](const Member& m) {
@@ -150,7 +149,7 @@ bool PeelingRun::dualFree(int x, const NodeActions& na, const PartitionAction& a
       if (b.firstBlockedStop < limit && isActive(b.part, x) && !erasedRel(m.part, a.key(), b.part))
         limit = b.firstBlockedStop;
   });
-  if (limit <= 0) return false;
+  if (limit <= 0) return limit;
   std::vector<std::uint64_t>& covered = covered_;
   covered.assign((limit + 63) / 64, 0);
   forMembers(x, na, a, [&](const Member& m) {
@@ -166,6 +165,28 @@ bool PeelingRun::dualFree(int x, const NodeActions& na, const PartitionAction& a
       }
     }
   });
+  return limit;
+}
+
+std::vector<StopState> PeelingRun::dualStopStates(int x, const ActionKey& key) const {
+  const NodeActions& na = actionsOf(x);
+  for (const PartitionAction& a : na.actions) {
+    if (a.key() != key || key.type != ActionType::Dual) continue;
+    std::vector<StopState> out(static_cast<std::size_t>(index_->stops()), StopState::Unreachable);
+    const int limit = dualChain(x, na, a);
+    for (int k = 0; k < limit; ++k)
+      out[k] = ((covered_[k >> 6] >> (k & 63)) & 1) ? StopState::Blocked : StopState::Free;
+    return out;
+  }
+  return {};
+}
+
+bool PeelingRun::dualFree(int x, const NodeActions& na, const PartitionAction& a, const Designation* des,
+                          ChosenAction& chosen) const {
+  const int limit = dualChain(x, na, a);
+  if (limit <= 0) return false;
+  const std::vector<std::uint64_t>& covered = covered_;
+  const StaticInfo& info = index_->info();
   int stop;
   if (des && des->stop) {
     stop = *des->stop;

@@ -87,7 +87,7 @@ TEST_CASE("planning edits in the workbench: required, designate, fuse, undo, act
   const auto edits = wb.planEdits();
   CHECK(wb.fusePartitions({a, b}));
   CHECK(wb.planEdits() == edits + 1);
-  const int fused = wb.focusPartition();
+  const int fused = wb.editedPartition();
   CHECK(s.planner().tree().node(fused).parts.size() == 2);
   CHECK_FALSE(wb.fusePartitions({fused}));
   CHECK(wb.planEdits() == edits + 1);

@@ -1,6 +1,7 @@
 // The removal-action editor (§3.4.1.2, §4.2.2; SPEC §4.8): every evaluated action of the focus
 // partition with its free / blocked state in the assembly as it stands and its blockers;
-// designate or clear, the stop of a designated dual action and the sample of a singular one.
+// designate or clear, the stop of a designated dual action (with its free stops in a strip under
+// the slider) and the sample of a singular one.
 // Evaluating every action costs one peeling state each, so the list is cached until an edit.
 #include "ui/panels/action_editor.h"
 
@@ -9,7 +10,9 @@
 #include <algorithm>
 #include <utility>
 
+#include "ui/panels/stop_strip.h"
 #include "ui/plan/action_text.h"
+#include "ui/plan/stop_runs.h"
 #include "ui/workbench/workbench.h"
 
 namespace dismantle::ui {
@@ -55,6 +58,31 @@ void ActionEditor::extendedMotion(Workbench& wb, int x) {
   ImGui::TreePop();
 }
 
+// The stop of the designated dual action (its first arrow's length) with the free stops of its
+// chain in a strip under it, or the sample of a singular one; full width above the table so 255
+// stops get more than a pixel each. Applied when the slider is released: one drag, one undo step.
+void ActionEditor::designatedSlider(Workbench& wb, int x, const PlanSession::ActionState& st) {
+  const Designation& des = *wb.planSession()->planner().tree().node(x).designated;
+  const PreprocessParams& p = wb.planSession()->planner().info().params;
+  const bool dual = st.key.type == ActionType::Dual;
+  if (!sliderActive_) sliderValue_ = dual ? des.stop.value_or(st.free ? st.free->stop : 0) : des.sample.value_or(-1);
+  ImGui::SetNextItemWidth(-1);
+  if (dual)
+    ImGui::SliderInt("##stop", &sliderValue_, 0, p.stops - 1, "stop %d");
+  else
+    ImGui::SliderInt("##sample", &sliderValue_, -1, p.res * p.res - 1, sliderValue_ < 0 ? "any sample" : "sample %d");
+  sliderActive_ = ImGui::IsItemActive();
+  const bool released = ImGui::IsItemDeactivatedAfterEdit();
+  if (dual) drawStopStrip(st.stops, sliderValue_);  // which stops of the chain are free
+  if (!released) return;
+  Designation d{st.key, std::nullopt, std::nullopt};
+  if (dual)
+    d.stop = sliderValue_;
+  else if (sliderValue_ >= 0)
+    d.sample = sliderValue_;
+  wb.designate(x, d);
+}
+
 void ActionEditor::draw(Workbench& wb, int x) {
   PlanSession& s = *wb.planSession();
   const Planner& planner = s.planner();
@@ -82,6 +110,9 @@ void ActionEditor::draw(Workbench& wb, int x) {
     ImGui::TextDisabled("No evaluated removal action (a fixed part, or parts that share none).");
     return;
   }
+  if (node.designated)
+    for (const auto& st : states_)
+      if (st.designated) designatedSlider(wb, x, st);
   int freeCount = 0;
   for (const auto& st : states_) freeCount += st.free.has_value();
   ImGui::TextDisabled("%zu actions, %d free with every sibling in place", states_.size(), freeCount);
@@ -95,7 +126,6 @@ void ActionEditor::draw(Workbench& wb, int x) {
   ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthFixed, 74);
   ImGui::TableSetupScrollFreeze(0, 1);
   ImGui::TableHeadersRow();
-  const int stops = planner.info().params.stops, res = planner.info().params.res;
   for (std::size_t i = 0; i < states_.size(); ++i) {
     const PlanSession::ActionState& st = states_[i];
     ImGui::PushID(int(i));
@@ -107,6 +137,8 @@ void ActionEditor::draw(Workbench& wb, int x) {
       ImGui::TextUnformatted(actionKeyText(st.key).c_str());
     ImGui::TableNextColumn();
     ImGui::TextColored(st.free ? kFree : kBlocked, st.free ? "free" : "blocked");
+    if (!st.stops.empty() && ImGui::IsItemHovered())
+      ImGui::SetTooltip("free stops: %s", freeStopsText(st.stops).c_str());
     ImGui::TableNextColumn();
     const std::string names = blockerNames(s, st.blockers);
     ImGui::Selectable(names.c_str(), false);
@@ -123,32 +155,6 @@ void ActionEditor::draw(Workbench& wb, int x) {
       if (ImGui::SmallButton("Designate")) wb.designate(x, Designation{st.key, std::nullopt, std::nullopt});
     } else if (ImGui::SmallButton("Clear")) {
       wb.clearDesignation(x);
-    }
-    if (st.designated && node.designated) {
-      // The stop of a dual action (its first arrow's length) or the sample of a singular one;
-      // applied when the slider is released, so one drag is one undo step.
-      ImGui::TableNextRow();
-      ImGui::TableNextColumn();
-      ImGui::TableNextColumn();
-      ImGui::TableNextColumn();
-      ImGui::SetNextItemWidth(-1);
-      const bool dual = st.key.type == ActionType::Dual;
-      if (!sliderActive_)
-        sliderValue_ =
-            dual ? node.designated->stop.value_or(st.free ? st.free->stop : 0) : node.designated->sample.value_or(-1);
-      if (dual)
-        ImGui::SliderInt("##stop", &sliderValue_, 0, stops - 1, "stop %d");
-      else
-        ImGui::SliderInt("##sample", &sliderValue_, -1, res * res - 1, sliderValue_ < 0 ? "any sample" : "sample %d");
-      sliderActive_ = ImGui::IsItemActive();
-      if (ImGui::IsItemDeactivatedAfterEdit()) {
-        Designation d{st.key, std::nullopt, std::nullopt};
-        if (dual)
-          d.stop = sliderValue_;
-        else if (sliderValue_ >= 0)
-          d.sample = sliderValue_;
-        wb.designate(x, d);
-      }
     }
     ImGui::PopID();
   }

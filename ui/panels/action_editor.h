@@ -18,6 +18,7 @@ class ActionEditor {
   int cachedPartition_ = -1;
   std::uint64_t cachedEdits_ = ~std::uint64_t{0};
   void extendedMotion(Workbench& wb, int partition);
+  void designatedSlider(Workbench& wb, int partition, const PlanSession::ActionState& state);
   std::vector<Vec3> legs_;  // the extended motion being entered
   float leg_[3] = {0, 0, 1};
   int legsFor_ = -1;

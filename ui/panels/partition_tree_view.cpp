@@ -1,7 +1,8 @@
-// The partition tree as the planner holds it (§3.4.1.1, §4.2.2): P0 at the root, fused
-// partitions with their children, leaves are parts. Click selects a partition (Ctrl adds),
-// the context menu edits: required, fuse the selected siblings, collapse, flatten, clear the
-// designated action, and the part flags fixed / separator.
+// The partition tree as the planner holds it (§3.4.1.1, §4.2.2), below the focus partition: a
+// breadcrumb P0 > ... > focus with a step-to-parent button on top, then the focus's children
+// (the working set) with theirs. Click selects a partition (Ctrl adds), double-click enters it
+// (a part: frames it), the context menu edits: focus, required, fuse the selected siblings,
+// collapse, flatten, clear the designated action, and the part flags fixed / separator.
 #include "ui/panels/partition_tree_view.h"
 
 #include <imgui.h>
@@ -9,6 +10,7 @@
 #include <algorithm>
 
 #include "ui/panels/panel_widgets.h"
+#include "ui/plan/focus.h"
 #include "ui/workbench/workbench.h"
 
 namespace dismantle::ui {
@@ -25,6 +27,11 @@ bool fusable(const PartitionTree& t, const std::vector<int>& sel) {
 void contextMenu(Workbench& wb, PlanSession& s, int x) {
   const PartitionTree& t = s.planner().tree();
   const PartitionNode& n = t.node(x);
+  if (ImGui::MenuItem("Focus", "Enter", false, focusable(t, x) && x != wb.focusPartition())) wb.setFocus(x);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Show its children as the working set (§4.2.2)");
+  if (ImGui::MenuItem("Step to parent", "Backspace", false, wb.focusPartition() != PartitionTree::kRoot))
+    wb.focusParent();
+  ImGui::Separator();
   if (x != PartitionTree::kRoot && ImGui::MenuItem("Required", "R", n.required))
     wb.setPartitionRequired(x, !n.required);
   const auto& sel = wb.selectedPartitions();
@@ -39,16 +46,43 @@ void contextMenu(Workbench& wb, PlanSession& s, int x) {
   partFlagMenu(wb);
 }
 
+// The focus path, each step a button that focuses it, and "Up" (Backspace, Alt+Up).
+void breadcrumb(Workbench& wb, PlanSession& s) {
+  const std::vector<int> path = wb.focusPath();
+  ImGui::BeginDisabled(path.size() < 2);
+  if (ImGui::ArrowButton("##up", ImGuiDir_Up)) wb.focusParent();
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("Step to the parent (Backspace, Alt+Up)");
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    ImGui::SameLine();
+    if (i > 0) {
+      ImGui::TextDisabled(">");
+      ImGui::SameLine();
+    }
+    const int x = path[i];
+    const std::string label = (x == PartitionTree::kRoot ? std::string("P0") : "P" + std::to_string(x)) + "##crumb";
+    if (i + 1 == path.size())
+      ImGui::TextUnformatted(label.substr(0, label.find('#')).c_str());
+    else if (ImGui::SmallButton(label.c_str()))
+      wb.setFocus(x);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("%s", x == PartitionTree::kRoot ? "whole assembly" : s.label(x).c_str());
+  }
+  ImGui::Separator();
+}
+
 }  // namespace
 
 void drawPartitionTree(Workbench& wb, PlanSession& s) {
   const PartitionTree& t = s.planner().tree();
+  breadcrumb(wb, s);
   // Iterative depth-first walk with an explicit stack: deep trees cannot overflow anything.
   struct Item {
     int id;
     bool pop;
   };
-  std::vector<Item> stack{{PartitionTree::kRoot, false}};
+  std::vector<Item> stack{{wb.focusPartition(), false}};
   const auto& sel = wb.selectedPartitions();
   while (!stack.empty()) {
     const Item it = stack.back();
@@ -70,13 +104,19 @@ void drawPartitionTree(Workbench& wb, PlanSession& s) {
                  : leaf   ? groupColour(s.assembly().parts[std::size_t(x - 1)].group)
                           : Eigen::Vector4f(0.85f, 0.85f, 0.85f, 1));
     ImGui::SameLine();
-    if (x == PartitionTree::kRoot) ImGui::SetNextItemOpen(true, ImGuiCond_Once);  // after the swatch's item
+    if (x == wb.focusPartition()) ImGui::SetNextItemOpen(true);  // the working set is always shown
     std::string label = x == PartitionTree::kRoot ? "P0  whole assembly" : s.label(x);
+    if (x == wb.focusPartition() && x != PartitionTree::kRoot) label = "focus: " + label;
     if (!leaf) label += "  (" + std::to_string(n.parts.size()) + ")";
     const bool open = ImGui::TreeNodeEx(reinterpret_cast<void*>(std::intptr_t(x)), flags, "%s", label.c_str());
     if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen())
       wb.selectPartition(x, ImGui::GetIO().KeyCtrl || ImGui::GetIO().KeyShift);
-    if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(0)) wb.fitView(true);
+    if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(0)) {
+      if (focusable(t, x) && x != wb.focusPartition())
+        wb.setFocus(x);  // §4.2.2: enter it
+      else
+        wb.fitView(true);
+    }
     if (ImGui::BeginPopupContextItem()) {
       if (!selected) wb.selectPartition(x, false);
       contextMenu(wb, s, x);

@@ -1,11 +1,13 @@
 // Plan (SPEC §1.4, §4; thesis §3.4.2–3.4.3, §4.2.2): recomputed after every edit, so this panel
 // only reads: solved or not, phase and step counts, the pruned sequence in removal order, and —
 // when it fails — the diagnosis, whose partitions are outlined in the view. Undo / redo and the
-// explosion preview live here too.
+// explosion preview live here too. Inside a focus partition (§4.2.2) it says how the plan removes
+// the focus and lists the steps inside it (the plan of its children), or all steps on request.
 #include <imgui.h>
 
 #include "ui/panels/panel.h"
 #include "ui/plan/action_text.h"
+#include "ui/plan/focus.h"
 #include "ui/workbench/workbench.h"
 
 namespace dismantle::ui {
@@ -56,6 +58,7 @@ class PlanPanel final : public Panel {
     ImGui::SameLine();
     ImGui::TextDisabled("  %zu phases, %zu steps, %zu removals peeled", plan.phases.size(), plan.sequence.size(),
                         plan.peeledCount());
+    if (wb.focusPartition() != PartitionTree::kRoot) focusSummary(wb, *session, plan);
     if (!plan.problems.empty() && ImGui::CollapsingHeader("Diagnosis", ImGuiTreeNodeFlags_DefaultOpen))
       problems(wb, *session, plan);
     if (ImGui::CollapsingHeader("Sequence", ImGuiTreeNodeFlags_DefaultOpen)) sequence(wb, *session, plan);
@@ -63,13 +66,27 @@ class PlanPanel final : public Panel {
 
  private:
   static void partitionLink(Workbench& wb, PlanSession& s, int x, const char* id) {
-    const bool selected = wb.focusPartition() == x;
+    const bool selected = wb.editedPartition() == x;
     ImGui::PushID(id);
     ImGui::PushID(x);
     if (ImGui::Selectable(s.label(x).c_str(), selected, ImGuiSelectableFlags_SpanAllColumns))
       wb.selectPartition(x, false);
     ImGui::PopID();
     ImGui::PopID();
+  }
+
+  void focusSummary(Workbench& wb, PlanSession& s, const PlanResult& plan) {
+    const int f = wb.focusPartition();
+    const PartitionTree& t = s.planner().tree();
+    std::size_t inside = 0;
+    for (const SequenceStep& st : plan.sequence) inside += insideFocus(t, f, st.partition) && st.partition != f;
+    ImGui::Text("Focus %s", s.label(f).c_str());
+    if (const SequenceStep* step = s.stepOf(f))
+      ImGui::TextDisabled("removed in phase %d with %s; %zu steps inside it", step->phase,
+                          chosenActionText(step->action).c_str(), inside);
+    else
+      ImGui::TextDisabled("not removed by the plan; %zu steps inside it", inside);
+    ImGui::Checkbox("Only steps inside the focus", &insideOnly_);
   }
 
   static void problems(Workbench& wb, PlanSession& s, const PlanResult& plan) {
@@ -96,7 +113,9 @@ class PlanPanel final : public Panel {
     }
   }
 
-  static void sequence(Workbench& wb, PlanSession& s, const PlanResult& plan) {
+  void sequence(Workbench& wb, PlanSession& s, const PlanResult& plan) const {
+    const int f = wb.focusPartition();
+    const bool filter = insideOnly_ && f != PartitionTree::kRoot;
     if (!ImGui::BeginTable("sequence", 3,
                            ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_ScrollY,
                            ImVec2(0, 0)))
@@ -108,6 +127,7 @@ class PlanPanel final : public Panel {
     ImGui::TableHeadersRow();
     for (std::size_t i = 0; i < plan.sequence.size(); ++i) {
       const SequenceStep& st = plan.sequence[i];
+      if (filter && !insideFocus(s.planner().tree(), f, st.partition)) continue;
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
       ImGui::Text("%d", st.phase);
@@ -118,6 +138,8 @@ class PlanPanel final : public Panel {
     }
     ImGui::EndTable();
   }
+
+  bool insideOnly_ = true;
 };
 
 }  // namespace

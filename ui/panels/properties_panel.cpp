@@ -31,9 +31,9 @@ class PropertiesPanel final : public Panel {
       return;
     }
     const auto& sel = wb.selection();
-    if (wb.planSession() && wb.focusPartition() > 0 &&
-        !wb.planSession()->planner().tree().isLeaf(wb.focusPartition())) {
-      partitionDetails(wb, wb.focusPartition());  // a fused partition
+    if (wb.planSession() && wb.editedPartition() > 0 &&
+        !wb.planSession()->planner().tree().isLeaf(wb.editedPartition())) {
+      partitionDetails(wb, wb.editedPartition());  // a fused partition
       return;
     }
     if (sel.empty()) {
@@ -136,9 +136,9 @@ class PropertiesPanel final : public Panel {
       for (int q : touching)
         if (ImGui::Selectable(as.parts[std::size_t(q)].name.c_str())) wb.selectPart(q, false);
     }
-    if (PlanSession* s = wb.planSession(); s && wb.focusPartition() > 0) {
+    if (PlanSession* s = wb.planSession(); s && wb.editedPartition() > 0) {
       // The partition a click acts on: the part itself, or the fused partition holding it.
-      const int x = wb.focusPartition();
+      const int x = wb.editedPartition();
       if (x != s->planner().tree().leafOf(p)) ImGui::TextDisabled("In partition %s", s->label(x).c_str());
       if (ImGui::CollapsingHeader("Removal actions", ImGuiTreeNodeFlags_DefaultOpen)) editor_.draw(wb, x);
       return;

@@ -77,9 +77,16 @@ std::vector<PlanSession::ActionState> PlanSession::actionStates(int partition) c
     s.free = run.evaluate(partition);
     const auto blockers = run.activeBlockers(partition);
     if (!blockers.empty()) s.blockers = blockers.front().blockers;
+    if (key.type == ActionType::Dual) s.stops = run.dualStopStates(partition, key);
     out.push_back(std::move(s));
   }
   return out;
+}
+
+std::vector<StopState> PlanSession::dualStops(int partition, const ActionKey& key) const {
+  const PartitionTree& t = planner_->tree();
+  if (!t.valid(partition) || partition == PartitionTree::kRoot || key.type != ActionType::Dual) return {};
+  return PeelingRun(planner_->index(), planner_->state()).dualStopStates(partition, key);
 }
 
 }  // namespace dismantle::ui

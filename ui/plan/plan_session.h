@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/plan/peeling.h"
 #include "engine/plan/planner.h"
 
 namespace dismantle::ui {
@@ -48,8 +49,12 @@ class PlanSession {
     bool designated = false;
     std::optional<ChosenAction> free;  // empty: blocked
     std::vector<int> blockers;         // partitions
+    std::vector<StopState> stops;      // dual: per stop of the dual chain (the editor's strip)
   };
   std::vector<ActionState> actionStates(int partition) const;
+  // Per stop of the partition's dual action `key`, with every sibling in place (as actionStates):
+  // what the free-stop marks on the 3D arrows show. Empty for other actions.
+  std::vector<StopState> dualStops(int partition, const ActionKey& key) const;
 
  private:
   std::shared_ptr<const Assembly> assembly_;

@@ -17,7 +17,7 @@ struct Instance {
 };
 static_assert(sizeof(Instance) == 24);
 
-constexpr std::uint32_t kSelected = 1, kProblem = 2;
+constexpr std::uint32_t kSelected = 1, kProblem = 2, kContext = 8;  // 4 is the overlay's (part_fs.glsl)
 
 std::uint8_t toByte(float v) { return std::uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
 
@@ -74,7 +74,7 @@ void AssemblyRenderer::setAppearance(const std::vector<PartAppearance>& parts) {
     in.offset[2] = float(o.z()) + a.displacement.z();
     for (int c = 0; c < 4; ++c) in.colour[c] = toByte(a.colour[c]);
     in.id = std::uint32_t(p + 1);
-    in.flags = (a.selected ? kSelected : 0) | (a.problem ? kProblem : 0);
+    in.flags = (a.selected ? kSelected : 0) | (a.problem ? kProblem : 0) | (a.pickable ? 0 : kContext);
     data.push_back(in);
   };
   for (std::size_t g = 0; g < groups_.size(); ++g) {

@@ -115,6 +115,10 @@ bool OverlayRenderer::empty() const {
   return cylinder_.pending.empty() && cone_.pending.empty() && sphere_.pending.empty();
 }
 
+OverlayRenderer::Counts OverlayRenderer::counts() const {
+  return {cylinder_.pending.size() / 20, cone_.pending.size() / 20, sphere_.pending.size() / 20};
+}
+
 void OverlayRenderer::add(Kind& kind, const Eigen::Matrix4f& model, const Eigen::Vector4f& colour) {
   kind.pending.insert(kind.pending.end(), model.data(), model.data() + 16);
   kind.pending.insert(kind.pending.end(), colour.data(), colour.data() + 4);

@@ -20,6 +20,11 @@ class OverlayRenderer {
   // Shaft + head from `from` to `to`; the head is at most a third of the length.
   void addArrow(const Eigen::Vector3f& from, const Eigen::Vector3f& to, float radius, const Eigen::Vector4f& colour);
   bool empty() const;
+  // What has been added since clear(), by primitive (tests check what an overlay holds).
+  struct Counts {
+    std::size_t tubes = 0, cones = 0, spheres = 0;
+  };
+  Counts counts() const;
 
   // Uploads what was added since the last upload, then draws (caller binds the program).
   void draw();

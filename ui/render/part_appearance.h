@@ -10,6 +10,7 @@ struct PartAppearance {
   bool visible = true;
   bool selected = false;  // highlight rim (selection)
   bool problem = false;   // orange rim (diagnosis, §3.4.3)
+  bool pickable = true;   // false: context outside the focus partition, clicks go through it
 };
 
 }  // namespace dismantle::ui

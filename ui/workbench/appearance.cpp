@@ -61,8 +61,14 @@ std::vector<PartAppearance> computeAppearance(const Document& doc, const Appeara
         break;
     }
     if (!in.inFocus.empty() && !in.inFocus[std::size_t(p)]) {
-      a.colour.w() = 0.08f;  // outside the focus partition: a faint ghost for context (§4.2.2)
+      // Context outside the focus partition (§4.2.2, §4.2.6): a faint ghost in the opaque style, so
+      // the working set stays in its place in the assembly; hidden in the transparent style, where
+      // the working set is already see-through; in the involved style only the path's parts stay.
       a.selected = false;
+      a.pickable = false;
+      a.colour.w() = kContextAlpha;
+      const bool involved = !in.involved.empty() && in.involved[std::size_t(p)];
+      a.visible = in.style == RenderStyle::Opaque || (in.style == RenderStyle::Involved && involved);
     } else if (seeThrough) {
       a.colour.w() = in.transparentAlpha;
     }

@@ -24,6 +24,7 @@ struct AppearanceInput {
 };
 
 inline const Eigen::Vector4f kRequiredRed{0.86f, 0.13f, 0.11f, 1.0f};
+inline constexpr float kContextAlpha = 0.08f;  // parts outside the focus partition, where shown
 
 Eigen::Vector4f groupColour(int group);
 std::vector<PartAppearance> computeAppearance(const Document& doc, const AppearanceInput& in);

@@ -52,6 +52,7 @@ const std::map<std::string, Spec>& specs() {
       {"collapse", {1, 1, "collapse NAME             collapse the fused partition holding NAME"}},
       {"flatten", {1, 1, "flatten NAME              flatten the fused partition holding NAME"}},
       {"select-partition", {1, 1, "select-partition NAME     select the partition holding NAME (as a click does)"}},
+      {"focus", {1, 1, "focus NAME|parent|root    enter the focus's child holding NAME; step out; back to P0"}},
       {"erase", {3, 3, "erase NAME ACTION BLOCKER  NAME's partition moving with ACTION is not blocked by BLOCKER's"}},
       {"extended", {2, -1, "extended NAME X,Y,Z...     extended motion for NAME's partition (legs; the last goes on)"}},
       {"undo", {0, 0, "undo                      undo the last planning edit"}},
@@ -251,16 +252,29 @@ void ScriptRunner::run(Workbench& wb, const ScriptCommand& c) {
     if (a[0] != "on" && a[0] != "off") throw Error("autopreprocess on|off, got '" + a[0] + "'");
     wb.setAutoPreprocess(a[0] == "on");
   } else if (c.name == "designate" || c.name == "undesignate" || c.name == "collapse" || c.name == "flatten" ||
-             c.name == "fuse" || c.name == "select-partition" || c.name == "erase" || c.name == "extended") {
+             c.name == "fuse" || c.name == "select-partition" || c.name == "erase" || c.name == "extended" ||
+             c.name == "focus") {
     PlanSession* s = wb.planSession();
     if (!s) throw Error(c.name + ": no static information yet (preprocess first)");
-    // The partition a click on the part would select: the one removed as a piece (§3.4.1.1).
+    // The partition a click on the part would select: the child of the focus partition holding
+    // it (§4.2.2), removed as a piece from there (§3.4.1.1).
     auto partition = [&](const std::string& name) {
       const auto p = wb.document().assembly->findPart(name);
       if (!p) throw Error("no part named '" + name + "'");
-      return s->topPartitionOf(*p);
+      const int x = wb.partitionInFocus(*p);
+      if (x < 0) throw Error(name + " is outside the focus partition " + s->label(wb.focusPartition()));
+      return x;
     };
     const std::uint64_t before = wb.planEdits();
+    if (c.name == "focus") {
+      if (a[0] == "parent") {
+        if (wb.focusPartition() == PartitionTree::kRoot) throw Error("focus parent: the focus is P0 already");
+        wb.focusParent();
+      } else if (!wb.setFocus(a[0] == "root" ? PartitionTree::kRoot : partition(a[0]))) {
+        throw Error("focus " + a[0] + " was refused (see the log)");
+      }
+      return;
+    }
     if (c.name == "designate") {
       const int x = partition(a[0]);
       const ActionText t = parseActionText(a[1]);

@@ -26,7 +26,8 @@ const std::vector<Shortcut>& shortcuts() {
        [](Workbench& wb) { wb.setStyle(RenderStyle::Transparent); }},
       {"O", GLFW_KEY_O, false, false, "Style: opaque", [](Workbench& wb) { wb.setStyle(RenderStyle::Opaque); }},
       {"I", GLFW_KEY_I, false, false, "Style: involved", [](Workbench& wb) { wb.setStyle(RenderStyle::Involved); }},
-      {"F", GLFW_KEY_F, false, false, "Fit the assembly", [](Workbench& wb) { wb.fitView(false); }},
+      {"F", GLFW_KEY_F, false, false, "Fit the assembly (or the focus partition)",
+       [](Workbench& wb) { wb.fitView(false); }},
       {"Shift+F", GLFW_KEY_F, false, true, "Fit the selection", [](Workbench& wb) { wb.fitView(true); }},
       {"C", GLFW_KEY_C, false, false, "Contact graph on/off", [](Workbench& wb) { wb.toggleContactGraph(); }},
       {"R", GLFW_KEY_R, false, false, "Required on/off for the selection",
@@ -36,6 +37,12 @@ const std::vector<Shortcut>& shortcuts() {
          wb.setRequired(wb.selection(), on);
        }},
       {"Escape", GLFW_KEY_ESCAPE, false, false, "Clear the selection", [](Workbench& wb) { wb.clearSelection(); }},
+      // The focus partition (§4.2.2): enter the selected partition, step back out to its parent.
+      {"Enter", GLFW_KEY_ENTER, false, false, "Focus: enter the selected partition",
+       [](Workbench& wb) { wb.focusSelected(); }},
+      {"Backspace", GLFW_KEY_BACKSPACE, false, false, "Focus: step to the parent",
+       [](Workbench& wb) { wb.focusParent(); }},
+      {"Alt+Up", GLFW_KEY_UP, false, false, "Focus: step to the parent", [](Workbench& wb) { wb.focusParent(); }, true},
       {"1", GLFW_KEY_1, false, false, "View: iso", [](Workbench& wb) { wb.setViewPreset(ViewPreset::Iso); }},
       {"2", GLFW_KEY_2, false, false, "View: front", [](Workbench& wb) { wb.setViewPreset(ViewPreset::Front); }},
       {"3", GLFW_KEY_3, false, false, "View: right", [](Workbench& wb) { wb.setViewPreset(ViewPreset::Right); }},

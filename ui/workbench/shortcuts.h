@@ -10,11 +10,12 @@ namespace dismantle::ui {
 class Workbench;
 
 struct Shortcut {
-  std::string name;  // "T", "Ctrl+O", "Shift+F", "Escape" ...
+  std::string name;  // "T", "Ctrl+O", "Shift+F", "Escape", "Alt+Up" ...
   int glfwKey;
   bool ctrl, shift;
   std::string description;
   std::function<void(Workbench&)> action;
+  bool alt = false;
 };
 
 const std::vector<Shortcut>& shortcuts();

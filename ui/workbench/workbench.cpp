@@ -20,6 +20,7 @@
 #include "engine/store/static_info_file.h"
 #include "ui/plan/action_arrows.h"
 #include "ui/plan/action_text.h"
+#include "ui/plan/focus.h"
 #include "ui/render/png_writer.h"
 #include "ui/workbench/file_dialog.h"
 #include "ui/workbench/script.h"
@@ -235,6 +236,7 @@ void Workbench::onModelLoaded(std::shared_ptr<Assembly> assembly, const std::str
   doc_.plan.reset();  // before the assembly and information it points into
   doc_ = Document{};
   selectedPartitions_.clear();
+  keepFocusValid();  // no planner yet: back to P0
   doc_.path = path;
   doc_.modelHash = hash;
   doc_.assembly = std::move(assembly);
@@ -276,6 +278,7 @@ void Workbench::closeDocument() {
   doc_ = Document{};
   selection_.clear();
   selectedPartitions_.clear();
+  keepFocusValid();
   pendingWorkspace_.clear();
   scene_->setAssembly(nullptr);
   sceneDirty_ = true;
@@ -390,6 +393,8 @@ void Workbench::fitView(bool selectionOnly) {
     for (int p : selection_) box.extend(doc_.assembly->partBox(p));
   else if (explosion_ && doc_.plan)
     box = doc_.plan->planner().explosion().bounds;  // the exploded parts, all of them
+  else if (doc_.plan && focus_ != PartitionTree::kRoot)
+    for (int p : doc_.plan->planner().tree().node(focus_).parts) box.extend(doc_.assembly->partBox(p));  // §4.2.2
   else
     box = doc_.assembly->bbox;
   if (box.empty()) box = doc_.assembly->bbox;
@@ -484,8 +489,25 @@ std::string Workbench::stateJson() const {
     pj["fused"] = fused;
     pj["designated"] = designated;
     pj["can_undo"] = s.planner().canUndo();
+    pj["focus_sequence"] = nlohmann::json::array();  // the steps inside the focus (Plan panel)
+    for (const SequenceStep& st : plan.sequence)
+      if (insideFocus(s.planner().tree(), focus_, st.partition)) pj["focus_sequence"].push_back(s.label(st.partition));
     j["plan"] = pj;
   }
+  // The focus partition (§4.2.2): its path, its children (the working set) and how each part is
+  // drawn — shown (working set), ghost (dimmed context) or hidden — as last given to the renderer.
+  j["focus"] = doc_.plan ? doc_.plan->label(focus_) : "P0";
+  j["focus_path"] = nlohmann::json::array();
+  j["working_set"] = nlohmann::json::array();
+  if (doc_.plan) {
+    for (int x : focusPath()) j["focus_path"].push_back(doc_.plan->label(x));
+    for (int c : doc_.plan->planner().tree().node(focus_).children) j["working_set"].push_back(doc_.plan->label(c));
+  }
+  j["shown_parts"] =
+      names([&](int p) { return p < int(appearance_.size()) && appearance_[p].visible && appearance_[p].pickable; });
+  j["ghost_parts"] =
+      names([&](int p) { return p < int(appearance_.size()) && appearance_[p].visible && !appearance_[p].pickable; });
+  j["hidden_parts"] = names([&](int p) { return p < int(appearance_.size()) && !appearance_[p].visible; });
   j["selected_partitions"] = nlohmann::json::array();
   for (int x : selectedPartitions_)
     j["selected_partitions"].push_back(doc_.plan ? doc_.plan->label(x) : std::to_string(x));
@@ -505,14 +527,15 @@ void Workbench::rebuildScene() {
     in.involved = doc_.plan->involvedParts();
     if (showProblems_) in.problem = doc_.plan->problemParts();  // the diagnosis, outlined
     if (explosion_) offsets = doc_.plan->planner().explosion().partOffset;
+    if (focus_ != PartitionTree::kRoot) in.inFocus = partsInFocus(doc_.plan->planner().tree(), focus_);
   }
-  auto appearance = computeAppearance(doc_, in);
-  for (std::size_t p = 0; p < offsets.size() && p < appearance.size(); ++p)
-    appearance[p].displacement = offsets[p].cast<float>();
-  scene_->parts()->setAppearance(appearance);
+  appearance_ = computeAppearance(doc_, in);
+  for (std::size_t p = 0; p < offsets.size() && p < appearance_.size(); ++p)
+    appearance_[p].displacement = offsets[p].cast<float>();
+  scene_->parts()->setAppearance(appearance_);
   OverlayRenderer& overlay = scene_->overlay();
   overlay.clear();
-  if (doc_.plan) addPlanArrows(overlay, *doc_.plan, selectedPartitions_, offsets);
+  if (doc_.plan) addPlanArrows(overlay, *doc_.plan, selectedPartitions_, offsets, focus_);
   if (showContacts_ && doc_.info) {
     // Contact graph (§3.3.2): a tube between the box centres of touching parts.
     const Assembly& as = *doc_.assembly;

@@ -70,7 +70,7 @@ class Workbench {
   // ---- planning (SPEC §1.4, §4): each edit replans at once; errors go to the log ----
   PlanSession* planSession() { return doc_.plan.get(); }
   const std::vector<int>& selectedPartitions() const { return selectedPartitions_; }
-  int focusPartition() const;  // the one selected partition, else −1
+  int editedPartition() const;  // the one selected partition (what Properties edits), else −1
   void selectPartition(int partition, bool additive);
   void setPartitionRequired(int partition, bool required);
   void designate(int partition, const Designation& d);
@@ -80,6 +80,17 @@ class Workbench {
   void flattenPartition(int partition);
   void undo();
   void redo();
+
+  // ---- the focus partition (thesis §4.2.2): its immediate children are the view's working set,
+  // the rest of the assembly is context (dimmed or hidden by the rendering style) ----
+  int focusPartition() const { return focus_; }
+  std::vector<int> focusPath() const;  // P0 ... focus (the breadcrumb)
+  // Enters a partition with children; false (and a log line) otherwise. Frames the focus.
+  bool setFocus(int partition);
+  void focusSelected();  // Enter: the one selected partition
+  void focusParent();    // Backspace, Alt+Up
+  // The partition a click on `part` selects: the child of the focus holding it; −1 outside it.
+  int partitionInFocus(int part) const;
   // "partition, moving with `key`, is not blocked by `blocker`" from now on (§3.4.3).
   void eraseRelation(int partition, const ActionKey& key, int blocker);
   // An extended motion (§3.4.1.3): the exact sweep runs in the background; the edit lands when
@@ -162,6 +173,7 @@ class Workbench {
   void replan();
   void startPlanner();
   void addSelectedPartition(int partition);
+  void keepFocusValid();  // after an edit: the focus, or the deepest survivor of its old path
   void syncPartitionSelection();
   void applyPendingWorkspace();
   std::string viewJson() const;
@@ -204,6 +216,9 @@ class Workbench {
   Rect viewportRect_;
   std::vector<std::string> drawnPanels_, drawingPanels_;
   std::vector<int> selectedPartitions_;
+  int focus_ = 0;                           // P0 until the user enters a partition
+  std::vector<int> focusTrail_{0};          // the focus path when it was set (to recover after edits)
+  std::vector<PartAppearance> appearance_;  // as last given to the renderer (stateJson reports it)
   std::string pendingWorkspace_;  // applied once the opened model has static information
   std::string lastPlanLine_;
   std::uint64_t planEdits_ = 0;

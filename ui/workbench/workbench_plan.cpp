@@ -30,6 +30,7 @@ void Workbench::afterPlanEdit() {
   // Partitions may have been fused or deleted: keep only the selected ones that still exist.
   const PartitionTree& t = doc_.plan->planner().tree();
   std::erase_if(selectedPartitions_, [&](int x) { return !t.valid(x); });
+  keepFocusValid();
   doc_.modified = true;
   sceneDirty_ = true;
   ++planEdits_;
@@ -70,8 +71,8 @@ void Workbench::startPlanner() {
     for (int p = 0; p < doc_.partCount(); ++p)
       if (doc_.isFixed(p) && !doc_.info->fixed[std::size_t(p)]) planner.setPlannerFixed(p, true);
   }
-  selectedPartitions_.clear();
-  for (int p : selection_) addSelectedPartition(doc_.plan->topPartitionOf(p));
+  keepFocusValid();
+  syncPartitionSelection();
   if (!pendingWorkspace_.empty()) applyPendingWorkspace();
   doc_.required = doc_.plan->requiredParts();
   lastPlanLine_.clear();
@@ -88,7 +89,9 @@ void Workbench::addSelectedPartition(int x) {
 void Workbench::syncPartitionSelection() {
   if (!doc_.plan) return;
   selectedPartitions_.clear();
-  for (int p : selection_) addSelectedPartition(doc_.plan->topPartitionOf(p));
+  // A click selects the child of the focus holding the part (§4.2.2); parts outside it select none.
+  for (int p : selection_)
+    if (const int x = partitionInFocus(p); x >= 0) addSelectedPartition(x);
 }
 
 void Workbench::selectPartition(int x, bool additive) {
@@ -106,7 +109,7 @@ void Workbench::selectPartition(int x, bool additive) {
   sceneDirty_ = true;
 }
 
-int Workbench::focusPartition() const { return selectedPartitions_.size() == 1 ? selectedPartitions_.front() : -1; }
+int Workbench::editedPartition() const { return selectedPartitions_.size() == 1 ? selectedPartitions_.front() : -1; }
 
 void Workbench::setPartitionRequired(int x, bool on) {
   planEdit("required", [&](Planner& p) { p.setRequired(x, on); });

@@ -49,7 +49,7 @@ void Workbench::handleShortcuts() {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantTextInput || fileDialog_->isOpen()) return;
   for (const Shortcut& s : shortcuts()) {
-    if (s.ctrl != io.KeyCtrl || s.shift != io.KeyShift) continue;
+    if (s.ctrl != io.KeyCtrl || s.shift != io.KeyShift || s.alt != io.KeyAlt) continue;
     if (ImGui::IsKeyPressed(s.glfwKey, false)) {
       s.action(*this);
       return;
@@ -97,6 +97,8 @@ void Workbench::drawMenuBar() {
     if (ImGui::MenuItem("Separator", nullptr, sep, any)) setSeparator(selection_, !sep);
     ImGui::Separator();
     if (ImGui::MenuItem("Clear Selection", "Escape", false, any)) clearSelection();
+    if (ImGui::MenuItem("Focus Selected Partition", "Enter", false, editedPartition() >= 0)) focusSelected();
+    if (ImGui::MenuItem("Focus Parent", "Backspace", false, focus_ != 0)) focusParent();
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
@@ -251,8 +253,11 @@ void Workbench::drawViewport(const Rect& r) {
   // Overlays drawn by ImGui on top of the 3D view: title, style, axes, empty state.
   const ImU32 dim = IM_COL32(200, 205, 212, 200);
   if (doc_.hasModel()) {
-    char line[200];
-    std::snprintf(line, sizeof line, "%s    %s", fileName(doc_.path).c_str(), styleName(style_));
+    std::string focusLine;  // the focus path (§4.2.2), when inside a partition
+    if (focus_ != 0)
+      for (int x : focusPath()) focusLine += (focusLine.empty() ? "    focus: P" : " > P") + std::to_string(x);
+    char line[300];
+    std::snprintf(line, sizeof line, "%s    %s%s", fileName(doc_.path).c_str(), styleName(style_), focusLine.c_str());
     dl->AddText(ImVec2(origin.x + 12, origin.y + 10), dim, line);
     // Axis triad, bottom left.
     const ImVec2 c(origin.x + 42, origin.y + h - 42);
