@@ -148,6 +148,12 @@ TEST_CASE("focus: enter a partition, its children are the working set, step to t
   MESSAGE("pixels that differ after stepping back to P0: " << fractionDifferent(whole, back, 8));
   CHECK(fractionDifferent(whole, back, 8) < 0.002);  // the same picture as before entering
 
+  // Saved while inside G (reopened at the end).
+  REQUIRE(wb.setFocus(g));
+  const std::string ws = testOutput("focus_workspace.json");
+  REQUIRE(wb.saveWorkspaceAs(ws));
+  REQUIRE(wb.setFocus(PartitionTree::kRoot));
+
   // Collapsing the focus (an edit elsewhere could do it too) falls back to its parent.
   REQUIRE(wb.setFocus(f));
   REQUIRE(wb.setFocus(g));
@@ -160,4 +166,11 @@ TEST_CASE("focus: enter a partition, its children are the working set, step to t
   wb.undo();  // un-fuses F: the focus is gone, back to P0
   CHECK(wb.focusPartition() == PartitionTree::kRoot);
   CHECK(nlohmann::json::parse(wb.stateJson())["ghost_parts"].empty());
+
+  // A saved workspace remembers the focus: reopening it enters the same partition.
+  wb.openFile(ws);
+  frameUntilIdle(wb);
+  REQUIRE(wb.planSession() != nullptr);
+  CHECK(wb.focusPath() == std::vector<int>{PartitionTree::kRoot, f, g});
+  CHECK(nlohmann::json::parse(wb.stateJson())["shown_parts"].size() == 2);
 }

@@ -81,11 +81,14 @@ class PlanPanel final : public Panel {
     std::size_t inside = 0;
     for (const SequenceStep& st : plan.sequence) inside += insideFocus(t, f, st.partition) && st.partition != f;
     ImGui::Text("Focus %s", s.label(f).c_str());
-    if (const SequenceStep* step = s.stepOf(f))
-      ImGui::TextDisabled("removed in phase %d with %s; %zu steps inside it", step->phase,
-                          chosenActionText(step->action).c_str(), inside);
-    else
-      ImGui::TextDisabled("not removed by the plan; %zu steps inside it", inside);
+    const std::string steps = std::to_string(inside) + (inside == 1 ? " step" : " steps") + " inside it";
+    const SequenceStep* step = s.stepOf(f);
+    const std::string how = step ? "removed in phase " + std::to_string(step->phase) + " with " +
+                                       chosenActionText(step->action) + "; " + steps
+                                 : "not removed by the plan; " + steps;
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("%s", how.c_str());
+    ImGui::PopStyleColor();
     ImGui::Checkbox("Only steps inside the focus", &insideOnly_);
   }
 

@@ -1,5 +1,5 @@
 // Workspace save / open (SPEC §1.6, §8): the engine's workspace file holds the problem and every
-// edit; the view (style, camera, up axis) rides along as the UI's opaque JSON. Saving is atomic
+// edit; the view (style, camera, up axis, focus partition) rides along as the UI's opaque JSON. Saving is atomic
 // (temporary file, then rename), so a failed save never damages the previous file. Opening a
 // workspace opens its model; the edits are applied once the static information is there (from
 // the cache, the file the workspace names, or a fresh preprocessing run).
@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/plan/workspace.h"
+#include "ui/plan/focus.h"
 #include "ui/workbench/workbench.h"
 
 namespace dismantle::ui {
@@ -21,6 +22,7 @@ std::string Workbench::viewJson() const {
                  {"yaw", camera_.yaw},
                  {"pitch", camera_.pitch},
                  {"distance", camera_.distance}};
+  j["focus"] = focus_;  // the focus partition (§4.2.2): a partition id of the saved tree
   return j.dump();
 }
 
@@ -42,6 +44,12 @@ void Workbench::applyViewJson(const std::string& text) {
       fitPending_ = false;
     } catch (const std::exception&) {
     }
+  }
+  if (j.contains("focus") && j["focus"].is_number_integer() && doc_.plan &&
+      focusable(doc_.plan->planner().tree(), j["focus"].get<int>())) {
+    focus_ = j["focus"].get<int>();
+    focusTrail_ = focusPath();
+    sceneDirty_ = true;
   }
 }
 
