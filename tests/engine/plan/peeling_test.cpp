@@ -150,6 +150,35 @@ TEST_CASE("dual freedom: a stop below every active primary blocker with an empty
   CHECK(r2.sequence.back().dependencies == std::vector<int>{2, 3});
 }
 
+TEST_CASE("dual stop states: unreachable past the nearest primary blocker, blocked by secondaries, else free") {
+  Hand h;
+  DualAction d{Vec3::UnitZ(), Vec3::UnitX(), {{1, 3}}, {{2, {{0, 1}, {5, 9}}}}};
+  h.info.actions[0].dual.push_back(d);
+  Planner p(h.as, h.info);
+  const auto key = p.findAction(1, ActionType::Dual, {Vec3::UnitZ(), Vec3::UnitX()});
+  REQUIRE(key);
+  using S = StopState;
+  {
+    // b's first blocked stop is 3; c blocks 0, 1 (and 5..9, out of reach): only stop 2 is free.
+    const PeelingRun run(p.index(), p.state());
+    CHECK(run.dualStopStates(1, *key) == std::vector<S>{S::Blocked, S::Blocked, S::Free, S::Unreachable, S::Unreachable,
+                                                        S::Unreachable, S::Unreachable, S::Unreachable, S::Unreachable,
+                                                        S::Unreachable});
+    CHECK(run.dualStopStates(1, singularKey(Vec3::UnitX())).empty());  // not a dual action
+  }
+  // With the relation to b erased the whole chain is reachable; c still blocks its stops.
+  p.eraseRelation(1, *key, 2);
+  const PeelingRun run(p.index(), p.state());
+  CHECK(run.dualStopStates(1, *key) == std::vector<S>{S::Blocked, S::Blocked, S::Free, S::Free, S::Free, S::Blocked,
+                                                      S::Blocked, S::Blocked, S::Blocked, S::Blocked});
+  // Each stop state agrees with designating that stop.
+  for (int k = 0; k < 10; ++k) {
+    ProblemState st = p.state();
+    st.tree.node(1).designated = Designation{*key, std::nullopt, k};
+    CHECK(PeelingRun(p.index(), st).evaluate(1).has_value() == (run.dualStopStates(1, *key)[k] == S::Free));
+  }
+}
+
 TEST_CASE("singular is preferred over dual, then the action that leaves BB0 soonest (Alg. 4.3)") {
   Hand h;
   h.info.actions[0].dual.push_back({Vec3::UnitZ(), Vec3::UnitX(), {}, {}});
