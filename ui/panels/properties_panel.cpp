@@ -36,6 +36,11 @@ class PropertiesPanel final : public Panel {
       partitionDetails(wb, wb.editedPartition());  // a fused partition
       return;
     }
+    if (sel.empty() && wb.planSession() && wb.focusPartition() != PartitionTree::kRoot) {
+      ImGui::TextDisabled("The focus partition (nothing selected):");
+      partitionDetails(wb, wb.focusPartition());  // what the user is inside of (§4.2.2)
+      return;
+    }
     if (sel.empty()) {
       assemblySummary(doc);
       ImGui::Spacing();

@@ -393,9 +393,13 @@ void Workbench::fitView(bool selectionOnly) {
     for (int p : selection_) box.extend(doc_.assembly->partBox(p));
   else if (explosion_ && doc_.plan)
     box = doc_.plan->planner().explosion().bounds;  // the exploded parts, all of them
-  else if (doc_.plan && focus_ != PartitionTree::kRoot)
-    for (int p : doc_.plan->planner().tree().node(focus_).parts) box.extend(doc_.assembly->partBox(p));  // §4.2.2
-  else
+  else if (doc_.plan && focus_ != PartitionTree::kRoot) {
+    // The focus partition (§4.2.2), with a margin: the snug fit is tuned for whole assemblies, and
+    // the focus is seen inside its context with its arrows.
+    for (int p : doc_.plan->planner().tree().node(focus_).parts) box.extend(doc_.assembly->partBox(p));
+    const Vec3 margin = 0.15 * (box.hi - box.lo);
+    box = Aabb{box.lo - margin, box.hi + margin};
+  } else
     box = doc_.assembly->bbox;
   if (box.empty()) box = doc_.assembly->bbox;
   camera_.fit(box, viewportRect_.h > 0 ? viewportRect_.w / viewportRect_.h : 1.6f);
