@@ -132,6 +132,17 @@ TEST_CASE("focus: enter a partition, its children are the working set, step to t
   state = nlohmann::json::parse(wb.stateJson());
   CHECK(state["hidden_parts"].size() == 8);
   CHECK(state["ghost_parts"].empty());
+  wb.setStyle(RenderStyle::Involved);
+  wb.frame();
+  state = nlohmann::json::parse(wb.stateJson());
+  {
+    std::set<std::string> involvedContext;
+    const std::vector<char> involved = s.involvedParts();
+    for (int p = 0; p < int(involved.size()); ++p)
+      if (involved[std::size_t(p)] && wb.partitionInFocus(p) < 0) involvedContext.insert(wb.document().partName(p));
+    CHECK(names(state["ghost_parts"]) == involvedContext);
+    CHECK(state["ghost_parts"].size() + state["hidden_parts"].size() == 8);
+  }
   wb.setStyle(RenderStyle::Opaque);
 
   // Deeper: G, then back out with Backspace and Alt+Up; each step selects the partition left.
