@@ -10,6 +10,7 @@
 #include <iterator>
 #include <random>
 
+#include "engine/io/load.h"
 #include "engine/preprocess/cspace/blocking.h"
 #include "engine/preprocess/cspace/cspace_object.h"
 #include "samples/builders/samples.h"
@@ -353,4 +354,14 @@ TEST_CASE("interpenetrating parts: culled and unculled agree on masks, secondary
   }
   MESSAGE(scenes << " scenes, " << overlapping << " primary stops that differ between culled and unculled");
   CHECK(overlapping > 0);  // the scenes do exercise the case
+}
+
+// CAD exports give every face patch its own vertex copies; the C-space topology welds them, so the
+// closed solids of the STEP-derived models are culled (as1-oc-214 went from 0 % to 98 % culled).
+TEST_CASE("the closed groups of the CAD data models are cullable") {
+  const std::string data = std::string(DISMANTLE_SOURCE_DIR) + "/tests/data/";
+  for (const char* m : {"step_as1-oc-214/derived/as1-oc-214.glb", "brep_mal_nut_rod_screw/derived/mal_assembly.obj"}) {
+    const Assembly as = loadAssembly(data + m);
+    for (const PartGroup& g : as.groups) CHECK_MESSAGE(buildTopology(g.shape).cullable, m);
+  }
 }
