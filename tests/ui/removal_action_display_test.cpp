@@ -108,6 +108,35 @@ TEST_CASE("dual actions: free stops in the editor strip and the 3D arrows; exten
   int marked = 0;  // runs the 3D view marks (free sleeves, blocked rails)
   for (const StopRun& r : runs) marked += r.state != StopState::Unreachable;
 
+  // A stop blocked with every sibling in place can be free when the plan removes the bolt later
+  // (once the other bolt is gone): the 3D marks follow the plan's phase, so they hold the stop
+  // the plan chose.
+  {
+    bool found = false;
+    wb.setRequired({part(wb, "bolt")}, true);
+    for (const auto& st : s.actionStates(bolt)) {
+      if (st.key.type != ActionType::Dual) continue;
+      for (int k = 0; k < stops && !found; ++k) {
+        if (st.stops[std::size_t(k)] != StopState::Blocked) continue;
+        wb.designate(bolt, Designation{st.key, std::nullopt, k});
+        const SequenceStep* step = s.stepOf(bolt);
+        if (step && step->action.stop == k) {
+          const auto later = s.dualStopsWhenRemoved(bolt, st.key);
+          REQUIRE(int(later.size()) == stops);
+          CHECK(later[std::size_t(k)] == StopState::Free);
+          CHECK(s.dualStops(bolt, st.key)[std::size_t(k)] == StopState::Blocked);
+          MESSAGE("stop " << k << ": blocked in place, free in phase " << step->phase
+                          << " (free then: " << freeStopsText(later) << ")");
+          found = true;
+        }
+        wb.undo();
+      }
+    }
+    CHECK(found);
+    wb.undo();                                               // the required mark
+    CHECK(s.dualStopsWhenRemoved(bolt, *freeDual).empty());  // not in the plan now
+  }
+
   // Designate it at stop 50: unselected, only the two arrows; selected, the free-stop marks too.
   wb.setStyle(RenderStyle::Transparent);  // the roof hides the bolt's arrows in the opaque style
   wb.designate(bolt, Designation{*freeDual, std::nullopt, 50});

@@ -150,8 +150,12 @@ void addPlanArrows(OverlayRenderer& overlay, PlanSession& session, const std::ve
     if (!t.valid(x) || x == PartitionTree::kRoot) continue;
     const auto a = motionOf(x);
     if (!a) continue;
-    const std::vector<StopState> stops =
-        a->type == ActionType::Dual ? session.dualStops(x, a->key) : std::vector<StopState>{};
+    // Free stops when the plan removes it (they contain the stop it chose), else in place.
+    std::vector<StopState> stops;
+    if (a->type == ActionType::Dual) {
+      if (session.stepOf(x)) stops = session.dualStopsWhenRemoved(x, a->key);
+      if (stops.empty()) stops = session.dualStops(x, a->key);
+    }
     draw(x, *a, chosen, stops.empty() ? nullptr : &stops);
   }
 }

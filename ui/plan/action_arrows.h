@@ -34,7 +34,8 @@ ChosenAction extendedMotion(const PartitionNode& node);
 
 // Arrows of the plan overlay: every designated partition and every extended motion inside the
 // focus partition (itself included), and the selected partitions' actions as the plan removes
-// them (else as designated), a selected dual one with its free stops. `partOffset` (explosion
+// them (else as designated), a selected dual one with its free stops (at the phase the plan
+// removes it, else with every sibling in place). `partOffset` (explosion
 // preview) may be empty.
 void addPlanArrows(OverlayRenderer& overlay, PlanSession& session, const std::vector<int>& selected,
                    const std::vector<Vec3>& partOffset, int focus = PartitionTree::kRoot);

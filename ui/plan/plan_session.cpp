@@ -1,5 +1,7 @@
 #include "ui/plan/plan_session.h"
 
+#include <algorithm>
+
 #include "engine/plan/peeling.h"
 
 namespace dismantle::ui {
@@ -87,6 +89,35 @@ std::vector<StopState> PlanSession::dualStops(int partition, const ActionKey& ke
   const PartitionTree& t = planner_->tree();
   if (!t.valid(partition) || partition == PartitionTree::kRoot || key.type != ActionType::Dual) return {};
   return PeelingRun(planner_->index(), planner_->state()).dualStopStates(partition, key);
+}
+
+std::vector<StopState> PlanSession::dualStopsWhenRemoved(int partition, const ActionKey& key) {
+  const PlanResult& r = plan();
+  std::size_t phase = r.peeling.size();
+  for (std::size_t t = 0; t < r.peeling.size() && phase == r.peeling.size(); ++t)
+    for (const Actor& a : r.peeling[t].actors)
+      if (a.partition == partition) phase = t;
+  if (phase == r.peeling.size() || key.type != ActionType::Dual) return {};
+  const PartitionTree& t = planner_->tree();
+  std::vector<char> gone(assembly_->parts.size(), 0);
+  for (std::size_t u = 0; u < phase; ++u)
+    for (const Actor& a : r.peeling[u].actors)
+      for (int q : t.node(a.partition).parts) gone[std::size_t(q)] = 1;
+  // A part removed before is as good as gone: erasing this action's relations to it is exactly
+  // what PeelingRun would see at that phase (only siblings block, and removed ones do not).
+  ProblemState state = planner_->state();
+  for (int p : t.node(partition).parts) {
+    const auto d = planner_->index().find(p, key);
+    if (!d) return {};
+    const DualAction& da = info_->actions[std::size_t(p)].dual[std::size_t(*d)];
+    for (const PrimaryBlocker& b : da.primaryBlockers)
+      if (gone[std::size_t(b.part)]) state.erased.push_back({p, key, b.part});
+    for (const SecondaryBlocker& b : da.secondaryBlockers)
+      if (gone[std::size_t(b.part)]) state.erased.push_back({p, key, b.part});
+  }
+  std::sort(state.erased.begin(), state.erased.end());
+  state.erased.erase(std::unique(state.erased.begin(), state.erased.end()), state.erased.end());
+  return PeelingRun(planner_->index(), state).dualStopStates(partition, key);
 }
 
 }  // namespace dismantle::ui

@@ -55,6 +55,10 @@ class PlanSession {
   // Per stop of the partition's dual action `key`, with every sibling in place (as actionStates):
   // what the free-stop marks on the 3D arrows show. Empty for other actions.
   std::vector<StopState> dualStops(int partition, const ActionKey& key) const;
+  // The same at the peeling phase in which the plan removes the partition (the siblings removed
+  // before then are gone), so the marks agree with the stop the plan chose. Empty when the plan
+  // does not remove it.
+  std::vector<StopState> dualStopsWhenRemoved(int partition, const ActionKey& key);
 
  private:
   std::shared_ptr<const Assembly> assembly_;
