@@ -79,30 +79,43 @@ FaceData faceData(const MeshTopology& m, const Tri& f) {
   return d;
 }
 
+// Sign of n_f·(y_n − y_v) for face f of X (unoriented): a cheap filter on precomputed face data,
+// the exact predicate when undecided.
+int faceEdgeSign(const MeshTopology& X, const Tri& f, const FaceData& fd, const double* yv, const double* yn) {
+  double val = 0, mag = 0;
+  for (int c = 0; c < 3; ++c) {
+    const double e = yn[c] - yv[c];
+    val += fd.n[c] * e;
+    mag += fd.nMag[c] * absd(e);
+  }
+  const double bound = 12.0 * kEps * mag;
+  if (mag > pred::kTiny && val > bound) return 1;
+  if (mag > pred::kTiny && val < -bound) return -1;
+  return pred::diffDet3Sign(X.vertex(f[0]), X.vertex(f[1]), X.vertex(f[0]), X.vertex(f[2]), yv, yn);
+}
+
 // Keep face f of X (orientation orientX) against vertex y of Y iff orientX·n·(y_i − y) >= 0 for
-// all neighbours y_i (both rule-1 forms reduce to this, see culling_impl.h).
+// all neighbours y_i (both rule-1 forms reduce to this, see culling_impl.h). Closed solids only.
 bool rule1Keeps(const MeshTopology& X, const Tri& f, const FaceData& fd, const MeshTopology& Y,
                 std::uint32_t y) {
   const double* yv = Y.vertex(y);
-  for (std::uint32_t k = Y.nbrStart[y]; k < Y.nbrStart[y + 1]; ++k) {
-    const double* yn = Y.vertex(Y.nbr[k]);
-    double val = 0, mag = 0;
-    for (int c = 0; c < 3; ++c) {
-      const double e = yn[c] - yv[c];
-      val += fd.n[c] * e;
-      mag += fd.nMag[c] * absd(e);
-    }
-    const double bound = 12.0 * kEps * mag;
-    int s;
-    if (mag > pred::kTiny && val > bound)
-      s = 1;
-    else if (mag > pred::kTiny && val < -bound)
-      s = -1;
-    else
-      s = pred::diffDet3Sign(X.vertex(f[0]), X.vertex(f[1]), X.vertex(f[0]), X.vertex(f[2]), yv, yn);
-    if (X.orientation * s < 0) return false;
-  }
+  for (std::uint32_t k = Y.nbrStart[y]; k < Y.nbrStart[y + 1]; ++k)
+    if (X.orientation * faceEdgeSign(X, f, fd, yv, Y.vertex(Y.nbr[k])) < 0) return false;
   return true;
+}
+
+// The rule for surfaces (either mesh open or non-manifold, see culling_impl.h): drop face f of X
+// against vertex y of Y only when y has neighbours strictly on both sides of f's plane.
+bool surfaceRule1Keeps(const MeshTopology& X, const Tri& f, const FaceData& fd, const MeshTopology& Y,
+                       std::uint32_t y) {
+  const double* yv = Y.vertex(y);
+  bool above = false, below = false;
+  for (std::uint32_t k = Y.nbrStart[y]; k < Y.nbrStart[y + 1] && !(above && below); ++k) {
+    const int s = faceEdgeSign(X, f, fd, yv, Y.vertex(Y.nbr[k]));
+    above = above || s > 0;
+    below = below || s < 0;
+  }
+  return !(above && below);
 }
 
 }  // namespace
@@ -122,7 +135,10 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
   CSpaceObject cs;
   cs.a_ = &A;
   cs.b_ = &B;
+  // Closed solids get Li & McMains' rules (doCull); any pair with an open or non-manifold mesh gets
+  // the weaker surface rules, which only drop a primitive whose contact crosses (culling_impl.h).
   const bool doCull = cull && A.cullable && B.cullable;
+  const bool surfaceCull = cull && !doCull;
   CullStats st;
 
   st.candidateTriangles = static_cast<std::uint64_t>(B.triangles.size()) * A.vertexCount() +
@@ -161,6 +177,7 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
     vertexCandidates(B, fi, A);
     for (std::uint32_t v : cand) {
       if (doCull && !rule1Keeps(B, f, fd, A, v)) continue;
+      if (surfaceCull && !surfaceRule1Keeps(B, f, fd, A, v)) continue;
       keep({{f[0], f[1], f[2]}, {v, v, v}, 0});
     }
   }
@@ -171,6 +188,7 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
     vertexCandidates(A, fi, B);
     for (std::uint32_t v : cand) {
       if (doCull && !rule1Keeps(A, f, fd, B, v)) continue;
+      if (surfaceCull && !surfaceRule1Keeps(A, f, fd, B, v)) continue;
       keep({{v, v, v}, {f[0], f[1], f[2]}, 0});
     }
   }
@@ -214,6 +232,10 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
         if (!edgeEdgeMayContribute(A.vertex(ea.v0), A.vertex(ea.v1), A.vertex(ea.w0), A.vertex(ea.w1),
                                    B.vertex(eb.v0), B.vertex(eb.v1), B.vertex(eb.w0), B.vertex(eb.w1)))
           continue;  // rule 2
+      } else if (surfaceCull &&
+                 !edgeEdgeMayContribute(A.vertex(ea.v0), A.vertex(ea.v1), A.vertex(ea.w0), A.vertex(ea.w1),
+                                        B.vertex(eb.v0), B.vertex(eb.v1), B.vertex(eb.w0), B.vertex(eb.w1))) {
+        continue;  // rule 2 holds for surfaces too (it never uses the orientation)
       }
       ++quads;
       keep({{eb.v0, eb.v1, eb.v1}, {ea.v0, ea.v0, ea.v1}, 0});

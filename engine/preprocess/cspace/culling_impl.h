@@ -7,6 +7,18 @@
 // vectors; the rules below are written directly in A's own coordinates with those flips applied.
 #include "engine/geometry/predicates_impl.h"
 
+// Surfaces (a mesh that is open or non-manifold, so it bounds no solid): rule 3 and the one-sided
+// rule 1 need a solid and are not used. What still holds is that a primitive whose contact is a
+// *crossing* never reaches the boundary of C = {x : (A + x) meets B}: if vertex a has neighbours
+// strictly on both sides of face f's plane, or the faces at two edges are not separated by the
+// plane through both edges (rule 2 fails), every small translation keeps A and B intersecting, so
+// the primitive's relative interior is interior to C. A boundary point of C lying only on the
+// relative boundaries of such primitives would make ∂C one-dimensional near it, which a closed set
+// with interior cannot be; so ∂C stays covered by the kept primitives and every ray from outside C
+// meets them first where it meets C first. Edges with one face (or more than two) use the faces
+// they have: a single crossing page is already proof. (Tested against the unculled set on open and
+// non-manifold scenes, culling_test.cpp.)
+
 namespace dismantle::cspace {
 
 // Rule 1 for face(B) ⊕ vertex(−A): the face (b0,b1,b2) with outward normal

@@ -28,8 +28,8 @@ struct MeshTopology {
   std::vector<std::uint32_t> nbrStart, nbr;
   // +1 when faces are oriented outwards (positive signed volume), −1 when inwards.
   int orientation = 1;
-  // Closed, consistently oriented 2-manifold with a clear volume sign: only then are culling
-  // rules applied (otherwise every candidate primitive is kept, which is always correct).
+  // Closed, consistently oriented 2-manifold with a clear volume sign: only then are the solid
+  // culling rules applied (otherwise the weaker surface rules of culling_impl.h).
   bool cullable = false;
 
   // Gauss-map prefilter data (only when cullable): unit outward face normals (zero for a face

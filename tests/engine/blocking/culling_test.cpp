@@ -106,11 +106,49 @@ bool sameActions(const StaticInfo& x, const StaticInfo& y) {
   return true;
 }
 
+// Random and degenerate rays against the culled, unculled and bucket-free C-space of every
+// ordered part pair of the scene; counts rays, hits of the culled set and disagreements.
+void compareRayAnswers(const PreparedScene& ps, bool touching, std::mt19937_64& rng, CullStats& stats, long& rays,
+                       long& hits, long& bad) {
+  std::normal_distribution<double> N(0, 1);
+  std::vector<MeshTopology> topo;
+  for (const Mesh& m : ps.info.shrunkShapes) topo.push_back(buildTopology(m));
+  for (std::size_t a = 0; a < ps.as.parts.size(); ++a)
+    for (std::size_t b = 0; b < ps.as.parts.size(); ++b) {
+      if (a == b) continue;
+      const int ga = ps.as.parts[a].group, gb = ps.as.parts[b].group;
+      const CSpaceObject culled = CSpaceObject::build(topo[ga], topo[gb], true, &stats);
+      const CSpaceObject full = CSpaceObject::build(topo[ga], topo[gb], false);
+      const CSpaceObject plain = CSpaceObject::build(topo[ga], topo[gb], true, nullptr, false);
+      CHECK(samePrimitives(culled, plain));
+      const Vec3 o = ps.as.parts[a].offset - ps.as.parts[b].offset;
+      for (int r = 0; r < 60; ++r) {
+        Vec3 org = o, d;
+        if (touching) {
+          // axis rays from grid-aligned origins: rays in face planes, along edges, through vertices
+          static const Vec3 axes[6] = {Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(), -Vec3::UnitY(), Vec3::UnitZ(), -Vec3::UnitZ()};
+          d = axes[r % 6];
+          if (r >= 6) {
+            org = o + Vec3(std::floor(N(rng) * 2), std::floor(N(rng) * 2), std::floor(N(rng) * 2)) * 0.5;
+            if (r % 5 == 0) d = Vec3(1, 1, 0) * (r % 2 ? 1 : -1);
+          }
+        } else {
+          d = Vec3(N(rng), N(rng), N(rng)).normalized();
+          if (r % 2) org = o + Vec3(N(rng), N(rng), N(rng)) * 0.5;
+        }
+        const bool h1 = culled.anyHit(origin(org), d.data());
+        const bool h2 = full.anyHit(origin(org), d.data());
+        ++rays;
+        hits += h1;
+        bad += h1 != h2;
+      }
+    }
+}
+
 }  // namespace
 
 TEST_CASE("culled and unculled C-space objects give identical ray answers") {
   std::mt19937_64 rng(99);
-  std::normal_distribution<double> N(0, 1);
   long rays = 0, hits = 0, bad = 0;
   CullStats stats;
   for (int s = 0; s < 120; ++s) {
@@ -118,38 +156,7 @@ TEST_CASE("culled and unculled C-space objects give identical ray answers") {
     SceneSpec spec = touching ? touchingGrid(rng) : randomScene(rng, 4);
     if (spec.parts.size() < 2) continue;
     PreparedScene ps = prepareScene(spec, 3, 10.0, 15);
-    std::vector<MeshTopology> topo;
-    for (const Mesh& m : ps.info.shrunkShapes) topo.push_back(buildTopology(m));
-    for (std::size_t a = 0; a < ps.as.parts.size(); ++a)
-      for (std::size_t b = 0; b < ps.as.parts.size(); ++b) {
-        if (a == b) continue;
-        const int ga = ps.as.parts[a].group, gb = ps.as.parts[b].group;
-        const CSpaceObject culled = CSpaceObject::build(topo[ga], topo[gb], true, &stats);
-        const CSpaceObject full = CSpaceObject::build(topo[ga], topo[gb], false);
-        const CSpaceObject plain = CSpaceObject::build(topo[ga], topo[gb], true, nullptr, false);
-        CHECK(samePrimitives(culled, plain));
-        const Vec3 o = ps.as.parts[a].offset - ps.as.parts[b].offset;
-        for (int r = 0; r < 60; ++r) {
-          Vec3 org = o, d;
-          if (touching) {
-            // axis rays from grid-aligned origins: rays in face planes, along edges, through vertices
-            static const Vec3 axes[6] = {Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(), -Vec3::UnitY(), Vec3::UnitZ(), -Vec3::UnitZ()};
-            d = axes[r % 6];
-            if (r >= 6) {
-              org = o + Vec3(std::floor(N(rng) * 2), std::floor(N(rng) * 2), std::floor(N(rng) * 2)) * 0.5;
-              if (r % 5 == 0) d = Vec3(1, 1, 0) * (r % 2 ? 1 : -1);
-            }
-          } else {
-            d = Vec3(N(rng), N(rng), N(rng)).normalized();
-            if (r % 2) org = o + Vec3(N(rng), N(rng), N(rng)) * 0.5;
-          }
-          const bool h1 = culled.anyHit(origin(org), d.data());
-          const bool h2 = full.anyHit(origin(org), d.data());
-          ++rays;
-          hits += h1;
-          bad += h1 != h2;
-        }
-      }
+    compareRayAnswers(ps, touching, rng, stats, rays, hits, bad);
     // the whole stage, culled vs unculled
     PreparedScene other = ps;
     NullTaskContext ctx;
@@ -299,6 +306,39 @@ std::vector<bool> freeStops(const DualAction& d, int part, int stops) {
         for (int k = r.first; k <= r.last; ++k) free[k] = false;
   return free;
 }
+
+// Masks, secondary stops and the free stops of every dual equal (CHECKs); returns how many
+// primary first-blocked stops differ (allowed where the motion starts inside C, see below).
+int checkSameFreeStops(const StaticInfo& x, const StaticInfo& y, int scene) {
+  const int stops = x.params.stops;
+  int differing = 0;
+  for (std::size_t p = 0; p < x.actions.size(); ++p) {
+    const PartActions &a = x.actions[p], &b = y.actions[p];
+    for (std::size_t k = 0; k < a.singular.size(); ++k) {
+      REQUIRE(a.singular[k].blockers.size() == b.singular[k].blockers.size());
+      for (std::size_t i = 0; i < a.singular[k].blockers.size(); ++i) {
+        CHECK(a.singular[k].blockers[i].part == b.singular[k].blockers[i].part);
+        CHECK_MESSAGE(a.singular[k].blockers[i].mask == b.singular[k].blockers[i].mask, "scene " << scene);
+      }
+    }
+    for (std::size_t k = 0; k < a.dual.size(); ++k) {
+      const DualAction &da = a.dual[k], &db = b.dual[k];
+      REQUIRE(da.secondaryBlockers.size() == db.secondaryBlockers.size());
+      for (std::size_t i = 0; i < da.secondaryBlockers.size(); ++i) {
+        CHECK(da.secondaryBlockers[i].part == db.secondaryBlockers[i].part);
+        CHECK(da.secondaryBlockers[i].stops.size() == db.secondaryBlockers[i].stops.size());
+      }
+      for (std::size_t q = 0; q < x.actions.size(); ++q) {
+        if (q == p) continue;
+        const bool same = freeStops(da, int(q), stops) == freeStops(db, int(q), stops);
+        CHECK_MESSAGE(same, "scene " << scene << " part " << p << " dual " << k << " blocker " << q);
+      }
+      for (std::size_t i = 0; i < da.primaryBlockers.size() && i < db.primaryBlockers.size(); ++i)
+        differing += da.primaryBlockers[i].firstBlockedStop != db.primaryBlockers[i].firstBlockedStop;
+    }
+  }
+  return differing;
+}
 }  // namespace
 
 // When two parts interpenetrate (the origin lies inside C, which shrinking normally prevents),
@@ -326,31 +366,7 @@ TEST_CASE("interpenetrating parts: culled and unculled agree on masks, secondary
     computeBlocking(culled.as, culled.info, ctx, {true, false});
     computeBlocking(full.as, full.info, ctx, {false, false});
     ++scenes;
-    for (std::size_t p = 0; p < culled.info.actions.size(); ++p) {
-      const PartActions &a = culled.info.actions[p], &b = full.info.actions[p];
-      for (std::size_t k = 0; k < a.singular.size(); ++k) {
-        REQUIRE(a.singular[k].blockers.size() == b.singular[k].blockers.size());
-        for (std::size_t i = 0; i < a.singular[k].blockers.size(); ++i) {
-          CHECK(a.singular[k].blockers[i].part == b.singular[k].blockers[i].part);
-          CHECK(a.singular[k].blockers[i].mask == b.singular[k].blockers[i].mask);
-        }
-      }
-      for (std::size_t k = 0; k < a.dual.size(); ++k) {
-        const DualAction &da = a.dual[k], &db = b.dual[k];
-        REQUIRE(da.secondaryBlockers.size() == db.secondaryBlockers.size());
-        for (std::size_t i = 0; i < da.secondaryBlockers.size(); ++i) {
-          CHECK(da.secondaryBlockers[i].part == db.secondaryBlockers[i].part);
-          CHECK(da.secondaryBlockers[i].stops.size() == db.secondaryBlockers[i].stops.size());
-        }
-        for (std::size_t q = 0; q < culled.info.actions.size(); ++q) {
-          if (q == p) continue;
-          const bool same = freeStops(da, int(q), 15) == freeStops(db, int(q), 15);
-          CHECK_MESSAGE(same, "scene " << s << " part " << p << " dual " << k << " blocker " << q);
-        }
-        for (std::size_t i = 0; i < da.primaryBlockers.size() && i < db.primaryBlockers.size(); ++i)
-          overlapping += da.primaryBlockers[i].firstBlockedStop != db.primaryBlockers[i].firstBlockedStop;
-      }
-    }
+    overlapping += checkSameFreeStops(culled.info, full.info, s);
   }
   MESSAGE(scenes << " scenes, " << overlapping << " primary stops that differ between culled and unculled");
   CHECK(overlapping > 0);  // the scenes do exercise the case
@@ -364,4 +380,99 @@ TEST_CASE("the closed groups of the CAD data models are cullable") {
     const Assembly as = loadAssembly(data + m);
     for (const PartGroup& g : as.groups) CHECK_MESSAGE(buildTopology(g.shape).cullable, m);
   }
+}
+
+namespace {
+// Opens a closed mesh (drops 1..3 triangles: holes, so it bounds no solid) or, now and then, makes
+// it non-manifold (a second box sharing one edge: four faces at that edge).
+Mesh surfaceVariant(const Mesh& m, std::mt19937_64& rng) {
+  Mesh out = m;
+  std::uniform_int_distribution<int> kind(0, 4);
+  if (kind(rng) == 0) {
+    const Aabb box = [&] {
+      Aabb b;
+      for (const Vec3& v : m.vertices) b.extend(v);
+      return b;
+    }();
+    const Vec3 size = box.hi - box.lo;
+    // shares the bounding box's edge x = hi.x, y = hi.y (a mesh edge for the axis-aligned boxes)
+    const Mesh extra = boxMesh(Vec3(box.hi.x(), box.hi.y(), box.lo.z()),
+                               Vec3(box.hi.x() + 0.5 * size.x(), box.hi.y() + 0.5 * size.y(), box.hi.z()));
+    const auto base = static_cast<std::uint32_t>(out.vertices.size());
+    out.vertices.insert(out.vertices.end(), extra.vertices.begin(), extra.vertices.end());
+    for (const Tri& t : extra.triangles) out.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+    return out;
+  }
+  std::uniform_int_distribution<int> drop(1, 3);
+  for (int k = drop(rng); k > 0 && out.triangles.size() > 4; --k) {
+    std::uniform_int_distribution<std::size_t> pick(0, out.triangles.size() - 1);
+    out.triangles.erase(out.triangles.begin() + static_cast<std::ptrdiff_t>(pick(rng)));
+  }
+  return out;
+}
+
+// An open cup (a box without its top face: only a surface) with one or two small parts inside it:
+// rays from inside meet the walls from the back side, where the solid rules would be wrong.
+SceneSpec cupScene(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> U(0, 1);
+  SceneSpec s;
+  RawPart cup;
+  cup.name = "cup";
+  cup.mesh = boxMesh(Vec3::Zero(), Vec3(2, 2, 2));
+  std::erase_if(cup.mesh.triangles, [&](const Tri& t) {
+    return cup.mesh.vertices[t[0]].z() == 2 && cup.mesh.vertices[t[1]].z() == 2 && cup.mesh.vertices[t[2]].z() == 2;
+  });
+  s.parts.push_back(cup);
+  const int inner = 1 + static_cast<int>(U(rng) * 2);
+  for (int k = 0; k < inner; ++k) {
+    RawPart p;
+    p.name = "in" + std::to_string(k);
+    const double size = 0.3 + 0.3 * U(rng);
+    p.mesh = k % 2 ? tetraMesh(Vec3::Zero(), Vec3(size, 0, 0), Vec3(0, size, 0), Vec3(0, 0, size))
+                   : boxMesh(Vec3::Zero(), Vec3(size, size, size));
+    // inside the cup, parts side by side in x so they do not overlap
+    p.t = Vec3(0.1 + k * 0.95 + U(rng) * (0.85 - size), 0.1 + U(rng) * (1.8 - size), 0.1 + U(rng) * (1.8 - size));
+    s.parts.push_back(p);
+  }
+  s.fixed.assign(s.parts.size(), false);
+  return s;
+}
+
+}  // namespace
+
+// The surface rules (culling_impl.h) for pairs where a mesh is open or non-manifold: the same ray
+// answers as the unculled set, and the same masks, secondary stops and free stops for the stage.
+TEST_CASE("surface culling on open and non-manifold meshes keeps every ray answer") {
+  std::mt19937_64 rng(4242);
+  long rays = 0, hits = 0, bad = 0;
+  CullStats stats;
+  int scenes = 0, surfaces = 0;
+  for (int s = 0; s < 90; ++s) {
+    const bool touching = s % 3 == 2, cup = s % 3 == 1;
+    SceneSpec spec = touching ? touchingGrid(rng) : cup ? cupScene(rng) : randomScene(rng, 4);
+    if (spec.parts.size() < 2) continue;
+    PreparedScene ps = prepareScene(spec, 3, 10.0, 15);
+    for (Mesh& m : ps.info.shrunkShapes)
+      if (!cup && rng() % 3 != 0) {
+        m = surfaceVariant(m, rng);
+        surfaces += !buildTopology(m).cullable;
+      }
+    surfaces += cup;
+    ++scenes;
+    compareRayAnswers(ps, touching, rng, stats, rays, hits, bad);
+    PreparedScene full = ps;
+    NullTaskContext ctx;
+    computeBlocking(ps.as, ps.info, ctx, {true, false});
+    computeBlocking(full.as, full.info, ctx, {false, false});
+    checkSameFreeStops(ps.info, full.info, s);
+  }
+  const double cullT = 1.0 - static_cast<double>(stats.keptTriangles) / static_cast<double>(stats.candidateTriangles);
+  const double cullQ = 1.0 - static_cast<double>(stats.keptQuads) / static_cast<double>(stats.candidateQuads);
+  MESSAGE(scenes << " scenes, " << surfaces << " open or non-manifold meshes; rays " << rays << ", hits " << hits
+                 << ", disagreements " << bad << "; culled triangles " << cullT * 100 << "%, quads " << cullQ * 100 << "%");
+  CHECK(surfaces > 60);
+  CHECK(hits > rays / 10);
+  CHECK(bad == 0);
+  CHECK(cullT > 0.1);  // the surface rules do remove primitives
+  CHECK(cullQ > 0.3);
 }
