@@ -84,10 +84,23 @@ void OrbitCamera::fit(const Aabb& box, float aspect) {
   const Vec3 c = box.center();
   target = Eigen::Vector3f(float(c.x()), float(c.y()), float(c.z()));
   const float radius = std::max(0.5f * float(box.diagonal()), 1e-6f);
-  const float halfFov = fovYDeg * kPi / 360.0f;
-  const float halfFovX = std::atan(std::tan(halfFov) * std::min(aspect, 1.0f));
-  // The bounding sphere of a box overestimates the model; 0.9 frames most assemblies snugly.
-  distance = 0.9f * radius / std::sin(std::min(halfFov, halfFovX));
+  // The nearest distance at which all 8 corners are inside the view at this viewing angle, with
+  // a margin: a bounding sphere frames long or flat assemblies too loosely (or, scaled down to
+  // compensate, cuts off the ends of a long row of parts).
+  constexpr float kMargin = 0.92f;  // of the half-width and half-height
+  const float tanY = std::tan(fovYDeg * kPi / 360.0f) * kMargin;
+  const float tanX = tanY * std::max(aspect, 1e-3f);
+  const Eigen::Vector3f f = forward(), r = right(), u = up();
+  float d = 0;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3f corner(float(k & 1 ? box.hi.x() : box.lo.x()), float(k & 2 ? box.hi.y() : box.lo.y()),
+                                 float(k & 4 ? box.hi.z() : box.lo.z()));
+    const Eigen::Vector3f o = corner - target;
+    // Depth of the corner is distance + o·f (f points into the screen), and it must be in front.
+    d = std::max({d, std::abs(o.dot(r)) / tanX - o.dot(f), std::abs(o.dot(u)) / tanY - o.dot(f),
+                  radius * 1e-3f - o.dot(f)});
+  }
+  distance = std::max(d, 1e-5f);
   sceneRadius = std::max(sceneRadius, radius);
 }
 

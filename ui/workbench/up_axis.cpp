@@ -2,8 +2,32 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <fstream>
 
 namespace dismantle::ui {
+namespace {
+
+// The leading comment lines of a text file (at most 4 KiB read): where OBJ exporters and
+// converters name themselves.
+std::string leadingComments(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string header, line;
+  while (header.size() < 4096 && std::getline(in, line)) {
+    if (line.empty()) continue;
+    if (line[0] != '#') break;
+    header += line + "\n";
+  }
+  return header;
+}
+
+// A clear base along `candidate` rather than `current`: it covers at least `minFraction` of the
+// footprint and at least three times what rests along `current`.
+bool clearBase(const Assembly& as, int candidate, int current, double minFraction) {
+  const double c = baseFraction(as, candidate);
+  return c >= minFraction && c >= 3.0 * baseFraction(as, current);
+}
+
+}  // namespace
 
 double restingArea(const Assembly& as, int axis) {
   const double lo = as.bbox.lo[axis], band = 0.05 * (as.bbox.hi[axis] - lo);
@@ -21,9 +45,27 @@ double restingArea(const Assembly& as, int axis) {
   return area;
 }
 
+double baseFraction(const Assembly& as, int axis) {
+  const Vec3 extent = as.bbox.hi - as.bbox.lo;
+  const double footprint = extent[(axis + 1) % 3] * extent[(axis + 2) % 3];
+  return footprint > 0 ? restingArea(as, axis) / footprint : 0.0;
+}
+
+bool objHeaderSaysYUp(const std::string& header) {
+  std::string h = header;
+  std::transform(h.begin(), h.end(), h.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  for (const char* hint : {".iv", ".wrl", "inventor", "vrml", "blender"})
+    if (h.find(hint) != std::string::npos) return true;
+  return false;
+}
+
 UpAxis upAxisFor(const Assembly& as) {
-  if (as.format == "gltf" || as.format == "glb") return UpAxis::Y;  // by the glTF spec
-  return restingArea(as, 2) > restingArea(as, 1) ? UpAxis::Z : UpAxis::Y;
+  constexpr int kY = 1, kZ = 2;
+  if (as.format == "iv" || as.format == "wrl") return UpAxis::Y;
+  if (as.format == "obj" && objHeaderSaysYUp(leadingComments(as.file))) return UpAxis::Y;
+  if (as.format == "gltf" || as.format == "glb")  // the spec's +Y is a weak hint (see the header)
+    return clearBase(as, kZ, kY, 0.2) ? UpAxis::Z : UpAxis::Y;
+  return clearBase(as, kY, kZ, 0.5) ? UpAxis::Y : UpAxis::Z;
 }
 
 }  // namespace dismantle::ui

@@ -1,9 +1,16 @@
 #pragma once
-// Which world axis is up in the planning view (issue 5: the Z-up press lay on its side). glTF
-// defines +Y. Other formats define nothing reliable (OBJ none; our samples and many CAD exports
-// are Z-up, Inventor-derived files Y-up), so the assembly decides: it stands on the side where
-// the most area faces down at the bottom of its box — the face it would rest on, like a base
-// plate. The Display panel overrides the choice; it is saved with the workspace.
+// Which world axis is up in the planning view (issue 5: the Z-up press lay on its side, the
+// Y-up vise stood on the end of its bar). The file's conventions come first, the geometry
+// second:
+//   - Inventor and VRML define +Y up and their files were authored in viewers that show it:
+//     always +Y. So is an OBJ whose header names such a source or a Y-up exporter (Blender).
+//   - glTF defines +Y too, but CAD converters often write Z-up coordinates unchanged: +Y unless
+//     a clear base faces down along Z (see baseFraction) and hardly anything along Y.
+//   - OBJ without such a header, and anything else: +Z (CAD exports and our samples) unless a
+//     base plate clearly faces down along Y.
+// The Display panel overrides the choice; it is remembered per model and saved with the workspace.
+#include <string>
+
 #include "engine/assembly/assembly.h"
 #include "ui/render/camera.h"
 
@@ -13,5 +20,11 @@ UpAxis upAxisFor(const Assembly& assembly);
 
 // Area facing −axis within the lowest 5% of the box along that axis (0 = x, 1 = y, 2 = z).
 double restingArea(const Assembly& assembly, int axis);
+// restingArea over the box's footprint across that axis: near 1 for a base plate under
+// everything, near 0 when the assembly would stand on a point or an edge.
+double baseFraction(const Assembly& assembly, int axis);
+// True when an OBJ header (its leading comment lines) says the coordinates come from a Y-up
+// source: an Inventor/VRML conversion or Blender's exporter (Y up by default).
+bool objHeaderSaysYUp(const std::string& header);
 
 }  // namespace dismantle::ui

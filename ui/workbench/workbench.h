@@ -25,7 +25,8 @@ namespace dismantle::ui {
 class FileDialog;
 class ScriptRunner;
 
-bool isWorkspacePath(const std::string& path);  // a workspace (.json) rather than a model
+// A workspace (.json tagged dismantle-workspace) rather than a model (placed-OBJ .json included).
+bool isWorkspacePath(const std::string& path);
 enum class UnsavedChoice { Save, Discard, Cancel };
 
 struct LogEntry {

@@ -4,6 +4,7 @@
 // workspace opens its model; the edits are applied once the static information is there (from
 // the cache, the file the workspace names, or a fresh preprocessing run).
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "engine/plan/workspace.h"
@@ -12,7 +13,16 @@
 
 namespace dismantle::ui {
 
-bool isWorkspacePath(const std::string& path) { return std::filesystem::path(path).extension() == ".json"; }
+bool isWorkspacePath(const std::string& path) {
+  // Placed-OBJ assemblies (engine/io/placed_obj.h) are .json too: only our own format tag makes
+  // a workspace. It is near the start of a workspace; 1 MiB covers any list written before it.
+  if (std::filesystem::path(path).extension() != ".json") return false;
+  std::ifstream in(path, std::ios::binary);
+  std::string head(1u << 20, '\0');
+  in.read(head.data(), std::streamsize(head.size()));
+  head.resize(std::size_t(in.gcount()));
+  return head.find("\"dismantle-workspace\"") != std::string::npos || head.empty();
+}
 
 std::string Workbench::viewJson() const {
   nlohmann::json j;
