@@ -115,6 +115,7 @@ int runPlan(const std::vector<std::string>& argv) {
     ws.staticInfoFile = std::filesystem::absolute(file).string();
     ws.modelFile = locateModel(info, file, model);
     ws.modelHash = info.modelHash;
+    ws.params = info.params;  // as preprocessing used them, so the workbench finds this information
     ws.state = planner.state();
     saveWorkspace(*wsPath, ws);
   }

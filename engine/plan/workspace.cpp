@@ -6,6 +6,7 @@
 #include "engine/plan/peeling.h"
 #include "engine/plan/plan_json.h"
 #include "engine/plan/planner.h"
+#include "engine/plan/workspace_params.h"
 #include "engine/store/atomic_file.h"
 
 namespace dismantle {
@@ -23,6 +24,19 @@ Vec3 toVec(const json& j) {
 
 constexpr std::size_t kMaxWorkspaceBytes = 512u << 20;
 
+// The header every version shares: format tag, version, referenced files, parameters.
+void decodeHeader(const json& j, Workspace& ws) {
+  if (!j.is_object() || j.value("format", "") != "dismantle-workspace") throw Error("not a dismantle workspace");
+  const int version = j.at("version").get<int>();
+  if (version < 1 || version > Workspace::kFormatVersion)
+    throw Error("workspace version " + std::to_string(version) + " is not supported (this build reads 1 to " +
+                std::to_string(Workspace::kFormatVersion) + ")");
+  ws.modelFile = j.value("model", "");
+  ws.staticInfoFile = j.value("static_info", "");
+  ws.modelHash = j.value("model_hash", "");
+  if (j.contains("preprocess")) ws.params = paramsFromJson(j.at("preprocess"));
+}
+
 }  // namespace
 
 std::string encodeWorkspace(const Workspace& ws) {
@@ -32,6 +46,7 @@ std::string encodeWorkspace(const Workspace& ws) {
   j["model"] = ws.modelFile;
   j["static_info"] = ws.staticInfoFile;
   j["model_hash"] = ws.modelHash;
+  if (ws.params) j["preprocess"] = paramsToJson(*ws.params);
   j["part_count"] = ws.state.tree.partCount();
   j["node_count"] = ws.state.tree.nodes().size();
   json parts = json::array();
@@ -70,12 +85,7 @@ Workspace decodeWorkspace(const std::string& text, const std::string& file, cons
   Workspace ws;
   try {
     const json j = json::parse(text);
-    if (!j.is_object() || j.value("format", "") != "dismantle-workspace") throw Error("not a dismantle workspace");
-    if (j.at("version").get<int>() != Workspace::kFormatVersion)
-      throw Error("workspace version " + std::to_string(j.at("version").get<int>()) + " is not supported");
-    ws.modelFile = j.value("model", "");
-    ws.staticInfoFile = j.value("static_info", "");
-    ws.modelHash = j.value("model_hash", "");
+    decodeHeader(j, ws);
     const int n = static_cast<int>(planner.assembly().parts.size());
     if (j.at("part_count").get<int>() != n)
       throw Error("workspace is for " + std::to_string(j.at("part_count").get<int>()) + " parts, the model has " +
@@ -158,11 +168,7 @@ Workspace peekWorkspace(const std::string& path) {
   if (text.empty()) throw InputError(path, "empty file (neither a workspace nor static information)");
   Workspace ws;
   try {
-    const json j = json::parse(text);
-    if (!j.is_object() || j.value("format", "") != "dismantle-workspace") throw Error("not a dismantle workspace");
-    ws.modelFile = j.value("model", "");
-    ws.staticInfoFile = j.value("static_info", "");
-    ws.modelHash = j.value("model_hash", "");
+    decodeHeader(json::parse(text), ws);
   } catch (const std::exception& e) {
     throw InputError(path, std::string("bad workspace: ") + e.what());
   }

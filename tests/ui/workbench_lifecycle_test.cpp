@@ -11,11 +11,14 @@
 #include <filesystem>
 #include <vector>
 
+#include "engine/io/load.h"
+#include "engine/preprocess/pipeline.h"
 #include "engine/store/content_hash.h"
 #include "ui/render/gl_context.h"
 #include "ui/workbench/static_info_cache.h"
 #include "ui/workbench/workbench.h"
 #include "ui_test_util.h"
+#include "workbench_util.h"
 
 using namespace dismantle::ui;
 
@@ -24,25 +27,6 @@ const std::string kBlocks = DISMANTLE_SOURCE_DIR "/samples/blocks_3x2x2.obj";
 const std::string kPress = DISMANTLE_SOURCE_DIR "/samples/press.obj";
 const std::string kVise = DISMANTLE_TEST_DATA "/iv_vise/derived/vise.obj";
 
-// A private, empty static-information cache for each test.
-void freshCache(const std::string& name) {
-  const std::string dir = testOutput(name);
-  std::filesystem::remove_all(dir);
-  setenv("XDG_CACHE_HOME", dir.c_str(), 1);
-}
-
-void frameUntilIdle(Workbench& wb, int seconds = 120) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
-  do wb.frame();
-  while (wb.busy() && std::chrono::steady_clock::now() < end);
-  wb.frame();
-}
-
-bool logged(const Workbench& wb, const std::string& text) {
-  for (const auto& e : wb.logEntries())
-    if (e.text.find(text) != std::string::npos) return true;
-  return false;
-}
 }  // namespace
 
 TEST_CASE("closing the workbench while a model loads or preprocesses neither crashes nor hangs") {
@@ -154,7 +138,9 @@ TEST_CASE("a model preprocessed before loads its cached static information at on
 
 TEST_CASE("a broken cached static-information file is ignored: preprocessing runs again") {
   freshCache("cache_broken");
-  const std::string cached = staticInfoCachePath(dismantle::store::modelContentHash(kBlocks));
+  const dismantle::Assembly blocks = dismantle::loadAssembly(kBlocks);
+  const std::string cached = staticInfoCachePath(dismantle::store::modelContentHash(kBlocks),
+                                                 dismantle::resolveParams(blocks, dismantle::PreprocessParams{}));
   std::filesystem::create_directories(std::filesystem::path(cached).parent_path());
   writeFileForTest(cached, "DSTAT this is not a static-information file");
   auto context = createHeadlessContext(800, 600);

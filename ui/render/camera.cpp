@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace dismantle::ui {
 namespace {
@@ -81,22 +82,36 @@ void OrbitCamera::zoom(float steps) { distance = std::max(distance * std::pow(0.
 
 void OrbitCamera::fit(const Aabb& box, float aspect) {
   if (box.empty()) return;
-  const Vec3 c = box.center();
-  target = Eigen::Vector3f(float(c.x()), float(c.y()), float(c.z()));
-  const float radius = std::max(0.5f * float(box.diagonal()), 1e-6f);
-  // The nearest distance at which all 8 corners are inside the view at this viewing angle, with
-  // a margin: a bounding sphere frames long or flat assemblies too loosely (or, scaled down to
-  // compensate, cuts off the ends of a long row of parts).
+  std::vector<Eigen::Vector3f> corners;
+  for (int k = 0; k < 8; ++k)
+    corners.emplace_back(float(k & 1 ? box.hi.x() : box.lo.x()), float(k & 2 ? box.hi.y() : box.lo.y()),
+                         float(k & 4 ? box.hi.z() : box.lo.z()));
+  fit(corners, aspect);
+}
+
+void OrbitCamera::fit(const std::vector<Eigen::Vector3f>& points, float aspect) {
+  if (points.empty()) return;
+  // Centre what is seen: the middle of the points' extent across the view (as a parallel
+  // projection sees it; close enough at a 35° field of view).
+  const Eigen::Vector3f f = forward(), r = right(), u = up();
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e30f), hi = -lo;
+  for (const Eigen::Vector3f& p : points) {
+    const Eigen::Vector3f q(p.dot(r), p.dot(u), p.dot(f));
+    lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+  }
+  const Eigen::Vector3f mid = 0.5f * (lo + hi);
+  target = mid.x() * r + mid.y() * u + mid.z() * f;
+  const float radius = std::max(0.5f * (hi - lo).norm(), 1e-6f);
+  // The nearest distance at which every point is inside the view, with a margin. A bounding
+  // sphere frames long or flat assemblies too loosely (or, scaled down to compensate, cuts off
+  // the ends of a long row of parts).
   constexpr float kMargin = 0.92f;  // of the half-width and half-height
   const float tanY = std::tan(fovYDeg * kPi / 360.0f) * kMargin;
   const float tanX = tanY * std::max(aspect, 1e-3f);
-  const Eigen::Vector3f f = forward(), r = right(), u = up();
   float d = 0;
-  for (int k = 0; k < 8; ++k) {
-    const Eigen::Vector3f corner(float(k & 1 ? box.hi.x() : box.lo.x()), float(k & 2 ? box.hi.y() : box.lo.y()),
-                                 float(k & 4 ? box.hi.z() : box.lo.z()));
-    const Eigen::Vector3f o = corner - target;
-    // Depth of the corner is distance + o·f (f points into the screen), and it must be in front.
+  for (const Eigen::Vector3f& p : points) {
+    const Eigen::Vector3f o = p - target;
+    // Depth of the point is distance + o·f (f points into the screen), and it must be in front.
     d = std::max({d, std::abs(o.dot(r)) / tanX - o.dot(f), std::abs(o.dot(u)) / tanY - o.dot(f),
                   radius * 1e-3f - o.dot(f)});
   }

@@ -5,6 +5,7 @@
 // "up" is that axis, so presets, orbiting and the horizon stay upright either way.
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "engine/geometry/types.h"
 
@@ -37,8 +38,9 @@ class OrbitCamera {
   void orbit(float dx, float dy);
   void pan(float dx, float dy, float height);
   void zoom(float steps);  // > 0 moves closer
-  // Frames `box` so its bounding sphere fills the view; keeps the viewing angle.
+  // Frames `box` (its corners) / the points, snugly with a small margin; keeps the viewing angle.
   void fit(const Aabb& box, float aspect);
+  void fit(const std::vector<Eigen::Vector3f>& points, float aspect);
   void setPreset(ViewPreset preset);
 
   // World point → pixel (x right, y down) in a width×height viewport; false behind the eye.

@@ -1,31 +1,76 @@
 #include "ui/workbench/static_info_cache.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
+#include "engine/store/content_hash.h"
 #include "engine/store/static_info_file.h"
 
 namespace dismantle::ui {
+namespace {
 
-std::string staticInfoCachePath(const std::string& modelHash) {
-  namespace fs = std::filesystem;
-  fs::path dir;
-  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
-    dir = xdg;
-  else if (const char* home = std::getenv("HOME"); home && *home)
-    dir = fs::path(home) / ".cache";
-  else
-    dir = fs::temp_directory_path();
+namespace fs = std::filesystem;
+
+fs::path cacheDir() {
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return fs::path(xdg) / "dismantle";
+  if (const char* home = std::getenv("HOME"); home && *home) return fs::path(home) / ".cache" / "dismantle";
+  return fs::temp_directory_path() / "dismantle";
+}
+
+std::string fileStem(const std::string& modelHash) {
   std::string name = modelHash;
   for (char& c : name)
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return (dir / "dismantle" / (name + ".dstat")).string();
+  return name;
+}
+
+}  // namespace
+
+std::string paramsKey(const PreprocessParams& p) {
+  // Exact bit patterns of the doubles (%a), names sorted: equal parameters, equal key.
+  char numbers[256];
+  std::snprintf(numbers, sizeof numbers, "%a %d %a %d %a %d", p.sigma, p.lambda, p.fovDeg, p.res, p.contactD, p.stops);
+  std::string text = numbers;
+  for (std::vector<std::string> names : {p.fixed, p.separators}) {
+    std::sort(names.begin(), names.end());
+    text += "|";
+    for (const std::string& n : names) text += n + '\0';
+  }
+  text += "|";
+  for (const Vec3& d : p.extraDirections) {
+    std::snprintf(numbers, sizeof numbers, "%a %a %a;", d.x(), d.y(), d.z());
+    text += numbers;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(store::fnv1a64(text)));
+  return hex;
+}
+
+std::string staticInfoCachePath(const std::string& modelHash, const PreprocessParams& resolved) {
+  return (cacheDir() / (fileStem(modelHash) + "-" + paramsKey(resolved) + ".dstat")).string();
+}
+
+std::string latestStaticInfoCachePath(const std::string& modelHash) {
+  const std::string stem = fileStem(modelHash);
+  std::error_code ec;
+  std::string best;
+  fs::file_time_type bestTime{};
+  for (const auto& entry : fs::directory_iterator(cacheDir(), ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(stem, 0) != 0 || entry.path().extension() != ".dstat") continue;
+    const auto t = entry.last_write_time(ec);
+    if (ec) continue;
+    if (best.empty() || t > bestTime) best = entry.path().string(), bestTime = t;
+  }
+  return best;
 }
 
 std::shared_ptr<StaticInfo> loadCachedStaticInfo(const std::string& file, const std::string& modelHash,
                                                  const Assembly& as, std::string& why) {
   std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) {
+  if (file.empty() || !fs::exists(file, ec)) {
     why = "no cached static information";
     return nullptr;
   }

@@ -1,16 +1,27 @@
 #pragma once
-// Where the workbench keeps static information between runs: one file per model content hash in
-// the user's cache dir ($XDG_CACHE_HOME/dismantle, else ~/.cache/dismantle), so opening a model
-// that was preprocessed before loads its results at once (issue 5).
+// Where the workbench keeps static information between runs: in the user's cache dir
+// ($XDG_CACHE_HOME/dismantle, else ~/.cache/dismantle), one file per model content hash and
+// parameter set, so opening a model that was preprocessed before loads its results at once
+// (issue 5), and a workspace finds the information made with the parameters it records.
 #include <memory>
 #include <string>
 
 #include "engine/assembly/assembly.h"
+#include "engine/preprocess/params.h"
 #include "engine/preprocess/static_info.h"
 
 namespace dismantle::ui {
 
-std::string staticInfoCachePath(const std::string& modelHash);
+// A hash of what preprocessing results depend on, from parameters as resolveParams gives them
+// (D resolved, fixed names from the file added): σ, λ, α, res, D, stops, fixed parts and
+// separators (as sets), user directions. Not the backend: every backend gives the same results.
+std::string paramsKey(const PreprocessParams& resolved);
+
+// The cache file for this model and these (resolved) parameters.
+std::string staticInfoCachePath(const std::string& modelHash, const PreprocessParams& resolved);
+// The most recently written cache file for this model, whatever its parameters ("" if none);
+// what a plain open loads. Files of earlier builds (keyed on the model only) count too.
+std::string latestStaticInfoCachePath(const std::string& modelHash);
 
 // The cached info for this model, or null when there is none or it is unusable (stale, broken,
 // for another assembly shape); `why` says which.

@@ -123,12 +123,14 @@ void Workbench::openFile(const std::string& path) {
   loadFailed_ = false;
   pendingWorkspace_.clear();
   std::string model = path, namedInfo;
+  std::optional<PreprocessParams> params;  // a workspace's: they choose the static information
   if (isWorkspacePath(path)) {
     try {
       const Workspace ws = peekWorkspace(path);  // InputError naming the file when it is not one
       if (ws.modelFile.empty()) throw InputError(path, "the workspace names no model file");
       model = ws.modelFile;
       namedInfo = ws.staticInfoFile;
+      params = ws.params;
     } catch (const std::exception& e) {
       loadFailed_ = true;
       log(LogEntry::Level::Error, e.what());
@@ -144,28 +146,42 @@ void Workbench::openFile(const std::string& path) {
   auto result = std::make_shared<Loaded>();
   loadTask_ = std::make_unique<BackgroundTask>(
       "Loading " + std::filesystem::path(model).filename().string(), queue_,
-      [model, namedInfo, result](TaskContext& ctx) {
+      [model, namedInfo, params, result](TaskContext& ctx) {
         ctx.progress(0.0, "loading");
         result->assembly = std::make_shared<Assembly>(loadAssembly(model));
         ctx.progress(0.8, "loading");
-        // Static information computed before for this very file loads at once: from the cache,
-        // else from the file a workspace names (when it still matches the model).
+        // Static information computed before for this very file loads at once: from the cache
+        // (made with the workspace's parameters, else the latest), else from the file a
+        // workspace names (when it still matches the model and the parameters).
         result->hash = store::modelContentHash(model);
-        result->cacheFile = staticInfoCachePath(result->hash);
+        std::string key;
+        if (params) {
+          const PreprocessParams resolved = resolveParams(*result->assembly, *params);
+          key = paramsKey(resolved);
+          result->cacheFile = staticInfoCachePath(result->hash, resolved);
+        } else {
+          result->cacheFile = latestStaticInfoCachePath(result->hash);
+        }
         result->cached = loadCachedStaticInfo(result->cacheFile, result->hash, *result->assembly, result->cacheNote);
         if (!result->cached && !namedInfo.empty()) {
           result->cached = loadCachedStaticInfo(namedInfo, result->hash, *result->assembly, result->cacheNote);
+          if (result->cached && params && paramsKey(result->cached->params) != key) result->cached.reset();
           if (result->cached) result->cacheFile = namedInfo;
         }
         ctx.progress(1.0, "loading");
       },
-      [this, model, result](BackgroundTask::Outcome outcome, const std::string& message) {
+      [this, model, params, result, direct = model == path](BackgroundTask::Outcome outcome,
+                                                           const std::string& message) {
         if (outcome == BackgroundTask::Outcome::Done)
-          onModelLoaded(result->assembly, model, result->hash, result->cached, result->cacheFile);
+          onModelLoaded(result->assembly, model, result->hash, result->cached, result->cacheFile, params);
         else {
           loadFailed_ = true;
           pendingWorkspace_.clear();
-          log(LogEntry::Level::Error, message);  // the previous document stays as it was
+          // The previous document stays as it was. A .json that is no workspace was read as
+          // placed OBJ parts: say so, since the user may have meant a workspace.
+          const bool json = direct && std::filesystem::path(model).extension() == ".json";
+          log(LogEntry::Level::Error,
+              message + (json ? " (read as placed OBJ parts: it is not a dismantle workspace)" : ""));
         }
       });
 }
@@ -181,26 +197,28 @@ void Workbench::runPreprocess() {
   const std::string hash = doc_.modelHash;
   auto result = std::make_shared<std::shared_ptr<StaticInfo>>();
   auto seconds = std::make_shared<double>(0.0);
+  auto cacheFile = std::make_shared<std::string>();
   log(LogEntry::Level::Info, "preprocessing " + std::filesystem::path(doc_.path).filename().string());
   preprocessTask_ = std::make_unique<BackgroundTask>(
       "Preprocessing", queue_,
-      [assembly, params, hash, result, seconds](TaskContext& ctx) {
+      [assembly, params, hash, result, seconds, cacheFile](TaskContext& ctx) {
         const auto t0 = std::chrono::steady_clock::now();
         auto info = std::make_shared<StaticInfo>(preprocess(*assembly, params, ctx, hash));
         *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         try {
-          const std::filesystem::path cache = staticInfoCachePath(hash);
+          const std::filesystem::path cache = staticInfoCachePath(hash, info->params);  // resolved ones
           std::filesystem::create_directories(cache.parent_path());
           writeStaticInfo(cache.string(), *info);
+          *cacheFile = cache.string();
         } catch (const std::exception& e) {
           ctx.warn(std::string("cannot cache static information: ") + e.what());
         }
         *result = std::move(info);
       },
-      [this, assembly, result, seconds](BackgroundTask::Outcome outcome, const std::string& message) {
+      [this, assembly, result, seconds, cacheFile](BackgroundTask::Outcome outcome, const std::string& message) {
         if (assembly != doc_.assembly) return;  // a different model was opened meanwhile
         if (outcome == BackgroundTask::Outcome::Done)
-          onPreprocessed(*result, *seconds);
+          onPreprocessed(*result, *seconds, *cacheFile);
         else if (outcome == BackgroundTask::Outcome::Cancelled)
           log(LogEntry::Level::Info, "preprocessing cancelled; the previous results stay in use");
         else
@@ -212,11 +230,11 @@ void Workbench::cancelPreprocess() {
   if (preprocessTask_) preprocessTask_->cancel();
 }
 
-void Workbench::onPreprocessed(std::shared_ptr<StaticInfo> info, double seconds) {
+void Workbench::onPreprocessed(std::shared_ptr<StaticInfo> info, double seconds, const std::string& cacheFile) {
   doc_.info = std::move(info);
   startPlanner();  // keeps the edits made so far when they fit the new information
   lastPreprocessSeconds_ = seconds;
-  staticInfoFile_ = staticInfoCachePath(doc_.modelHash);
+  staticInfoFile_ = cacheFile;  // empty when it could not be cached (warned)
   sceneDirty_ = true;
   char line[200];
   std::snprintf(line, sizeof line, "preprocessed in %.2f s (%s): %zu contacts, %zu unities", seconds,
@@ -230,7 +248,8 @@ void Workbench::onPreprocessed(std::shared_ptr<StaticInfo> info, double seconds)
 }
 
 void Workbench::onModelLoaded(std::shared_ptr<Assembly> assembly, const std::string& path, const std::string& hash,
-                              std::shared_ptr<StaticInfo> cached, const std::string& cacheFile) {
+                              std::shared_ptr<StaticInfo> cached, const std::string& cacheFile,
+                              const std::optional<PreprocessParams>& params) {
   preprocessTask_.reset();  // it was for the previous model
   sweepTask_.reset();
   doc_.plan.reset();  // before the assembly and information it points into
@@ -241,6 +260,7 @@ void Workbench::onModelLoaded(std::shared_ptr<Assembly> assembly, const std::str
   doc_.modelHash = hash;
   doc_.assembly = std::move(assembly);
   doc_.required.assign(doc_.assembly->parts.size(), 0);
+  if (params) doc_.params = *params;  // the workspace's, whether or not their results are cached
   selection_.clear();
   scene_->setAssembly(doc_.assembly.get());
   camera_ = OrbitCamera{};
@@ -261,7 +281,7 @@ void Workbench::onModelLoaded(std::shared_ptr<Assembly> assembly, const std::str
   for (const std::string& w : as.warnings) log(LogEntry::Level::Warning, w);
   if (cached) {
     doc_.info = std::move(cached);
-    doc_.params = doc_.info->params;
+    if (!params) doc_.params = doc_.info->params;
     staticInfoFile_ = cacheFile;
     log(LogEntry::Level::Info, "static information loaded from " + cacheFile);
     startPlanner();
@@ -388,21 +408,30 @@ void Workbench::setStyle(RenderStyle style) {
 
 void Workbench::fitView(bool selectionOnly) {
   if (!doc_.hasModel()) return;
-  Aabb box;
+  // The corners of each part's box: tighter than the assembly's box for shapes like the vise,
+  // whose box is mostly empty at an angle.
+  std::vector<Eigen::Vector3f> points;
+  auto addBox = [&](const Aabb& b) {
+    if (b.empty()) return;
+    for (int k = 0; k < 8; ++k)
+      points.emplace_back(float(k & 1 ? b.hi.x() : b.lo.x()), float(k & 2 ? b.hi.y() : b.lo.y()),
+                          float(k & 4 ? b.hi.z() : b.lo.z()));
+  };
   if (selectionOnly && !selection_.empty())
-    for (int p : selection_) box.extend(doc_.assembly->partBox(p));
+    for (int p : selection_) addBox(doc_.assembly->partBox(p));
   else if (explosion_ && doc_.plan)
-    box = doc_.plan->planner().explosion().bounds;  // the exploded parts, all of them
+    addBox(doc_.plan->planner().explosion().bounds);  // the exploded parts, all of them
   else if (doc_.plan && focus_ != PartitionTree::kRoot) {
     // The focus partition (§4.2.2), with a margin: the snug fit is tuned for whole assemblies, and
     // the focus is seen inside its context with its arrows.
+    Aabb box;
     for (int p : doc_.plan->planner().tree().node(focus_).parts) box.extend(doc_.assembly->partBox(p));
     const Vec3 margin = 0.15 * (box.hi - box.lo);
-    box = Aabb{box.lo - margin, box.hi + margin};
+    if (!box.empty()) addBox(Aabb{box.lo - margin, box.hi + margin});
   } else
-    box = doc_.assembly->bbox;
-  if (box.empty()) box = doc_.assembly->bbox;
-  camera_.fit(box, viewportRect_.h > 0 ? viewportRect_.w / viewportRect_.h : 1.6f);
+    for (int p = 0; p < doc_.partCount(); ++p) addBox(doc_.assembly->partBox(p));
+  if (points.empty()) addBox(doc_.assembly->bbox);
+  camera_.fit(points, viewportRect_.h > 0 ? viewportRect_.w / viewportRect_.h : 1.6f);
 }
 
 void Workbench::applyUpAxis() {

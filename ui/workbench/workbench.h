@@ -165,9 +165,11 @@ class Workbench {
   void rebuildScene();
   std::string taskLine() const;  // "Preprocessing  2/5 contacts 40%"
 
+  // `params`: a workspace's preprocessing parameters, which the document takes over.
   void onModelLoaded(std::shared_ptr<Assembly> assembly, const std::string& path, const std::string& hash,
-                     std::shared_ptr<StaticInfo> cached, const std::string& cacheFile);
-  void onPreprocessed(std::shared_ptr<StaticInfo> info, double seconds);
+                     std::shared_ptr<StaticInfo> cached, const std::string& cacheFile,
+                     const std::optional<PreprocessParams>& params);
+  void onPreprocessed(std::shared_ptr<StaticInfo> info, double seconds, const std::string& cacheFile);
   // Runs one edit on the planner; a refused edit is logged and changes nothing.
   bool planEdit(const std::string& what, const std::function<void(Planner&)>& change);
   void afterPlanEdit();

@@ -1,8 +1,9 @@
-// Workspace save / open (SPEC §1.6, §8): the engine's workspace file holds the problem and every
-// edit; the view (style, camera, up axis, focus partition) rides along as the UI's opaque JSON. Saving is atomic
-// (temporary file, then rename), so a failed save never damages the previous file. Opening a
-// workspace opens its model; the edits are applied once the static information is there (from
-// the cache, the file the workspace names, or a fresh preprocessing run).
+// Workspace save / open (SPEC §1.6, §8): the engine's workspace file holds the problem, every
+// edit and the preprocessing parameters; the view (style, camera, up axis, focus partition) rides
+// along as the UI's opaque JSON. Saving is atomic (temporary file, then rename), so a failed save
+// never damages the previous file. Opening a workspace opens its model with its parameters; the
+// edits are applied once the static information is there (from the cache entry for those
+// parameters, the file the workspace names, or a fresh preprocessing run with them).
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -72,6 +73,7 @@ bool Workbench::saveWorkspaceAs(const std::string& path) {
   ws.modelFile = std::filesystem::absolute(doc_.path).lexically_normal().string();
   ws.staticInfoFile = staticInfoFile_;
   ws.modelHash = doc_.modelHash;
+  ws.params = doc_.params;  // as set in the Preprocessing panel (and fixed/separator marks)
   ws.state = doc_.plan->planner().state();
   ws.viewJson = viewJson();
   try {

@@ -1,0 +1,26 @@
+#include "workbench_util.h"
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+
+#include "ui_test_util.h"
+
+void freshCache(const std::string& name) {
+  const std::string dir = testOutput(name);
+  std::filesystem::remove_all(dir);
+  setenv("XDG_CACHE_HOME", dir.c_str(), 1);
+}
+
+void frameUntilIdle(dismantle::ui::Workbench& wb, int seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
+  do wb.frame();
+  while (wb.busy() && std::chrono::steady_clock::now() < end);
+  wb.frame();
+}
+
+bool logged(const dismantle::ui::Workbench& wb, const std::string& text) {
+  for (const auto& e : wb.logEntries())
+    if (e.text.find(text) != std::string::npos) return true;
+  return false;
+}

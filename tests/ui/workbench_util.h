@@ -1,0 +1,12 @@
+#pragma once
+// Driving an in-process Workbench from tests: a private static-information cache per test,
+// frames until background work is done, and looking for a log line.
+#include <string>
+
+#include "ui/workbench/workbench.h"
+
+// Points $XDG_CACHE_HOME at an empty folder of the test output named `name`.
+void freshCache(const std::string& name);
+// Runs frames until no background task is busy (at most `seconds`), then one more.
+void frameUntilIdle(dismantle::ui::Workbench& wb, int seconds = 120);
+bool logged(const dismantle::ui::Workbench& wb, const std::string& text);
