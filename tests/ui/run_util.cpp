@@ -1,6 +1,7 @@
 #include "run_util.h"
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -19,7 +20,8 @@ std::string readText(const std::string& path) {
 
 RunResult runShell(const std::string& command, const std::string& cwd) {
   static int counter = 0;
-  const std::string base = testOutput("run" + std::to_string(++counter));
+  // ctest runs test cases as parallel processes: the pid keeps their captures apart.
+  const std::string base = testOutput("run" + std::to_string(::getpid()) + "_" + std::to_string(++counter));
   std::string full = "(" + command + ") >" + base + ".out 2>" + base + ".err";
   if (!cwd.empty()) full = "cd '" + cwd + "' && " + full;
   const int status = std::system(full.c_str());

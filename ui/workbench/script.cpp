@@ -8,7 +8,9 @@
 
 #include "engine/core/error.h"
 #include "engine/plan/action_syntax.h"
+#include "engine/preprocess/pipeline.h"
 #include "ui/render/png_writer.h"
+#include "ui/workbench/frame_stats.h"
 #include "ui/workbench/settings.h"
 #include "ui/workbench/workbench.h"
 
@@ -44,6 +46,10 @@ const std::map<std::string, Spec>& specs() {
       {"dump-state", {1, 1, "dump-state PATH           write what is shown (panels, selection, flags) as JSON"}},
       {"preprocess", {0, 0, "preprocess                run preprocessing now (waits until done)"}},
       {"cancel", {0, 0, "cancel                    cancel preprocessing right away (does not wait)"}},
+      {"wait-stage", {1, 1, "wait-stage NAME           wait until preprocessing reaches stage NAME (shrinking, contacts, directions, blocking, unities), not until it ends"}},
+      {"close", {0, 0, "close                     close the window as a user does: asks first about unsaved edits (does not wait)"}},
+      {"answer", {1, 1, "answer save|discard|cancel  answer the unsaved-changes prompt (does not wait)"}},
+      {"frame-stats", {1, 2, "frame-stats start|stop [PATH]  record frame times; stop prints median/p90/max (and writes JSON to PATH)"}},
       {"param", {2, 2, "param NAME VALUE          sigma|lambda|fov|res|contact|stops|backend"}},
       {"autopreprocess", {1, 1, "autopreprocess on|off     preprocess models as they open (default on)"}},
       {"designate", {2, 2, "designate NAME ACTION     designate S(+z), S(+z)#k, D(+z,+y)@stop for NAME's partition"}},
@@ -87,6 +93,17 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
+// Prints what was recorded since `frame-stats start` (stdout: scripts and benchmarks read it)
+// and writes it as JSON when a path is given.
+void reportFrameStats(Workbench& wb, const std::string& path) {
+  FrameStats& stats = wb.frameStats();
+  stats.stop();
+  std::printf("frame-stats all: %s\nframe-stats while busy: %s\n", FrameStats::line(stats.all()).c_str(),
+              FrameStats::line(stats.whileBusy()).c_str());
+  std::fflush(stdout);
+  if (!path.empty()) writeFileAtomically(path, stats.json() + "\n");
+}
+
 }  // namespace
 
 const char* scriptHelp() {
@@ -127,6 +144,19 @@ std::vector<ScriptCommand> parseScript(const std::string& file) {
   return parseScriptText(text.str(), file);
 }
 
+bool ScriptRunner::stageReached(const Workbench& wb, const std::string& stage) {
+  bool known = false;
+  for (const char* s : kPipelineStages) known |= stage == s;
+  if (!known) throw Error("wait-stage: no preprocessing stage '" + stage + "'");
+  if (const BackgroundTask* t = wb.preprocessTask(); t && wb.preprocessing())
+    for (const auto& s : t->progress().stages())  // labelled "4/5 blocking" by the pipeline
+      if (s.name == stage || (s.name.size() > stage.size() && s.name.ends_with(" " + stage))) return true;
+  // Still loading the model (preprocessing starts after it): keep waiting; else it is too late.
+  if (wb.loadTask() && wb.loadTask()->running()) return false;
+  if (!wb.preprocessing()) throw Error("wait-stage " + stage + ": preprocessing is not running");
+  return false;
+}
+
 ScriptRunner::ScriptRunner(std::string file, std::vector<ScriptCommand> commands)
     : file_(std::move(file)), commands_(std::move(commands)) {}
 
@@ -150,10 +180,15 @@ void ScriptRunner::step(Workbench& wb) {
     return;
   }
   if (next_ >= commands_.size()) return;
-  // Every command waits for background work, except cancel, which is meant to interrupt it.
-  if (wb.busy() && commands_[next_].name != "cancel") return;
-  const ScriptCommand& c = commands_[next_++];
+  // Every command waits for background work, except those meant to act while it runs.
+  const std::string& name = commands_[next_].name;
+  const bool interrupts = name == "cancel" || name == "close" || name == "answer" || name == "wait-stage" ||
+                          name == "frame-stats";
+  if (wb.busy() && !interrupts) return;
+  const ScriptCommand& c = commands_[next_];
   try {
+    if (name == "wait-stage" && !stageReached(wb, c.args[0])) return;  // not yet: try next frame
+    ++next_;
     run(wb, c);
   } catch (const std::exception& e) {
     wb.log(LogEntry::Level::Error, file_ + ": line " + std::to_string(c.line) + ": " + e.what());
@@ -224,6 +259,27 @@ void ScriptRunner::run(Workbench& wb, const ScriptCommand& c) {
     wb.runPreprocess();
   } else if (c.name == "cancel") {
     wb.cancelPreprocess();
+  } else if (c.name == "wait-stage") {
+    // reached (step checked it)
+  } else if (c.name == "close") {
+    wb.requestQuitChecked();
+  } else if (c.name == "answer") {
+    static const std::map<std::string, UnsavedChoice> choices = {
+        {"save", UnsavedChoice::Save}, {"discard", UnsavedChoice::Discard}, {"cancel", UnsavedChoice::Cancel}};
+    const auto it = choices.find(a[0]);
+    if (it == choices.end()) throw Error("answer save|discard|cancel, got '" + a[0] + "'");
+    if (!wb.unsavedPromptOpen()) throw Error("answer: no unsaved-changes prompt is open");
+    // Save would open a file dialog no script can fill in.
+    if (it->second == UnsavedChoice::Save && wb.document().workspacePath.empty())
+      throw Error("answer save: the problem has no workspace file yet (save PATH first)");
+    wb.resolveUnsaved(it->second);
+  } else if (c.name == "frame-stats") {
+    if (a[0] == "start")
+      wb.frameStats().start();
+    else if (a[0] == "stop")
+      reportFrameStats(wb, a.size() > 1 ? a[1] : "");
+    else
+      throw Error("frame-stats start|stop [PATH], got '" + a[0] + "'");
   } else if (c.name == "param") {
     PreprocessParams& p = wb.mutableDocument().params;
     const std::string& v = a[1];

@@ -1,7 +1,8 @@
 #pragma once
 // `dismantle --script FILE` (SPEC §6): replays UI actions, one command per line, so tests and
 // demos drive the real workbench. Commands run in order; each waits until background tasks
-// (loading, preprocessing) are done. Blank lines and lines starting with # are ignored. The
+// (loading, preprocessing) are done, except those meant to act while they run (cancel, close,
+// answer, wait-stage, frame-stats). Blank lines and lines starting with # are ignored. The
 // language is documented in docs/script.md (and `dismantle --help-script`).
 #include <string>
 #include <vector>
@@ -32,6 +33,9 @@ class ScriptRunner {
 
  private:
   void run(Workbench& wb, const ScriptCommand& c);
+  // wait-stage: true once the running preprocessing has reported `stage`; throws when it cannot
+  // come any more (no preprocessing running or pending).
+  static bool stageReached(const Workbench& wb, const std::string& stage);
   std::string file_;
   std::vector<ScriptCommand> commands_;
   std::size_t next_ = 0;

@@ -73,10 +73,16 @@ Workbench::Workbench(GlContext& context, std::string settingsFile)
 }
 
 Workbench::~Workbench() {
-  // Cancel and join before anything the tasks report to goes away.
+  // Cancel and join before anything the tasks report to goes away. How long that took is said
+  // on stderr: closing must stay prompt however far a task got (issue 5).
+  const bool wasBusy = busy();
+  const auto t0 = std::chrono::steady_clock::now();
   sweepTask_.reset();
   preprocessTask_.reset();
   loadTask_.reset();
+  if (wasBusy)
+    std::fprintf(stderr, "dismantle: background work cancelled on close in %.3f s\n",
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   saveSettingsQuietly();
   scene_.reset();
   ImGui_ImplOpenGL3_Shutdown();
@@ -614,6 +620,9 @@ void Workbench::handleDrops() {
 
 bool Workbench::frame() {
   const auto t0 = std::chrono::steady_clock::now();
+  if (frameIndex_ > 0)
+    frameStats_.record(std::chrono::duration<double, std::milli>(t0 - lastFrame_).count(), busy());
+  lastFrame_ = t0;
   queue_.drain();
   handleDrops();
   beginFrame();

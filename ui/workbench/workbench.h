@@ -18,6 +18,7 @@
 #include "ui/workbench/appearance.h"
 #include "ui/workbench/background_task.h"
 #include "ui/workbench/document.h"
+#include "ui/workbench/frame_stats.h"
 #include "ui/workbench/settings.h"
 
 namespace dismantle::ui {
@@ -139,6 +140,7 @@ class Workbench {
   SceneRenderer& scene() { return *scene_; }
   OrbitCamera& camera() { return camera_; }
   double frameMs() const { return frameMs_; }
+  FrameStats& frameStats() { return frameStats_; }
   // Model loaded and no task running: what `--screenshot` waits for.
   bool settled() const;
   void setScript(std::unique_ptr<ScriptRunner> script);
@@ -215,6 +217,7 @@ class Workbench {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point lastFrame_ = start_;
   double frameMs_ = 0;
+  FrameStats frameStats_;
   std::size_t frameIndex_ = 0;
   Rect viewportRect_;
   std::vector<std::string> drawnPanels_, drawingPanels_;
