@@ -12,6 +12,7 @@ SceneRenderer::SceneRenderer()
       emptyVao_(GlVertexArray::create()) {}
 
 void SceneRenderer::setAssembly(const Assembly* assembly) {
+  ++revision_;
   parts_.reset();
   if (assembly) parts_ = std::make_unique<AssemblyRenderer>(*assembly);
 }
@@ -26,7 +27,17 @@ void SceneRenderer::setCommonUniforms(const ShaderProgram& program, const OrbitC
   program.set("uHighlight", look_.highlight);
 }
 
-void SceneRenderer::render(const OrbitCamera& camera, int width, int height) {
+bool SceneRenderer::render(const OrbitCamera& camera, int width, int height) {
+  const float aspect0 = float(width) / float(std::max(height, 1));
+  Drawn now{camera.view(), camera.projection(aspect0), width, height, look_, revision_};
+  const bool same = now.view == last_.view && now.projection == last_.projection && now.width == last_.width &&
+                    now.height == last_.height && now.revision == last_.revision &&
+                    now.look.backgroundTop == last_.look.backgroundTop &&
+                    now.look.backgroundBottom == last_.look.backgroundBottom &&
+                    now.look.highlight == last_.look.highlight && now.look.samples == last_.look.samples;
+  if (same) return false;
+  last_ = now;
+  ++drawn_;
   target_.resize(width, height, look_.samples);
   target_.bind();
   const float aspect = float(width) / float(std::max(height, 1));
@@ -66,6 +77,7 @@ void SceneRenderer::render(const OrbitCamera& camera, int width, int height) {
   }
   glBindVertexArray(0);
   target_.resolve();
+  return true;
 }
 
 std::optional<int> SceneRenderer::pick(const OrbitCamera& camera, int width, int height, int x, int y) {

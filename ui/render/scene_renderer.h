@@ -1,6 +1,10 @@
 #pragma once
 // The planning view's renderer: background, opaque parts, overlays, transparent parts, into an
 // offscreen RenderTarget (windowed and headless alike); plus the ID-buffer pass for picking.
+// A frame that would look like the last one is not drawn again: with a software rasteriser
+// (llvmpipe) the 3D view is most of a frame's cost, and while preprocessing runs the UI redraws
+// for its progress bars alone (issue 5).
+#include <cstdint>
 #include <memory>
 #include <optional>
 
@@ -26,12 +30,15 @@ class SceneRenderer {
 
   // The renderer keeps a reference: `assembly` must outlive it or the next setAssembly.
   void setAssembly(const Assembly* assembly);
-  AssemblyRenderer* parts() { return parts_.get(); }
-  OverlayRenderer& overlay() { return overlay_; }
-  ViewLook& look() { return look_; }
+  // Mutable access counts as a change: the next render() draws.
+  AssemblyRenderer* parts() { return ++revision_, parts_.get(); }
+  OverlayRenderer& overlay() { return ++revision_, overlay_; }
+  ViewLook& look() { return look_; }  // compared by value (the Display panel holds it each frame)
 
-  // Renders one frame of width×height pixels into target().
-  void render(const OrbitCamera& camera, int width, int height);
+  // Renders one frame of width×height pixels into target(), unless the camera, size, look and
+  // content are those of the frame already there. Returns whether it drew.
+  bool render(const OrbitCamera& camera, int width, int height);
+  std::uint64_t drawnFrames() const { return drawn_; }
   const RenderTarget& target() const { return target_; }
   // The part under pixel (x, y) of a width×height view, by the ID buffer.
   std::optional<int> pick(const OrbitCamera& camera, int width, int height, int x, int y);
@@ -46,6 +53,14 @@ class SceneRenderer {
   RenderTarget target_;
   PickTarget pickTarget_;
   ViewLook look_;
+  // What the frame in target_ was drawn from.
+  struct Drawn {
+    Eigen::Matrix4f view = Eigen::Matrix4f::Zero(), projection = Eigen::Matrix4f::Zero();
+    int width = 0, height = 0;
+    ViewLook look;
+    std::uint64_t revision = ~0ull;
+  } last_;
+  std::uint64_t revision_ = 0, drawn_ = 0;
 };
 
 }  // namespace dismantle::ui

@@ -1,8 +1,10 @@
 #include "ui/workbench/run_workbench.h"
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <thread>
 
 #include "engine/core/error.h"
 #include "ui/render/gl_context.h"
@@ -43,7 +45,15 @@ int runWorkbench(const WorkbenchOptions& options) {
   int exitCode = 0;
   int settledFrames = 0;
   bool shotRequested = false;
+  // Frames are paced to 60 per second in a window and whenever background work runs: nothing
+  // else caps them where there is no vsync (Xvfb, EGL), and a loop redrawing flat out takes the
+  // CPU the preprocessing threads need (on 2 cores it left them ~5%). Idle headless runs
+  // (scripts, screenshots) go as fast as they can.
+  constexpr auto kFrameBudget = std::chrono::microseconds(16667);
+  auto frameStart = std::chrono::steady_clock::now();
   while (wb.frame()) {
+    if (!headless || wb.busy()) std::this_thread::sleep_until(frameStart + kFrameBudget);
+    frameStart = std::chrono::steady_clock::now();
     if (wb.lastLoadFailed() && !wb.document().hasModel() && (headless || !screenshot.empty()) && !hadScript) {
       exitCode = 1;  // nothing to show; the error is in the log and on stderr
       break;
