@@ -9,10 +9,9 @@ namespace dismantle {
 nlohmann::json paramsToJson(const PreprocessParams& p) {
   nlohmann::json dirs = nlohmann::json::array();
   for (const Vec3& d : p.extraDirections) dirs.push_back({d.x(), d.y(), d.z()});
-  return {{"sigma", p.sigma},       {"lambda", p.lambda},   {"fov_deg", p.fovDeg},
-          {"res", p.res},           {"contact", p.contactD}, {"stops", p.stops},
-          {"fixed", p.fixed},       {"separators", p.separators}, {"directions", dirs},
-          {"backend", p.backend}};
+  return {{"sigma", p.sigma},      {"lambda", p.lambda},  {"fov_deg", p.fovDeg}, {"res", p.res},
+          {"contact", p.contactD}, {"stops", p.stops},    {"fixed", p.fixed},    {"separators", p.separators},
+          {"directions", dirs},    {"backend", p.backend}};
 }
 
 PreprocessParams paramsFromJson(const nlohmann::json& j) {

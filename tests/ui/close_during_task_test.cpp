@@ -45,8 +45,8 @@ RunResult runScript(const std::string& env, const std::string& name, const std::
   const std::string script = testOutput(name + ".txt");
   writeFileForTest(script, text);
   // timeout: a hang fails the test instead of stalling the suite.
-  return runShell(env + "timeout 300 " + dismantleBinary() + " --headless --width 1000 --height 700 --script '" + script +
-                  "'");
+  return runShell(env + "timeout 300 " + dismantleBinary() + " --headless --width 1000 --height 700 --script '" +
+                  script + "'");
 }
 
 }  // namespace
@@ -72,6 +72,8 @@ TEST_CASE("cancel midway, run again, then close with unsaved edits during a thir
   const std::string ws = testOutput("close_unsaved_ws.json"), afterCancel = testOutput("close_unsaved_s0.json");
   fs::remove(ws);
   fs::remove(afterCancel);
+  // One script line per source line.
+  // clang-format off
   const RunResult r = runScript(env, "close_unsaved",
                                 "autopreprocess off\n"
                                 "open " + kPress + "\n"
@@ -91,6 +93,7 @@ TEST_CASE("cancel midway, run again, then close with unsaved edits during a thir
                                 "answer cancel\n"  // stays open, still preprocessing
                                 "close\n"
                                 "answer save\n");  // saves to the workspace, then exits
+  // clang-format on
   INFO(r.err);
   REQUIRE(r.exitCode == 0);
   const auto s0 = nlohmann::json::parse(readText(afterCancel));

@@ -2,6 +2,8 @@
 // is meant to stand — the Inventor vise and engine on their base (+Y, not on the end of the bar or
 // the flywheel), the CAD-derived glTF files (+Z coordinates written unchanged) on their base
 // plate, our samples (+Z) upright. Chosen by looking at each model's renders, both ways.
+#include "ui/workbench/up_axis.h"
+
 #include <doctest/doctest.h>
 
 #include <filesystem>
@@ -10,7 +12,6 @@
 
 #include "engine/io/load.h"
 #include "ui/render/camera.h"
-#include "ui/workbench/up_axis.h"
 #include "ui_test_util.h"
 
 using namespace dismantle;

@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/plan/workspace.h"
+#include "run_util.h"
 #include "ui/render/gl_context.h"
 #include "ui/workbench/workbench.h"
-#include "run_util.h"
 #include "ui_test_util.h"
 #include "workbench_util.h"
 

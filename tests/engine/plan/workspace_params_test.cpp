@@ -1,5 +1,7 @@
 // The workspace file carries the preprocessing parameters (version 2) and still reads version 1
 // files, which have none; bad parameters and versions from the future get clear errors.
+#include "engine/plan/workspace_params.h"
+
 #include <doctest/doctest.h>
 
 #include <nlohmann/json.hpp>
@@ -8,7 +10,6 @@
 #include "engine/core/error.h"
 #include "engine/plan/planner.h"
 #include "engine/plan/workspace.h"
-#include "engine/plan/workspace_params.h"
 #include "scene_util.h"
 
 using namespace dismantle;
