@@ -174,3 +174,28 @@ TEST_CASE("the up axis: the press stands on its base (+Z); a choice in Display i
   frameUntilIdle(wb);
   CHECK(wb.upAxis() == UpAxis::Auto);  // not for another one
 }
+
+TEST_CASE("a cache file of the previous build (named by the model hash alone) is still found") {
+  freshCache("cache_legacy");
+  auto context = createHeadlessContext(800, 600);
+  std::string keyed;
+  {
+    Workbench wb(*context, "");
+    wb.openFile(kBlocks);
+    frameUntilIdle(wb);
+    REQUIRE(wb.document().info != nullptr);
+    keyed = wb.staticInfoFile();
+  }
+  // What the previous build wrote: <hash>.dstat, no parameter key.
+  const std::string hash = dismantle::store::modelContentHash(kBlocks);
+  std::string stem = hash;
+  for (char& c : stem)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  std::filesystem::rename(keyed, std::filesystem::path(keyed).parent_path() / (stem + ".dstat"));
+  Workbench wb(*context, "");
+  wb.openFile(kBlocks);
+  frameUntilIdle(wb, 60);
+  CHECK(wb.document().info != nullptr);
+  CHECK(logged(wb, "static information loaded from"));
+  CHECK_FALSE(logged(wb, "preprocessing blocks"));
+}
