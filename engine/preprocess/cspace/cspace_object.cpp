@@ -233,8 +233,8 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
                                    B.vertex(eb.v0), B.vertex(eb.v1), B.vertex(eb.w0), B.vertex(eb.w1)))
           continue;  // rule 2
       } else if (surfaceCull &&
-                 !edgeEdgeMayContribute(A.vertex(ea.v0), A.vertex(ea.v1), A.vertex(ea.w0), A.vertex(ea.w1),
-                                        B.vertex(eb.v0), B.vertex(eb.v1), B.vertex(eb.w0), B.vertex(eb.w1))) {
+                 !edgeEdgeMayContributeFast(A.vertex(ea.v0), A.vertex(ea.v1), A.vertex(ea.w0), A.vertex(ea.w1),
+                                            B.vertex(eb.v0), B.vertex(eb.v1), B.vertex(eb.w0), B.vertex(eb.w1))) {
         continue;  // rule 2 holds for surfaces too (it never uses the orientation)
       }
       ++quads;

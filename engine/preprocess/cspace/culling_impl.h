@@ -58,4 +58,50 @@ DISMANTLE_HD inline bool edgeEdgeMayContribute(const double* a0, const double* a
   return allLe || allGe;
 }
 
+
+// Sign of c·(w − o) for c = (a1 − a0) × (b1 − b0) given rounded as c with permanent magnitudes cm:
+// the filter of diffDet3Sign (same structure, same bound), its exact fallback when undecided.
+DISMANTLE_HD inline int crossDotSign(const double* c, const double* cm, const double* a0, const double* a1,
+                                     const double* b0, const double* b1, const double* o, const double* w) {
+  double val = 0, mag = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double e = w[k] - o[k];
+    val += c[k] * e;
+    mag += cm[k] * pred::absd(e);
+  }
+  const double bound = 12.0 * pred::kEps * mag;
+  if (mag > pred::kTiny) {
+    if (val > bound) return 1;
+    if (val < -bound) return -1;
+  }
+  return pred::diffDet3Sign(a0, a1, b0, b1, o, w);
+}
+
+// edgeEdgeMayContribute with eA × eB rounded once for its four signs and an early exit when B's
+// faces straddle the plane: the same answer for every input (culling_test checks it), about a
+// quarter of the work. The surface rules call it for every edge pair (no Gauss-map buckets).
+DISMANTLE_HD inline bool edgeEdgeMayContributeFast(const double* a0, const double* a1, const double* wa0,
+                                                   const double* wa1, const double* b0, const double* b1,
+                                                   const double* wb0, const double* wb1) {
+  double u[3], v[3], c[3], cm[3];
+  for (int k = 0; k < 3; ++k) {
+    u[k] = a1[k] - a0[k];
+    v[k] = b1[k] - b0[k];
+  }
+  for (int k = 0; k < 3; ++k) {
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    c[k] = u[i] * v[j] - u[j] * v[i];
+    cm[k] = pred::absd(u[i] * v[j]) + pred::absd(u[j] * v[i]);
+  }
+  const int s0 = crossDotSign(c, cm, a0, a1, b0, b1, b0, wb0);
+  const int s1 = crossDotSign(c, cm, a0, a1, b0, b1, b0, wb1);
+  if (s0 * s1 < 0) return false;
+  const int s2 = -crossDotSign(c, cm, a0, a1, b0, b1, a0, wa0);
+  if ((s0 | s1) != 0 && s2 * (s0 + s1) < 0) return false;
+  const int s3 = -crossDotSign(c, cm, a0, a1, b0, b1, a0, wa1);
+  const bool allLe = s0 <= 0 && s1 <= 0 && s2 <= 0 && s3 <= 0;
+  const bool allGe = s0 >= 0 && s1 >= 0 && s2 >= 0 && s3 >= 0;
+  return allLe || allGe;
+}
+
 }  // namespace dismantle::cspace

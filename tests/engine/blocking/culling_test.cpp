@@ -13,6 +13,7 @@
 #include "engine/io/load.h"
 #include "engine/preprocess/cspace/blocking.h"
 #include "engine/preprocess/cspace/cspace_object.h"
+#include "engine/preprocess/cspace/culling_impl.h"
 #include "samples/builders/samples.h"
 #include "scene_util.h"
 
@@ -475,4 +476,32 @@ TEST_CASE("surface culling on open and non-manifold meshes keeps every ray answe
   CHECK(bad == 0);
   CHECK(cullT > 0.1);  // the surface rules do remove primitives
   CHECK(cullQ > 0.3);
+}
+
+TEST_CASE("rule 2's fast form answers exactly like edgeEdgeMayContribute") {
+  std::mt19937_64 rng(31);
+  std::uniform_int_distribution<int> I(-2, 2);
+  std::normal_distribution<double> N(0, 1);
+  long kept = 0, n = 0;
+  for (int t = 0; t < 200000; ++t) {
+    double p[8][3];
+    for (auto& q : p)
+      for (double& x : q) {
+        // small integers (exact zeros: coplanar and parallel cases), tiny perturbations of them,
+        // and plain random doubles
+        const int kind = t % 3;
+        x = kind == 2 ? N(rng) : I(rng) + (kind == 1 ? std::ldexp(N(rng), -45) : 0.0);
+      }
+    const bool fast = edgeEdgeMayContributeFast(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7]);
+    const bool exact = edgeEdgeMayContribute(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7]);
+    ++n;
+    kept += exact;
+    if (fast != exact) {
+      FAIL_CHECK("disagreement at input " << t);
+      break;
+    }
+  }
+  MESSAGE(n << " edge pairs, " << kept << " kept");
+  CHECK(kept > n / 10);
+  CHECK(kept < n * 9 / 10);
 }
