@@ -9,7 +9,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <regex>
 
 #include "run_util.h"
 #include "ui_test_util.h"
@@ -35,10 +34,12 @@ int cachedFiles(const std::string& cacheDir) {
 }
 
 // The seconds the workbench said it took to stop its background work; −1 when it did not say.
+// (Plain string search: <regex> trips GCC 12's maybe-uninitialized warning in the ASan build.)
 double cancelSeconds(const std::string& err) {
-  std::smatch m;
-  if (!std::regex_search(err, m, std::regex("background work cancelled on close in ([0-9.]+) s"))) return -1;
-  return std::atof(m[1].str().c_str());
+  const std::string said = "background work cancelled on close in ";
+  const auto at = err.find(said);
+  if (at == std::string::npos) return -1;
+  return std::strtod(err.c_str() + at + said.size(), nullptr);
 }
 
 RunResult runScript(const std::string& env, const std::string& name, const std::string& text) {
