@@ -17,6 +17,7 @@
 #include "ui/render/png_writer.h"
 #include "ui/workbench/workbench.h"
 #include "ui_test_util.h"
+#include "workbench_util.h"
 
 using namespace dismantle;
 using namespace dismantle::ui;
@@ -24,14 +25,6 @@ using namespace dismantle::ui;
 namespace {
 const std::string kBlocks = DISMANTLE_SOURCE_DIR "/samples/blocks_3x2x2.obj";
 
-void frameUntilIdle(Workbench& wb) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  do wb.frame();
-  while (wb.busy() && std::chrono::steady_clock::now() < end);
-  wb.frame();
-}
-
-int part(const Workbench& wb, const std::string& name) { return *wb.document().assembly->findPart(name); }
 
 std::set<std::string> names(const nlohmann::json& a) { return {a.begin(), a.end()}; }
 

@@ -16,6 +16,7 @@
 #include "ui/render/png_writer.h"
 #include "ui/workbench/workbench.h"
 #include "ui_test_util.h"
+#include "workbench_util.h"
 
 using namespace dismantle;
 using namespace dismantle::ui;
@@ -23,14 +24,6 @@ using namespace dismantle::ui;
 namespace {
 const std::string kDualBolts = DISMANTLE_SOURCE_DIR "/samples/dual_bolts.obj";
 
-void frameUntilIdle(Workbench& wb) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(300);
-  do wb.frame();
-  while (wb.busy() && std::chrono::steady_clock::now() < end);
-  wb.frame();
-}
-
-int part(const Workbench& wb, const std::string& name) { return *wb.document().assembly->findPart(name); }
 
 Image view(Workbench& wb) {
   for (int i = 0; i < 3; ++i) wb.frame();
@@ -69,7 +62,7 @@ TEST_CASE("dual actions: free stops in the editor strip and the 3D arrows; exten
   auto context = createHeadlessContext(1280, 720);
   Workbench wb(*context, "");
   wb.openFile(kDualBolts);
-  frameUntilIdle(wb);
+  frameUntilIdle(wb, 300);
   REQUIRE(wb.planSession() != nullptr);
   PlanSession& s = *wb.planSession();
   const Planner& planner = s.planner();
@@ -180,7 +173,7 @@ TEST_CASE("dual actions: free stops in the editor strip and the 3D arrows; exten
   const double L = wb.document().assembly->diameter;
   const int a = wb.partitionInFocus(part(wb, "A"));
   wb.setExtendedMotion(a, {Vec3(-0.3 * L, 0, 0), Vec3(0, 0, 0.4 * L), Vec3(-1, 0, 0)});
-  frameUntilIdle(wb);
+  frameUntilIdle(wb, 300);
   REQUIRE(planner.tree().node(a).extendedLegs.has_value());
   const Image polyline = view(wb);
   const auto countsAfter = wb.scene().overlay().counts();

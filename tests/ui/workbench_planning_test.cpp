@@ -10,6 +10,7 @@
 #include "ui/render/gl_context.h"
 #include "ui/workbench/workbench.h"
 #include "ui_test_util.h"
+#include "workbench_util.h"
 
 using namespace dismantle;
 using namespace dismantle::ui;
@@ -17,14 +18,6 @@ using namespace dismantle::ui;
 namespace {
 const std::string kBlocks = DISMANTLE_SOURCE_DIR "/samples/blocks_3x2x2.obj";
 
-void frameUntilIdle(Workbench& wb) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  do wb.frame();
-  while (wb.busy() && std::chrono::steady_clock::now() < end);
-  wb.frame();
-}
-
-int part(const Workbench& wb, const std::string& name) { return *wb.document().assembly->findPart(name); }
 }  // namespace
 
 TEST_CASE("planning edits in the workbench: required, designate, fuse, undo, action states") {

@@ -24,3 +24,7 @@ bool logged(const dismantle::ui::Workbench& wb, const std::string& text) {
     if (e.text.find(text) != std::string::npos) return true;
   return false;
 }
+
+int part(const dismantle::ui::Workbench& wb, const std::string& name) {
+  return *wb.document().assembly->findPart(name);
+}

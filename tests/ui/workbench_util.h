@@ -9,4 +9,6 @@
 void freshCache(const std::string& name);
 // Runs frames until no background task is busy (at most `seconds`), then one more.
 void frameUntilIdle(dismantle::ui::Workbench& wb, int seconds = 120);
+// Index of the part called `name` in the open assembly (the test knows it exists).
+int part(const dismantle::ui::Workbench& wb, const std::string& name);
 bool logged(const dismantle::ui::Workbench& wb, const std::string& text);
