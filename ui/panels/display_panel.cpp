@@ -26,6 +26,8 @@ class DisplayPanel final : public Panel {
     ImGui::EndDisabled();
     if (!wb.document().info && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
       ImGui::SetTooltip("Contacts are known after preprocessing");
+    bool ground = wb.groundShown();
+    if (ImGui::Checkbox("Ground grid  (G)", &ground)) wb.setGround(ground);
     bool problems = wb.showProblems();
     if (ImGui::Checkbox("Outline diagnosis problems", &problems)) wb.setShowProblems(problems);
     bool explode = wb.explosionShown();

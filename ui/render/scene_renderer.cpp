@@ -62,6 +62,8 @@ bool SceneRenderer::render(const OrbitCamera& camera, int width, int height) {
     setCommonUniforms(partProgram_, camera, aspect);
     parts_->drawOpaque();
   }
+  // After the opaque parts, whose depth hides it; before the see-through parts, which blend over it.
+  groundRenderer_.draw(ground_, Eigen::Matrix4f(camera.projection(aspect) * camera.view()), camera.eye());
   overlayProgram_.use();
   setCommonUniforms(overlayProgram_, camera, aspect);
   overlay_.draw();

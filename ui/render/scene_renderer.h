@@ -1,5 +1,5 @@
 #pragma once
-// The planning view's renderer: background, opaque parts, overlays, transparent parts, into an
+// The planning view's renderer: background, opaque parts, ground, overlays, transparent parts, into an
 // offscreen RenderTarget (windowed and headless alike); plus the ID-buffer pass for picking.
 // A frame that would look like the last one is not drawn again: with a software rasteriser
 // (llvmpipe) the 3D view is most of a frame's cost, and while preprocessing runs the UI redraws
@@ -12,6 +12,7 @@
 #include "ui/gl/shader_program.h"
 #include "ui/render/assembly_renderer.h"
 #include "ui/render/camera.h"
+#include "ui/render/ground_plane.h"
 #include "ui/render/overlay_renderer.h"
 #include "ui/render/render_target.h"
 
@@ -34,6 +35,11 @@ class SceneRenderer {
   AssemblyRenderer* parts() { return ++revision_, parts_.get(); }
   OverlayRenderer& overlay() { return ++revision_, overlay_; }
   ViewLook& look() { return look_; }  // compared by value (the Display panel holds it each frame)
+  // The ground grid under the model (hidden by default; the workbench places and shows it).
+  void setGround(const GroundPlane& ground) {
+    if (!(ground == ground_)) ground_ = ground, ++revision_;
+  }
+  const GroundPlane& ground() const { return ground_; }
 
   // Renders one frame of width×height pixels into target(), unless the camera, size, look and
   // content are those of the frame already there. Returns whether it drew.
@@ -50,6 +56,8 @@ class SceneRenderer {
   GlVertexArray emptyVao_;
   std::unique_ptr<AssemblyRenderer> parts_;
   OverlayRenderer overlay_;
+  GroundRenderer groundRenderer_;
+  GroundPlane ground_;
   RenderTarget target_;
   PickTarget pickTarget_;
   ViewLook look_;

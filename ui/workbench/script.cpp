@@ -37,6 +37,7 @@ const std::map<std::string, Spec>& specs() {
       {"view", {1, 1, "view iso|front|back|left|right|top|bottom"}},
       {"fit", {0, 1, "fit [selection]           frame the assembly (or the selection)"}},
       {"contacts", {1, 1, "contacts on|off           contact-graph overlay"}},
+      {"ground", {1, 1, "ground on|off             the ground grid under the model"}},
       {"panel", {1, 1, "panel ID                  show a docked panel's tab"}},
       {"key", {1, 1, "key KEY                   press a shortcut (T, O, I, F, Escape, Ctrl+S ...)"}},
       {"wait", {0, 0, "wait                      wait for background tasks"}},
@@ -239,6 +240,9 @@ void ScriptRunner::run(Workbench& wb, const ScriptCommand& c) {
     wb.fitView(!a.empty() && a[0] == "selection");
   } else if (c.name == "contacts") {
     if ((a[0] == "on") != wb.contactGraphShown()) wb.toggleContactGraph();
+  } else if (c.name == "ground") {
+    if (a[0] != "on" && a[0] != "off") throw Error("ground on|off, got '" + a[0] + "'");
+    wb.setGround(a[0] == "on");
   } else if (c.name == "panel") {
     wb.showPanel(a[0]);
   } else if (c.name == "key") {

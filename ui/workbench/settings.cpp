@@ -43,6 +43,7 @@ Settings loadSettings(const std::string& path) {
     for (const auto& r : j.value("recent", nlohmann::json::array()))
       if (r.is_string()) s.recentFiles.push_back(r.get<std::string>());
     s.style = j.value("style", s.style);
+    if (j.contains("ground") && j["ground"].is_boolean()) s.ground = j["ground"].get<bool>();
     s.windowWidth = std::clamp(j.value("window_width", s.windowWidth), 640, 8192);
     s.windowHeight = std::clamp(j.value("window_height", s.windowHeight), 480, 8192);
     if (j.contains("up_axis_by_model") && j["up_axis_by_model"].is_object())
@@ -79,6 +80,7 @@ void saveSettings(const Settings& s, const std::string& path) {
   j["layout"] = s.layout.toJson();
   j["recent"] = s.recentFiles;
   j["style"] = s.style;
+  j["ground"] = s.ground;
   j["window_width"] = s.windowWidth;
   j["window_height"] = s.windowHeight;
   j["up_axis_by_model"] = s.upAxisByModel;

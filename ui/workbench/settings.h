@@ -1,6 +1,6 @@
 #pragma once
 // What the workbench remembers between runs: the docked layout, recent files, the rendering
-// style and the window size. One JSON file in the user's config dir
+// style, the ground grid and the window size. One JSON file in the user's config dir
 // ($XDG_CONFIG_HOME/dismantle/workbench.json, else ~/.config/...), written atomically. A missing
 // or broken file is not an error: defaults are used and the next save replaces it.
 #include <map>
@@ -16,6 +16,7 @@ struct Settings {
   DockLayout layout;
   std::vector<std::string> recentFiles;  // most recent first, at most 10
   std::string style = "opaque";
+  bool ground = true;  // the ground grid under the model (View > Ground, G)
   int windowWidth = 1600;
   int windowHeight = 960;
   // The up axis the user chose in Display for a model ("y" or "z"), by model content hash: the

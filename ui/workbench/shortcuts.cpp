@@ -30,6 +30,7 @@ const std::vector<Shortcut>& shortcuts() {
        [](Workbench& wb) { wb.fitView(false); }},
       {"Shift+F", GLFW_KEY_F, false, true, "Fit the selection", [](Workbench& wb) { wb.fitView(true); }},
       {"C", GLFW_KEY_C, false, false, "Contact graph on/off", [](Workbench& wb) { wb.toggleContactGraph(); }},
+      {"G", GLFW_KEY_G, false, false, "Ground grid on/off", [](Workbench& wb) { wb.setGround(!wb.groundShown()); }},
       {"R", GLFW_KEY_R, false, false, "Required on/off for the selection",
        [](Workbench& wb) {
          if (wb.selection().empty()) return;

@@ -47,6 +47,7 @@ Workbench::Workbench(GlContext& context, std::string settingsFile)
     : context_(context), settingsFile_(std::move(settingsFile)) {
   if (!settingsFile_.empty()) settings_ = loadSettings(settingsFile_);
   parseStyle(settings_.style, style_);
+  showGround_ = settings_.ground;
   panels_ = makePanels();
   std::vector<std::pair<std::string, DockEdge>> ids;
   for (const auto& p : panels_) ids.emplace_back(p->id(), p->defaultEdge());
@@ -105,6 +106,7 @@ void Workbench::log(LogEntry::Level level, const std::string& text) {
 void Workbench::saveSettingsQuietly() {
   if (settingsFile_.empty()) return;
   settings_.style = styleName(style_);
+  settings_.ground = showGround_;
   try {
     saveSettings(settings_, settingsFile_);
   } catch (const std::exception& e) {
@@ -471,6 +473,7 @@ std::string Workbench::stateJson() const {
   j["document"] = doc_.path;
   j["parts"] = doc_.partCount();
   j["style"] = styleName(style_);
+  j["ground"] = showGround_;
   j["busy"] = busy();
   j["preprocessed"] = doc_.info != nullptr;
   auto names = [&](auto pred) {
@@ -572,6 +575,7 @@ void Workbench::rebuildScene() {
   for (std::size_t p = 0; p < offsets.size() && p < appearance_.size(); ++p)
     appearance_[p].displacement = offsets[p].cast<float>();
   scene_->parts()->setAppearance(appearance_);
+  placeGround();
   OverlayRenderer& overlay = scene_->overlay();
   overlay.clear();
   if (doc_.plan) addPlanArrows(overlay, *doc_.plan, selectedPartitions_, offsets, focus_);
@@ -586,6 +590,14 @@ void Workbench::rebuildScene() {
     for (const auto& [a, b] : doc_.info->contacts) overlay.addTube(centre(a), centre(b), r, {0.95f, 0.75f, 0.20f, 1});
     for (int p = 0; p < doc_.partCount(); ++p) overlay.addSphere(centre(p), r * 2.2f, {0.95f, 0.85f, 0.45f, 1});
   }
+}
+
+void Workbench::placeGround() {
+  if (!showGround_ || !doc_.hasModel()) return scene_->setGround(GroundPlane{});
+  // Under the exploded parts too, so the preview never sinks through the floor.
+  Aabb box = doc_.assembly->bbox;
+  if (explosion_ && doc_.plan) box.extend(doc_.plan->planner().explosion().bounds);
+  scene_->setGround(groundUnder(box, camera_.zUp));
 }
 
 void Workbench::beginFrame() {

@@ -65,6 +65,8 @@ class Workbench {
   void fitView(bool selectionOnly);
   void setViewPreset(ViewPreset preset);
   void toggleContactGraph() { showContacts_ = !showContacts_, sceneDirty_ = true; }
+  bool groundShown() const { return showGround_; }
+  void setGround(bool on) { showGround_ = on, sceneDirty_ = true; }  // the grid under the model
   void requestScreenshot(const std::string& path);
   void requestQuit() { quit_ = true; }  // no questions (scripts)
   void requestQuitChecked();            // asks first when there are unsaved edits
@@ -165,6 +167,7 @@ class Workbench {
   void handleShortcuts();
   void handleDrops();
   void rebuildScene();
+  void placeGround();            // under what is shown, along the view's up axis
   std::string taskLine() const;  // "Preprocessing  2/5 contacts 40%"
 
   // `params`: a workspace's preprocessing parameters, which the document takes over.
@@ -198,6 +201,7 @@ class Workbench {
   std::vector<int> selection_;
   RenderStyle style_ = RenderStyle::Opaque;
   bool showContacts_ = false;
+  bool showGround_ = true;
   bool sceneDirty_ = true;
   bool fitPending_ = false;
   bool quit_ = false;

@@ -1,5 +1,5 @@
 // Workspace save / open (SPEC §1.6, §8): the engine's workspace file holds the problem, every
-// edit and the preprocessing parameters; the view (style, camera, up axis, focus partition) rides
+// edit and the preprocessing parameters; the view (style, camera, up axis, ground, focus partition) rides
 // along as the UI's opaque JSON. Saving is atomic (temporary file, then rename), so a failed save
 // never damages the previous file. Opening a workspace opens its model with its parameters; the
 // edits are applied once the static information is there (from the cache entry for those
@@ -29,6 +29,7 @@ std::string Workbench::viewJson() const {
   nlohmann::json j;
   j["style"] = styleName(style_);
   j["up"] = upAxisName(upAxis_);
+  j["ground"] = showGround_;
   j["camera"] = {{"target", {camera_.target.x(), camera_.target.y(), camera_.target.z()}},
                  {"yaw", camera_.yaw},
                  {"pitch", camera_.pitch},
@@ -42,6 +43,7 @@ void Workbench::applyViewJson(const std::string& text) {
   if (!j.is_object()) return;  // the view is a convenience: a bad one is ignored, never fatal
   RenderStyle s;
   if (j.contains("style") && j["style"].is_string() && parseStyle(j["style"].get<std::string>(), s)) style_ = s;
+  if (j.contains("ground") && j["ground"].is_boolean()) setGround(j["ground"].get<bool>());
   UpAxis up;
   if (j.contains("up") && j["up"].is_string() && parseUpAxis(j["up"].get<std::string>(), up)) setUpAxis(up);
   if (j.contains("camera") && j["camera"].is_object()) {
