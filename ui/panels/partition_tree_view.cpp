@@ -100,9 +100,14 @@ void drawPartitionTree(Workbench& wb, PlanSession& s) {
     if (selected) flags |= ImGuiTreeNodeFlags_Selected;
     bool required = x != PartitionTree::kRoot;
     for (int q : n.parts) required = required && wb.document().isRequired(q);
-    colourSwatch(required ? kRequiredRed
-                 : leaf   ? groupColour(s.assembly().parts[std::size_t(x - 1)].group)
-                          : Eigen::Vector4f(0.85f, 0.85f, 0.85f, 1));
+    // The swatch is the colour the view draws it in: the focus's children by their index (§4.2.2).
+    const auto& siblings = t.node(wb.focusPartition()).children;
+    const auto childAt = std::find(siblings.begin(), siblings.end(), x);
+    const bool focusChild = wb.focusPartition() != PartitionTree::kRoot && childAt != siblings.end();
+    colourSwatch(required     ? kRequiredRed
+                 : focusChild ? focusChildColour(int(childAt - siblings.begin()))
+                 : leaf       ? groupColour(s.assembly().parts[std::size_t(x - 1)].group)
+                              : Eigen::Vector4f(0.85f, 0.85f, 0.85f, 1));
     ImGui::SameLine();
     if (x == wb.focusPartition()) ImGui::SetNextItemOpen(true);  // the working set is always shown
     std::string label = x == PartitionTree::kRoot ? "P0  whole assembly" : s.label(x);

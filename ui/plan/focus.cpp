@@ -31,6 +31,15 @@ std::vector<char> partsInFocus(const PartitionTree& t, int focus) {
   return in;
 }
 
+std::vector<int> childIndexInFocus(const PartitionTree& t, int focus) {
+  std::vector<int> index(std::size_t(t.partCount()), -1);
+  if (!t.valid(focus)) return index;
+  const std::vector<int>& children = t.node(focus).children;
+  for (std::size_t i = 0; i < children.size(); ++i)
+    for (int q : t.node(children[i]).parts) index[std::size_t(q)] = int(i);
+  return index;
+}
+
 int recoverFocus(const PartitionTree& t, const std::vector<int>& oldPath) {
   int focus = PartitionTree::kRoot;
   // Walk down the old path while each step is still a child of the one above it.

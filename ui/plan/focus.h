@@ -18,6 +18,8 @@ bool insideFocus(const PartitionTree& t, int focus, int partition);
 int childInFocus(const PartitionTree& t, int focus, int part);
 // Per part: inside the focus partition.
 std::vector<char> partsInFocus(const PartitionTree& t, int focus);
+// Per part: the index, among the focus's children, of the child holding it; −1 outside the focus.
+std::vector<int> childIndexInFocus(const PartitionTree& t, int focus);
 // After an edit (collapse, undo of a fuse) the focus may be gone: the deepest partition of the
 // old path that is still focusable and still on a chain of parents from P0.
 int recoverFocus(const PartitionTree& t, const std::vector<int>& oldPath);

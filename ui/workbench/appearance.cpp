@@ -1,5 +1,6 @@
 #include "ui/workbench/appearance.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -33,6 +34,24 @@ Eigen::Vector4f groupColour(int group) {
   return palette[std::size_t(group) % palette.size()];
 }
 
+Eigen::Vector4f focusChildColour(int childIndex) {
+  // Hues about 35 degrees apart at most saturations a CAD view tolerates; red (required) and cyan
+  // (selection) are left out, and so is anything close to the grey of context ghosts.
+  static const std::array<Eigen::Vector4f, 10> palette = {{
+      {0.33f, 0.52f, 0.80f, 1},  // blue
+      {0.93f, 0.72f, 0.22f, 1},  // amber
+      {0.40f, 0.70f, 0.34f, 1},  // green
+      {0.63f, 0.44f, 0.78f, 1},  // violet
+      {0.92f, 0.55f, 0.28f, 1},  // orange
+      {0.30f, 0.62f, 0.56f, 1},  // teal
+      {0.86f, 0.50f, 0.72f, 1},  // pink
+      {0.62f, 0.64f, 0.26f, 1},  // olive
+      {0.64f, 0.48f, 0.34f, 1},  // brown
+      {0.56f, 0.60f, 0.86f, 1},  // periwinkle
+  }};
+  return palette[std::size_t(std::max(childIndex, 0)) % palette.size()];
+}
+
 std::vector<PartAppearance> computeAppearance(const Document& doc, const AppearanceInput& in) {
   std::vector<PartAppearance> out(std::size_t(doc.partCount()));
   std::vector<char> selected(out.size(), 0);
@@ -47,6 +66,8 @@ std::vector<PartAppearance> computeAppearance(const Document& doc, const Appeara
       a.colour = {0.70f, 0.52f, 0.30f, 1};
     else if (doc.isFixed(p))
       a.colour = {0.38f, 0.41f, 0.45f, 1};
+    else if (!in.focusChild.empty() && in.focusChild[std::size_t(p)] >= 0)
+      a.colour = focusChildColour(in.focusChild[std::size_t(p)]);
     else
       a.colour = groupColour(doc.assembly->parts[std::size_t(p)].group);
     a.selected = selected[std::size_t(p)] != 0;

@@ -1,7 +1,7 @@
 #pragma once
 // How each part looks in the planning view: colour by part group (members of a group share a
-// hue, so groups are visible at a glance), required parts red (SPEC §5), fixed parts slate,
-// separators bronze, and the rendering styles of §4.2.6: transparent (everything see-through but
+// hue, so groups are visible at a glance; inside a focus partition by child instead), required
+// parts red (SPEC §5), fixed parts slate, separators bronze, and the rendering styles of §4.2.6: transparent (everything see-through but
 // what matters), opaque, involved (only parts that take part in the disassembly stay opaque).
 #include <vector>
 
@@ -20,6 +20,7 @@ struct AppearanceInput {
   std::vector<char> involved;      // per part: in the current disassembly path (empty: none yet)
   std::vector<char> problem;       // per part: diagnosis highlight (empty: none)
   std::vector<char> inFocus;       // per part: inside the focus partition (empty: all)
+  std::vector<int> focusChild;     // per part: index of the focus's child holding it, −1 outside (empty: P0)
   float transparentAlpha = 0.22f;
 };
 
@@ -27,6 +28,9 @@ inline const Eigen::Vector4f kRequiredRed{0.86f, 0.13f, 0.11f, 1.0f};
 inline constexpr float kContextAlpha = 0.08f;  // parts outside the focus partition, where shown
 
 Eigen::Vector4f groupColour(int group);
+// Inside a focus partition (§4.2.2) its children are told apart by colour, stable by child index:
+// a qualitative palette of clearly different hues, none near the required red or selection cyan.
+Eigen::Vector4f focusChildColour(int childIndex);
 std::vector<PartAppearance> computeAppearance(const Document& doc, const AppearanceInput& in);
 
 }  // namespace dismantle::ui

@@ -569,7 +569,10 @@ void Workbench::rebuildScene() {
     in.involved = doc_.plan->involvedParts();
     if (showProblems_) in.problem = doc_.plan->problemParts();  // the diagnosis, outlined
     if (explosion_) offsets = doc_.plan->planner().explosion().partOffset;
-    if (focus_ != PartitionTree::kRoot) in.inFocus = partsInFocus(doc_.plan->planner().tree(), focus_);
+    if (focus_ != PartitionTree::kRoot) {
+      in.inFocus = partsInFocus(doc_.plan->planner().tree(), focus_);
+      in.focusChild = childIndexInFocus(doc_.plan->planner().tree(), focus_);
+    }
   }
   appearance_ = computeAppearance(doc_, in);
   for (std::size_t p = 0; p < offsets.size() && p < appearance_.size(); ++p)
