@@ -113,7 +113,7 @@ TEST_CASE("plan --json on the crate: lid, then the small cargo, then the large o
   CHECK(text.out.find("solved, 4 steps in 3 phases") != std::string::npos);
 }
 
-TEST_CASE("plan --designate: singular, extended and an explosion; a futile one exits 4 with problems") {
+TEST_CASE("plan --designate: singular, extended and an explosion, a futile one exits 4 with problems") {
   Crate c;
   SUBCASE("the lid slides off along +x") {
     const RunResult r = c.plan("--require cargo_large --designate 'lid=S(+x)' --json");
@@ -152,7 +152,7 @@ TEST_CASE("plan --designate: singular, extended and an explosion; a futile one e
   }
 }
 
-TEST_CASE("plan --json on the dual bolts: the bolts need dual motions; distance is stop times delta") {
+TEST_CASE("plan --json on the dual bolts: the bolts need dual motions, distance is stop times delta") {
   ScratchDir dir;
   const std::string info = dir.file("bolts.dsi");
   const RunResult pre = runDismantle("preprocess " + quote(sample("dual_bolts.obj")) + " -o " + quote(info));
@@ -175,7 +175,7 @@ TEST_CASE("plan --json on the dual bolts: the bolts need dual motions; distance 
   CHECK(duals == 2);
 }
 
-TEST_CASE("plan --workspace writes the problem; planning the workspace gives the same plan") {
+TEST_CASE("plan --workspace writes the problem, planning the workspace gives the same plan") {
   Crate c;
   const std::string ws = c.dir.file("crate.workspace.json");
   const RunResult first = c.plan("--require cargo_large --designate 'lid=S(+y)' --workspace " + quote(ws) + " --json");

@@ -55,7 +55,7 @@ int exactOutside(const Image& img, const nlohmann::json& viewport, int r, int g,
 }
 }  // namespace
 
-TEST_CASE("dual actions: free stops in the editor strip and the 3D arrows; extended motions as polylines") {
+TEST_CASE("dual actions: free stops in the editor strip and the 3D arrows, extended motions as polylines") {
   const std::string cache = testOutput("cache_action_display");
   std::filesystem::remove_all(cache);
   setenv("XDG_CACHE_HOME", cache.c_str(), 1);

@@ -75,7 +75,7 @@ TEST_CASE("every sample in samples/ has an expected up axis") {
                                                             << (missing.empty() ? "" : missing.front()));
 }
 
-TEST_CASE("an OBJ header naming a Y-up source or exporter keeps +Y; the geometry decides otherwise") {
+TEST_CASE("an OBJ header naming a Y-up source or exporter keeps +Y, the geometry decides otherwise") {
   CHECK(ui::objHeaderSaysYUp("# converted from vise.iv with Coin 4\n"));
   CHECK(ui::objHeaderSaysYUp("# Blender v2.93.1 OBJ File: ''\n# www.blender.org\n"));
   CHECK(ui::objHeaderSaysYUp("# exported from a VRML scene\n"));

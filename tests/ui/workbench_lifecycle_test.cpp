@@ -77,7 +77,7 @@ TEST_CASE("a failed open keeps the previous model and says why") {
   CHECK(wb.selection().empty());
 }
 
-TEST_CASE("preprocessing runs in the background; cancel keeps the previous results") {
+TEST_CASE("preprocessing runs in the background, cancel keeps the previous results") {
   freshCache("cache_preprocess");
   auto context = createHeadlessContext(800, 600);
   Workbench wb(*context, "");
@@ -151,7 +151,7 @@ TEST_CASE("a broken cached static-information file is ignored: preprocessing run
   CHECK(logged(wb, "preprocessed in"));
 }
 
-TEST_CASE("the up axis: the press stands on its base (+Z); a choice in Display is remembered per model") {
+TEST_CASE("the up axis: the press stands on its base (+Z), a choice in Display is remembered per model") {
   freshCache("cache_up");
   const std::string settings = testOutput("up_settings/workbench.json");
   std::filesystem::remove_all(testOutput("up_settings"));

@@ -103,7 +103,7 @@ TEST_CASE("planning edits in the workbench: required, designate, fuse, undo, act
   for (int i = 0; i < 3; ++i) wb.frame();  // draws with the plan, the arrows and the panels
 }
 
-TEST_CASE("workspace save and open; a bad workspace keeps the open model; the unsaved-changes prompt") {
+TEST_CASE("workspace save and open, a bad workspace keeps the open model, the unsaved-changes prompt") {
   const std::string cache = testOutput("cache_workspace");
   std::filesystem::remove_all(cache);
   setenv("XDG_CACHE_HOME", cache.c_str(), 1);
