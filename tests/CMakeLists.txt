@@ -54,6 +54,28 @@ foreach(n cli ui gpu samples)
   endif()
 endforeach()
 
+# ctest splits a test's name at ';' (a CMake list separator), so a doctest case named with one
+# runs no case at all and passes: this test fails while any *_test.cpp names a case so.
+add_test(NAME test_case_names_have_no_semicolon
+  COMMAND sh -c "! grep -rn --include=*_test.cpp 'TEST_CASE(\"[^\"]*;' ${CMAKE_CURRENT_SOURCE_DIR}")
+
+# Real X key events under Xvfb (xdotool): an executable of its own, run whole by one ctest test,
+# whose main exits 77 when xdotool is missing, which ctest reports as skipped.
+if(TARGET test_ui)
+  add_executable(test_ui_keys ${CMAKE_CURRENT_SOURCE_DIR}/ui_keys/real_keys_main.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/ui_keys/real_keys_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/ui/run_util.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/ui/ui_test_util.cpp)
+  target_link_libraries(test_ui_keys PRIVATE dismantle_ui doctest::doctest)
+  target_include_directories(test_ui_keys PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/ui)
+  target_compile_definitions(test_ui_keys PRIVATE
+    DISMANTLE_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+    DISMANTLE_BINARY="$<TARGET_FILE:dismantle>")
+  add_dependencies(test_ui_keys dismantle)
+  dismantle_warnings(test_ui_keys)
+  add_test(NAME ui_real_key_presses COMMAND test_ui_keys)
+  set_tests_properties(ui_real_key_presses PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${DISMANTLE_TEST_ENV}")
+endif()
+
 # Benchmarks print tables (tests/bench/RESULTS.md); they are built, never run as timed tests.
 # DISMANTLE_BENCHMARKS=OFF (the sanitizer pass of .ci/run) skips building them.
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)
