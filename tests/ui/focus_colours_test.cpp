@@ -75,7 +75,7 @@ TEST_CASE("the palette of focus children has distinct hues, none red or selectio
   CHECK(focusChildColour(3) == focusChildColour(13));  // stable by index, cycling
 }
 
-TEST_CASE("inside a focus partition sibling children differ in hue; required stays red") {
+TEST_CASE("inside a focus partition sibling children differ in hue and required stays red") {
   freshCache("cache_focus_colours");
   auto context = createHeadlessContext(900, 600);
   Workbench wb(*context, "");

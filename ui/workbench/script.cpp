@@ -1,17 +1,19 @@
 #include "ui/workbench/script.h"
 
 #include <cstdio>
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
 
 #include "engine/core/error.h"
-#include "engine/plan/action_syntax.h"
 #include "engine/preprocess/pipeline.h"
 #include "ui/render/png_writer.h"
 #include "ui/workbench/frame_stats.h"
 #include "ui/workbench/settings.h"
+#include "ui/workbench/shortcuts.h"
+#include "ui/workbench/script_commands.h"
 #include "ui/workbench/workbench.h"
 
 namespace dismantle::ui {
@@ -47,6 +49,7 @@ const std::map<std::string, Spec>& specs() {
       {"dump-state", {1, 1, "dump-state PATH           write what is shown (panels, selection, flags) as JSON"}},
       {"preprocess", {0, 0, "preprocess                run preprocessing now (waits until done)"}},
       {"cancel", {0, 0, "cancel                    cancel preprocessing right away (does not wait)"}},
+      {"wait-key", {1, 2, "wait-key KEY [SECONDS]    wait until the shortcut KEY is pressed on the keyboard after the previous command ran (default 30 s, then fail)"}},
       {"wait-stage", {1, 1, "wait-stage NAME           wait until preprocessing reaches stage NAME (shrinking, contacts, directions, blocking, unities), not until it ends"}},
       {"close", {0, 0, "close                     close the window as a user does: asks first about unsaved edits (does not wait)"}},
       {"answer", {1, 1, "answer save|discard|cancel  answer the unsaved-changes prompt (does not wait)"}},
@@ -158,6 +161,29 @@ bool ScriptRunner::stageReached(const Workbench& wb, const std::string& stage) {
   return false;
 }
 
+bool ScriptRunner::keyArrived(const Workbench& wb, const ScriptCommand& c) {
+  const auto now = std::chrono::steady_clock::now();
+  if (!waitingKey_) {
+    bool known = false;
+    for (const Shortcut& s : shortcuts()) known |= s.name == c.args[0];
+    if (!known) throw Error("wait-key: no shortcut '" + c.args[0] + "' (see Help > Shortcuts)");
+    const double seconds = c.args.size() > 1 ? std::atof(c.args[1].c_str()) : 30.0;
+    if (!(seconds > 0)) throw Error("wait-key: SECONDS must be a positive number, got '" + c.args[1] + "'");
+    waitingKey_ = true;
+    keyDeadline_ = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(seconds));
+  }
+  if (wb.keyboardShortcutSince(c.args[0], keysSeen_)) {
+    waitingKey_ = false;
+    return true;
+  }
+  if (now > keyDeadline_) {
+    waitingKey_ = false;
+    throw Error("wait-key " + c.args[0] + ": the key was not pressed in time");
+  }
+  return false;
+}
+
 ScriptRunner::ScriptRunner(std::string file, std::vector<ScriptCommand> commands)
     : file_(std::move(file)), commands_(std::move(commands)) {}
 
@@ -189,6 +215,10 @@ void ScriptRunner::step(Workbench& wb) {
   const ScriptCommand& c = commands_[next_];
   try {
     if (name == "wait-stage" && !stageReached(wb, c.args[0])) return;  // not yet: try next frame
+    if (name == "wait-key" && !keyArrived(wb, c)) return;
+    // A key pressed after the previous command ran counts for a wait-key after it: whoever sends
+    // the key may react to that command's output (a file, a screenshot) before wait-key begins.
+    if (name != "wait-key") keysSeen_ = wb.keyboardShortcutCount();
     ++next_;
     run(wb, c);
   } catch (const std::exception& e) {
@@ -263,6 +293,8 @@ void ScriptRunner::run(Workbench& wb, const ScriptCommand& c) {
     wb.runPreprocess();
   } else if (c.name == "cancel") {
     wb.cancelPreprocess();
+  } else if (c.name == "wait-key") {
+    // pressed (step checked it)
   } else if (c.name == "wait-stage") {
     // reached (step checked it)
   } else if (c.name == "close") {
@@ -311,80 +343,8 @@ void ScriptRunner::run(Workbench& wb, const ScriptCommand& c) {
   } else if (c.name == "autopreprocess") {
     if (a[0] != "on" && a[0] != "off") throw Error("autopreprocess on|off, got '" + a[0] + "'");
     wb.setAutoPreprocess(a[0] == "on");
-  } else if (c.name == "designate" || c.name == "undesignate" || c.name == "collapse" || c.name == "flatten" ||
-             c.name == "fuse" || c.name == "select-partition" || c.name == "erase" || c.name == "extended" ||
-             c.name == "focus") {
-    PlanSession* s = wb.planSession();
-    if (!s) throw Error(c.name + ": no static information yet (preprocess first)");
-    // The partition a click on the part would select: the child of the focus partition holding
-    // it (§4.2.2), removed as a piece from there (§3.4.1.1).
-    auto partition = [&](const std::string& name) {
-      const auto p = wb.document().assembly->findPart(name);
-      if (!p) throw Error("no part named '" + name + "'");
-      const int x = wb.partitionInFocus(*p);
-      if (x < 0) throw Error(name + " is outside the focus partition " + s->label(wb.focusPartition()));
-      return x;
-    };
-    const std::uint64_t before = wb.planEdits();
-    if (c.name == "focus") {
-      if (a[0] == "parent") {
-        if (wb.focusPartition() == PartitionTree::kRoot) throw Error("focus parent: the focus is P0 already");
-        wb.focusParent();
-      } else if (!wb.setFocus(a[0] == "root" ? PartitionTree::kRoot : partition(a[0]))) {
-        throw Error("focus " + a[0] + " was refused (see the log)");
-      }
-      return;
-    }
-    if (c.name == "designate") {
-      const int x = partition(a[0]);
-      const ActionText t = parseActionText(a[1]);
-      if (t.type == ActionType::Extended) throw Error("designate: extended motions are not scriptable yet");
-      const auto key = s->planner().findAction(x, t.type, t.vectors);
-      if (!key) throw Error("designate: " + a[0] + " has no evaluated removal action " + a[1]);
-      wb.designate(x, Designation{*key, t.sample, t.stop});
-    } else if (c.name == "erase") {
-      const int x = partition(a[0]);
-      const ActionText t = parseActionText(a[1]);
-      const auto key = s->planner().findAction(x, t.type, t.vectors);
-      if (!key) throw Error("erase: " + a[0] + " has no evaluated removal action " + a[1]);
-      wb.eraseRelation(x, *key, partition(a[2]));
-    } else if (c.name == "extended") {
-      std::vector<Vec3> legs;
-      for (std::size_t i = 1; i < a.size(); ++i) {
-        double x = 0, y = 0, z = 0;
-        char tail = 0;
-        if (std::sscanf(a[i].c_str(), "%lf,%lf,%lf%c", &x, &y, &z, &tail) != 3)
-          throw Error("extended: leg '" + a[i] + "' is not X,Y,Z");
-        legs.emplace_back(x, y, z);
-      }
-      wb.setExtendedMotion(partition(a[0]), legs);
-      return;  // the edit lands when the sweep is done; the next command waits for it
-    } else if (c.name == "undesignate") {
-      wb.clearDesignation(partition(a[0]));
-    } else if (c.name == "collapse") {
-      wb.collapsePartition(partition(a[0]));
-    } else if (c.name == "flatten") {
-      wb.flattenPartition(partition(a[0]));
-    } else if (c.name == "select-partition") {
-      wb.selectPartition(partition(a[0]), false);
-      return;
-    } else {
-      std::vector<int> ids;
-      for (const std::string& n : a) ids.push_back(partition(n));
-      wb.fusePartitions(ids);
-    }
-    if (wb.planEdits() == before) throw Error(c.name + " was refused (see the log)");
-  } else if (c.name == "undo" || c.name == "redo") {
-    const std::uint64_t before = wb.planEdits();
-    c.name == "undo" ? wb.undo() : wb.redo();
-    if (wb.planEdits() == before) throw Error("nothing to " + c.name);
-  } else if (c.name == "plan") {
-    PlanSession* s = wb.planSession();
-    if (!s) throw Error("plan: no static information yet (preprocess first)");
-    const bool solved = s->plan().solved;
-    if (!a.empty() && a[0] != "solved" && a[0] != "unsolved") throw Error("plan solved|unsolved, got '" + a[0] + "'");
-    if (!a.empty() && solved != (a[0] == "solved"))
-      throw Error(std::string("the plan is ") + (solved ? "solved" : "not solved"));
+  } else if (runPlanCommand(wb, c)) {
+    // a planning edit (script_plan.cpp)
   } else if (c.name == "explode") {
     wb.setExplosion(a[0] == "on");
   } else if (c.name == "up") {

@@ -2,8 +2,11 @@
 // `dismantle --script FILE` (SPEC §6): replays UI actions, one command per line, so tests and
 // demos drive the real workbench. Commands run in order; each waits until background tasks
 // (loading, preprocessing) are done, except those meant to act while they run (cancel, close,
-// answer, wait-stage, frame-stats). Blank lines and lines starting with # are ignored. The
+// answer, wait-stage, frame-stats). wait-key waits for a real key press (demos; tests that send
+// X key events). Blank lines and lines starting with # are ignored. The
 // language is documented in docs/script.md (and `dismantle --help-script`).
+#include <chrono>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -36,6 +39,9 @@ class ScriptRunner {
   // wait-stage: true once the running preprocessing has reported `stage`; throws when it cannot
   // come any more (no preprocessing running or pending).
   static bool stageReached(const Workbench& wb, const std::string& stage);
+  // wait-key: true once the shortcut was pressed on the keyboard since the previous command ran;
+  // throws after its time is up.
+  bool keyArrived(const Workbench& wb, const ScriptCommand& c);
   std::string file_;
   std::vector<ScriptCommand> commands_;
   std::size_t next_ = 0;
@@ -43,6 +49,9 @@ class ScriptRunner {
   std::vector<std::string> pendingScreenshots_;
   std::vector<std::string> pendingViewShots_;
   bool failed_ = false;
+  bool waitingKey_ = false;
+  std::uint64_t keysSeen_ = 0;
+  std::chrono::steady_clock::time_point keyDeadline_;
 };
 
 }  // namespace dismantle::ui

@@ -23,6 +23,7 @@
 #include "ui/plan/focus.h"
 #include "ui/render/png_writer.h"
 #include "ui/workbench/file_dialog.h"
+#include "ui/workbench/key_queue.h"
 #include "ui/workbench/script.h"
 #include "ui/workbench/static_info_cache.h"
 #include "ui/workbench/theme.h"
@@ -59,6 +60,7 @@ Workbench::Workbench(GlContext& context, std::string settingsFile)
   io.IniFilename = nullptr;  // the layout is ours (settings), not imgui.ini
   applyTheme();
   if (context_.window()) {
+    installKeyQueue(context_.window());  // first: ImGui's backend chains to it
     ImGui_ImplGlfw_InitForOpenGL(context_.window(), true);
     io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;  // needs the backend's key map
     glfwSetDropCallback(context_.window(), onDrop);

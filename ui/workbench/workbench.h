@@ -119,6 +119,10 @@ class Workbench {
   void resolveUnsaved(UnsavedChoice choice);
   // Runs a keyboard shortcut by name ("T", "Ctrl+O", "F", "Escape"...); false if unknown.
   bool runShortcut(const std::string& key);
+  // Shortcuts run from the keyboard itself (not by runShortcut): how many so far, and whether
+  // `key` was among those after the first `count` (the latest 32 are kept).
+  std::uint64_t keyboardShortcutCount() const { return keyboardShortcuts_; }
+  bool keyboardShortcutSince(const std::string& key, std::uint64_t count) const;
   void showPanel(const std::string& id) { settings_.layout.show(id); }
   void log(LogEntry::Level level, const std::string& text);
 
@@ -202,6 +206,8 @@ class Workbench {
   RenderStyle style_ = RenderStyle::Opaque;
   bool showContacts_ = false;
   bool showGround_ = true;
+  std::uint64_t keyboardShortcuts_ = 0;
+  std::deque<std::pair<std::uint64_t, std::string>> recentKeys_;  // (serial, shortcut name)
   bool sceneDirty_ = true;
   bool fitPending_ = false;
   bool quit_ = false;

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "ui/workbench/file_dialog.h"
+#include "ui/workbench/key_queue.h"
 #include "ui/workbench/shortcuts.h"
 #include "ui/workbench/workbench.h"
 
@@ -44,15 +45,26 @@ bool Workbench::runShortcut(const std::string& key) {
   return false;
 }
 
+bool Workbench::keyboardShortcutSince(const std::string& key, std::uint64_t count) const {
+  for (const auto& [serial, name] : recentKeys_)
+    if (serial >= count && name == key) return true;
+  return false;
+}
+
 void Workbench::handleShortcuts() {
   if (!context_.window()) return;
+  // Every press since the last frame, even one released before this frame (key_queue.h).
+  const std::vector<KeyPress> presses = takeKeyPresses();
   const ImGuiIO& io = ImGui::GetIO();
-  if (io.WantTextInput || fileDialog_->isOpen()) return;
-  for (const Shortcut& s : shortcuts()) {
-    if (s.ctrl != io.KeyCtrl || s.shift != io.KeyShift || s.alt != io.KeyAlt) continue;
-    if (ImGui::IsKeyPressed(s.glfwKey, false)) {
+  if (io.WantTextInput || fileDialog_->isOpen()) return;  // typing, not commands
+  for (const KeyPress& k : presses) {
+    if (fileDialog_->isOpen()) break;  // a shortcut just opened it: the rest is typing
+    for (const Shortcut& s : shortcuts()) {
+      if (s.glfwKey != k.glfwKey || s.ctrl != k.ctrl || s.shift != k.shift || s.alt != k.alt) continue;
       s.action(*this);
-      return;
+      recentKeys_.emplace_back(keyboardShortcuts_++, s.name);
+      if (recentKeys_.size() > 32) recentKeys_.pop_front();
+      break;
     }
   }
 }

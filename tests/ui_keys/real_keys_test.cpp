@@ -1,0 +1,53 @@
+// Real key presses (issue 5): the workbench under Xvfb gets X key events from xdotool (through
+// XTEST, as a keyboard would send them), not the shortcut table, and the pressed style hotkey
+// changes what is drawn. The script only waits for the key (wait-key) and records before and after.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "run_util.h"
+#include "ui_test_util.h"
+
+namespace fs = std::filesystem;
+
+TEST_CASE("pressing T on the keyboard switches the view to the transparent style") {
+  REQUIRE_MESSAGE(runShell("command -v xvfb-run").exitCode == 0, "xvfb-run is missing: run ./setup.sh");
+  const std::string dir = testOutput("real_keys");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string before = dir + "/before.png", after = dir + "/after.png";
+  const std::string ready = dir + "/ready.json", state = dir + "/after.json";
+  std::ofstream(dir + "/session.txt") << "autopreprocess off\n"
+                                      << "open " DISMANTLE_TEST_DATA "/iv_vise/derived/vise.obj\n"
+                                      << "screenshot " << before << "\n"
+                                      << "dump-state " << ready << "\n"  // tells the driver to press
+                                      << "wait-key T 60\n"
+                                      << "screenshot " << after << "\n"
+                                      << "dump-state " << state << "\n"
+                                      << "quit\n";
+  // The driver, inside the X server: start the workbench, wait until its script is ready, put the
+  // pointer over its window (no window manager: keyboard focus follows the pointer) and press t.
+  std::ofstream(dir + "/drive.sh") << "\"$1\" --width 1000 --height 600 --script " << dir << "/session.txt &\n"
+                                   << "pid=$!\n"
+                                   << "for i in $(seq 1 600); do [ -f " << ready << " ] && break; sleep 0.1; done\n"
+                                   << "wid=$(xdotool search --sync --name '^Dismantle' | head -1)\n"
+                                   << "xdotool mousemove --window \"$wid\" 500 300\n"
+                                   << "xdotool key t\n"
+                                   << "wait $pid\n";
+  const RunResult r = runShell("XDG_CONFIG_HOME=" + dir + " XDG_CACHE_HOME=" + dir +
+                               "/cache timeout 240 xvfb-run -a -s '-screen 0 1280x720x24' sh " + dir + "/drive.sh " +
+                               dismantleBinary());
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  CHECK(r.err.find("running the workbench headless") == std::string::npos);  // a real window
+  CHECK(nlohmann::json::parse(readText(ready))["style"] == "opaque");
+  CHECK(nlohmann::json::parse(readText(state))["style"] == "transparent");
+  const auto a = loadPng(before), b = loadPng(after);
+  REQUIRE(a.width == 1000);
+  REQUIRE(b.width == 1000);
+  const double changed = fractionDifferent(a, b, 20);
+  MESSAGE("pixels changed by the key press: " << changed);
+  CHECK(changed > 0.02);
+}
