@@ -65,6 +65,7 @@ void AssemblyRenderer::setAppearance(const std::vector<PartAppearance>& parts) {
   std::vector<Instance> data;
   data.reserve(assembly_.parts.size());
   transparentCount_ = 0;
+  drawnTriangles_ = 0;
   auto push = [&](int p) {
     const PartAppearance& a = parts[std::size_t(p)];
     const Vec3& o = assembly_.parts[std::size_t(p)].offset;
@@ -89,6 +90,7 @@ void AssemblyRenderer::setAppearance(const std::vector<PartAppearance>& parts) {
       if (parts[std::size_t(p)].visible && parts[std::size_t(p)].colour.w() < 0.999f) push(p);
     d.transparentCount = GLuint(data.size()) - d.transparentFirst;
     transparentCount_ += d.transparentCount;
+    drawnTriangles_ += std::size_t(d.opaqueCount + d.transparentCount) * std::size_t(d.vertexCount / 3);
   }
   if (!data.empty())
     glNamedBufferSubData(instances_.id(), 0, GLsizeiptr(data.size() * sizeof(Instance)), data.data());

@@ -22,6 +22,8 @@ class AssemblyRenderer {
   void drawAll() const;  // for the ID buffer
   bool hasTransparent() const { return transparentCount_ > 0; }
   std::size_t triangleCount() const { return triangles_; }
+  // What drawAll() draws with the current appearance (hidden parts are not drawn).
+  std::size_t drawnTriangles() const { return drawnTriangles_; }
 
  private:
   struct GroupDraw {
@@ -36,6 +38,7 @@ class AssemblyRenderer {
   GlBuffer instances_;
   std::size_t transparentCount_ = 0;
   std::size_t triangles_ = 0;
+  std::size_t drawnTriangles_ = 0;
 };
 
 }  // namespace dismantle::ui

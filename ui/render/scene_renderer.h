@@ -45,6 +45,7 @@ class SceneRenderer {
   // content are those of the frame already there. Returns whether it drew.
   bool render(const OrbitCamera& camera, int width, int height);
   std::uint64_t drawnFrames() const { return drawn_; }
+  std::size_t drawnTriangles() const { return parts_ ? parts_->drawnTriangles() : 0; }  // parts, per frame
   const RenderTarget& target() const { return target_; }
   // The part under pixel (x, y) of a width×height view, by the ID buffer.
   std::optional<int> pick(const OrbitCamera& camera, int width, int height, int x, int y);

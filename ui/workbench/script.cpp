@@ -53,6 +53,7 @@ const std::map<std::string, Spec>& specs() {
       {"wait-stage", {1, 1, "wait-stage NAME           wait until preprocessing reaches stage NAME (shrinking, contacts, directions, blocking, unities), not until it ends"}},
       {"close", {0, 0, "close                     close the window as a user does: asks first about unsaved edits (does not wait)"}},
       {"answer", {1, 1, "answer save|discard|cancel  answer the unsaved-changes prompt (does not wait)"}},
+      {"orbit", {1, 2, "orbit N [PATH]            render benchmark: turn the camera once around in N frames, print median/p90 frame time and triangles (JSON to PATH)"}},
       {"frame-stats", {1, 2, "frame-stats start|stop [PATH]  record frame times; stop prints median/p90/max (and writes JSON to PATH)"}},
       {"param", {2, 2, "param NAME VALUE          sigma|lambda|fov|res|contact|stops|backend"}},
       {"autopreprocess", {1, 1, "autopreprocess on|off     preprocess models as they open (default on)"}},
@@ -106,6 +107,14 @@ void reportFrameStats(Workbench& wb, const std::string& path) {
               FrameStats::line(stats.whileBusy()).c_str());
   std::fflush(stdout);
   if (!path.empty()) writeFileAtomically(path, stats.json() + "\n");
+}
+
+// Prints the orbit benchmark's line (stdout, like frame-stats) and writes its JSON when asked.
+void reportOrbit(Workbench& wb, const std::string& path) {
+  const OrbitBenchmark::Result r = wb.orbitBenchmark().result();
+  std::printf("%s\n", OrbitBenchmark::line(r).c_str());
+  std::fflush(stdout);
+  if (!path.empty()) writeFileAtomically(path, OrbitBenchmark::json(r, wb.context().rendererName()) + "\n");
 }
 
 }  // namespace
@@ -188,6 +197,11 @@ ScriptRunner::ScriptRunner(std::string file, std::vector<ScriptCommand> commands
     : file_(std::move(file)), commands_(std::move(commands)) {}
 
 void ScriptRunner::step(Workbench& wb) {
+  if (orbitPending_) {
+    if (wb.orbitBenchmark().running()) return;
+    orbitPending_ = false;
+    reportOrbit(wb, orbitReport_);
+  }
   if (waitFrames_ > 0) {
     if (--waitFrames_ == 0) {
       // Screenshots are taken after the scene had frames to settle (ImGui lays out lazily).
@@ -309,6 +323,12 @@ void ScriptRunner::run(Workbench& wb, const ScriptCommand& c) {
     if (it->second == UnsavedChoice::Save && wb.document().workspacePath.empty())
       throw Error("answer save: the problem has no workspace file yet (save PATH first)");
     wb.resolveUnsaved(it->second);
+  } else if (c.name == "orbit") {
+    const int n = std::atoi(a[0].c_str());
+    if (n < 1 || n > 100000) throw Error("orbit N: N must be a frame count in 1..100000, got '" + a[0] + "'");
+    wb.orbitBenchmark().start(n);
+    orbitReport_ = a.size() > 1 ? a[1] : "";
+    orbitPending_ = true;
   } else if (c.name == "frame-stats") {
     if (a[0] == "start")
       wb.frameStats().start();

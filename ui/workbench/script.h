@@ -31,7 +31,7 @@ class ScriptRunner {
   ScriptRunner(std::string file, std::vector<ScriptCommand> commands);
   // Runs what is due this frame (at most one command that changes the scene).
   void step(Workbench& wb);
-  bool finished() const { return next_ >= commands_.size() && waitFrames_ == 0; }
+  bool finished() const { return next_ >= commands_.size() && waitFrames_ == 0 && !orbitPending_; }
   bool failed() const { return failed_; }
 
  private:
@@ -50,6 +50,8 @@ class ScriptRunner {
   std::vector<std::string> pendingViewShots_;
   bool failed_ = false;
   bool waitingKey_ = false;
+  bool orbitPending_ = false;  // `orbit` runs: report when its frames are done
+  std::string orbitReport_;
   std::uint64_t keysSeen_ = 0;
   std::chrono::steady_clock::time_point keyDeadline_;
 };

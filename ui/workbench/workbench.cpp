@@ -642,6 +642,8 @@ bool Workbench::frame() {
   lastFrame_ = t0;
   queue_.drain();
   handleDrops();
+  const bool orbiting = orbit_.running();
+  if (orbiting) orbit_.turn(camera_);
   beginFrame();
   if (script_ && !script_->finished()) script_->step(*this);
   handleShortcuts();
@@ -653,7 +655,9 @@ bool Workbench::frame() {
   drawUnsavedPrompt();
   ImGui::Render();
   endFrame();
+  if (orbiting) glFinish();  // the benchmark counts the drawing, which llvmpipe finishes late
   frameMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (orbiting) orbit_.record(frameMs_, scene_->drawnTriangles(), int(viewportRect_.w), int(viewportRect_.h));
   ++frameIndex_;
   return !quit_;
 }

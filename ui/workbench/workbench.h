@@ -19,6 +19,7 @@
 #include "ui/workbench/background_task.h"
 #include "ui/workbench/document.h"
 #include "ui/workbench/frame_stats.h"
+#include "ui/workbench/orbit_benchmark.h"
 #include "ui/workbench/settings.h"
 
 namespace dismantle::ui {
@@ -147,6 +148,7 @@ class Workbench {
   OrbitCamera& camera() { return camera_; }
   double frameMs() const { return frameMs_; }
   FrameStats& frameStats() { return frameStats_; }
+  OrbitBenchmark& orbitBenchmark() { return orbit_; }  // script `orbit N`
   // Model loaded and no task running: what `--screenshot` waits for.
   bool settled() const;
   void setScript(std::unique_ptr<ScriptRunner> script);
@@ -228,6 +230,7 @@ class Workbench {
   std::chrono::steady_clock::time_point lastFrame_ = start_;
   double frameMs_ = 0;
   FrameStats frameStats_;
+  OrbitBenchmark orbit_;
   std::size_t frameIndex_ = 0;
   Rect viewportRect_;
   std::vector<std::string> drawnPanels_, drawingPanels_;
