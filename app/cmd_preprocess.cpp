@@ -100,7 +100,7 @@ Vec3 parseDirection(const std::string& text) {
 
 int runPreprocess(const std::vector<std::string>& argv) {
   Args args(expandShortOptions(argv),
-            {"output", "sigma", "lambda", "fov", "res", "contact", "stops", "fixed", "separator", "direction", "backend"},
+            {"output", "sigma", "lambda", "crack-tolerance", "fov", "res", "contact", "stops", "fixed", "separator", "direction", "backend"},
             {"quiet"});
   if (args.positionals().size() != 1) throw UsageError{"preprocess needs exactly one MODEL"};
   const auto out = args.value("output");
@@ -110,6 +110,7 @@ int runPreprocess(const std::vector<std::string>& argv) {
   PreprocessParams params;
   params.sigma = args.number("sigma", params.sigma);
   params.lambda = args.integer("lambda", params.lambda);
+  params.crackTolerance = args.number("crack-tolerance", params.crackTolerance);
   params.fovDeg = args.number("fov", params.fovDeg);
   params.res = args.integer("res", params.res);
   params.contactD = args.number("contact", params.contactD);

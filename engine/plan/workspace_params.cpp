@@ -9,7 +9,7 @@ namespace dismantle {
 nlohmann::json paramsToJson(const PreprocessParams& p) {
   nlohmann::json dirs = nlohmann::json::array();
   for (const Vec3& d : p.extraDirections) dirs.push_back({d.x(), d.y(), d.z()});
-  return {{"sigma", p.sigma},      {"lambda", p.lambda},  {"fov_deg", p.fovDeg}, {"res", p.res},
+  return {{"sigma", p.sigma},      {"lambda", p.lambda}, {"crack_tolerance", p.crackTolerance},  {"fov_deg", p.fovDeg}, {"res", p.res},
           {"contact", p.contactD}, {"stops", p.stops},    {"fixed", p.fixed},    {"separators", p.separators},
           {"directions", dirs},    {"backend", p.backend}};
 }
@@ -20,6 +20,7 @@ PreprocessParams paramsFromJson(const nlohmann::json& j) {
   try {
     p.sigma = j.value("sigma", p.sigma);
     p.lambda = j.value("lambda", p.lambda);
+    p.crackTolerance = j.value("crack_tolerance", p.crackTolerance);
     p.fovDeg = j.value("fov_deg", p.fovDeg);
     p.res = j.value("res", p.res);
     p.contactD = j.value("contact", p.contactD);  // < 0: the default 0.001·L

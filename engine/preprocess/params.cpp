@@ -6,6 +6,8 @@ namespace dismantle {
 
 std::string PreprocessParams::validate() const {
   if (!std::isfinite(sigma) || sigma < 0 || sigma >= 0.5) return "--sigma must be in [0, 0.5), got " + std::to_string(sigma);
+  if (!std::isfinite(crackTolerance) || crackTolerance < 0 || crackTolerance > 0.01)
+    return "--crack-tolerance must be in [0, 0.01], got " + std::to_string(crackTolerance);
   if (lambda < 0 || lambda > 1000) return "--lambda must be in [0, 1000], got " + std::to_string(lambda);
   if (!std::isfinite(fovDeg) || fovDeg < 0 || fovDeg >= 90) return "--fov must be in [0, 90) degrees, got " + std::to_string(fovDeg);
   if (res < 1 || res > 7 || res % 2 == 0) return "--res must be odd and in 1..7, got " + std::to_string(res);

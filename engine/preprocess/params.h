@@ -11,6 +11,9 @@ namespace dismantle {
 struct PreprocessParams {
   double sigma = 0.02;        // shrink limit, fraction of the representative's bbox diagonal; 0 = off
   int lambda = 20;            // shrinking iterations
+  // Cracks closed before shrinking (crack_repair.h): boundary vertices welded and T-junctions
+  // split within this fraction of the representative's bbox diagonal; 0 = off.
+  double crackTolerance = 1e-3;
   double fovDeg = 2.0;        // full angle α of the singular-sample frustum
   int res = 5;                // res×res samples per singular direction; odd, 1..7 (mask fits 64 bits)
   double contactD = -1.0;     // contact threshold D; < 0 means the default 0.001·L

@@ -8,6 +8,7 @@
 
 #include "engine/core/error.h"
 #include "engine/geometry/bvh.h"
+#include "engine/geometry/crack_repair.h"
 #include "engine/geometry/mesh_topology.h"
 #include "engine/geometry/point_in_solid.h"
 #include "engine/geometry/tri_tri_intersect.h"
@@ -278,17 +279,27 @@ std::vector<Mesh> shrinkShapes(const Assembly& as, const PreprocessParams& param
   for (const PartGroup& g : as.groups) total += static_cast<double>(g.shape.triangleCount());
   for (const PartGroup& g : as.groups) {
     const double share = total > 0 ? static_cast<double>(g.shape.triangleCount()) / total : 0.0;
+    const std::string who = "part group " + std::to_string(g.index) + " ('" +
+                            (g.members.empty() ? std::string("?") : as.parts[g.members.front()].name) + "')";
+    const double diagonal = g.shape.bbox().diagonal();
+    // Close the tessellation's cracks first: a closed representative is shrunk everywhere (not
+    // only at regular vertices) and gets the solid culling rules in the C-space stage.
+    CrackRepairReport crack;
+    const Mesh shape = closeCracks(g.shape, params.crackTolerance * diagonal, &crack);
+    if (crack.applied)
+      ctx.warn(who + ": closed cracks (" + std::to_string(crack.weldedVertices) + " boundary vertices welded, " +
+               std::to_string(crack.splitEdges) + " T-junction edges split, " + std::to_string(crack.filledHoles) +
+               " one-triangle holes filled, within " +
+               std::to_string(params.crackTolerance) + " of the diagonal): boundary edges " +
+               std::to_string(crack.boundaryEdgesBefore) + " -> " + std::to_string(crack.boundaryEdgesAfter));
     if (!(params.sigma > 0) || params.lambda <= 0) {
-      out.push_back(g.shape);
+      out.push_back(shape);
       continue;
     }
     ShrinkReport rep;
-    out.push_back(shrinkMesh(g.shape, params.sigma * g.shape.bbox().diagonal(), params.lambda, ctx, &rep, done, share));
+    out.push_back(shrinkMesh(shape, params.sigma * diagonal, params.lambda, ctx, &rep, done, share));
     done += share;
-    if (!rep.problem.empty()) {
-      const std::string who = g.members.empty() ? std::string("?") : as.parts[g.members.front()].name;
-      ctx.warn("part group " + std::to_string(g.index) + " ('" + who + "'): mesh has " + rep.problem);
-    }
+    if (!rep.problem.empty()) ctx.warn(who + ": mesh has " + rep.problem);
   }
   ctx.progress(1.0, "shrinking");
   return out;

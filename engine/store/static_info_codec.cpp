@@ -99,6 +99,7 @@ std::vector<std::string> getStrings(ByteReader& r, const char* what) {
 void putParams(ByteWriter& w, const PreprocessParams& p) {
   w.f64(p.sigma);
   w.svarint(p.lambda);
+  w.f64(p.crackTolerance);
   w.f64(p.fovDeg);
   w.svarint(p.res);
   w.f64(p.contactD);
@@ -113,6 +114,7 @@ PreprocessParams getParams(ByteReader& r) {
   PreprocessParams p;
   p.sigma = r.f64("sigma");
   p.lambda = r.integer("lambda", kIntMin, kIntMax);
+  p.crackTolerance = r.f64("crack tolerance");
   p.fovDeg = r.f64("fov");
   p.res = r.integer("res", kIntMin, kIntMax);
   p.contactD = r.f64("contact distance");

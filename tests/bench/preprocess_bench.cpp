@@ -131,10 +131,7 @@ void cullReport(const std::string& name, const StaticInfo& info) {
   cspace::CullStats sum;
   std::size_t primSum = 0, primMax = 0;
   for (std::size_t k = 0; k < ng * ng; ++k) {
-    sum.candidateTriangles += st[k].candidateTriangles;
-    sum.keptTriangles += st[k].keptTriangles;
-    sum.candidateQuads += st[k].candidateQuads;
-    sum.keptQuads += st[k].keptQuads;
+    sum += st[k];
     primSum += prims[k];
     primMax = std::max(primMax, prims[k]);
   }
@@ -142,11 +139,12 @@ void cullReport(const std::string& name, const StaticInfo& info) {
   for (const Mesh& m : info.shrunkShapes) tris += m.triangles.size();
   auto pct = [](std::uint64_t kept, std::uint64_t cand) { return cand ? 100.0 * (1.0 - double(kept) / double(cand)) : 0.0; };
   char buf[512];
-  std::snprintf(buf, sizeof buf, "| %s | %zu | %zu | %zu | %llu | %llu | %.2f%% | %llu | %llu | %.2f%% | %zu (max %zu) | %.2f s |",
+  std::snprintf(buf, sizeof buf, "| %s | %zu | %zu | %zu | %llu | %llu | %.2f%% | %llu | %llu | %.2f%% | %.2f%% / %.2f%% | %zu (max %zu) | %.2f s |",
                 name.c_str(), ng, tris, ng * ng, static_cast<unsigned long long>(sum.candidateTriangles),
                 static_cast<unsigned long long>(sum.keptTriangles), pct(sum.keptTriangles, sum.candidateTriangles),
                 static_cast<unsigned long long>(sum.candidateQuads), static_cast<unsigned long long>(sum.keptQuads),
-                pct(sum.keptQuads, sum.candidateQuads), primSum, primMax, secs);
+                pct(sum.keptQuads, sum.candidateQuads), 100.0 - pct(sum.testedTriangles, sum.candidateTriangles),
+                100.0 - pct(sum.testedQuads, sum.candidateQuads), primSum, primMax, secs);
   cullRows.push_back(buf);
 }
 
@@ -299,8 +297,8 @@ int main(int argc, char** argv) {
     runCase("synthetic engine " + std::to_string(parts), as, opt);
   }
   if (opt.cull) {
-    std::printf("\n| model | groups | group triangles | group pairs | candidate triangles | kept | Cull_T | candidate quads | kept | Cull_Q | C-space triangles (largest pair) | build time (wall) |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("\n| model | groups | group triangles | group pairs | candidate triangles | kept | Cull_T | candidate quads | kept | Cull_Q | exact rule tests (tri / quad, %% of candidates) | C-space triangles (largest pair) | build time (wall) |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const std::string& r : cullRows) std::printf("%s\n", r.c_str());
   }
   return 0;

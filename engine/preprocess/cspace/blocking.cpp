@@ -302,10 +302,7 @@ void runPass(const PassInput& in, WantB&& wantB, const std::vector<DeadInfo>* de
     });
     {
       std::lock_guard lock(statsMutex);
-      stats.cull.candidateTriangles += local.cull.candidateTriangles;
-      stats.cull.keptTriangles += local.cull.keptTriangles;
-      stats.cull.candidateQuads += local.cull.candidateQuads;
-      stats.cull.keptQuads += local.cull.keptQuads;
+      stats.cull += local.cull;
       stats.groupPairsBuilt += local.groupPairsBuilt;
       stats.partPairs += local.partPairs;
       stats.raysCast += local.raysCast;

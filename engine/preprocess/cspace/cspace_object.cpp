@@ -144,22 +144,29 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
   st.candidateTriangles = static_cast<std::uint64_t>(B.triangles.size()) * A.vertexCount() +
                           static_cast<std::uint64_t>(A.triangles.size()) * B.vertexCount();
   st.candidateQuads = static_cast<std::uint64_t>(A.edges.size()) * B.edges.size();
-  // Vertices of Y that may pass rule 1 against face f of X: with the Gauss-map buckets, those
-  // whose normal-cone cap contains −n_f, plus Y's non-convex vertices (rule 1 needs n_f·e >= 0
-  // over Y's edges at the vertex, i.e. −n_f in the vertex's normal cone).
+  // Vertices of Y that may pass rule 1 against face f of X: with the Gauss-map buckets, the convex
+  // ones whose normal-cone cap contains −n_f (rule 1 needs n_f·e >= 0 over Y's edges at the vertex,
+  // i.e. −n_f in the vertex's normal cone) and the non-convex ones whose unoriented cone cap
+  // contains ±n_f. The surface rule keeps face f only if ±n_f lies in the vertex's unoriented cone
+  // (surface_gauss.h).
   std::vector<std::uint32_t> cand;
   auto vertexCandidates = [&](const MeshTopology& X, std::size_t f, const MeshTopology& Y) {
     cand.clear();
-    const double* n = doCull ? &X.faceNormal[3 * f] : nullptr;
-    if (!doCull || !buckets || (n[0] == 0 && n[1] == 0 && n[2] == 0)) {
+    const double* n = &X.faceNormal[3 * f];
+    if (!cull || !buckets || (n[0] == 0 && n[1] == 0 && n[2] == 0)) {
       for (std::uint32_t v = 0; v < Y.vertexCount(); ++v) cand.push_back(v);
       return;
     }
+    auto add = [&](const GaussBuckets& g, const double* dir) {
+      const int cell = GaussBuckets::cellOf(dir);
+      cand.insert(cand.end(), g.cellBegin(cell), g.cellEnd(cell));
+      cand.insert(cand.end(), g.always().begin(), g.always().end());
+    };
+    // symmetric caps: the cell of n is enough (their buckets hold the antipodes)
+    if (surfaceCull) return add(Y.surfaceVertexBuckets, n);
     const double neg[3] = {-n[0], -n[1], -n[2]};
-    const int cell = GaussBuckets::cellOf(neg);
-    cand.insert(cand.end(), Y.vertexBuckets.cellBegin(cell), Y.vertexBuckets.cellEnd(cell));
-    cand.insert(cand.end(), Y.vertexBuckets.always().begin(), Y.vertexBuckets.always().end());
-    cand.insert(cand.end(), Y.nonConvexVertices.begin(), Y.nonConvexVertices.end());
+    add(Y.vertexBuckets, neg);
+    add(Y.nonConvexVertexBuckets, n);
   };
   // Degenerate primitives (zero area) are covered by the closures of their neighbours. The order
   // of primitives does not matter: the BVH reorders them and every query is order-independent.
@@ -175,6 +182,7 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
     const Tri& f = B.triangles[fi];
     const FaceData fd = faceData(B, f);
     vertexCandidates(B, fi, A);
+    st.testedTriangles += cand.size();
     for (std::uint32_t v : cand) {
       if (doCull && !rule1Keeps(B, f, fd, A, v)) continue;
       if (surfaceCull && !surfaceRule1Keeps(B, f, fd, A, v)) continue;
@@ -186,6 +194,7 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
     const Tri& f = A.triangles[fi];
     const FaceData fd = faceData(A, f);
     vertexCandidates(A, fi, B);
+    st.testedTriangles += cand.size();
     for (std::uint32_t v : cand) {
       if (doCull && !rule1Keeps(A, f, fd, B, v)) continue;
       if (surfaceCull && !surfaceRule1Keeps(A, f, fd, B, v)) continue;
@@ -194,48 +203,59 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
   }
   st.keptTriangles = kept;
   // edge(B) ⊕ edge(−A): parallelogram b0−a0, b1−a0, b1−a1, b0−a1 as two closed triangles. With
-  // culling, rule 2 can only pass where B's normal arc meets the negated arc of A's edge.
+  // culling, rule 2 can only pass where B's normal arc meets the negated arc of A's edge (for
+  // surfaces: where the unoriented wedges meet).
   std::size_t quads = 0;
-  std::vector<std::uint32_t> stamp(doCull ? B.edges.size() : 0, 0);
+  std::vector<std::uint32_t> stamp(cull ? B.edges.size() : 0, 0);
   std::uint32_t epoch = 0;
+  // Edges of B whose (solid or surface) arc can meet edge ia's: through its cells' buckets.
+  auto edgeCandidates = [&](std::size_t ia) {
+    cand.clear();
+    const Cap& ca = doCull ? A.edgeCap[ia] : A.surfaceEdgeCap[ia];
+    if (!cull || !buckets || ca.radius >= kWholeSphere) {
+      for (std::uint32_t ib = 0; ib < B.edges.size(); ++ib) cand.push_back(ib);
+      return;
+    }
+    ++epoch;
+    auto take = [&](std::uint32_t ib) {
+      if (stamp[ib] != epoch) stamp[ib] = epoch, cand.push_back(ib);
+    };
+    const GaussBuckets& mine = doCull ? A.edgeBuckets : A.surfaceEdgeBuckets;
+    const GaussBuckets& theirs = doCull ? B.edgeBuckets : B.surfaceEdgeBuckets;
+    const auto id = static_cast<std::uint32_t>(ia);
+    for (const std::uint32_t* c = mine.cellsOfBegin(id); c != mine.cellsOfEnd(id); ++c) {
+      // −A's arc is A's negated; the surface caps hold their antipodes already
+      const int cell = doCull ? GaussBuckets::antipode(static_cast<int>(*c)) : static_cast<int>(*c);
+      for (const std::uint32_t* b = theirs.cellBegin(cell); b != theirs.cellEnd(cell); ++b) take(*b);
+    }
+    for (std::uint32_t ib : theirs.always()) take(ib);
+  };
+  // The caps of two arcs (solid: −A's against B's) are apart by more than their radii.
+  auto capsApart = [&](const Cap& ca, const Cap& cb) {
+    if (ca.radius >= kWholeSphere || cb.radius >= kWholeSphere) return false;
+    const double neg[3] = {-ca.axis[0], -ca.axis[1], -ca.axis[2]};
+    const double reach = ca.radius + cb.radius + kCapMargin;
+    const bool symmetric = ca.symmetric || cb.symmetric;
+    return !(angleBetween(neg, cb.axis) <= reach || (symmetric && angleBetween(ca.axis, cb.axis) <= reach));
+  };
   for (std::size_t ia = 0; ia < A.edges.size(); ++ia) {
     const TopoEdge& ea = A.edges[ia];
     if (doCull && ea.reflex) continue;  // rule 3
-    cand.clear();
-    if (!doCull || !buckets || A.edgeCap[ia].radius >= kWholeSphere) {
-      for (std::uint32_t ib = 0; ib < B.edges.size(); ++ib) cand.push_back(ib);
-    } else {
-      ++epoch;
-      auto take = [&](std::uint32_t ib) {
-        if (stamp[ib] != epoch) stamp[ib] = epoch, cand.push_back(ib);
-      };
-      for (const std::uint32_t* c = A.edgeBuckets.cellsOfBegin(static_cast<std::uint32_t>(ia));
-           c != A.edgeBuckets.cellsOfEnd(static_cast<std::uint32_t>(ia)); ++c) {
-        const int anti = GaussBuckets::antipode(static_cast<int>(*c));
-        for (const std::uint32_t* b = B.edgeBuckets.cellBegin(anti); b != B.edgeBuckets.cellEnd(anti); ++b) take(*b);
-      }
-      for (std::uint32_t ib : B.edgeBuckets.always()) take(ib);
-    }
+    edgeCandidates(ia);
+    st.testedQuads += cand.size();
     for (std::uint32_t ib : cand) {
       const TopoEdge& eb = B.edges[ib];
       if (doCull) {
         if (eb.reflex) continue;  // rule 3
-        const Cap& ca = A.edgeCap[ia];
-        const Cap& cb = B.edgeCap[ib];
-        if (buckets && ca.radius < kWholeSphere && cb.radius < kWholeSphere) {
-          const double neg[3] = {-ca.axis[0], -ca.axis[1], -ca.axis[2]};
-          const double reach = ca.radius + cb.radius + kCapMargin;
-          const bool meet = angleBetween(neg, cb.axis) <= reach ||
-                            ((ca.symmetric || cb.symmetric) && angleBetween(ca.axis, cb.axis) <= reach);
-          if (!meet) continue;  // arcs cannot meet
-        }
+        if (buckets && capsApart(A.edgeCap[ia], B.edgeCap[ib])) continue;  // arcs cannot meet
         if (!edgeEdgeMayContribute(A.vertex(ea.v0), A.vertex(ea.v1), A.vertex(ea.w0), A.vertex(ea.w1),
                                    B.vertex(eb.v0), B.vertex(eb.v1), B.vertex(eb.w0), B.vertex(eb.w1)))
           continue;  // rule 2
-      } else if (surfaceCull &&
-                 !edgeEdgeMayContributeFast(A.vertex(ea.v0), A.vertex(ea.v1), A.vertex(ea.w0), A.vertex(ea.w1),
-                                            B.vertex(eb.v0), B.vertex(eb.v1), B.vertex(eb.w0), B.vertex(eb.w1))) {
-        continue;  // rule 2 holds for surfaces too (it never uses the orientation)
+      } else if (surfaceCull) {
+        if (buckets && capsApart(A.surfaceEdgeCap[ia], B.surfaceEdgeCap[ib])) continue;  // wedges cannot meet
+        if (!edgeEdgeMayContributeFast(A.vertex(ea.v0), A.vertex(ea.v1), A.vertex(ea.w0), A.vertex(ea.w1),
+                                       B.vertex(eb.v0), B.vertex(eb.v1), B.vertex(eb.w0), B.vertex(eb.w1)))
+          continue;  // rule 2 holds for surfaces too (it never uses the orientation)
       }
       ++quads;
       keep({{eb.v0, eb.v1, eb.v1}, {ea.v0, ea.v0, ea.v1}, 0});
@@ -249,12 +269,7 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
   for (double x : B.xyz) scale = std::max(scale, std::abs(x));
   cs.scale_ = scale;
   cs.buildBvh();
-  if (stats) {
-    stats->candidateTriangles += st.candidateTriangles;
-    stats->keptTriangles += st.keptTriangles;
-    stats->candidateQuads += st.candidateQuads;
-    stats->keptQuads += st.keptQuads;
-  }
+  if (stats) *stats += st;
   return cs;
 }
 

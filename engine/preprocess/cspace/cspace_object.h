@@ -24,6 +24,19 @@ struct CullStats {
   std::uint64_t keptTriangles = 0;
   std::uint64_t candidateQuads = 0;      // edge–edge candidates
   std::uint64_t keptQuads = 0;
+  // Candidates the exact rules were evaluated on (what the Gauss-map buckets did not rule out).
+  std::uint64_t testedTriangles = 0;
+  std::uint64_t testedQuads = 0;
+
+  CullStats& operator+=(const CullStats& o) {
+    candidateTriangles += o.candidateTriangles;
+    keptTriangles += o.keptTriangles;
+    candidateQuads += o.candidateQuads;
+    keptQuads += o.keptQuads;
+    testedTriangles += o.testedTriangles;
+    testedQuads += o.testedQuads;
+    return *this;
+  }
 };
 
 struct BvhNode {

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "engine/geometry/predicates_impl.h"
+
 namespace dismantle::cspace {
 namespace {
 
@@ -52,6 +54,25 @@ const CellGeometry& geometry() {
 double angleBetween(const double* a, const double* b) {
   const double d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
   return std::acos(std::max(-1.0, std::min(1.0, d)));
+}
+
+bool unitCross(const double* o, const double* p, const double* q, double* out) {
+  double u[3], v[3];
+  for (int k = 0; k < 3; ++k) {
+    u[k] = p[k] - o[k];
+    v[k] = q[k] - o[k];
+  }
+  double n[3];
+  for (int k = 0; k < 3; ++k) {
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    n[k] = u[i] * v[j] - u[j] * v[i];
+  }
+  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  const double uv = std::sqrt((u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
+  // differences and cross product each off by a few ulps of |u||v|: the angle by that over |n|
+  if (!(len > 0) || 16 * pred::kEps * uv > 0.25 * kCapMargin * len) return false;
+  for (int k = 0; k < 3; ++k) out[k] = n[k] / len;
+  return true;
 }
 
 int GaussBuckets::cellOf(const double* v) {

@@ -49,4 +49,10 @@ class GaussBuckets {
 double angleBetween(const double* a, const double* b);
 inline constexpr double kCapMargin = 1e-7;  // radians: covers every rounding of caps and normals
 
+// Unit vector of (p − o) × (q − o) into out; false when rounding could turn it by more than a
+// quarter of kCapMargin (slivers, zero area): the differences and the cross product are each off
+// by a few ulps of |p − o||q − o|, which turns the normal by that over its length. Sets built from
+// such a normal are not bucketed.
+bool unitCross(const double* o, const double* p, const double* q, double* out);
+
 }  // namespace dismantle::cspace

@@ -8,21 +8,16 @@
 
 #include "engine/geometry/mesh_topology.h"
 #include "engine/geometry/predicates_impl.h"
+#include "engine/preprocess/cspace/surface_gauss.h"
 
 namespace dismantle::cspace {
 
 namespace {
 
+// Outward unit normal, or zero where unitCross cannot give one within the caps' margin.
 void unitNormal(const MeshTopology& t, const Tri& f, double* n) {
-  const double* a = t.vertex(f[0]);
-  const double* b = t.vertex(f[1]);
-  const double* c = t.vertex(f[2]);
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  n[0] = u[1] * v[2] - u[2] * v[1];
-  n[1] = u[2] * v[0] - u[0] * v[2];
-  n[2] = u[0] * v[1] - u[1] * v[0];
-  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-  for (int k = 0; k < 3; ++k) n[k] = len > 0 ? t.orientation * n[k] / len : 0.0;
+  if (!unitCross(t.vertex(f[0]), t.vertex(f[1]), t.vertex(f[2]), n)) n[0] = n[1] = n[2] = 0;
+  for (int k = 0; k < 3; ++k) n[k] *= t.orientation;
 }
 
 // Bounding cap of unit vectors (axis = normalised sum; whole sphere when that is ill-defined or
@@ -50,13 +45,9 @@ Cap boundingCap(const std::vector<const double*>& pts) {
   return c;
 }
 
-void buildGaussData(MeshTopology& t) {
-  const std::size_t nf = t.triangles.size(), nv = t.vertexCount();
-  t.faceNormal.assign(3 * nf, 0);
-  for (std::size_t f = 0; f < nf; ++f) unitNormal(t, t.triangles[f], &t.faceNormal[3 * f]);
-  std::vector<std::vector<std::uint32_t>> faces(nv);
-  for (std::size_t f = 0; f < nf; ++f)
-    for (auto v : t.triangles[f]) faces[v].push_back(static_cast<std::uint32_t>(f));
+void buildGaussData(MeshTopology& t, const std::vector<std::vector<std::uint32_t>>& faces,
+                    const std::vector<Cap>& surfaceCaps) {
+  const std::size_t nv = t.vertexCount();
   std::vector<bool> reflexAt(nv, false);
   for (const TopoEdge& e : t.edges)
     if (e.reflex) reflexAt[e.v0] = reflexAt[e.v1] = true;
@@ -86,9 +77,13 @@ void buildGaussData(MeshTopology& t) {
       vcap[v].symmetric = flat;
     }
     t.convexVertex[v] = convex;
-    if (!convex) t.nonConvexVertices.push_back(v);
   }
   t.vertexBuckets.build(vcap, t.convexVertex);
+  // A non-convex vertex passes rule 1 only for orientation·n_f in its cone K (a concave vertex's
+  // is bounded, a saddle's is not shown to be): its unoriented surface cap bounds that.
+  std::vector<bool> nonConvex(nv);
+  for (std::uint32_t v = 0; v < nv; ++v) nonConvex[v] = !t.convexVertex[v];
+  t.nonConvexVertexBuckets.build(surfaceCaps, nonConvex);
   t.edgeCap.assign(t.edges.size(), Cap{});
   std::vector<bool> active(t.edges.size(), false);
   // face 0 of an edge is the triangle containing v0 -> v1 with third vertex w0; find both faces'
@@ -207,7 +202,15 @@ MeshTopology buildTopology(const Mesh& input) {
       e.reflex = s * t.orientation > 0;
     }
   }
-  if (t.cullable) buildGaussData(t);
+  const std::size_t nf = t.triangles.size();
+  t.faceNormal.assign(3 * nf, 0);
+  for (std::size_t f = 0; f < nf; ++f) unitNormal(t, t.triangles[f], &t.faceNormal[3 * f]);
+  std::vector<std::vector<std::uint32_t>> facesAt(nv);
+  for (std::size_t f = 0; f < nf; ++f)
+    for (auto v : t.triangles[f]) facesAt[v].push_back(static_cast<std::uint32_t>(f));
+  const std::vector<Cap> surfaceCaps = surfaceVertexCaps(t, facesAt);
+  if (t.cullable) buildGaussData(t, facesAt, surfaceCaps);
+  buildSurfaceGaussData(t, surfaceCaps);
   return t;
 }
 

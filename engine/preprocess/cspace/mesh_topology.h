@@ -32,15 +32,21 @@ struct MeshTopology {
   // culling rules applied (otherwise the weaker surface rules of culling_impl.h).
   bool cullable = false;
 
-  // Gauss-map prefilter data (only when cullable): unit outward face normals (zero for a face
-  // too small to have one); vertices that are locally convex (every incident face plane supports
+  // Unit outward face normals (every mesh; zero for a face too small or thin to have one that
+  // rounding cannot turn by kCapMargin).
+  std::vector<double> faceNormal;  // 3 per triangle
+  // Gauss-map prefilter data (only when cullable): vertices that are locally convex (every incident face plane supports
   // the vertex star, exact test) are bucketed by the cap of their normal cone, the others are
   // always candidates; strictly convex-or-flat edges are bucketed by the cap of their normal arc.
-  std::vector<double> faceNormal;  // 3 per triangle
   std::vector<bool> convexVertex;
-  std::vector<std::uint32_t> nonConvexVertices;
   std::vector<Cap> edgeCap;
   GaussBuckets vertexBuckets, edgeBuckets;
+  // The other vertices, by the unoriented cap of their cone (surface_gauss.h; saddles: always).
+  GaussBuckets nonConvexVertexBuckets;
+  // The same prefilter for the surface rules (every mesh; see surface_gauss.h): unoriented caps
+  // of each vertex's rule-1 cone and each edge's rule-2 wedge.
+  std::vector<Cap> surfaceEdgeCap;
+  GaussBuckets surfaceVertexBuckets, surfaceEdgeBuckets;
 
   const double* vertex(std::uint32_t v) const { return &xyz[3 * static_cast<std::size_t>(v)]; }
   std::size_t vertexCount() const { return xyz.size() / 3; }

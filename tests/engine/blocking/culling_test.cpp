@@ -505,3 +505,41 @@ TEST_CASE("rule 2's fast form answers exactly like edgeEdgeMayContribute") {
   CHECK(kept > n / 10);
   CHECK(kept < n * 9 / 10);
 }
+
+// The surface rules' Gauss-map buckets (surface_gauss.h) are only a prefilter: on the open and
+// non-manifold groups of the CAD data models they keep exactly what the unbucketed surface rules
+// keep, while evaluating the exact rules on a small part of the candidates.
+TEST_CASE("surface buckets keep exactly the unbucketed surface primitives on open CAD groups") {
+  const std::string data = std::string(DISMANTLE_SOURCE_DIR) + "/tests/data/";
+  CullStats bucketed, plain;
+  int pairs = 0;
+  for (const char* m : {"iv_vise/vise.iv", "gltf_2CylinderEngine/2CylinderEngine.gltf"}) {
+    const Assembly as = loadAssembly(data + m);
+    std::vector<MeshTopology> topo;
+    for (const PartGroup& g : as.groups) topo.push_back(buildTopology(g.shape));
+    const std::size_t ng = topo.size();
+    int open = 0;
+    for (std::size_t ga = 0; ga < ng; ++ga) {
+      if (topo[ga].cullable) continue;
+      ++open;
+      // every open group against a spread of partners, the unbucketed reference kept affordable
+      for (std::size_t gb = ga % 3; gb < ng; gb += 3) {
+        if (topo[ga].edges.size() * topo[gb].edges.size() > 4'000'000) continue;
+        const CSpaceObject x = CSpaceObject::build(topo[ga], topo[gb], true, &bucketed);
+        const CSpaceObject y = CSpaceObject::build(topo[ga], topo[gb], true, &plain, false);
+        CHECK_MESSAGE(samePrimitives(x, y), m << " groups " << ga << ", " << gb);
+        ++pairs;
+      }
+    }
+    CHECK_MESSAGE(open > 0, m);
+  }
+  auto share = [](std::uint64_t a, std::uint64_t b) { return static_cast<double>(a) / static_cast<double>(b); };
+  MESSAGE(pairs << " group pairs; exact tests with buckets: triangles "
+                << 100 * share(bucketed.testedTriangles, bucketed.candidateTriangles) << "%, quads "
+                << 100 * share(bucketed.testedQuads, bucketed.candidateQuads) << "% of the candidates");
+  CHECK(pairs > 30);
+  CHECK(plain.testedQuads == plain.candidateQuads);  // the reference does test everything
+  // the buckets do rule candidates out (rim edges, 15 % of these groups' edges, test every partner)
+  CHECK(share(bucketed.testedTriangles, bucketed.candidateTriangles) < 0.75);
+  CHECK(share(bucketed.testedQuads, bucketed.candidateQuads) < 0.5);
+}
