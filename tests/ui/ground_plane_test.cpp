@@ -114,6 +114,12 @@ TEST_CASE("the ground shows below the model, never over it, and clicks go throug
   // G again brings it back, the same picture as before.
   REQUIRE(wb.runShortcut("G"));
   CHECK(fractionDifferent(on, view(wb), 2) < 0.001);
+  CHECK(wb.scene().ground().shown);
+  // With the model closed there is nothing to stand on: no ground, though the setting stays on.
+  wb.closeDocument();
+  wb.frame();
+  CHECK_FALSE(wb.scene().ground().shown);
+  CHECK(wb.groundShown());
 }
 
 TEST_CASE("the ground follows the up axis and is remembered in the settings") {

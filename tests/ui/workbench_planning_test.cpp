@@ -129,6 +129,7 @@ TEST_CASE("workspace save and open, a bad workspace keeps the open model, the un
     CHECK_FALSE(opened);
     CHECK(wb.hasUnsavedEdits());
 
+    wb.setGround(false);  // a view setting: saved with the workspace's view
     REQUIRE(wb.saveWorkspaceAs(ws));
     CHECK_FALSE(wb.hasUnsavedEdits());
     wb.guardUnsaved("opening another file", [&] { opened = true; });
@@ -148,6 +149,7 @@ TEST_CASE("workspace save and open, a bad workspace keeps the open model, the un
     CHECK(a == s.topPartitionOf(part(wb, "block_1_0_0")));  // still fused
     CHECK(wb.document().workspacePath == ws);
     CHECK_FALSE(wb.hasUnsavedEdits());
+    CHECK_FALSE(wb.groundShown());  // a fresh workbench shows it: this came from the workspace
 
     // Bad workspace files: an error naming the file; the open model and its edits stay.
     const std::string bad = testOutput("bad_workspace.json");

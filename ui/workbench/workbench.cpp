@@ -562,7 +562,7 @@ std::string Workbench::stateJson() const {
 // ---------------------------------------------------------------- frame
 
 void Workbench::rebuildScene() {
-  if (!doc_.hasModel()) return;
+  if (!doc_.hasModel()) return scene_->setGround(GroundPlane{});  // closed: no floor under nothing
   AppearanceInput in;
   in.style = style_;
   in.selection = selection_;
