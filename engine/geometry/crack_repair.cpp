@@ -81,10 +81,13 @@ std::size_t weldBoundary(Mesh& m, double tol) {
     return std::binary_search(edges.begin(), edges.end(), std::make_pair(std::min(u, v), std::max(u, v)));
   };
   const std::vector<double> shortest = shortestEdge(m);
-  auto cellOf = [&](const Vec3& p, int c) { return static_cast<std::int64_t>(std::floor(p[c] / tol)); };
-  auto key = [](std::int64_t x, std::int64_t y, std::int64_t z) {
-    return static_cast<std::uint64_t>(x * 73856093) ^ static_cast<std::uint64_t>(y * 19349663) ^
-           static_cast<std::uint64_t>(z * 83492791);
+  // cell indices clamped so the conversion is defined for any tolerance and coordinate
+  auto cellOf = [&](const Vec3& p, int c) {
+    return static_cast<std::int64_t>(std::clamp(std::floor(p[c] / tol), -1e15, 1e15));
+  };
+  auto key = [](std::int64_t x, std::int64_t y, std::int64_t z) {  // unsigned: wraps, never overflows
+    return static_cast<std::uint64_t>(x) * 73856093u ^ static_cast<std::uint64_t>(y) * 19349663u ^
+           static_cast<std::uint64_t>(z) * 83492791u;
   };
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid;
   for (std::uint32_t v : ids) grid[key(cellOf(m.vertices[v], 0), cellOf(m.vertices[v], 1), cellOf(m.vertices[v], 2))].push_back(v);

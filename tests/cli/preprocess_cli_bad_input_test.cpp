@@ -35,6 +35,7 @@ TEST_CASE("preprocess refuses bad parameters with a usage error") {
   expectRefused("MODEL -o OUT --res 9", "--res must be odd and in 1..7", 2);
   expectRefused("MODEL -o OUT --stops 0", "--stops must be in 1..65535", 2);
   expectRefused("MODEL -o OUT --lambda -1", "--lambda", 2);
+  expectRefused("MODEL -o OUT --crack-tolerance 0.5", "--crack-tolerance must be in [0, 0.01]", 2);
   expectRefused("MODEL -o OUT --fov 90", "--fov", 2);
   expectRefused("MODEL -o OUT --contact -1", "--contact must not be negative", 2);
   expectRefused("MODEL -o OUT --direction 1,2", "--direction expects X,Y,Z", 2);

@@ -21,6 +21,7 @@ PreprocessParams unusualParams() {
   PreprocessParams p;
   p.sigma = 0.0312345678901234;  // not a short decimal: must come back bit for bit
   p.lambda = 7;
+  p.crackTolerance = 0.0021;
   p.fovDeg = 3.5;
   p.res = 3;
   p.contactD = 0.0123;
@@ -35,6 +36,7 @@ PreprocessParams unusualParams() {
 void checkSame(const PreprocessParams& a, const PreprocessParams& b) {
   CHECK(a.sigma == b.sigma);
   CHECK(a.lambda == b.lambda);
+  CHECK(a.crackTolerance == b.crackTolerance);
   CHECK(a.fovDeg == b.fovDeg);
   CHECK(a.res == b.res);
   CHECK(a.contactD == b.contactD);

@@ -97,7 +97,8 @@ TEST_CASE("a different format version is refused and says which") {
   std::mt19937_64 rng(9);
   std::string bytes = encodeStaticInfo(testing::randomStaticInfo(rng, 3));
   bytes[8] = static_cast<char>(StaticInfo::kFormatVersion + 1);
-  CHECK_THROWS_WITH(decodeStaticInfo(bytes, "f.dsi"), doctest::Contains("format version 2"));
+  const std::string expected = "format version " + std::to_string(StaticInfo::kFormatVersion + 1);
+  CHECK_THROWS_WITH(decodeStaticInfo(bytes, "f.dsi"), doctest::Contains(expected.c_str()));
 }
 
 TEST_CASE("tampered payloads with a correct checksum decode or fail cleanly, never crash") {
@@ -122,6 +123,7 @@ TEST_CASE("absurd length fields are refused before anything is allocated") {
   store::ByteWriter w;
   w.f64(0.02);
   w.svarint(20);
+  w.f64(1e-3);  // crack tolerance
   w.f64(2.0);
   w.svarint(5);
   w.f64(0.1);
