@@ -49,6 +49,10 @@ class GaussBuckets {
 double angleBetween(const double* a, const double* b);
 inline constexpr double kCapMargin = 1e-7;  // radians: covers every rounding of caps and normals
 
+// Bounding cap of unit vectors (axis = normalised sum, radius + kCapMargin); the whole sphere
+// when a vector is zero (no normal), the sum is ill-defined or the cap is wider than kWholeSphere.
+Cap boundingCap(const std::vector<const double*>& pts);
+
 // Unit vector of (p − o) × (q − o) into out; false when rounding could turn it by more than a
 // quarter of kCapMargin (slivers, zero area): the differences and the cross product are each off
 // by a few ulps of |p − o||q − o|, which turns the normal by that over its length. Sets built from

@@ -20,31 +20,6 @@ void unitNormal(const MeshTopology& t, const Tri& f, double* n) {
   for (int k = 0; k < 3; ++k) n[k] *= t.orientation;
 }
 
-// Bounding cap of unit vectors (axis = normalised sum; whole sphere when that is ill-defined or
-// wider than a hemisphere quarter, where caps stop being convex enough to be useful).
-Cap boundingCap(const std::vector<const double*>& pts) {
-  Cap c;
-  double s[3] = {0, 0, 0};
-  for (const double* p : pts) {
-    if (p[0] == 0 && p[1] == 0 && p[2] == 0) {
-      c.radius = kWholeSphere;
-      return c;
-    }
-    for (int k = 0; k < 3; ++k) s[k] += p[k];
-  }
-  const double len = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
-  if (pts.empty() || len < 1e-6) {
-    c.radius = kWholeSphere;
-    return c;
-  }
-  for (int k = 0; k < 3; ++k) c.axis[k] = s[k] / len;
-  double r = 0;
-  for (const double* p : pts) r = std::max(r, angleBetween(c.axis, p));
-  c.radius = r + kCapMargin;
-  if (c.radius >= kWholeSphere) c.radius = kWholeSphere;
-  return c;
-}
-
 void buildGaussData(MeshTopology& t, const std::vector<std::vector<std::uint32_t>>& faces,
                     const std::vector<Cap>& surfaceCaps) {
   const std::size_t nv = t.vertexCount();

@@ -11,21 +11,10 @@
 namespace dismantle::cspace {
 namespace {
 
+// An unoriented bounding cap (the set and its antipode).
 Cap capOf(const std::vector<const double*>& pts) {
-  Cap c;
-  double s[3] = {0, 0, 0};
-  for (const double* p : pts)
-    for (int k = 0; k < 3; ++k) s[k] += p[k];
-  const double len = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+  Cap c = boundingCap(pts);
   c.symmetric = true;
-  if (pts.empty() || len < 1e-6) {
-    c.radius = kWholeSphere;
-    return c;
-  }
-  for (int k = 0; k < 3; ++k) c.axis[k] = s[k] / len;
-  double r = 0;
-  for (const double* p : pts) r = std::max(r, angleBetween(c.axis, p));
-  c.radius = std::min(kWholeSphere, r + kCapMargin);
   return c;
 }
 
