@@ -8,6 +8,7 @@
 
 #include "engine/geometry/mesh_topology.h"
 #include "engine/preprocess/cspace/mesh_topology.h"
+#include "tests/engine/geometry/test_shapes.h"
 
 using namespace dismantle;
 
@@ -36,13 +37,7 @@ Mesh patchedBox(const Vec3& lo, const Vec3& hi, const int n[6], double jitter, s
       for (int i = 0; i < k; ++i)
         for (int j = 0; j < k; ++j) {
           const std::uint32_t q[4] = {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)};
-          if (side) {  // (u, v, axis) right-handed: u -> v is counter-clockwise seen from +axis
-            m.triangles.push_back({q[0], q[1], q[2]});
-            m.triangles.push_back({q[0], q[2], q[3]});
-          } else {
-            m.triangles.push_back({q[0], q[2], q[1]});
-            m.triangles.push_back({q[0], q[3], q[2]});
-          }
+          test::appendBoxQuad(m, q, side);
         }
     }
   return m;

@@ -12,6 +12,18 @@
 
 namespace dismantle::test {
 
+// Quad q (counter-clockwise in the face's (u, v) frame, (u, v, axis) right-handed) as two
+// triangles facing +axis (side 1) or −axis (side 0).
+inline void appendBoxQuad(Mesh& m, const std::uint32_t q[4], int side) {
+  if (side == 1) {
+    m.triangles.push_back({q[0], q[1], q[2]});
+    m.triangles.push_back({q[0], q[2], q[3]});
+  } else {
+    m.triangles.push_back({q[0], q[2], q[1]});
+    m.triangles.push_back({q[0], q[3], q[2]});
+  }
+}
+
 inline Mesh boxMesh(const Vec3& lo, const Vec3& hi, int n = 1) {
   // Each face an n×n grid of quads, two triangles each; shared vertices are welded by index.
   Mesh m;
@@ -38,14 +50,7 @@ inline Mesh boxMesh(const Vec3& lo, const Vec3& hi, int n = 1) {
             ijk[v] = corners[c][1];
             q[c] = vertex(ijk[0], ijk[1], ijk[2]);
           }
-          // (u, v, axis) is right-handed, so u→v is counter-clockwise seen from +axis.
-          if (side == 1) {
-            m.triangles.push_back({q[0], q[1], q[2]});
-            m.triangles.push_back({q[0], q[2], q[3]});
-          } else {
-            m.triangles.push_back({q[0], q[2], q[1]});
-            m.triangles.push_back({q[0], q[3], q[2]});
-          }
+          appendBoxQuad(m, q, side);
         }
       }
     }
