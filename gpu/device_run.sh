@@ -16,7 +16,22 @@ mkdir -p "$out"
 test_rc=${PIPESTATUS[0]}
 echo "test_gpu exit code: $test_rc"
 if [ -x "$here/bin/gpu_blocking_bench" ]; then
-  "$here/bin/gpu_blocking_bench" "$@" 2>&1 | tee "$out/bench.md"
+  timeout "${BENCH_TIMEOUT_S:-300}" "$here/bin/gpu_blocking_bench" "$@" 2>&1 | tee "$out/bench.md"
   echo "bench exit code: ${PIPESTATUS[0]}"
+fi
+# GPU render benchmark (issue 5: "smooth at 500K triangles on a real GPU"): the workbench runs
+# headless through NVIDIA's EGL device (no display there), orbiting the 512-part synthetic engine
+# at the default layout, the same script as RESULTS.md's llvmpipe rows. Needs the GL loaders
+# unpacked first (device README: the .gl folder).
+if [ -x "$here/bin/dismantle" ] && [ -x "$here/bin/dismantle_samples_gen" ]; then
+  export __EGL_VENDOR_LIBRARY_FILENAMES=${__EGL_VENDOR_LIBRARY_FILENAMES:-/usr/local/nvidia/share/glvnd/egl_vendor.d/10_nvidia.json}
+  "$here/bin/dismantle_samples_gen" --engine 512 --triangles 537385 -o /tmp/engine512.obj 2>&1 | tail -2
+  for size in "1280 800" "1920 1080"; do
+    set -- $size
+    printf 'autopreprocess off\nopen /tmp/engine512.obj\norbit 240 %s/orbit_%sx%s.json\nscreenshot %s/orbit_%sx%s.png\nquit\n' \
+      "$out" "$1" "$2" "$out" "$1" "$2" > /tmp/orbit.txt
+    timeout 120 "$here/bin/dismantle" --headless --width "$1" --height "$2" --script /tmp/orbit.txt 2>&1 | tee -a "$out/orbit.log"
+    echo "orbit ${1}x${2} exit code: ${PIPESTATUS[0]}"
+  done
 fi
 exit "$test_rc"

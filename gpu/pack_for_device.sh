@@ -10,7 +10,9 @@ grep -qx '/.devcarry/' /work/main/.git/info/exclude 2>/dev/null || echo '/.devca
 rm -rf "$dest"
 mkdir -p "$dest/bin" "$dest/lib"
 bins=()
-for b in "$build/tests/test_gpu" "$build/tests/gpu_blocking_bench"; do
+# The workbench and the sample generator travel too, for the GPU render benchmark (orbit).
+for b in "$build/tests/test_gpu" "$build/tests/gpu_blocking_bench" "$build/dismantle" \
+         "$build/samples/dismantle_samples_gen"; do
   [ -x "$b" ] && bins+=("$b")
 done
 cp "${bins[@]}" "$dest/bin/"

@@ -1,4 +1,4 @@
-// Headless GL through EGL surfaceless (TOOLCHAIN.md: Mesa's EGL_PLATFORM_SURFACELESS_MESA).
+// Headless GL through EGL: Mesa's surfaceless platform (TOOLCHAIN.md) or an NVIDIA EGL device.
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <glad/gl.h>
@@ -14,17 +14,7 @@ namespace {
 class EglHeadlessContext final : public GlContext {
  public:
   EglHeadlessContext(int width, int height) : size_{width, height} {
-    auto getPlatformDisplay =
-        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
-    if (getPlatformDisplay)
-      display_ = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-    if (display_ == EGL_NO_DISPLAY) display_ = eglGetDisplay(EGL_DEFAULT_DISPLAY);
-    if (display_ == EGL_NO_DISPLAY) throw Error("headless rendering: no EGL display (is Mesa's libEGL installed?)");
-    EGLint major = 0, minor = 0;
-    if (!eglInitialize(display_, &major, &minor)) {
-      display_ = EGL_NO_DISPLAY;
-      throw Error("headless rendering: eglInitialize failed");
-    }
+    openDisplay();
     if (!eglBindAPI(EGL_OPENGL_API)) fail("eglBindAPI(EGL_OPENGL_API) failed");
     const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8,
                                     EGL_BLUE_SIZE, 8, EGL_NONE};
@@ -47,6 +37,33 @@ class EglHeadlessContext final : public GlContext {
   bool headless() const override { return true; }
 
  private:
+  // Mesa offers the surfaceless platform; NVIDIA's driver offers its GPUs as EGL devices
+  // (EGL_EXT_platform_device), which is how a headless machine with a real GPU renders. The
+  // first display that initializes wins; the default display is the last resort.
+  void openDisplay() {
+    auto getPlatformDisplay =
+        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+    if (getPlatformDisplay && tryInitialize(getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
+                                                               nullptr)))
+      return;
+    if (getPlatformDisplay && queryDevices) {
+      EGLDeviceEXT devices[8];
+      EGLint count = 0;
+      if (queryDevices(8, devices, &count))
+        for (EGLint i = 0; i < count; ++i)
+          if (tryInitialize(getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr))) return;
+    }
+    if (tryInitialize(eglGetDisplay(EGL_DEFAULT_DISPLAY))) return;
+    throw Error("headless rendering: no EGL display could be initialized (is Mesa's or NVIDIA's libEGL installed?)");
+  }
+  bool tryInitialize(EGLDisplay display) {
+    if (display == EGL_NO_DISPLAY) return false;
+    EGLint major = 0, minor = 0;
+    if (!eglInitialize(display, &major, &minor)) return false;
+    display_ = display;
+    return true;
+  }
   [[noreturn]] void fail(const std::string& what) {
     const EGLint code = eglGetError();
     release();

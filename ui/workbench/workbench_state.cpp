@@ -1,0 +1,100 @@
+// `dump-state` (script): what the workbench shows, as JSON, so tests can check panels,
+// selection, flags, the plan and the focus without reading pixels.
+#include <nlohmann/json.hpp>
+
+#include "ui/plan/action_text.h"
+#include "ui/plan/focus.h"
+#include "ui/workbench/workbench.h"
+
+namespace dismantle::ui {
+
+std::string Workbench::stateJson() const {
+  nlohmann::json j;
+  j["panels"] = drawnPanels_;
+  j["document"] = doc_.path;
+  j["parts"] = doc_.partCount();
+  j["style"] = styleName(style_);
+  j["ground"] = showGround_;
+  j["busy"] = busy();
+  j["preprocessed"] = doc_.info != nullptr;
+  auto names = [&](auto pred) {
+    nlohmann::json a = nlohmann::json::array();
+    for (int p = 0; p < doc_.partCount(); ++p)
+      if (pred(p)) a.push_back(doc_.partName(p));
+    return a;
+  };
+  j["required"] = names([&](int p) { return doc_.isRequired(p); });
+  j["fixed"] = names([&](int p) { return doc_.isFixed(p); });
+  j["selection"] = nlohmann::json::array();
+  for (int p : selection_) j["selection"].push_back(doc_.partName(p));
+  j["viewport"] = {viewportRect_.x, viewportRect_.y, viewportRect_.w, viewportRect_.h};
+  j["modified"] = doc_.modified;
+  j["workspace"] = doc_.workspacePath;
+  j["up"] = camera_.zUp ? "z" : "y";
+  j["explosion"] = explosion_;
+  // Where the required parts are on screen (window pixels), so tests can look for their red.
+  if (doc_.hasModel() && viewportRect_.w > 0) {
+    float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+    for (int p = 0; p < doc_.partCount(); ++p) {
+      if (!doc_.isRequired(p)) continue;
+      const Aabb b = doc_.assembly->partBox(p);
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3f corner(float(c & 1 ? b.hi.x() : b.lo.x()), float(c & 2 ? b.hi.y() : b.lo.y()),
+                                     float(c & 4 ? b.hi.z() : b.lo.z()));
+        Eigen::Vector2f px;
+        if (!camera_.project(corner, viewportRect_.w, viewportRect_.h, px)) continue;
+        x0 = std::min(x0, px.x()), y0 = std::min(y0, px.y()), x1 = std::max(x1, px.x()), y1 = std::max(y1, px.y());
+      }
+    }
+    if (x1 >= x0)
+      j["required_screen_box"] = {viewportRect_.x + x0, viewportRect_.y + y0, viewportRect_.x + x1,
+                                  viewportRect_.y + y1};
+  }
+  if (doc_.plan) {
+    PlanSession& s = *doc_.plan;
+    const PlanResult& plan = s.plan();
+    nlohmann::json pj;
+    pj["solved"] = plan.solved;
+    pj["phases"] = plan.phases.size();
+    pj["steps"] = plan.sequence.size();
+    pj["problems"] = nlohmann::json::array();
+    for (const Problem& pr : plan.problems)
+      pj["problems"].push_back({{"partition", s.label(pr.partition)}, {"reason", pr.reason}});
+    pj["sequence"] = nlohmann::json::array();
+    for (const SequenceStep& st : plan.sequence) pj["sequence"].push_back(s.label(st.partition));
+    nlohmann::json fused = nlohmann::json::array(), designated = nlohmann::json::array();
+    for (const PartitionNode& n : s.planner().tree().nodes()) {
+      if (!n.alive) continue;
+      if (n.id > doc_.partCount()) fused.push_back(s.partNames(n.id, 1000));
+      if (n.designated)
+        designated.push_back({{"partition", s.label(n.id)}, {"action", actionKeyText(n.designated->key)}});
+    }
+    pj["fused"] = fused;
+    pj["designated"] = designated;
+    pj["can_undo"] = s.planner().canUndo();
+    pj["focus_sequence"] = nlohmann::json::array();  // the steps inside the focus (Plan panel)
+    for (const SequenceStep& st : plan.sequence)
+      if (insideFocus(s.planner().tree(), focus_, st.partition)) pj["focus_sequence"].push_back(s.label(st.partition));
+    j["plan"] = pj;
+  }
+  // The focus partition (§4.2.2): its path, its children (the working set) and how each part is
+  // drawn — shown (working set), ghost (dimmed context) or hidden — as last given to the renderer.
+  j["focus"] = doc_.plan ? doc_.plan->label(focus_) : "P0";
+  j["focus_path"] = nlohmann::json::array();
+  j["working_set"] = nlohmann::json::array();
+  if (doc_.plan) {
+    for (int x : focusPath()) j["focus_path"].push_back(doc_.plan->label(x));
+    for (int c : doc_.plan->planner().tree().node(focus_).children) j["working_set"].push_back(doc_.plan->label(c));
+  }
+  j["shown_parts"] =
+      names([&](int p) { return p < int(appearance_.size()) && appearance_[p].visible && appearance_[p].pickable; });
+  j["ghost_parts"] =
+      names([&](int p) { return p < int(appearance_.size()) && appearance_[p].visible && !appearance_[p].pickable; });
+  j["hidden_parts"] = names([&](int p) { return p < int(appearance_.size()) && !appearance_[p].visible; });
+  j["selected_partitions"] = nlohmann::json::array();
+  for (int x : selectedPartitions_)
+    j["selected_partitions"].push_back(doc_.plan ? doc_.plan->label(x) : std::to_string(x));
+  j["frame"] = frameIndex_;
+  return j.dump(2);
+}
+}  // namespace dismantle::ui

@@ -1,0 +1,112 @@
+// What the 3D view shows and from where: render style, camera fits and presets, the up axis,
+// and rebuilding the scene (appearance, explosion offsets, arrows, contact graph, ground) after
+// anything it depends on changed.
+#include "ui/plan/action_arrows.h"
+#include "ui/plan/focus.h"
+#include "ui/workbench/up_axis.h"
+#include "ui/workbench/workbench.h"
+
+namespace dismantle::ui {
+
+void Workbench::setStyle(RenderStyle style) {
+  style_ = style;
+  sceneDirty_ = true;
+}
+
+void Workbench::fitView(bool selectionOnly) {
+  if (!doc_.hasModel()) return;
+  // The corners of each part's box: tighter than the assembly's box for shapes like the vise,
+  // whose box is mostly empty at an angle.
+  std::vector<Eigen::Vector3f> points;
+  auto addBox = [&](const Aabb& b) {
+    if (b.empty()) return;
+    for (int k = 0; k < 8; ++k)
+      points.emplace_back(float(k & 1 ? b.hi.x() : b.lo.x()), float(k & 2 ? b.hi.y() : b.lo.y()),
+                          float(k & 4 ? b.hi.z() : b.lo.z()));
+  };
+  if (selectionOnly && !selection_.empty())
+    for (int p : selection_) addBox(doc_.assembly->partBox(p));
+  else if (explosion_ && doc_.plan)
+    addBox(doc_.plan->planner().explosion().bounds);  // the exploded parts, all of them
+  else if (doc_.plan && focus_ != PartitionTree::kRoot) {
+    // The focus partition (§4.2.2), with a margin: the snug fit is tuned for whole assemblies, and
+    // the focus is seen inside its context with its arrows.
+    Aabb box;
+    for (int p : doc_.plan->planner().tree().node(focus_).parts) box.extend(doc_.assembly->partBox(p));
+    const Vec3 margin = 0.15 * (box.hi - box.lo);
+    if (!box.empty()) addBox(Aabb{box.lo - margin, box.hi + margin});
+  } else
+    for (int p = 0; p < doc_.partCount(); ++p) addBox(doc_.assembly->partBox(p));
+  if (points.empty()) addBox(doc_.assembly->bbox);
+  camera_.fit(points, viewportRect_.h > 0 ? viewportRect_.w / viewportRect_.h : 1.6f);
+}
+
+void Workbench::applyUpAxis() {
+  const UpAxis up = upAxis_ != UpAxis::Auto ? upAxis_ : doc_.hasModel() ? upAxisFor(*doc_.assembly) : UpAxis::Y;
+  camera_.zUp = up == UpAxis::Z;
+}
+
+void Workbench::setUpAxis(UpAxis up) {
+  upAxis_ = up;
+  if (doc_.hasModel() && !doc_.modelHash.empty()) {
+    if (up == UpAxis::Auto)
+      settings_.upAxisByModel.erase(doc_.modelHash);
+    else if (settings_.upAxisByModel.size() < 500)
+      settings_.upAxisByModel[doc_.modelHash] = upAxisName(up);
+  }
+  applyUpAxis();
+  fitView(false);
+  sceneDirty_ = true;
+}
+
+void Workbench::setViewPreset(ViewPreset preset) {
+  camera_.setPreset(preset);
+  fitView(false);
+}
+
+void Workbench::requestScreenshot(const std::string& path) { screenshotRequests_.push_back(path); }
+
+void Workbench::rebuildScene() {
+  if (!doc_.hasModel()) return scene_->setGround(GroundPlane{});  // closed: no floor under nothing
+  AppearanceInput in;
+  in.style = style_;
+  in.selection = selection_;
+  std::vector<Vec3> offsets;  // explosion preview (§3.4.4.1), per part
+  if (doc_.plan) {
+    in.involved = doc_.plan->involvedParts();
+    if (showProblems_) in.problem = doc_.plan->problemParts();  // the diagnosis, outlined
+    if (explosion_) offsets = doc_.plan->planner().explosion().partOffset;
+    if (focus_ != PartitionTree::kRoot) {
+      in.inFocus = partsInFocus(doc_.plan->planner().tree(), focus_);
+      in.focusChild = childIndexInFocus(doc_.plan->planner().tree(), focus_);
+    }
+  }
+  appearance_ = computeAppearance(doc_, in);
+  for (std::size_t p = 0; p < offsets.size() && p < appearance_.size(); ++p)
+    appearance_[p].displacement = offsets[p].cast<float>();
+  scene_->parts()->setAppearance(appearance_);
+  placeGround();
+  OverlayRenderer& overlay = scene_->overlay();
+  overlay.clear();
+  if (doc_.plan) addPlanArrows(overlay, *doc_.plan, selectedPartitions_, offsets, focus_);
+  if (showContacts_ && doc_.info) {
+    // Contact graph (§3.3.2): a tube between the box centres of touching parts.
+    const Assembly& as = *doc_.assembly;
+    const float r = float(as.diameter) * 0.0025f;
+    auto centre = [&](int p) {
+      const Vec3 c = as.partBox(p).center();
+      return Eigen::Vector3f(float(c.x()), float(c.y()), float(c.z()));
+    };
+    for (const auto& [a, b] : doc_.info->contacts) overlay.addTube(centre(a), centre(b), r, {0.95f, 0.75f, 0.20f, 1});
+    for (int p = 0; p < doc_.partCount(); ++p) overlay.addSphere(centre(p), r * 2.2f, {0.95f, 0.85f, 0.45f, 1});
+  }
+}
+
+void Workbench::placeGround() {
+  if (!showGround_ || !doc_.hasModel()) return scene_->setGround(GroundPlane{});
+  // Under the exploded parts too, so the preview never sinks through the floor.
+  Aabb box = doc_.assembly->bbox;
+  if (explosion_ && doc_.plan) box.extend(doc_.plan->planner().explosion().bounds);
+  scene_->setGround(groundUnder(box, camera_.zUp));
+}
+}  // namespace dismantle::ui
