@@ -1,14 +1,11 @@
 // `dismantle preprocess MODEL -o FILE [options]`: computes the static assembly information
 // (SPEC §3) and writes it atomically. Progress goes to stderr; Ctrl-C (SIGINT) cancels at the
 // next poll of the running stage and leaves no output file (a previous FILE stays as it was).
-#include <csignal>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <mutex>
-#include <unistd.h>
 
 #include "app/args.h"
+#include "app/cli_task_context.h"
 #include "app/static_info_cli.h"
 #include "engine/core/error.h"
 #include "engine/io/load.h"
@@ -19,69 +16,6 @@
 
 namespace dismantle::app {
 namespace {
-
-volatile std::sig_atomic_t gInterrupted = 0;
-
-extern "C" void onInterrupt(int) { gInterrupted = 1; }
-
-// SIGINT sets a flag the stages poll; the handler is one-shot, so a second Ctrl-C kills at once.
-struct InterruptGuard {
-  struct sigaction previous {};
-  InterruptGuard() {
-    gInterrupted = 0;
-    struct sigaction sa {};
-    sa.sa_handler = onInterrupt;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESETHAND;
-    sigaction(SIGINT, &sa, &previous);
-  }
-  ~InterruptGuard() { sigaction(SIGINT, &previous, nullptr); }
-};
-
-// Progress on stderr: one line per stage with its time; a live percentage on a terminal.
-class CliTaskContext : public TaskContext {
- public:
-  explicit CliTaskContext(bool quiet) : quiet_(quiet), tty_(::isatty(STDERR_FILENO) != 0) {}
-  void progress(double fraction, std::string_view stage) override {
-    std::lock_guard lock(mutex_);
-    const auto now = std::chrono::steady_clock::now();
-    if (stage != stage_) {
-      finishLine(now);
-      stage_ = std::string(stage);
-      start_ = now;
-      percent_ = -1;
-    }
-    const int percent = static_cast<int>(100 * std::clamp(fraction, 0.0, 1.0));
-    if (!quiet_ && tty_ && percent != percent_) {
-      std::fprintf(stderr, "\rpreprocess: %-16s %3d%%", stage_.c_str(), percent);
-      std::fflush(stderr);
-    }
-    percent_ = percent;
-  }
-  bool cancelled() const override { return gInterrupted != 0; }
-  void warn(std::string message) override {
-    std::lock_guard lock(mutex_);
-    if (tty_ && !stage_.empty() && !quiet_) std::fprintf(stderr, "\n");
-    std::fprintf(stderr, "warning: %s\n", message.c_str());
-  }
-  void finish() {
-    std::lock_guard lock(mutex_);
-    finishLine(std::chrono::steady_clock::now());
-  }
-
- private:
-  void finishLine(std::chrono::steady_clock::time_point now) {
-    if (stage_.empty() || quiet_) return;
-    const double s = std::chrono::duration<double>(now - start_).count();
-    std::fprintf(stderr, "%spreprocess: %-16s done in %.3f s\n", tty_ ? "\r" : "", stage_.c_str(), s);
-    stage_.clear();
-  }
-  bool quiet_, tty_;
-  std::mutex mutex_;
-  std::string stage_;
-  int percent_ = -1;
-  std::chrono::steady_clock::time_point start_;
-};
 
 Vec3 parseDirection(const std::string& text) {
   Vec3 v;

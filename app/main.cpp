@@ -36,7 +36,7 @@ const std::vector<Command>& commands() {
       {"blocking", "FILE [--part NAME] [--json]", runBlocking},
       {"export", "FILE --shrunk|--original -o OUT.obj [--model PATH]", runExport},
       {"plan", "FILE --require NAME... [--designate NAME=ACTION] [--workspace W] [--json] (plan --help)", runPlan},
-      {"render", "FILE|WORKSPACE [--view planning|explosion|phase:K] -o OUT.png [--style S] [--camera iso|front|...] [--require NAME]... [--width W --height H]", runRender},
+      {"render", "FILE|WORKSPACE [--view planning|explosion] -o OUT.png [--blur N --persistence P] [--require NAME]... [--ground] [--contacts] [--style S] [--camera iso|front|...] [--width W --height H] (render --help)", runRender},
   };
   return table;
 }

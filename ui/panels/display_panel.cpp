@@ -32,6 +32,20 @@ class DisplayPanel final : public Panel {
     if (ImGui::Checkbox("Outline diagnosis problems", &problems)) wb.setShowProblems(problems);
     bool explode = wb.explosionShown();
     if (ImGui::Checkbox("Explosion preview  (E)", &explode)) wb.setExplosion(explode);
+    // Static motion blur of the preview (thesis §4.2.4.2): the moved partitions leave a fading
+    // trail of N ghosts from where they start.
+    MotionBlurParams blur = wb.explosionBlur();
+    ImGui::SetNextItemWidth(150);
+    bool changed = ImGui::SliderInt("Blur frames", &blur.frames, 0, MotionBlurParams::kMaxFrames,
+                                    blur.frames == 0 ? "sharp" : "%d");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Frames of the explosion's motion blur (0: sharp)");
+    ImGui::BeginDisabled(blur.frames == 0);
+    ImGui::SetNextItemWidth(150);
+    changed |= ImGui::SliderFloat("Persistence", &blur.persistence, 0.0f, 1.0f, "%.2f");
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+      ImGui::SetTooltip("How long the trail lasts: 0 only the final place, 1 every frame alike");
+    ImGui::EndDisabled();
+    if (changed) wb.setExplosionBlur(blur);
     ImGui::Spacing();
     ImGui::TextDisabled("Camera");
     int up = int(wb.upAxis());

@@ -14,8 +14,9 @@ struct Instance {
   std::uint8_t colour[4];
   std::uint32_t id;
   std::uint32_t flags;
+  float displacement[3];  // scaled by the shader's uTravel (motion blur frames)
 };
-static_assert(sizeof(Instance) == 24);
+static_assert(sizeof(Instance) == 36);
 
 constexpr std::uint32_t kSelected = 1, kProblem = 2, kContext = 8;  // 4 is the overlay's (part_fs.glsl)
 
@@ -57,6 +58,8 @@ AssemblyRenderer::AssemblyRenderer(const Assembly& assembly) : assembly_(assembl
     glVertexArrayAttribIFormat(vao, 4, 1, GL_UNSIGNED_INT, offsetof(Instance, id));
     attrib(5, 1);
     glVertexArrayAttribIFormat(vao, 5, 1, GL_UNSIGNED_INT, offsetof(Instance, flags));
+    attrib(6, 1);
+    glVertexArrayAttribFormat(vao, 6, 3, GL_FLOAT, GL_FALSE, offsetof(Instance, displacement));
   }
   setAppearance(std::vector<PartAppearance>(assembly.parts.size()));
 }
@@ -65,25 +68,32 @@ void AssemblyRenderer::setAppearance(const std::vector<PartAppearance>& parts) {
   std::vector<Instance> data;
   data.reserve(assembly_.parts.size());
   transparentCount_ = 0;
+  moving_ = false;
   drawnTriangles_ = 0;
   auto push = [&](int p) {
     const PartAppearance& a = parts[std::size_t(p)];
     const Vec3& o = assembly_.parts[std::size_t(p)].offset;
     Instance in{};
-    in.offset[0] = float(o.x()) + a.displacement.x();
-    in.offset[1] = float(o.y()) + a.displacement.y();
-    in.offset[2] = float(o.z()) + a.displacement.z();
+    for (int c = 0; c < 3; ++c) in.offset[c] = float(o[c]), in.displacement[c] = a.displacement[c];
     for (int c = 0; c < 4; ++c) in.colour[c] = toByte(a.colour[c]);
     in.id = std::uint32_t(p + 1);
     in.flags = (a.selected ? kSelected : 0) | (a.problem ? kProblem : 0) | (a.pickable ? 0 : kContext);
+    moving_ = moving_ || a.displacement != Eigen::Vector3f::Zero();
     data.push_back(in);
   };
   for (std::size_t g = 0; g < groups_.size(); ++g) {
     GroupDraw& d = groups_[g];
     const auto& members = assembly_.groups[g].members;
+    // Opaque parts that stay, then opaque parts that move: one contiguous range for drawOpaque,
+    // two for the motion blur, which rasterises the parts that stay only once.
+    auto opaque = [&](int p) { return parts[std::size_t(p)].visible && parts[std::size_t(p)].colour.w() >= 0.999f; };
+    auto moves = [&](int p) { return parts[std::size_t(p)].displacement != Eigen::Vector3f::Zero(); };
     d.opaqueFirst = GLuint(data.size());
     for (int p : members)
-      if (parts[std::size_t(p)].visible && parts[std::size_t(p)].colour.w() >= 0.999f) push(p);
+      if (opaque(p) && !moves(p)) push(p);
+    d.movingFirst = GLuint(data.size());
+    for (int p : members)
+      if (opaque(p) && moves(p)) push(p);
     d.opaqueCount = GLuint(data.size()) - d.opaqueFirst;
     d.transparentFirst = GLuint(data.size());
     for (int p : members)
@@ -101,6 +111,24 @@ void AssemblyRenderer::drawOpaque() const {
     if (d.opaqueCount == 0 || d.vertexCount == 0) continue;
     glBindVertexArray(d.vao.id());
     glDrawArraysInstancedBaseInstance(GL_TRIANGLES, 0, d.vertexCount, GLsizei(d.opaqueCount), d.opaqueFirst);
+  }
+}
+
+void AssemblyRenderer::drawOpaqueStaying() const {
+  for (const GroupDraw& d : groups_) {
+    if (d.movingFirst == d.opaqueFirst || d.vertexCount == 0) continue;
+    glBindVertexArray(d.vao.id());
+    glDrawArraysInstancedBaseInstance(GL_TRIANGLES, 0, d.vertexCount, GLsizei(d.movingFirst - d.opaqueFirst),
+                                      d.opaqueFirst);
+  }
+}
+
+void AssemblyRenderer::drawOpaqueMoving() const {
+  for (const GroupDraw& d : groups_) {
+    const GLuint count = d.opaqueFirst + d.opaqueCount - d.movingFirst;
+    if (count == 0 || d.vertexCount == 0) continue;
+    glBindVertexArray(d.vao.id());
+    glDrawArraysInstancedBaseInstance(GL_TRIANGLES, 0, d.vertexCount, GLsizei(count), d.movingFirst);
   }
 }
 

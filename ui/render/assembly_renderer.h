@@ -18,9 +18,13 @@ class AssemblyRenderer {
   void setAppearance(const std::vector<PartAppearance>& parts);
   // Draw calls only; the caller binds the program and sets state.
   void drawOpaque() const;
+  // The two halves of drawOpaque: parts without a displacement, parts with one.
+  void drawOpaqueStaying() const;
+  void drawOpaqueMoving() const;
   void drawTransparent() const;
   void drawAll() const;  // for the ID buffer
   bool hasTransparent() const { return transparentCount_ > 0; }
+  bool hasMoving() const { return moving_; }  // a visible part has a displacement
   std::size_t triangleCount() const { return triangles_; }
   // What drawAll() draws with the current appearance (hidden parts are not drawn).
   std::size_t drawnTriangles() const { return drawnTriangles_; }
@@ -30,13 +34,15 @@ class AssemblyRenderer {
     GlBuffer vertices;
     GlVertexArray vao;
     GLsizei vertexCount = 0;
-    GLuint opaqueFirst = 0, opaqueCount = 0;
+    GLuint opaqueFirst = 0, opaqueCount = 0;  // staying parts first, moving from movingFirst on
+    GLuint movingFirst = 0;
     GLuint transparentFirst = 0, transparentCount = 0;
   };
   const Assembly& assembly_;
   std::vector<GroupDraw> groups_;
   GlBuffer instances_;
   std::size_t transparentCount_ = 0;
+  bool moving_ = false;
   std::size_t triangles_ = 0;
   std::size_t drawnTriangles_ = 0;
 };

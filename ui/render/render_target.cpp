@@ -65,8 +65,16 @@ void RenderTarget::resize(int width, int height, int samples) {
 }
 
 void RenderTarget::bind() const {
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, msaaFbo_ ? msaaFbo_.id() : resolvedFbo_.id());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, drawFramebuffer());
   glViewport(0, 0, width_, height_);
+}
+
+void RenderTarget::copyFrom(const RenderTarget& other) const {
+  if (other.width_ != width_ || other.height_ != height_ || other.samples_ != samples_)
+    throw Error("RenderTarget::copyFrom needs targets of the same size and samples");
+  glDisable(GL_SCISSOR_TEST);
+  glBlitNamedFramebuffer(other.drawFramebuffer(), drawFramebuffer(), 0, 0, width_, height_, 0, 0, width_, height_,
+                         GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
 }
 
 void RenderTarget::resolve() const {

@@ -27,6 +27,9 @@ class RenderTarget {
   void resize(int width, int height, int samples);
   void bind() const;     // draw framebuffer + viewport
   void resolve() const;  // MSAA → texture (no-op without MSAA)
+  // Colour and depth of `other` (same size and samples) into this target's draw framebuffer:
+  // the motion blur starts every frame from the parts that stay, drawn once.
+  void copyFrom(const RenderTarget& other) const;
   GLuint colorTexture() const { return colorTexture_.id(); }
   GLuint resolvedFramebuffer() const { return resolvedFbo_.id(); }
   Image read() const { return readFramebuffer(resolvedFbo_.id(), width_, height_); }
@@ -34,6 +37,7 @@ class RenderTarget {
   int height() const { return height_; }
 
  private:
+  GLuint drawFramebuffer() const { return msaaFbo_ ? msaaFbo_.id() : resolvedFbo_.id(); }
   int width_ = 0, height_ = 0, samples_ = -1;
   GlFramebuffer msaaFbo_, resolvedFbo_;
   GlRenderbuffer msaaColor_, msaaDepth_, resolvedDepth_;

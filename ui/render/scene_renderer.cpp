@@ -25,11 +25,40 @@ void SceneRenderer::setCommonUniforms(const ShaderProgram& program, const OrbitC
   program.set("uKeyDir", Eigen::Vector3f((0.55f * back - 0.45f * right + 0.70f * up).normalized()));
   program.set("uFillDir", Eigen::Vector3f((0.50f * back + 0.70f * right - 0.30f * up).normalized()));
   program.set("uHighlight", look_.highlight);
+  program.set("uTravel", 1.0f);  // displacements shown whole (the blur's frames scale them)
+}
+
+void SceneRenderer::clearWithBackground() {
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glDisable(GL_DEPTH_TEST);
+  glDepthMask(GL_TRUE);
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  backgroundProgram_.use();
+  backgroundProgram_.set("uTop", look_.backgroundTop);
+  backgroundProgram_.set("uBottom", look_.backgroundBottom);
+  glBindVertexArray(emptyVao_.id());
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+}
+
+void SceneRenderer::drawTransparentParts() {
+  if (!parts_ || !parts_->hasTransparent()) return;
+  // Unsorted blending with depth writes off: faces of see-through parts never hide each other.
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_FALSE);
+  parts_->drawTransparent();
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
 }
 
 bool SceneRenderer::render(const OrbitCamera& camera, int width, int height) {
-  const float aspect0 = float(width) / float(std::max(height, 1));
-  Drawn now{camera.view(), camera.projection(aspect0), width, height, look_, revision_};
+  const float aspect = float(width) / float(std::max(height, 1));
+  Drawn now{camera.view(), camera.projection(aspect), width, height, look_, revision_};
   const bool same = now.view == last_.view && now.projection == last_.projection && now.width == last_.width &&
                     now.height == last_.height && now.revision == last_.revision &&
                     now.look.backgroundTop == last_.look.backgroundTop &&
@@ -39,46 +68,43 @@ bool SceneRenderer::render(const OrbitCamera& camera, int width, int height) {
   last_ = now;
   ++drawn_;
   target_.resize(width, height, look_.samples);
-  target_.bind();
-  const float aspect = float(width) / float(std::max(height, 1));
-  glDisable(GL_SCISSOR_TEST);
-  glDisable(GL_CULL_FACE);
-  glDisable(GL_BLEND);
-  glDisable(GL_DEPTH_TEST);
-  glDepthMask(GL_TRUE);
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-
-  backgroundProgram_.use();
-  backgroundProgram_.set("uTop", look_.backgroundTop);
-  backgroundProgram_.set("uBottom", look_.backgroundBottom);
-  glBindVertexArray(emptyVao_.id());
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LEQUAL);
-  if (parts_) {
-    partProgram_.use();
-    setCommonUniforms(partProgram_, camera, aspect);
-    parts_->drawOpaque();
-  }
-  // After the opaque parts, whose depth hides it; before the see-through parts, which blend over it.
+  const bool blurred = blur_.on() && parts_ && parts_->hasMoving();
+  // Without blur everything goes straight into target_; with it, what does not move goes into
+  // staying_ once and every blur frame starts from a copy of it (equivalent to drawing it in
+  // every frame: it is the same in each, and the copied depth hides displaced parts behind it).
+  RenderTarget& first = blurred ? staying_ : target_;
+  if (blurred) staying_.resize(width, height, look_.samples);
+  first.bind();
+  clearWithBackground();
+  partProgram_.use();
+  setCommonUniforms(partProgram_, camera, aspect);
+  if (parts_) blurred ? parts_->drawOpaqueStaying() : parts_->drawOpaque();
+  // After the opaque parts, whose depth hides it; before the see-through parts, which blend over
+  // it. Under the blur the displaced parts come after it: they are above the ground (the
+  // workbench places it under the explosion's bounds), where its depth test would hide it anyway.
   groundRenderer_.draw(ground_, Eigen::Matrix4f(camera.projection(aspect) * camera.view()), camera.eye());
   overlayProgram_.use();
   setCommonUniforms(overlayProgram_, camera, aspect);
   overlay_.draw();
-  if (parts_ && parts_->hasTransparent()) {
-    // Unsorted blending with depth writes off: faces of see-through parts never hide each other.
+  if (!blurred) {
     partProgram_.use();
-    glEnable(GL_BLEND);
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    glDepthMask(GL_FALSE);
-    parts_->drawTransparent();
-    glDepthMask(GL_TRUE);
-    glDisable(GL_BLEND);
+    drawTransparentParts();
+    glBindVertexArray(0);
+    target_.resolve();
+    return true;
   }
-  glBindVertexArray(0);
-  target_.resolve();
+  blurPass_.render(blur_, target_, [&](float travel) {
+    target_.copyFrom(staying_);
+    target_.bind();
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    partProgram_.use();
+    partProgram_.set("uTravel", travel);
+    parts_->drawOpaqueMoving();
+    drawTransparentParts();  // the see-through parts that stay too: they blend over what moves
+    glBindVertexArray(0);
+    target_.resolve();
+  });
   return true;
 }
 
@@ -96,6 +122,7 @@ std::optional<int> SceneRenderer::pick(const OrbitCamera& camera, int width, int
   glDisable(GL_BLEND);
   idProgram_.use();
   idProgram_.set("uViewProj", Eigen::Matrix4f(camera.projection(float(width) / float(std::max(height, 1))) * camera.view()));
+  idProgram_.set("uTravel", 1.0f);  // picks what is drawn where it ends, as the sharp preview
   parts_->drawAll();
   glDisable(GL_SCISSOR_TEST);
   glBindVertexArray(0);

@@ -3,7 +3,9 @@
 // offscreen RenderTarget (windowed and headless alike); plus the ID-buffer pass for picking.
 // A frame that would look like the last one is not drawn again: with a software rasteriser
 // (llvmpipe) the 3D view is most of a frame's cost, and while preprocessing runs the UI redraws
-// for its progress bars alone (issue 5).
+// for its progress bars alone (issue 5). With the motion blur on and parts displaced, a frame is
+// the blurred explosion preview (motion_blur.h): the parts that stay, the ground and the
+// overlays are rasterised once, the displaced parts once per blur frame.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -13,6 +15,7 @@
 #include "ui/render/assembly_renderer.h"
 #include "ui/render/camera.h"
 #include "ui/render/ground_plane.h"
+#include "ui/render/motion_blur.h"
 #include "ui/render/overlay_renderer.h"
 #include "ui/render/render_target.h"
 
@@ -40,6 +43,12 @@ class SceneRenderer {
     if (!(ground == ground_)) ground_ = ground, ++revision_;
   }
   const GroundPlane& ground() const { return ground_; }
+  // Static motion blur of the displaced parts (thesis §4.2.4.2); off (frames 0) by default. The
+  // workbench turns it on for the explosion preview only.
+  void setMotionBlur(const MotionBlurParams& blur) {
+    if (!(blur == blur_)) blur_ = blur, ++revision_;
+  }
+  const MotionBlurParams& motionBlur() const { return blur_; }
 
   // Renders one frame of width×height pixels into target(), unless the camera, size, look and
   // content are those of the frame already there. Returns whether it drew.
@@ -52,6 +61,8 @@ class SceneRenderer {
 
  private:
   void setCommonUniforms(const ShaderProgram& program, const OrbitCamera& camera, float aspect) const;
+  void clearWithBackground();
+  void drawTransparentParts();  // the see-through pass, with the part program bound
 
   ShaderProgram partProgram_, overlayProgram_, idProgram_, backgroundProgram_;
   GlVertexArray emptyVao_;
@@ -60,6 +71,9 @@ class SceneRenderer {
   GroundRenderer groundRenderer_;
   GroundPlane ground_;
   RenderTarget target_;
+  RenderTarget staying_;  // the blur's frame without the displaced parts (colour and depth)
+  MotionBlur blurPass_;
+  MotionBlurParams blur_;
   PickTarget pickTarget_;
   ViewLook look_;
   // What the frame in target_ was drawn from.

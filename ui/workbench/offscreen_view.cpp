@@ -1,9 +1,12 @@
 #include "ui/workbench/offscreen_view.h"
 
 #include <map>
+#include <nlohmann/json.hpp>
 
 #include "engine/core/error.h"
-#include "engine/io/load.h"
+#include "ui/plan/action_arrows.h"
+#include "ui/plan/contact_graph.h"
+#include "ui/plan/explosion_guidelines.h"
 #include "ui/render/gl_context.h"
 #include "ui/render/png_writer.h"
 #include "ui/render/scene_renderer.h"
@@ -11,53 +14,120 @@
 #include "ui/workbench/up_axis.h"
 
 namespace dismantle::ui {
+namespace {
 
-void renderViewToPng(const ViewRequest& r) {
-  if (r.output.empty()) throw Error("render: no output file (-o OUT.png)");
-  if (r.width < 16 || r.height < 16 || r.width > 8192 || r.height > 8192)
-    throw Error("render: image size must be between 16 and 8192 pixels");
-  if (r.view != "planning")
-    throw Error("render: --view " + r.view +
-                " needs the planner's disassembly path, which this build does not have yet");
-  RenderStyle style;
-  if (!parseStyle(r.style, style))
-    throw Error("render: unknown style '" + r.style + "' (transparent, opaque, involved)");
+ViewPreset presetNamed(const std::string& name) {
   static const std::map<std::string, ViewPreset> presets = {{"iso", ViewPreset::Iso},      {"front", ViewPreset::Front},
                                                             {"back", ViewPreset::Back},    {"left", ViewPreset::Left},
                                                             {"right", ViewPreset::Right},  {"top", ViewPreset::Top},
                                                             {"bottom", ViewPreset::Bottom}};
-  const auto preset = presets.find(r.camera);
-  if (preset == presets.end()) throw Error("render: unknown camera '" + r.camera + "'");
+  const auto it = presets.find(name);
+  if (it == presets.end()) throw Error("render: unknown camera '" + name + "' (iso, front, back, left, right, top, bottom)");
+  return it->second;
+}
 
-  Document doc;
-  doc.path = r.model;
-  doc.assembly = std::make_shared<Assembly>(loadAssembly(r.model));
-  doc.required.assign(doc.assembly->parts.size(), 0);
+// A workspace's saved view setting, if it has a usable one.
+std::string savedView(const nlohmann::json& view, const char* key) {
+  return view.is_object() && view.contains(key) && view[key].is_string() ? view[key].get<std::string>() : "";
+}
+
+// The corners of each shown part's box where it is displayed: the camera frames what is shown,
+// snugly (an explosion's bounds are mostly empty between the layers' boxes).
+std::vector<Eigen::Vector3f> shownCorners(const Assembly& as, const std::vector<PartAppearance>& look) {
+  std::vector<Eigen::Vector3f> points;
+  for (int p = 0; p < int(as.parts.size()); ++p) {
+    if (!look[std::size_t(p)].visible) continue;
+    const Aabb b = as.partBox(p).translated(look[std::size_t(p)].displacement.cast<double>());
+    for (int k = 0; k < 8; ++k)
+      points.emplace_back(float(k & 1 ? b.hi.x() : b.lo.x()), float(k & 2 ? b.hi.y() : b.lo.y()),
+                          float(k & 4 ? b.hi.z() : b.lo.z()));
+  }
+  return points;
+}
+
+}  // namespace
+
+void checkRenderView(const std::string& view) {
+  if (view == "planning" || view == "explosion") return;
+  if (view.rfind("phase:", 0) == 0)
+    throw Error("render: --view " + view +
+                " (a phase preview of the animation view) is not drawn by this build yet; use planning or explosion");
+  throw Error("render: unknown view '" + view + "' (planning, explosion)");
+}
+
+RenderReport renderViewToPng(const ViewRequest& r, Document& doc, const std::string& viewJson) {
+  if (r.output.empty()) throw Error("render: no output file (-o OUT.png)");
+  if (r.width < 16 || r.height < 16 || r.width > 8192 || r.height > 8192)
+    throw Error("render: image size must be between 16 and 8192 pixels");
+  checkRenderView(r.view);
+  const nlohmann::json saved = nlohmann::json::parse(viewJson, nullptr, false);
+  RenderStyle style = RenderStyle::Opaque;
+  const std::string styleText = r.style.value_or(savedView(saved, "style"));
+  if (!styleText.empty() && !parseStyle(styleText, style))
+    throw Error("render: unknown style '" + styleText + "' (transparent, opaque, involved)");
+  const ViewPreset preset = presetNamed(r.camera);
+  const bool explosion = r.view == "explosion";
+  if ((explosion || r.contacts) && !doc.plan)
+    throw InputError(doc.path, "no static information to plan with (the explosion and the contact graph need it)");
+
   auto find = [&](const std::string& name) {
     const auto p = doc.assembly->findPart(name);
-    if (!p) throw InputError(r.model, "no part named '" + name + "'");
+    if (!p) throw InputError(doc.path, "no part named '" + name + "'");
     return *p;
   };
   AppearanceInput in;
   in.style = style;
-  for (const auto& n : r.required) doc.required[std::size_t(find(n))] = 1;
   for (const auto& n : r.selected) in.selection.push_back(find(n));
-  for (const auto& n : r.fixed) {
-    find(n);
-    doc.params.fixed.push_back(n);
+  RenderReport report;
+  std::vector<int> selectedPartitions;
+  if (doc.plan) {
+    Planner& planner = doc.plan->planner();
+    for (const auto& n : r.required) find(n), planner.setRequired(*planner.partitionByPartName(n), true);
+    doc.required = doc.plan->requiredParts();
+    for (int p : in.selection) selectedPartitions.push_back(doc.plan->topPartitionOf(p));
+    const PlanResult& plan = doc.plan->plan();
+    report = {true, plan.solved, plan.sequence.size(), plan.problems.size()};
+    in.involved = doc.plan->involvedParts();
+    in.problem = doc.plan->problemParts();  // outlined, as the workbench shows the diagnosis
+  } else {
+    for (const auto& n : r.required) doc.required[std::size_t(find(n))] = 1;
   }
 
   auto context = createHeadlessContext(r.width, r.height);
   SceneRenderer scene;
   scene.setAssembly(doc.assembly.get());
-  scene.parts()->setAppearance(computeAppearance(doc, in));
+  std::vector<PartAppearance> look = computeAppearance(doc, in);
+  ExplosionLayout layout;
+  if (explosion) {
+    layout = doc.plan->planner().explosion();
+    for (std::size_t p = 0; p < look.size() && p < layout.partOffset.size(); ++p)
+      look[p].displacement = layout.partOffset[p].cast<float>();
+    scene.setMotionBlur(r.blur.clamped());
+  }
+  scene.parts()->setAppearance(look);
+  OverlayRenderer& overlay = scene.overlay();
+  if (doc.plan) addPlanArrows(overlay, *doc.plan, selectedPartitions, explosion ? layout.partOffset : std::vector<Vec3>{});
+  if (explosion) addExplosionGuidelines(overlay, explosionGuidelines(*doc.plan, layout), doc.assembly->diameter);
+  if (r.contacts) addContactGraph(overlay, *doc.assembly, *doc.info);
+
   OrbitCamera camera;
-  camera.zUp = upAxisFor(*doc.assembly) == UpAxis::Z;  // upright, as the workbench shows it
-  camera.sceneRadius = float(doc.assembly->diameter * 0.5);
-  camera.setPreset(preset->second);
-  camera.fit(doc.assembly->bbox, float(r.width) / float(r.height));
+  UpAxis up = UpAxis::Auto;
+  parseUpAxis(savedView(saved, "up"), up);
+  camera.zUp = up == UpAxis::Auto ? upAxisFor(*doc.assembly) == UpAxis::Z : up == UpAxis::Z;  // upright, as the workbench shows it
+  camera.setPreset(preset);
+  std::vector<Eigen::Vector3f> shown = shownCorners(*doc.assembly, look);
+  Aabb box;
+  for (const Eigen::Vector3f& c : shown) box.extend(c.cast<double>());
+  if (shown.empty()) box = doc.assembly->bbox;
+  camera.sceneRadius = float(std::max(0.5 * (box.hi - box.lo).norm(), 0.5 * doc.assembly->diameter));
+  if (shown.empty())
+    camera.fit(box, float(r.width) / float(r.height));
+  else
+    camera.fit(shown, float(r.width) / float(r.height));
+  if (r.ground) scene.setGround(groundUnder(box, camera.zUp));
   scene.render(camera, r.width, r.height);
   writePng(r.output, scene.target().read());
+  return report;
 }
 
 }  // namespace dismantle::ui

@@ -1,23 +1,41 @@
 #pragma once
-// `dismantle render`: one view of a model, rendered headless (EGL) into a PNG, with the same
-// renderer and appearance rules as the workbench.
+// `dismantle render`: one view of a disassembly problem, rendered headless (EGL) into a PNG, with
+// the same renderer, appearance rules and overlays as the workbench: the planning view, or the
+// explosion preview (§3.4.4.1, §4.2.4) with its static motion blur and guidelines.
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "ui/render/motion_blur_params.h"
+#include "ui/workbench/document.h"
 
 namespace dismantle::ui {
 
 struct ViewRequest {
-  std::string model;
-  std::string view = "planning";  // planning | explosion | phase:K
+  std::string view = "planning";  // planning | explosion (phase:K is the animation view's)
   std::string output;
-  std::string style = "opaque";
-  std::string camera = "iso";     // iso | front | back | left | right | top | bottom
-  std::vector<std::string> required, selected, fixed;
+  std::optional<std::string> style;  // transparent | opaque | involved; default the workspace's, else opaque
+  std::string camera = "iso";        // iso | front | back | left | right | top | bottom
+  std::vector<std::string> required, selected;  // part names, added to the document's problem
   int width = 1280, height = 800;
-  bool contacts = false;
+  bool contacts = false;  // the contact graph (needs static information)
+  bool ground = false;    // the ground grid under what is shown
+  MotionBlurParams blur = kDefaultExplosionBlur;  // explosion only; frames 0 = sharp
 };
 
-// Throws dismantle::Error (InputError for bad files or unknown part names).
-void renderViewToPng(const ViewRequest& request);
+struct RenderReport {
+  bool planned = false;  // the document has a planner
+  bool solved = false;
+  std::size_t steps = 0, problems = 0;
+};
+
+// Checks the request, applies it to `doc` (required parts go into its planner when it has one),
+// draws and writes the PNG. `viewJson`: a workspace's view settings (style, up axis). Throws
+// dismantle::Error (InputError naming doc.path for unknown part names).
+RenderReport renderViewToPng(const ViewRequest& request, Document& doc, const std::string& viewJson = "{}");
+
+// The views `render` knows, for its usage checks before anything is loaded; throws Error for
+// phase:K and unknown names.
+void checkRenderView(const std::string& view);
 
 }  // namespace dismantle::ui

@@ -70,6 +70,7 @@ const std::map<std::string, Spec>& specs() {
       {"redo", {0, 0, "redo                      redo it"}},
       {"plan", {0, 1, "plan [solved|unsolved]    replan now (it also runs after every edit); fail unless as given"}},
       {"explode", {1, 1, "explode on|off            explosion preview of the plan"}},
+      {"blur", {1, 2, "blur N [PERSISTENCE]      the explosion preview's static motion blur: N frames (0 = sharp, at most 64), persistence 0..1 (default 0.5)"}},
       {"up", {1, 1, "up auto|y|z               the view's up axis"}},
       {"save", {1, 1, "save PATH                 save the workspace (atomically)"}},
       {"quit", {0, 0, "quit                      close the workbench"}},
@@ -367,6 +368,18 @@ void ScriptRunner::run(Workbench& wb, const ScriptCommand& c) {
     // a planning edit (script_plan.cpp)
   } else if (c.name == "explode") {
     wb.setExplosion(a[0] == "on");
+  } else if (c.name == "blur") {
+    char* end = nullptr;
+    const long n = std::strtol(a[0].c_str(), &end, 10);
+    if (a[0].empty() || *end != '\0' || n < 0 || n > MotionBlurParams::kMaxFrames)
+      throw Error("blur N: N must be a frame count in 0..64, got '" + a[0] + "'");
+    float persistence = kDefaultExplosionBlur.persistence;
+    if (a.size() > 1) {
+      persistence = std::strtof(a[1].c_str(), &end);
+      if (a[1].empty() || *end != '\0' || !(persistence >= 0 && persistence <= 1))
+        throw Error("blur N PERSISTENCE: PERSISTENCE must be a number in 0..1, got '" + a[1] + "'");
+    }
+    wb.setExplosionBlur(MotionBlurParams{int(n), persistence});
   } else if (c.name == "up") {
     UpAxis up;
     if (!parseUpAxis(a[0], up)) throw Error("up auto|y|z, got '" + a[0] + "'");

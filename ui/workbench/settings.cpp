@@ -44,6 +44,10 @@ Settings loadSettings(const std::string& path) {
       if (r.is_string()) s.recentFiles.push_back(r.get<std::string>());
     s.style = j.value("style", s.style);
     if (j.contains("ground") && j["ground"].is_boolean()) s.ground = j["ground"].get<bool>();
+    if (j.contains("blur") && j["blur"].is_object())
+      s.explosionBlur = MotionBlurParams{j["blur"].value("frames", s.explosionBlur.frames),
+                                         j["blur"].value("persistence", s.explosionBlur.persistence)}
+                            .clamped();
     s.windowWidth = std::clamp(j.value("window_width", s.windowWidth), 640, 8192);
     s.windowHeight = std::clamp(j.value("window_height", s.windowHeight), 480, 8192);
     if (j.contains("up_axis_by_model") && j["up_axis_by_model"].is_object())
@@ -81,6 +85,7 @@ void saveSettings(const Settings& s, const std::string& path) {
   j["recent"] = s.recentFiles;
   j["style"] = s.style;
   j["ground"] = s.ground;
+  j["blur"] = {{"frames", s.explosionBlur.frames}, {"persistence", s.explosionBlur.persistence}};
   j["window_width"] = s.windowWidth;
   j["window_height"] = s.windowHeight;
   j["up_axis_by_model"] = s.upAxisByModel;

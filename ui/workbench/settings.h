@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ui/layout/dock_layout.h"
+#include "ui/render/motion_blur_params.h"
 
 namespace dismantle::ui {
 
@@ -17,6 +18,7 @@ struct Settings {
   std::vector<std::string> recentFiles;  // most recent first, at most 10
   std::string style = "opaque";
   bool ground = true;  // the ground grid under the model (View > Ground, G)
+  MotionBlurParams explosionBlur = kDefaultExplosionBlur;  // of the explosion preview (Display)
   int windowWidth = 1600;
   int windowHeight = 960;
   // The up axis the user chose in Display for a model ("y" or "z"), by model content hash: the

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "engine/preprocess/pipeline.h"
 #include "engine/store/content_hash.h"
 #include "engine/store/static_info_file.h"
 
@@ -83,6 +84,37 @@ std::shared_ptr<StaticInfo> loadCachedStaticInfo(const std::string& file, const 
     why = e.what();  // broken or stale cache: preprocess again, never crash
     return nullptr;
   }
+}
+
+FoundStaticInfo findStaticInfo(const Assembly& as, const std::string& modelHash,
+                               const std::optional<PreprocessParams>& params, const std::string& namedInfo) {
+  FoundStaticInfo out;
+  std::string key;
+  if (params) {
+    const PreprocessParams resolved = resolveParams(as, *params);
+    key = paramsKey(resolved);
+    out.file = staticInfoCachePath(modelHash, resolved);
+  } else {
+    out.file = latestStaticInfoCachePath(modelHash);
+  }
+  out.info = loadCachedStaticInfo(out.file, modelHash, as, out.note);
+  if (!out.info && !namedInfo.empty()) {
+    out.info = loadCachedStaticInfo(namedInfo, modelHash, as, out.note);
+    if (out.info && params && paramsKey(out.info->params) != key) {
+      out.info.reset();
+      out.note = namedInfo + " was made with other preprocessing parameters";
+    }
+    if (out.info) out.file = namedInfo;
+  }
+  return out;
+}
+
+std::string cacheStaticInfo(const std::string& modelHash, const StaticInfo& info) {
+  const fs::path cache = staticInfoCachePath(modelHash, info.params);  // the resolved ones
+  std::error_code ec;
+  fs::create_directories(cache.parent_path(), ec);
+  writeStaticInfo(cache.string(), info);
+  return cache.string();
 }
 
 }  // namespace dismantle::ui

@@ -4,6 +4,7 @@
 // parameter set, so opening a model that was preprocessed before loads its results at once
 // (issue 5), and a workspace finds the information made with the parameters it records.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "engine/assembly/assembly.h"
@@ -27,5 +28,21 @@ std::string latestStaticInfoCachePath(const std::string& modelHash);
 // for another assembly shape); `why` says which.
 std::shared_ptr<StaticInfo> loadCachedStaticInfo(const std::string& file, const std::string& modelHash,
                                                  const Assembly& as, std::string& why);
+
+// What opening a model finds computed before (the workbench's open, `dismantle render`): the
+// cache entry for `params` (a workspace's) or else the latest for this model, else the file a
+// workspace names (`namedInfo`) when it still matches the model and the parameters. `info` null:
+// none; `note` says why.
+struct FoundStaticInfo {
+  std::shared_ptr<StaticInfo> info;
+  std::string file;  // where it came from (the cache path looked at when none)
+  std::string note;
+};
+FoundStaticInfo findStaticInfo(const Assembly& as, const std::string& modelHash,
+                               const std::optional<PreprocessParams>& params, const std::string& namedInfo);
+
+// Writes freshly preprocessed information into the cache (atomically, folder created) and
+// returns the file; throws dismantle::Error when it cannot.
+std::string cacheStaticInfo(const std::string& modelHash, const StaticInfo& info);
 
 }  // namespace dismantle::ui

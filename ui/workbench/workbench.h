@@ -106,6 +106,9 @@ class Workbench {
   std::uint64_t planEdits() const { return planEdits_; }  // grows with every change of the problem
   bool explosionShown() const { return explosion_; }
   void setExplosion(bool on);  // and frames what is then shown
+  // The explosion preview's static motion blur (thesis §4.2.4.2; frames 0 = sharp); remembered.
+  const MotionBlurParams& explosionBlur() const { return settings_.explosionBlur; }
+  void setExplosionBlur(const MotionBlurParams& blur) { settings_.explosionBlur = blur.clamped(), sceneDirty_ = true; }
   bool showProblems() const { return showProblems_; }
   void setShowProblems(bool on) { showProblems_ = on, sceneDirty_ = true; }
   UpAxis upAxis() const { return upAxis_; }  // as chosen (Auto: from the model)

@@ -8,7 +8,6 @@
 #include "engine/plan/workspace.h"
 #include "engine/preprocess/pipeline.h"
 #include "engine/store/content_hash.h"
-#include "engine/store/static_info_file.h"
 #include "ui/plan/focus.h"
 #include "ui/workbench/static_info_cache.h"
 #include "ui/workbench/up_axis.h"
@@ -48,24 +47,12 @@ void Workbench::openFile(const std::string& path) {
         ctx.progress(0.0, "loading");
         result->assembly = std::make_shared<Assembly>(loadAssembly(model));
         ctx.progress(0.8, "loading");
-        // Static information computed before for this very file loads at once: from the cache
-        // (made with the workspace's parameters, else the latest), else from the file a
-        // workspace names (when it still matches the model and the parameters).
+        // Static information computed before for this very file loads at once.
         result->hash = store::modelContentHash(model);
-        std::string key;
-        if (params) {
-          const PreprocessParams resolved = resolveParams(*result->assembly, *params);
-          key = paramsKey(resolved);
-          result->cacheFile = staticInfoCachePath(result->hash, resolved);
-        } else {
-          result->cacheFile = latestStaticInfoCachePath(result->hash);
-        }
-        result->cached = loadCachedStaticInfo(result->cacheFile, result->hash, *result->assembly, result->cacheNote);
-        if (!result->cached && !namedInfo.empty()) {
-          result->cached = loadCachedStaticInfo(namedInfo, result->hash, *result->assembly, result->cacheNote);
-          if (result->cached && params && paramsKey(result->cached->params) != key) result->cached.reset();
-          if (result->cached) result->cacheFile = namedInfo;
-        }
+        FoundStaticInfo found = findStaticInfo(*result->assembly, result->hash, params, namedInfo);
+        result->cached = std::move(found.info);
+        result->cacheFile = std::move(found.file);
+        result->cacheNote = std::move(found.note);
         ctx.progress(1.0, "loading");
       },
       [this, model, params, result, direct = model == path](BackgroundTask::Outcome outcome,
@@ -104,10 +91,7 @@ void Workbench::runPreprocess() {
         auto info = std::make_shared<StaticInfo>(preprocess(*assembly, params, ctx, hash));
         *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         try {
-          const std::filesystem::path cache = staticInfoCachePath(hash, info->params);  // resolved ones
-          std::filesystem::create_directories(cache.parent_path());
-          writeStaticInfo(cache.string(), *info);
-          *cacheFile = cache.string();
+          *cacheFile = cacheStaticInfo(hash, *info);
         } catch (const std::exception& e) {
           ctx.warn(std::string("cannot cache static information: ") + e.what());
         }

@@ -32,6 +32,10 @@ std::string Workbench::stateJson() const {
   j["workspace"] = doc_.workspacePath;
   j["up"] = camera_.zUp ? "z" : "y";
   j["explosion"] = explosion_;
+  // As set (remembered); "drawn" is what the view uses now (only the explosion preview blurs).
+  j["blur"] = {{"frames", settings_.explosionBlur.frames},
+               {"persistence", settings_.explosionBlur.persistence},
+               {"drawn_frames", scene_->motionBlur().frames}};
   // Where the required parts are on screen (window pixels), so tests can look for their red.
   if (doc_.hasModel() && viewportRect_.w > 0) {
     float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;

@@ -2,6 +2,8 @@
 // and rebuilding the scene (appearance, explosion offsets, arrows, contact graph, ground) after
 // anything it depends on changed.
 #include "ui/plan/action_arrows.h"
+#include "ui/plan/contact_graph.h"
+#include "ui/plan/explosion_guidelines.h"
 #include "ui/plan/focus.h"
 #include "ui/workbench/up_axis.h"
 #include "ui/workbench/workbench.h"
@@ -72,10 +74,18 @@ void Workbench::rebuildScene() {
   in.style = style_;
   in.selection = selection_;
   std::vector<Vec3> offsets;  // explosion preview (§3.4.4.1), per part
+  std::vector<Guideline> guidelines;
+  const bool exploded = explosion_ && doc_.plan;
+  if (exploded) {
+    const ExplosionLayout layout = doc_.plan->planner().explosion();
+    offsets = layout.partOffset;
+    guidelines = explosionGuidelines(*doc_.plan, layout);
+  }
+  // Only the explosion preview is blurred: displacements elsewhere (animation) stay sharp.
+  scene_->setMotionBlur(exploded ? settings_.explosionBlur : MotionBlurParams{});
   if (doc_.plan) {
     in.involved = doc_.plan->involvedParts();
     if (showProblems_) in.problem = doc_.plan->problemParts();  // the diagnosis, outlined
-    if (explosion_) offsets = doc_.plan->planner().explosion().partOffset;
     if (focus_ != PartitionTree::kRoot) {
       in.inFocus = partsInFocus(doc_.plan->planner().tree(), focus_);
       in.focusChild = childIndexInFocus(doc_.plan->planner().tree(), focus_);
@@ -89,17 +99,8 @@ void Workbench::rebuildScene() {
   OverlayRenderer& overlay = scene_->overlay();
   overlay.clear();
   if (doc_.plan) addPlanArrows(overlay, *doc_.plan, selectedPartitions_, offsets, focus_);
-  if (showContacts_ && doc_.info) {
-    // Contact graph (§3.3.2): a tube between the box centres of touching parts.
-    const Assembly& as = *doc_.assembly;
-    const float r = float(as.diameter) * 0.0025f;
-    auto centre = [&](int p) {
-      const Vec3 c = as.partBox(p).center();
-      return Eigen::Vector3f(float(c.x()), float(c.y()), float(c.z()));
-    };
-    for (const auto& [a, b] : doc_.info->contacts) overlay.addTube(centre(a), centre(b), r, {0.95f, 0.75f, 0.20f, 1});
-    for (int p = 0; p < doc_.partCount(); ++p) overlay.addSphere(centre(p), r * 2.2f, {0.95f, 0.85f, 0.45f, 1});
-  }
+  addExplosionGuidelines(overlay, guidelines, doc_.assembly->diameter);
+  if (showContacts_ && doc_.info) addContactGraph(overlay, *doc_.assembly, *doc_.info);
 }
 
 void Workbench::placeGround() {

@@ -1,0 +1,95 @@
+#include "app/render_input.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "app/cli_task_context.h"
+#include "app/static_info_cli.h"
+#include "engine/core/error.h"
+#include "engine/io/load.h"
+#include "engine/plan/workspace.h"
+#include "engine/preprocess/pipeline.h"
+#include "engine/store/content_hash.h"
+#include "engine/store/static_info_file.h"
+#include "ui/workbench/static_info_cache.h"
+#include "ui/workbench/workbench.h"
+
+namespace dismantle::app {
+namespace {
+
+// Cached static information for the model, else a preprocessing run now (cached afterwards).
+std::shared_ptr<StaticInfo> staticInfoFor(const Assembly& as, const std::string& model, const std::string& hash,
+                                          const std::optional<PreprocessParams>& params, const std::string& namedInfo) {
+  ui::FoundStaticInfo found = ui::findStaticInfo(as, hash, params, namedInfo);
+  if (found.info) return found.info;
+  const PreprocessParams p = params.value_or(PreprocessParams{});
+  if (const std::string problem = p.validate(); !problem.empty()) throw InputError(model, problem);
+  std::fprintf(stderr, "dismantle: %s has no cached static information (%s); preprocessing it now\n", model.c_str(),
+               found.note.c_str());
+  InterruptGuard interrupts;
+  CliTaskContext ctx(false);
+  auto info = std::make_shared<StaticInfo>(preprocess(as, p, ctx, hash));
+  ctx.finish();
+  info->modelFile = std::filesystem::absolute(model).lexically_normal().string();
+  try {
+    std::fprintf(stderr, "dismantle: cached it as %s\n", ui::cacheStaticInfo(hash, *info).c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "warning: cannot cache static information: %s\n", e.what());
+  }
+  return info;
+}
+
+}  // namespace
+
+RenderInput loadRenderInput(const std::string& file, bool needPlan, const std::vector<std::string>& fixed) {
+  RenderInput in;
+  ui::Document& doc = in.doc;
+  doc.path = file;
+  doc.params.fixed = fixed;
+  std::optional<Workspace> ws;
+  if (ui::isWorkspacePath(file)) {
+    ws = peekWorkspace(file);  // InputError naming the file when it is not one
+    if (ws->modelFile.empty()) throw InputError(file, "the workspace names no model file");
+    if (ws->params) doc.params = *ws->params, doc.params.fixed.insert(doc.params.fixed.end(), fixed.begin(), fixed.end());
+    doc.path = ws->modelFile;
+  } else if (isStaticInfoFile(file)) {
+    auto info = std::make_shared<StaticInfo>(readStaticInfo(file));
+    doc.assembly = std::make_shared<Assembly>(loadModelFor(*info, file, std::nullopt));
+    doc.modelHash = info->modelHash;
+    doc.params = info->params;
+    doc.info = std::move(info);
+  }
+  if (!doc.assembly) doc.assembly = std::make_shared<Assembly>(loadAssembly(doc.path));
+  for (const std::string& n : fixed)
+    if (!doc.assembly->findPart(n)) throw InputError(file, "no part named '" + n + "'");
+  if (!doc.info && (needPlan || ws)) {
+    doc.modelHash = store::modelContentHash(doc.path);
+    // A workspace's parameters choose its information; a plain model takes what was cached last
+    // unless parts are fixed for it.
+    std::optional<PreprocessParams> params;
+    if (ws || !fixed.empty()) params = doc.params;
+    doc.info = staticInfoFor(*doc.assembly, doc.path, doc.modelHash, params, ws ? ws->staticInfoFile : "");
+  }
+  doc.required.assign(doc.assembly->parts.size(), 0);
+  if (!doc.info) return in;
+  doc.plan = std::make_unique<ui::PlanSession>(doc.assembly, doc.info);
+  Planner& planner = doc.plan->planner();
+  if (ws) {
+    const Workspace full = loadWorkspace(file, planner);
+    if (!full.modelHash.empty() && full.modelHash != doc.modelHash)
+      std::fprintf(stderr, "warning: %s: the model changed since the workspace was saved\n", file.c_str());
+    planner.setState(full.state);
+    in.viewJson = full.viewJson;
+    doc.workspacePath = file;
+  }
+  // Parts fixed on the command line that preprocessing did not fix (a static-information file or
+  // a workspace made without them) are fixed in the planner, as the workbench does.
+  for (const std::string& n : fixed) {
+    const int p = *doc.assembly->findPart(n);
+    if (!doc.isFixed(p)) planner.setPlannerFixed(p, true);
+  }
+  doc.required = doc.plan->requiredParts();
+  return in;
+}
+
+}  // namespace dismantle::app

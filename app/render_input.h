@@ -1,0 +1,24 @@
+#pragma once
+// What `dismantle render` draws (SPEC §6): FILE is a model, a static-information file or a
+// workspace, opened as the workbench opens it: a workspace's model with its preprocessing
+// parameters and problem, a model's static information from the cache (else preprocessed here
+// with the default parameters, progress on stderr, and cached for the workbench and the next
+// render), a static-information file with the model it was computed from.
+#include <string>
+#include <vector>
+
+#include "ui/workbench/document.h"
+
+namespace dismantle::app {
+
+struct RenderInput {
+  ui::Document doc;     // plan set whenever there is static information
+  std::string viewJson = "{}";  // a workspace's view settings (style, up axis, ground)
+};
+
+// `needPlan`: the view needs the planner (explosion, required parts, contacts, the involved
+// style); a plain model is then preprocessed when nothing is cached. `fixed`: part names fixed
+// for that preprocessing (and in the planner otherwise). Errors name the file (InputError).
+RenderInput loadRenderInput(const std::string& file, bool needPlan, const std::vector<std::string>& fixed);
+
+}  // namespace dismantle::app
