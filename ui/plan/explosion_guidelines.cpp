@@ -46,7 +46,7 @@ std::vector<Guideline> explosionGuidelines(PlanSession& session, const Explosion
 
 void addExplosionGuidelines(OverlayRenderer& overlay, const std::vector<Guideline>& lines, double diameter) {
   const double L = std::max(diameter, 1e-9);
-  const float radius = float(0.0018 * L);
+  const float radius = float(0.0025 * L);
   const double dash = 0.014 * L, gap = 0.009 * L;
   for (const Guideline& g : lines) {
     overlay.addSphere(g.points.front().cast<float>(), radius * 2.4f, kGuideline);
