@@ -1,7 +1,8 @@
 // The explosion preview's static motion blur (thesis §4.2.4.2) and guidelines, in process on
 // EGL: the frame weights, the blurred image against the thesis's accumulation of fully drawn
 // sharp frames (which also proves that drawing the parts that stay only once changes nothing),
-// ghosts along the path, persistence, the skipped identical frame, and the guidelines' geometry.
+// ghosts along the path, persistence, the skipped identical frame, blur only at rest, and the
+// guidelines' geometry.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -156,6 +157,19 @@ TEST_CASE("blur leaves ghosts along the path, persistence changes them, identica
   CHECK_FALSE(scene.render(crate.camera, W, H));  // the same parameters as the frame already there
   scene.setMotionBlur(MotionBlurParams{12, 0.9f});
   CHECK(scene.render(crate.camera, W, H));
+  CHECK(scene.lastFrameBlurred());
+  // Blur only at rest (the workbench): a moving camera gets sharp frames, the first frame at
+  // rest the blur, then nothing is drawn again.
+  scene.setBlurOnlyAtRest(true);
+  OrbitCamera turned = crate.camera;
+  turned.orbit(15, 0);
+  CHECK(scene.render(turned, W, H));
+  CHECK_FALSE(scene.lastFrameBlurred());
+  const Image moving = scene.target().read();
+  CHECK(scene.render(turned, W, H));
+  CHECK(scene.lastFrameBlurred());
+  CHECK(fractionDifferent(moving, scene.target().read(), 12) > 0.01);
+  CHECK_FALSE(scene.render(turned, W, H));
 }
 
 TEST_CASE("guidelines run from each moved partition's home along its removal path to where it is shown") {

@@ -59,16 +59,19 @@ void SceneRenderer::drawTransparentParts() {
 bool SceneRenderer::render(const OrbitCamera& camera, int width, int height) {
   const float aspect = float(width) / float(std::max(height, 1));
   Drawn now{camera.view(), camera.projection(aspect), width, height, look_, revision_};
-  const bool same = now.view == last_.view && now.projection == last_.projection && now.width == last_.width &&
-                    now.height == last_.height && now.revision == last_.revision &&
-                    now.look.backgroundTop == last_.look.backgroundTop &&
+  const bool cameraSame = now.view == last_.view && now.projection == last_.projection && now.width == last_.width &&
+                          now.height == last_.height;
+  const bool same = cameraSame && now.revision == last_.revision && now.look.backgroundTop == last_.look.backgroundTop &&
                     now.look.backgroundBottom == last_.look.backgroundBottom &&
                     now.look.highlight == last_.look.highlight && now.look.samples == last_.look.samples;
-  if (same) return false;
+  if (same && !last_.blurDeferred) return false;
+  const bool wantBlur = blur_.on() && parts_ && parts_->hasMoving();
+  now.blurDeferred = wantBlur && blurOnlyAtRest_ && !cameraSame && drawn_ > 0;
+  const bool blurred = wantBlur && !now.blurDeferred;
+  lastBlurred_ = blurred;
   last_ = now;
   ++drawn_;
   target_.resize(width, height, look_.samples);
-  const bool blurred = blur_.on() && parts_ && parts_->hasMoving();
   // Without blur everything goes straight into target_; with it, what does not move goes into
   // staying_ once and every blur frame starts from a copy of it (equivalent to drawing it in
   // every frame: it is the same in each, and the copied depth hides displaced parts behind it).

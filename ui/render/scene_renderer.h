@@ -49,6 +49,11 @@ class SceneRenderer {
     if (!(blur == blur_)) blur_ = blur, ++revision_;
   }
   const MotionBlurParams& motionBlur() const { return blur_; }
+  // On llvmpipe a blurred frame costs N + 1 passes (≈ 0.3 s at N = 16 in the workbench): with
+  // this on, a frame whose camera moved since the last one is drawn sharp, and the first frame
+  // with the camera at rest draws the blur, so orbiting stays fluid (the workbench sets it).
+  void setBlurOnlyAtRest(bool on) { blurOnlyAtRest_ = on; }
+  bool lastFrameBlurred() const { return lastBlurred_; }
 
   // Renders one frame of width×height pixels into target(), unless the camera, size, look and
   // content are those of the frame already there. Returns whether it drew.
@@ -82,7 +87,9 @@ class SceneRenderer {
     int width = 0, height = 0;
     ViewLook look;
     std::uint64_t revision = ~0ull;
+    bool blurDeferred = false;  // drawn sharp while the camera moved: the next frame at rest blurs
   } last_;
+  bool blurOnlyAtRest_ = false, lastBlurred_ = false;
   std::uint64_t revision_ = 0, drawn_ = 0;
 };
 

@@ -258,6 +258,8 @@ void Workbench::drawViewport(const Rect& r) {
     else if (!io.KeyShift)
       clearSelection();
   }
+  // The blur waits for the camera to rest (fluid orbiting on llvmpipe), except in screenshots.
+  scene_->setBlurOnlyAtRest(screenshotRequests_.empty());
   scene_->render(camera_, w, h);
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(scene_->target().colorTexture())), origin,
