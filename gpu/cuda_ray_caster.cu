@@ -19,19 +19,40 @@ namespace {
 
 constexpr int kBlock = 128;
 
-__global__ void anyHitKernel(const DevJob* jobs, const DevAnyHit* queries, std::size_t count, std::uint8_t* hit) {
+// Pass 1: every query, filtered (lean frames, full occupancy).
+__global__ void anyHitFilteredKernel(const DevJob* jobs, const DevAnyHit* queries, std::size_t count,
+                                     std::uint8_t* hit) {
   const std::size_t i = blockIdx.x * static_cast<std::size_t>(blockDim.x) + threadIdx.x;
   if (i >= count) return;
   const DevAnyHit q = queries[i];
-  hit[i] = devAnyHit(jobs[q.job], q.r, q.d) ? 1 : 0;
+  hit[i] = static_cast<std::uint8_t>(cspace::anyHitWalk<cspace::FilteredTests>(jobs[q.job], q.r, q.d));
 }
 
-__global__ void firstStopKernel(const DevJob* jobs, const DevFirstStop* queries, std::size_t count, double delta,
-                                int* first) {
+__global__ void firstStopFilteredKernel(const DevJob* jobs, const DevFirstStop* queries, std::size_t count,
+                                        double delta, int* first) {
   const std::size_t i = blockIdx.x * static_cast<std::size_t>(blockDim.x) + threadIdx.x;
   if (i >= count) return;
   const DevFirstStop q = queries[i];
-  first[i] = devFirstBlockedStop(jobs[q.job], q.o, q.p, delta, q.lastStop);
+  first[i] = cspace::firstBlockedStopWalk<cspace::FilteredTests>(jobs[q.job], q.o, q.p, delta, q.lastStop);
+}
+
+// Pass 2: only the queries pass 1 left undecided, exactly (the reference's tests).
+__global__ void anyHitExactKernel(const DevJob* jobs, const DevAnyHit* queries, const std::uint32_t* which,
+                                  std::size_t count, std::uint8_t* hit) {
+  const std::size_t i = blockIdx.x * static_cast<std::size_t>(blockDim.x) + threadIdx.x;
+  if (i >= count) return;
+  const std::uint32_t k = which[i];
+  const DevAnyHit q = queries[k];
+  hit[k] = static_cast<std::uint8_t>(cspace::anyHitWalk<DevExactTests>(jobs[q.job], q.r, q.d));
+}
+
+__global__ void firstStopExactKernel(const DevJob* jobs, const DevFirstStop* queries, const std::uint32_t* which,
+                                     std::size_t count, double delta, int* first) {
+  const std::size_t i = blockIdx.x * static_cast<std::size_t>(blockDim.x) + threadIdx.x;
+  if (i >= count) return;
+  const std::uint32_t k = which[i];
+  const DevFirstStop q = queries[k];
+  first[k] = cspace::firstBlockedStopWalk<DevExactTests>(jobs[q.job], q.o, q.p, delta, q.lastStop);
 }
 
 unsigned gridFor(std::size_t count) { return static_cast<unsigned>((count + kBlock - 1) / kBlock); }
@@ -45,14 +66,14 @@ struct CudaRayCaster::Impl {
   const std::vector<cspace::MeshTopology>* topology = nullptr;  // from prepare(), outlives cast()
   DeviceBuffer<double> xyz;           // every group's representative, concatenated
   std::vector<std::size_t> xyzOffset; // per group, in doubles
-  std::vector<double> groupScale;     // per group: max |coordinate|
-  DeviceBuffer<FlatNode> nodes;
-  DeviceBuffer<FlatPrim> prims;
+  DeviceBuffer<cspace::BvhNode> nodes;
+  DeviceBuffer<cspace::CPrim> prims;
   DeviceBuffer<DevJob> jobs;
   DeviceBuffer<DevAnyHit> anyHit;
   DeviceBuffer<std::uint8_t> hit;
   DeviceBuffer<DevFirstStop> firstStop;
   DeviceBuffer<int> first;
+  DeviceBuffer<std::uint32_t> anyUndecided, firstUndecided;  // pass 2's query lists
 };
 
 CudaRayCaster::CudaRayCaster() : impl_(std::make_unique<Impl>()) {
@@ -66,12 +87,8 @@ void CudaRayCaster::prepare(const std::vector<cspace::MeshTopology>& topology) {
   impl_->topology = &topology;
   std::vector<double> all;
   impl_->xyzOffset.assign(topology.size(), 0);
-  impl_->groupScale.assign(topology.size(), 0);
   for (std::size_t g = 0; g < topology.size(); ++g) {
     impl_->xyzOffset[g] = all.size();
-    double s = 0;
-    for (double x : topology[g].xyz) s = std::max(s, std::abs(x));
-    impl_->groupScale[g] = s;
     all.insert(all.end(), topology[g].xyz.begin(), topology[g].xyz.end());
   }
   if (all.empty()) all.push_back(0);  // keep a valid device pointer
@@ -84,28 +101,37 @@ bool CudaRayCaster::prefilter(const PrefilterInput& in, std::vector<PairTask>& o
   return true;
 }
 
+namespace {
+
+// Indices of the answers pass 1 left undecided.
+template <class T>
+std::vector<std::uint32_t> undecidedOf(const std::vector<T>& answers, T undecided) {
+  std::vector<std::uint32_t> out;
+  for (std::size_t i = 0; i < answers.size(); ++i)
+    if (answers[i] == undecided) out.push_back(static_cast<std::uint32_t>(i));
+  return out;
+}
+
+}  // namespace
+
 void CudaRayCaster::cast(std::vector<CastJob>& jobs, double delta) {
   Impl& m = *impl_;
   if (!m.topology) throw Error("internal error: CudaRayCaster::cast before prepare");
-  timing_ = {};
   auto t0 = Clock::now();
-  // Flat BVHs, in parallel; then one contiguous array of nodes and prims.
-  std::vector<FlatBvh> bvh(jobs.size());
-  tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
-    bvh[j] = buildFlatBvh(jobs[j].cs.primitives(), (*m.topology)[jobs[j].groupA], (*m.topology)[jobs[j].groupB]);
-  });
+  // The obstacles' own trees (CSpaceObject::nodes(), primitives in leaf order), concatenated;
+  // node and primitive indices stay relative to their obstacle.
   std::vector<std::size_t> nodeBase(jobs.size()), primBase(jobs.size());
   std::size_t nNodes = 0, nPrims = 0, nAny = 0, nFirst = 0;
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     nodeBase[j] = nNodes;
     primBase[j] = nPrims;
-    nNodes += bvh[j].nodes.size();
-    nPrims += bvh[j].prims.size();
+    nNodes += jobs[j].cs.nodes().size();
+    nPrims += jobs[j].cs.primitives().size();
     nAny += jobs[j].anyHit.size();
     nFirst += jobs[j].firstStop.size();
   }
-  std::vector<FlatNode> hNodes(std::max<std::size_t>(nNodes, 1));
-  std::vector<FlatPrim> hPrims(std::max<std::size_t>(nPrims, 1));
+  std::vector<cspace::BvhNode> hNodes(std::max<std::size_t>(nNodes, 1));
+  std::vector<cspace::CPrim> hPrims(std::max<std::size_t>(nPrims, 1));
   std::vector<DevAnyHit> hAny(nAny);
   std::vector<DevFirstStop> hFirst(nFirst);
   std::vector<std::size_t> anyBase(jobs.size()), firstBase(jobs.size());
@@ -116,8 +142,10 @@ void CudaRayCaster::cast(std::vector<CastJob>& jobs, double delta) {
     f += jobs[j].firstStop.size();
   }
   tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
-    std::copy(bvh[j].nodes.begin(), bvh[j].nodes.end(), hNodes.begin() + static_cast<std::ptrdiff_t>(nodeBase[j]));
-    std::copy(bvh[j].prims.begin(), bvh[j].prims.end(), hPrims.begin() + static_cast<std::ptrdiff_t>(primBase[j]));
+    const auto& nodes = jobs[j].cs.nodes();
+    const auto& prims = jobs[j].cs.primitives();
+    std::copy(nodes.begin(), nodes.end(), hNodes.begin() + static_cast<std::ptrdiff_t>(nodeBase[j]));
+    std::copy(prims.begin(), prims.end(), hPrims.begin() + static_cast<std::ptrdiff_t>(primBase[j]));
     for (std::size_t i = 0; i < jobs[j].anyHit.size(); ++i) {
       DevAnyHit& q = hAny[anyBase[j] + i];
       q.r = jobs[j].anyHit[i].r;
@@ -133,7 +161,7 @@ void CudaRayCaster::cast(std::vector<CastJob>& jobs, double delta) {
       q.job = static_cast<int>(j);
     }
   });
-  timing_.bvhSeconds = secondsSince(t0);
+  timing_.bvhSeconds += secondsSince(t0);
 
   t0 = Clock::now();
   m.nodes.upload(hNodes);
@@ -141,11 +169,11 @@ void CudaRayCaster::cast(std::vector<CastJob>& jobs, double delta) {
   std::vector<DevJob> hJobs(std::max<std::size_t>(jobs.size(), 1));
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     DevJob& d = hJobs[j];
-    d.nodes = bvh[j].nodes.empty() ? nullptr : m.nodes.data() + nodeBase[j];
+    d.nodes = jobs[j].cs.nodes().empty() ? nullptr : m.nodes.data() + nodeBase[j];
     d.prims = m.prims.data() + primBase[j];
     d.xyzA = m.xyz.data() + m.xyzOffset[jobs[j].groupA];
     d.xyzB = m.xyz.data() + m.xyzOffset[jobs[j].groupB];
-    d.scale = std::max(m.groupScale[jobs[j].groupA], m.groupScale[jobs[j].groupB]);
+    d.scale = jobs[j].cs.scale();
   }
   m.jobs.upload(hJobs);
   m.anyHit.upload(hAny);
@@ -153,32 +181,61 @@ void CudaRayCaster::cast(std::vector<CastJob>& jobs, double delta) {
   m.hit.allocate(nAny);
   m.first.allocate(nFirst);
   DISMANTLE_CUDA_CHECK(cudaDeviceSynchronize());
-  timing_.uploadSeconds = secondsSince(t0);
+  timing_.uploadSeconds += secondsSince(t0);
 
   t0 = Clock::now();
   if (nAny) {
-    anyHitKernel<<<gridFor(nAny), kBlock>>>(m.jobs.data(), m.anyHit.data(), nAny, m.hit.data());
-    DISMANTLE_CUDA_CHECK_LAUNCH("anyHitKernel");
+    anyHitFilteredKernel<<<gridFor(nAny), kBlock>>>(m.jobs.data(), m.anyHit.data(), nAny, m.hit.data());
+    DISMANTLE_CUDA_CHECK_LAUNCH("anyHitFilteredKernel");
   }
   if (nFirst) {
-    firstStopKernel<<<gridFor(nFirst), kBlock>>>(m.jobs.data(), m.firstStop.data(), nFirst, delta, m.first.data());
-    DISMANTLE_CUDA_CHECK_LAUNCH("firstStopKernel");
+    firstStopFilteredKernel<<<gridFor(nFirst), kBlock>>>(m.jobs.data(), m.firstStop.data(), nFirst, delta,
+                                                         m.first.data());
+    DISMANTLE_CUDA_CHECK_LAUNCH("firstStopFilteredKernel");
   }
   DISMANTLE_CUDA_CHECK(cudaDeviceSynchronize());
-  timing_.kernelSeconds = secondsSince(t0);
+  timing_.kernelSeconds += secondsSince(t0);
 
   t0 = Clock::now();
   std::vector<std::uint8_t> hHit(nAny);
   std::vector<int> hFirstOut(nFirst);
   m.hit.download(hHit.data(), nAny);
   m.first.download(hFirstOut.data(), nFirst);
+  timing_.downloadSeconds += secondsSince(t0);
+
+  // Pass 2: the undecided queries, exactly, into the same answer arrays.
+  t0 = Clock::now();
+  const std::vector<std::uint32_t> anyLeft = undecidedOf(hHit, static_cast<std::uint8_t>(cspace::kUndecided));
+  const std::vector<std::uint32_t> firstLeft = undecidedOf(hFirstOut, cspace::kStopUndecided);
+  timing_.anyHitQueries += nAny;
+  timing_.firstStopQueries += nFirst;
+  timing_.anyHitExact += anyLeft.size();
+  timing_.firstStopExact += firstLeft.size();
+  if (!anyLeft.empty()) {
+    m.anyUndecided.upload(anyLeft);
+    anyHitExactKernel<<<gridFor(anyLeft.size()), kBlock>>>(m.jobs.data(), m.anyHit.data(), m.anyUndecided.data(),
+                                                           anyLeft.size(), m.hit.data());
+    DISMANTLE_CUDA_CHECK_LAUNCH("anyHitExactKernel");
+  }
+  if (!firstLeft.empty()) {
+    m.firstUndecided.upload(firstLeft);
+    firstStopExactKernel<<<gridFor(firstLeft.size()), kBlock>>>(m.jobs.data(), m.firstStop.data(),
+                                                               m.firstUndecided.data(), firstLeft.size(), delta,
+                                                               m.first.data());
+    DISMANTLE_CUDA_CHECK_LAUNCH("firstStopExactKernel");
+  }
+  if (!anyLeft.empty() || !firstLeft.empty()) {
+    DISMANTLE_CUDA_CHECK(cudaDeviceSynchronize());
+    if (!anyLeft.empty()) m.hit.download(hHit.data(), nAny);
+    if (!firstLeft.empty()) m.first.download(hFirstOut.data(), nFirst);
+  }
+  timing_.exactSeconds += secondsSince(t0);
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     jobs[j].hit.assign(hHit.begin() + static_cast<std::ptrdiff_t>(anyBase[j]),
                        hHit.begin() + static_cast<std::ptrdiff_t>(anyBase[j] + jobs[j].anyHit.size()));
     jobs[j].first.assign(hFirstOut.begin() + static_cast<std::ptrdiff_t>(firstBase[j]),
                          hFirstOut.begin() + static_cast<std::ptrdiff_t>(firstBase[j] + jobs[j].firstStop.size()));
   }
-  timing_.downloadSeconds = secondsSince(t0);
 }
 
 }  // namespace dismantle::gpu

@@ -1,8 +1,10 @@
 #pragma once
-// The CUDA ray caster: every exact ray query of a batch of C-space obstacles in two kernels (one
-// thread per query), with the primitive tests of ray_primitive_impl.h compiled for the device
-// (built with --fmad=false, so every rounded value is the one the CPU computes). The host builds
-// the obstacles (CSpaceObject::build) and their flat BVHs; the device answers the queries.
+// The CUDA ray caster: every exact ray query of a batch of C-space obstacles, one thread per
+// query, with the primitive tests of ray_primitive_impl.h compiled for the device (built with
+// --fmad=false, so every rounded value is the one the CPU computes). The host builds the
+// obstacles (CSpaceObject::build, with their BVHs); the device walks the same trees. Two passes
+// (cspace_query.cuh): filtered kernels answer what error-bounded doubles decide, exact kernels
+// the few queries they leave undecided.
 #include <memory>
 
 #include "gpu/ray_caster.h"
@@ -23,11 +25,14 @@ class CudaRayCaster : public RayCaster {
   bool prefilter(const PrefilterInput& in, std::vector<PairTask>& out, TaskContext& ctx) override;
   void setDevicePrefilter(bool on) { devicePrefilter_ = on; }
 
-  // Seconds spent in the last cast: host BVH building, transfers and kernels.
+  // Summed over the casts since resetTiming(): seconds packing the trees and queries, in transfers, in the filtered
+  // kernels, and in the exact pass (its kernels and transfers); how many queries each pass had.
   struct Timing {
-    double bvhSeconds = 0, uploadSeconds = 0, kernelSeconds = 0, downloadSeconds = 0;
+    double bvhSeconds = 0, uploadSeconds = 0, kernelSeconds = 0, downloadSeconds = 0, exactSeconds = 0;
+    std::size_t anyHitQueries = 0, firstStopQueries = 0, anyHitExact = 0, firstStopExact = 0;
   };
-  const Timing& lastTiming() const { return timing_; }
+  const Timing& timing() const { return timing_; }
+  void resetTiming() { timing_ = {}; }
 
  private:
   struct Impl;

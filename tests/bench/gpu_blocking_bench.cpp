@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
   std::printf("blocking stage, synthetic engine, sigma=0, res=%d, stops=%d, median of %d runs\n\n", params.res,
               params.stops, runs);
   std::printf("| parts | triangles | groups | group pairs | prims | any-hit rays | first-stop rays | CPU ref s | CUDA s "
-              "(prefilter / build / BVH+upload / kernels) | speed-up | identical |\n");
+              "(prefilter / build / pack+transfers / filtered kernels + exact pass) | speed-up | identical |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::fflush(stdout);
   for (int parts : sizes) {
@@ -176,17 +176,19 @@ int main(int argc, char** argv) {
       gpu::CudaRayCaster caster;  // context creation stays out of the timed runs
       for (int r = 0; r < runs; ++r) {
         gpuInfo = base;
+        caster.resetTiming();
         const auto t0 = Clock::now();
         gpu::computeBlockingBatched(as, gpuInfo, ctx, caster, {}, &st);
         gpuT.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
-        ct = caster.lastTiming();
+        ct = caster.timing();
       }
     }
-    char cpuCol[32] = "—", gpuCol[160] = "—", speed[32] = "—", same[16] = "—";
+    char cpuCol[32] = "—", gpuCol[200] = "—", speed[32] = "—", same[16] = "—";
     if (!cpuT.empty()) std::snprintf(cpuCol, sizeof cpuCol, "%.2f", median(cpuT));
     if (!gpuT.empty())
-      std::snprintf(gpuCol, sizeof gpuCol, "%.2f (%.2f / %.2f / %.2f / %.2f)", median(gpuT), st.prefilterSeconds,
-                    st.buildSeconds, ct.bvhSeconds + ct.uploadSeconds, ct.kernelSeconds);
+      std::snprintf(gpuCol, sizeof gpuCol, "%.2f (%.2f / %.2f / %.2f / %.2f + %.2f)", median(gpuT),
+                    st.prefilterSeconds, st.buildSeconds, ct.bvhSeconds + ct.uploadSeconds + ct.downloadSeconds,
+                    ct.kernelSeconds, ct.exactSeconds);
     if (!cpuT.empty() && !gpuT.empty()) {
       std::snprintf(speed, sizeof speed, "%.1f×", median(cpuT) / median(gpuT));
       std::snprintf(same, sizeof same, "%s", sameRelations(cpuInfo, gpuInfo) ? "yes" : "NO");
@@ -195,7 +197,11 @@ int main(int argc, char** argv) {
                 as.groups.size(), static_cast<unsigned long long>(st.groupPairsBuilt),
                 static_cast<unsigned long long>(st.primitives), static_cast<unsigned long long>(st.anyHitQueries),
                 static_cast<unsigned long long>(st.firstStopQueries), cpuCol, gpuCol, speed, same);
-    if (!gpuT.empty()) std::printf("<!-- %d parts: %zu relations -->\n", parts, relationCount(gpuInfo));
+    if (!gpuT.empty())
+      std::printf("<!-- %d parts: %zu relations; last run's exact pass: %zu of %zu any-hit and %zu of %zu "
+                  "first-stop queries undecided by the filtered kernels -->\n",
+                  parts, relationCount(gpuInfo), ct.anyHitExact, ct.anyHitQueries, ct.firstStopExact,
+                  ct.firstStopQueries);
     std::fflush(stdout);
     if (!cpuT.empty() && !gpuT.empty() && !sameRelations(cpuInfo, gpuInfo)) return 1;
   }

@@ -380,136 +380,22 @@ void CSpaceObject::buildBvh() {
   prims_.swap(sorted);
 }
 
-bool CSpaceObject::rayEntersNode(const BvhNode& nd, const double* ro, const double* d, double tMax, double pad,
-                                 double& tEnter) const {
-  double tmin = 0, tmax = tMax;
-  for (int c = 0; c < 3; ++c) {
-    const double l = nd.lo[c] - pad, h = nd.hi[c] + pad;
-    if (d[c] == 0) {
-      if (ro[c] < l || ro[c] > h) return false;
-      continue;
-    }
-    double t1 = (l - ro[c]) / d[c], t2 = (h - ro[c]) / d[c];
-    if (t1 > t2) std::swap(t1, t2);
-    tmin = std::max(tmin, t1);
-    tmax = std::min(tmax, t2);
-    if (tmin > tmax) return false;
-  }
-  tEnter = tmin;
-  return true;
-}
-
-bool CSpaceObject::rayMayHitNode(const BvhNode& nd, const double* ro, const double* d, double tMax,
-                                 double pad) const {
-  double tEnter;  // the same slab test; only whether the ray enters matters here
-  return rayEntersNode(nd, ro, d, tMax, pad, tEnter);
-}
-
-double CSpaceObject::queryPad(const RayOrigin& r) const {
-  double m = scale_;
-  for (int c = 0; c < 3; ++c) m = std::max(m, std::abs(r.o[c]) + std::abs(r.T * r.p[c]));
-  return 1e-9 * (2 * scale_ + m) + 1e-300;
+ObstacleView CSpaceObject::view() const {
+  ObstacleView v;
+  v.nodes = nodes_.empty() ? nullptr : nodes_.data();
+  v.prims = prims_.data();
+  v.xyzA = a_ ? a_->xyz.data() : nullptr;
+  v.xyzB = b_ ? b_->xyz.data() : nullptr;
+  v.scale = scale_;
+  return v;
 }
 
 bool CSpaceObject::anyHit(const RayOrigin& r, const double* d) const {
-  if (nodes_.empty()) return false;
-  const double pad = queryPad(r);
-  double ro[3];
-  for (int c = 0; c < 3; ++c) ro[c] = r.o[c] + r.T * r.p[c];
-  const double inf = std::numeric_limits<double>::infinity();
-  int stack[128];
-  int sp = 0;
-  stack[sp++] = 0;
-  while (sp > 0) {
-    const BvhNode& nd = nodes_[stack[--sp]];
-    if (!rayMayHitNode(nd, ro, d, inf, pad)) continue;
-    if (nd.count > 0) {
-      for (int k = nd.first; k < nd.first + nd.count; ++k)
-        if (openRayHitsTriangle(points(prims_[k]), r, d)) return true;
-    } else {
-      stack[sp++] = nd.left;
-      stack[sp++] = nd.right;
-    }
-  }
-  return false;
+  return anyHitWalk<ExactTests>(view(), r, d) == 1;
 }
 
-// Near-first traversal with a shrinking bound: a node is entered only if the ray can reach it
-// before the current best stop, and each primitive's own first blocked stop is searched from the
-// rounded hit parameter (a guess; every step is the exact segment test, monotone in k). The
-// result is the minimum over primitives, so the visiting order changes only the work.
 int CSpaceObject::firstBlockedStop(const double* o, const double* p, double delta, int lastStop) const {
-  if (nodes_.empty() || lastStop < 1) return -1;
-  RayOrigin r0;
-  for (int c = 0; c < 3; ++c) {
-    r0.o[c] = o[c];
-    r0.p[c] = p[c];
-  }
-  r0.T = 0;
-  const double tLast = stopDistance(lastStop, delta);
-  const double pad = queryPad(r0) + 1e-9 * tLast;
-  auto reach = [&](int upper) { return stopDistance(upper, delta) * (1 + 1e-9) + pad; };
-  int upper = lastStop;  // only stops <= upper can still lower the answer
-  int best = -1;
-  struct Item {
-    int node;
-    double tEnter;
-  };
-  Item stack[128];
-  int sp = 0;
-  double t0;
-  if (!rayEntersNode(nodes_[0], o, p, reach(upper), pad, t0)) return -1;
-  stack[sp++] = {0, t0};
-  while (sp > 0 && upper >= 1) {
-    const Item it = stack[--sp];
-    if (it.tEnter > reach(upper)) continue;
-    const BvhNode& nd = nodes_[it.node];
-    if (nd.count == 0) {
-      double tl, tr;
-      const bool hl = rayEntersNode(nodes_[nd.left], o, p, reach(upper), pad, tl);
-      const bool hr = rayEntersNode(nodes_[nd.right], o, p, reach(upper), pad, tr);
-      if (hl && hr) {
-        const bool leftFirst = tl <= tr;
-        stack[sp++] = leftFirst ? Item{nd.right, tr} : Item{nd.left, tl};
-        stack[sp++] = leftFirst ? Item{nd.left, tl} : Item{nd.right, tr};
-      } else if (hl) {
-        stack[sp++] = {nd.left, tl};
-      } else if (hr) {
-        stack[sp++] = {nd.right, tr};
-      }
-      continue;
-    }
-    for (int k = nd.first; k < nd.first + nd.count && upper >= 1; ++k) {
-      const TriPoints tp = points(prims_[k]);
-      if (!openRayHitsTriangle(tp, r0, p)) continue;
-      if (!segmentHitsTriangle(tp, o, p, stopDistance(upper, delta))) continue;
-      // smallest k in [1, upper] whose segment hits; the segment test is monotone in k
-      int lo = 1, hi = upper;  // invariant: hi hits; every stop below lo misses
-      const double t = approxHitParameter(tp, r0, p) / delta;
-      if (t > 0 && t < upper) {
-        const int g = std::max(1, static_cast<int>(std::ceil(t)));
-        if (g < hi) {
-          if (segmentHitsTriangle(tp, o, p, stopDistance(g, delta))) {
-            hi = g;
-            if (g - 1 >= lo && !segmentHitsTriangle(tp, o, p, stopDistance(g - 1, delta))) lo = g;
-            else hi = std::max(lo, g - 1);
-          } else {
-            lo = g + 1;
-          }
-        }
-      }
-      while (lo < hi) {
-        const int mid = (lo + hi) / 2;
-        if (segmentHitsTriangle(tp, o, p, stopDistance(mid, delta)))
-          hi = mid;
-        else
-          lo = mid + 1;
-      }
-      best = lo;
-      upper = best - 1;
-    }
-  }
-  return best;
+  return firstBlockedStopWalk<ExactTests>(view(), o, p, delta, lastStop);
 }
 
 }  // namespace dismantle::cspace

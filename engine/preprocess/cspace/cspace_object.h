@@ -7,17 +7,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/preprocess/cspace/cspace_walk_impl.h"
 #include "engine/preprocess/cspace/mesh_topology.h"
-#include "engine/preprocess/cspace/ray_primitive_impl.h"
 
 namespace dismantle::cspace {
-
-// One closed C-space triangle with vertices b[i] − a[i] (vertex indices into B's and A's meshes).
-struct CPrim {
-  std::uint32_t b[3];
-  std::uint32_t a[3];
-  std::int32_t dropAxis;
-};
 
 struct CullStats {
   std::uint64_t candidateTriangles = 0;  // face–vertex candidates, both kinds
@@ -39,14 +32,6 @@ struct CullStats {
   }
 };
 
-struct BvhNode {
-  double lo[3], hi[3];
-  std::int32_t left = -1;  // inner node: children left, left + 1 ... stored as left/right
-  std::int32_t right = -1;
-  std::int32_t first = 0;  // leaf: prims[first, first + count)
-  std::int32_t count = 0;
-};
-
 class CSpaceObject {
  public:
   // cull = false keeps every non-degenerate candidate (the reference for the culling test).
@@ -56,7 +41,15 @@ class CSpaceObject {
                             bool buckets = true);
 
   std::size_t primitiveCount() const { return prims_.size(); }
+  // In BVH leaf order: leaf nodes() name ranges of this array.
   const std::vector<CPrim>& primitives() const { return prims_; }
+  // The hierarchy the queries walk (root 0; empty without primitives). The CUDA backend walks
+  // the same tree, so both backends do the same work per query.
+  const std::vector<BvhNode>& nodes() const { return nodes_; }
+  // Max |coordinate| of both representatives (what the box padding of a query scales with).
+  double scale() const { return scale_; }
+  // What the walks (cspace_walk_impl.h) read.
+  ObstacleView view() const;
   TriPoints points(const CPrim& p) const;
 
   // The open ray {r + t·d : t > 0} meets C (any primitive).
@@ -71,12 +64,6 @@ class CSpaceObject {
   std::uint64_t sampleHits(const double* o, const double* dirs, std::uint64_t want) const;
 
  private:
-  bool rayMayHitNode(const BvhNode& n, const double* ro, const double* d, double tMax, double pad) const;
-  // rayMayHitNode that also gives the entry parameter (for near-first traversal).
-  bool rayEntersNode(const BvhNode& n, const double* ro, const double* d, double tMax, double pad,
-                     double& tEnter) const;
-  // Box padding for a query from r: covers every rounding of the node tests (1e-9 relative).
-  double queryPad(const RayOrigin& r) const;
   void buildBvh();
 
   const MeshTopology* a_ = nullptr;

@@ -13,7 +13,7 @@ std::uint64_t CSpaceObject::sampleHits(const double* o, const double* dirs, std:
   RayOrigin r;
   for (int c = 0; c < 3; ++c) r.o[c] = o[c], r.p[c] = 0;
   r.T = 0;
-  const double pad = queryPad(r);
+  const double pad = queryPad(scale_, r);
   const double inf = std::numeric_limits<double>::infinity();
   std::uint64_t open = want, result = 0;
   struct Item {
@@ -29,7 +29,8 @@ std::uint64_t CSpaceObject::sampleHits(const double* o, const double* dirs, std:
     std::uint64_t rays = 0;
     for (std::uint64_t m = it.rays & open; m; m &= m - 1) {
       const int j = __builtin_ctzll(m);
-      if (rayMayHitNode(nd, o, dirs + 3 * j, inf, pad)) rays |= std::uint64_t{1} << j;
+      double tEnter;
+      if (rayEntersNode(nd, o, dirs + 3 * j, inf, pad, tEnter)) rays |= std::uint64_t{1} << j;
     }
     if (!rays) continue;
     if (nd.count == 0) {

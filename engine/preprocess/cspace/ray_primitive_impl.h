@@ -34,13 +34,25 @@ struct TriPoints {
 // Stop k of a dual chain lies at distance k·Δ (rounded once; every backend uses this).
 DISMANTLE_HD inline double stopDistance(int k, double delta) { return static_cast<double>(k) * delta; }
 
+// The answer of a filtered test (Eval::FilterOnly) that could not be decided without exact
+// arithmetic; the caller asks the exact test instead.
+constexpr int kUndecided = 2;
+
 namespace detail {
+
+// What a test does when a sign's error-bounded double evaluation cannot decide it: Exact
+// evaluates the sign with expansion arithmetic (the reference, every backend's final word);
+// FilterOnly gives up and the test answers kUndecided. Otherwise both run the same code, so a
+// decided FilterOnly answer is the exact one. FilterOnly needs no expansion temporaries, which
+// is what lets the CUDA kernels run lean (the exact frames are ~120 KB per thread).
+enum class Eval { Exact, FilterOnly };
 
 // Filtered data of P_i = b_i − a_i − r (rounded) and M_i, a bound on |P_i| per coordinate.
 struct RelTri {
   double P[3][3];
   double M[3][3];
   bool haveExact = false;
+  bool undecided = false;  // FilterOnly: some sign was not decided (the answer is kUndecided)
   pred::ExpVec3<5> E[3];
 };
 
@@ -85,6 +97,7 @@ DISMANTLE_HD inline int filtered(double value, double bound, double magnitude) {
 }
 
 // sign det[P_i, P_j, d]
+template <Eval E>
 DISMANTLE_HD inline int signPPd(RelTri& rt, const TriPoints& t, const RayOrigin& r, int i, int j,
                                 const double* d) {
   using namespace pred;
@@ -92,21 +105,33 @@ DISMANTLE_HD inline int signPPd(RelTri& rt, const TriPoints& t, const RayOrigin&
   const double m = perm3(rt.M[i], rt.M[j], ad);
   const int s = filtered(det3(rt.P[i], rt.P[j], d), 20.0 * kEps * m, m);
   if (s != 2) return s;
-  ensureExact(rt, t, r);
-  return exactDet3Sign(rt.E[i], rt.E[j], expVec(d));
+  if constexpr (E == Eval::FilterOnly) {
+    rt.undecided = true;
+    return 0;  // any sign: the answer is kUndecided whatever the control flow does
+  } else {
+    ensureExact(rt, t, r);
+    return exactDet3Sign(rt.E[i], rt.E[j], expVec(d));
+  }
 }
 
 // sign det[P_0, P_1, P_2]
+template <Eval E>
 DISMANTLE_HD inline int signPPP(RelTri& rt, const TriPoints& t, const RayOrigin& r) {
   using namespace pred;
   const double m = perm3(rt.M[0], rt.M[1], rt.M[2]);
   const int s = filtered(det3(rt.P[0], rt.P[1], rt.P[2]), 26.0 * kEps * m, m);
   if (s != 2) return s;
-  ensureExact(rt, t, r);
-  return exactDet3Sign(rt.E[0], rt.E[1], rt.E[2]);
+  if constexpr (E == Eval::FilterOnly) {
+    rt.undecided = true;
+    return 0;  // any sign: the answer is kUndecided whatever the control flow does
+  } else {
+    ensureExact(rt, t, r);
+    return exactDet3Sign(rt.E[0], rt.E[1], rt.E[2]);
+  }
 }
 
 // 2D (coordinates ka, kb) sign of cross(P_i, P_j).
+template <Eval E>
 DISMANTLE_HD inline int signCrossPP(RelTri& rt, const TriPoints& t, const RayOrigin& r, int i, int j,
                                     int ka, int kb) {
   using namespace pred;
@@ -114,11 +139,17 @@ DISMANTLE_HD inline int signCrossPP(RelTri& rt, const TriPoints& t, const RayOri
   const double m = rt.M[i][ka] * rt.M[j][kb] + rt.M[i][kb] * rt.M[j][ka];
   const int s = filtered(v, 14.0 * kEps * m, m);
   if (s != 2) return s;
-  ensureExact(rt, t, r);
-  return exactCross2Sign(rt.E[i], rt.E[j], ka, kb);
+  if constexpr (E == Eval::FilterOnly) {
+    rt.undecided = true;
+    return 0;  // any sign: the answer is kUndecided whatever the control flow does
+  } else {
+    ensureExact(rt, t, r);
+    return exactCross2Sign(rt.E[i], rt.E[j], ka, kb);
+  }
 }
 
 // 2D sign of cross(d, P_i).
+template <Eval E>
 DISMANTLE_HD inline int signCrossDP(RelTri& rt, const TriPoints& t, const RayOrigin& r, const double* d,
                                     int i, int ka, int kb) {
   using namespace pred;
@@ -126,11 +157,17 @@ DISMANTLE_HD inline int signCrossDP(RelTri& rt, const TriPoints& t, const RayOri
   const double m = absd(d[ka]) * rt.M[i][kb] + absd(d[kb]) * rt.M[i][ka];
   const int s = filtered(v, 8.0 * kEps * m, m);
   if (s != 2) return s;
-  ensureExact(rt, t, r);
-  return exactCross2Sign(expVec(d), rt.E[i], ka, kb);
+  if constexpr (E == Eval::FilterOnly) {
+    rt.undecided = true;
+    return 0;  // any sign: the answer is kUndecided whatever the control flow does
+  } else {
+    ensureExact(rt, t, r);
+    return exactCross2Sign(expVec(d), rt.E[i], ka, kb);
+  }
 }
 
 // 2D sign of dot(P_i, d).
+template <Eval E>
 DISMANTLE_HD inline int signDotPD(RelTri& rt, const TriPoints& t, const RayOrigin& r, const double* d,
                                   int i, int ka, int kb) {
   using namespace pred;
@@ -138,83 +175,138 @@ DISMANTLE_HD inline int signDotPD(RelTri& rt, const TriPoints& t, const RayOrigi
   const double m = rt.M[i][ka] * absd(d[ka]) + rt.M[i][kb] * absd(d[kb]);
   const int s = filtered(v, 8.0 * kEps * m, m);
   if (s != 2) return s;
-  ensureExact(rt, t, r);
-  return exactDot2Sign(rt.E[i], expVec(d), ka, kb);
+  if constexpr (E == Eval::FilterOnly) {
+    rt.undecided = true;
+    return 0;  // any sign: the answer is kUndecided whatever the control flow does
+  } else {
+    ensureExact(rt, t, r);
+    return exactDot2Sign(rt.E[i], expVec(d), ka, kb);
+  }
 }
 
 // Coplanar case: the ray lies in the triangle's plane. By convexity the open ray meets the
 // closed triangle iff it meets one of its closed edges at some t > 0 (an origin inside exits
 // through an edge; one outside enters through an edge; one on an edge moving outwards never
 // returns). Work in the 2D projection that drops t.dropAxis (injective on the plane).
+template <Eval E>
 DISMANTLE_HD inline bool coplanarHit(RelTri& rt, const TriPoints& t, const RayOrigin& r, const double* d) {
   const int ka = (t.dropAxis + 1) % 3, kb = (t.dropAxis + 2) % 3;
   int side[3];
-  for (int i = 0; i < 3; ++i) side[i] = signCrossDP(rt, t, r, d, i, ka, kb);
+  for (int i = 0; i < 3; ++i) side[i] = signCrossDP<E>(rt, t, r, d, i, ka, kb);
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3;
     if (side[i] == 0 && side[j] == 0) {
       // edge on the ray's line: hit iff one endpoint lies ahead (t > 0)
-      if (signDotPD(rt, t, r, d, i, ka, kb) > 0 || signDotPD(rt, t, r, d, j, ka, kb) > 0) return true;
+      if (signDotPD<E>(rt, t, r, d, i, ka, kb) > 0 || signDotPD<E>(rt, t, r, d, j, ka, kb) > 0) return true;
       continue;
     }
     if (side[i] * side[j] > 0) continue;  // both endpoints strictly on one side of the line
     // The line crosses the closed edge at X = t·d with t·cross(d, P_j − P_i) = cross(P_i, P_j);
     // sign cross(d, P_j − P_i) = sign(side_j − side_i), and the sides are opposite or one is 0.
     const int dirSign = side[j] != 0 ? side[j] : -side[i];
-    if (signCrossPP(rt, t, r, i, j, ka, kb) * dirSign > 0) return true;
+    if (signCrossPP<E>(rt, t, r, i, j, ka, kb) * dirSign > 0) return true;
   }
   return false;
 }
+
+template <Eval E>
+DISMANTLE_HD inline bool openRayHitsTriangleIn(RelTri& rt, const TriPoints& t, const RayOrigin& r, const double* d) {
+  for (int i = 0; i < 3; ++i) relPoint(t.b[i], t.a[i], r, rt.P[i], rt.M[i]);
+  // Plücker-style side tests: the ray's line passes through the closed triangle iff the three
+  // signs det[P_i, P_j, d] agree (zeros allowed); their sum is N·d (N the triangle normal).
+  const int s01 = signPPd<E>(rt, t, r, 0, 1, d);
+  const int s12 = signPPd<E>(rt, t, r, 1, 2, d);
+  if (s01 * s12 < 0) return false;
+  const int s20 = signPPd<E>(rt, t, r, 2, 0, d);
+  if (s01 * s20 < 0 || s12 * s20 < 0) return false;
+  const int sigma = s01 != 0 ? s01 : (s12 != 0 ? s12 : s20);
+  if (sigma == 0) return coplanarHit<E>(rt, t, r, d);
+  // t = det[P0, P1, P2] / (N·d): ahead iff the signs agree (t = 0 is not on the open ray).
+  return signPPP<E>(rt, t, r) == sigma;
+}
+
+template <Eval E>
+DISMANTLE_HD inline bool pointInClosedTriangleIn(RelTri& rt, const TriPoints& t, const RayOrigin& r) {
+  for (int i = 0; i < 3; ++i) relPoint(t.b[i], t.a[i], r, rt.P[i], rt.M[i]);
+  if (signPPP<E>(rt, t, r) != 0) return false;  // not on the plane
+  const int ka = (t.dropAxis + 1) % 3, kb = (t.dropAxis + 2) % 3;
+  const int c0 = signCrossPP<E>(rt, t, r, 0, 1, ka, kb);
+  const int c1 = signCrossPP<E>(rt, t, r, 1, 2, ka, kb);
+  const int c2 = signCrossPP<E>(rt, t, r, 2, 0, ka, kb);
+  return !((c0 > 0 || c1 > 0 || c2 > 0) && (c0 < 0 || c1 < 0 || c2 < 0));
+}
+
+// A FilterOnly test's answer: 0 / 1, or kUndecided when some sign was not decided (then the
+// control flow may have followed a made-up sign, so neither 0 nor 1 can be trusted).
+DISMANTLE_HD inline int filteredAnswer(const RelTri& rt, bool value) { return rt.undecided ? kUndecided : (value ? 1 : 0); }
 
 }  // namespace detail
 
 // The open ray {r + t·d : t > 0} meets the closed triangle t.
 DISMANTLE_HD inline bool openRayHitsTriangle(const TriPoints& t, const RayOrigin& r, const double* d) {
   detail::RelTri rt;
-  for (int i = 0; i < 3; ++i) detail::relPoint(t.b[i], t.a[i], r, rt.P[i], rt.M[i]);
-  // Plücker-style side tests: the ray's line passes through the closed triangle iff the three
-  // signs det[P_i, P_j, d] agree (zeros allowed); their sum is N·d (N the triangle normal).
-  const int s01 = detail::signPPd(rt, t, r, 0, 1, d);
-  const int s12 = detail::signPPd(rt, t, r, 1, 2, d);
-  if (s01 * s12 < 0) return false;
-  const int s20 = detail::signPPd(rt, t, r, 2, 0, d);
-  if (s01 * s20 < 0 || s12 * s20 < 0) return false;
-  const int sigma = s01 != 0 ? s01 : (s12 != 0 ? s12 : s20);
-  if (sigma == 0) return detail::coplanarHit(rt, t, r, d);
-  // t = det[P0, P1, P2] / (N·d): ahead iff the signs agree (t = 0 is not on the open ray).
-  return detail::signPPP(rt, t, r) == sigma;
+  return detail::openRayHitsTriangleIn<detail::Eval::Exact>(rt, t, r, d);
 }
 
 // The point r lies in the closed triangle t.
 DISMANTLE_HD inline bool pointInClosedTriangle(const TriPoints& t, const RayOrigin& r) {
   detail::RelTri rt;
-  for (int i = 0; i < 3; ++i) detail::relPoint(t.b[i], t.a[i], r, rt.P[i], rt.M[i]);
-  if (detail::signPPP(rt, t, r) != 0) return false;  // not on the plane
-  const int ka = (t.dropAxis + 1) % 3, kb = (t.dropAxis + 2) % 3;
-  const int c0 = detail::signCrossPP(rt, t, r, 0, 1, ka, kb);
-  const int c1 = detail::signCrossPP(rt, t, r, 1, 2, ka, kb);
-  const int c2 = detail::signCrossPP(rt, t, r, 2, 0, ka, kb);
-  return !((c0 > 0 || c1 > 0 || c2 > 0) && (c0 < 0 || c1 < 0 || c2 < 0));
+  return detail::pointInClosedTriangleIn<detail::Eval::Exact>(rt, t, r);
 }
+
+// openRayHitsTriangle without exact arithmetic: 0, 1, or kUndecided.
+DISMANTLE_HD inline int openRayHitsTriangleFiltered(const TriPoints& t, const RayOrigin& r, const double* d) {
+  detail::RelTri rt;
+  const bool hit = detail::openRayHitsTriangleIn<detail::Eval::FilterOnly>(rt, t, r, d);
+  return detail::filteredAnswer(rt, hit);
+}
+
+// pointInClosedTriangle without exact arithmetic: 0, 1, or kUndecided.
+DISMANTLE_HD inline int pointInClosedTriangleFiltered(const TriPoints& t, const RayOrigin& r) {
+  detail::RelTri rt;
+  const bool in = detail::pointInClosedTriangleIn<detail::Eval::FilterOnly>(rt, t, r);
+  return detail::filteredAnswer(rt, in);
+}
+
+namespace detail {
+
+// The segment's two rays: the open forward ray from o, and the closed backward one from o + T·p.
+struct SegmentRays {
+  RayOrigin r0, rT;
+  double back[3];
+  DISMANTLE_HD SegmentRays(const double* o, const double* p, double T) {
+    for (int c = 0; c < 3; ++c) {
+      r0.o[c] = rT.o[c] = o[c];
+      r0.p[c] = rT.p[c] = p[c];
+      back[c] = -p[c];
+    }
+    r0.T = 0;
+    rT.T = T;
+  }
+};
+
+}  // namespace detail
 
 // The segment {o + t·p : 0 < t <= T} meets the closed triangle (used for the primary blocker's
 // first blocked stop): the line meets the triangle in a closed interval [t_lo, t_hi]; the open
 // forward ray from o says t_hi > 0, the closed backward ray from o + T·p says t_lo <= T.
 DISMANTLE_HD inline bool segmentHitsTriangle(const TriPoints& t, const double* o, const double* p, double T) {
-  RayOrigin r0;
-  RayOrigin rT;
-  double back[3];
-  for (int c = 0; c < 3; ++c) {
-    r0.o[c] = o[c];
-    r0.p[c] = p[c];
-    rT.o[c] = o[c];
-    rT.p[c] = p[c];
-    back[c] = -p[c];
-  }
-  r0.T = 0;
-  rT.T = T;
-  if (!openRayHitsTriangle(t, r0, p)) return false;
-  return openRayHitsTriangle(t, rT, back) || pointInClosedTriangle(t, rT);
+  const detail::SegmentRays s(o, p, T);
+  if (!openRayHitsTriangle(t, s.r0, p)) return false;
+  return openRayHitsTriangle(t, s.rT, s.back) || pointInClosedTriangle(t, s.rT);
+}
+
+// segmentHitsTriangle without exact arithmetic: 0, 1, or kUndecided (the same three tests; a
+// decided hit of either backward test decides, as the exact || does).
+DISMANTLE_HD inline int segmentHitsTriangleFiltered(const TriPoints& t, const double* o, const double* p, double T) {
+  const detail::SegmentRays s(o, p, T);
+  const int forward = openRayHitsTriangleFiltered(t, s.r0, p);
+  if (forward != 1) return forward;
+  const int backward = openRayHitsTriangleFiltered(t, s.rT, s.back);
+  if (backward == 1) return 1;
+  const int on = pointInClosedTriangleFiltered(t, s.rT);
+  if (on == 1) return 1;
+  return backward == kUndecided || on == kUndecided ? kUndecided : 0;
 }
 
 // Rounded ray parameter of the triangle's plane crossing (an ordering hint; never a decision).
