@@ -42,6 +42,15 @@ TEST_CASE("settings are saved atomically and broken files give defaults") {
   CHECK(t.recentFiles == s.recentFiles);
   CHECK(t.style == "transparent");
   CHECK(t.layout.region(DockEdge::Bottom).size == doctest::Approx(199));
+  CHECK(t.explosionBlur == kDefaultExplosionBlur);
+  s.explosionBlur = {24, 0.75f};
+  saveSettings(s, path);
+  CHECK(loadSettings(path).explosionBlur == MotionBlurParams{24, 0.75f});
+  // Out of range: clamped; of the wrong type: the default, the rest of the file kept.
+  std::ofstream(path) << R"({"style": "transparent", "blur": {"frames": 500, "persistence": "high"}})";
+  const Settings odd = loadSettings(path);
+  CHECK(odd.style == "transparent");
+  CHECK(odd.explosionBlur == MotionBlurParams{MotionBlurParams::kMaxFrames, kDefaultExplosionBlur.persistence});
   std::ofstream(path) << "{ this is not json";
   const Settings broken = loadSettings(path);
   CHECK(broken.recentFiles.empty());

@@ -115,6 +115,26 @@ TEST_CASE("render takes static information and workspaces: the workspace's requi
   CHECK(fractionDifferent(fromModel, fromWs, 8) < 0.001);
   const Image planningWs = r.render(ws, "workspace_planning", "--style transparent");
   CHECK(red(planningWs).fraction > 0.003);
+  // A designation in the workspace is replayed: the lid slides off along +x instead of rising,
+  // so the explosion is wider than it is tall.
+  const std::string wsSideways = r.file("crate_lid_x.json");
+  pre = r.run("plan '" + dsi + "' --require cargo_large --designate 'lid=S(+x)' --workspace '" + wsSideways + "'");
+  REQUIRE_MESSAGE(pre.exitCode == 0, pre.err);
+  const Image sideways = r.render(wsSideways, "from_workspace_lid_x", "--view explosion --blur 0 --camera front");
+  const Image upwards = r.render(ws, "from_workspace_front", "--view explosion --blur 0 --camera front");
+  CHECK(fractionDifferent(sideways, upwards, 20) > 0.05);
+  auto extent = [](const Image& im) {  // width / height of what differs from the background
+    int x0 = im.width, x1 = -1, y0 = im.height, y1 = -1;
+    for (int y = 0; y < im.height; ++y)
+      for (int x = 0; x < im.width; ++x) {
+        const std::uint8_t *p = im.pixel(x, y), *bg = im.pixel(0, y);  // a vertical gradient
+        if (std::abs(p[0] - bg[0]) + std::abs(p[1] - bg[1]) + std::abs(p[2] - bg[2]) > 40)
+          x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+      }
+    return double(x1 - x0 + 1) / double(y1 - y0 + 1);
+  };
+  MESSAGE("aspect of the drawn explosion: lid along +x " << extent(sideways) << ", lid up " << extent(upwards));
+  CHECK(extent(sideways) > extent(upwards) * 1.2);
 }
 
 TEST_CASE("render --ground draws under the model, --contacts draws the contact graph") {

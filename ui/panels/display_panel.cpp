@@ -35,6 +35,7 @@ class DisplayPanel final : public Panel {
     // Static motion blur of the preview (thesis §4.2.4.2): the moved partitions leave a fading
     // trail of N ghosts from where they start.
     MotionBlurParams blur = wb.explosionBlur();
+    ImGui::Indent();
     ImGui::SetNextItemWidth(150);
     bool changed = ImGui::SliderInt("Blur frames", &blur.frames, 0, MotionBlurParams::kMaxFrames,
                                     blur.frames == 0 ? "sharp" : "%d");
@@ -45,6 +46,7 @@ class DisplayPanel final : public Panel {
     if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
       ImGui::SetTooltip("How long the trail lasts: 0 only the final place, 1 every frame alike");
     ImGui::EndDisabled();
+    ImGui::Unindent();
     if (changed) wb.setExplosionBlur(blur);
     ImGui::Spacing();
     ImGui::TextDisabled("Camera");

@@ -44,10 +44,14 @@ Settings loadSettings(const std::string& path) {
       if (r.is_string()) s.recentFiles.push_back(r.get<std::string>());
     s.style = j.value("style", s.style);
     if (j.contains("ground") && j["ground"].is_boolean()) s.ground = j["ground"].get<bool>();
-    if (j.contains("blur") && j["blur"].is_object())
-      s.explosionBlur = MotionBlurParams{j["blur"].value("frames", s.explosionBlur.frames),
-                                         j["blur"].value("persistence", s.explosionBlur.persistence)}
-                            .clamped();
+    if (j.contains("blur") && j["blur"].is_object()) {
+      // A hand-edited value of the wrong type keeps the default, not the whole file's defaults.
+      const auto& b = j["blur"];
+      MotionBlurParams blur = s.explosionBlur;
+      if (b.contains("frames") && b["frames"].is_number_integer()) blur.frames = b["frames"].get<int>();
+      if (b.contains("persistence") && b["persistence"].is_number()) blur.persistence = b["persistence"].get<float>();
+      s.explosionBlur = blur.clamped();
+    }
     s.windowWidth = std::clamp(j.value("window_width", s.windowWidth), 640, 8192);
     s.windowHeight = std::clamp(j.value("window_height", s.windowHeight), 480, 8192);
     if (j.contains("up_axis_by_model") && j["up_axis_by_model"].is_object())
