@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "run_util.h"
 #include "ui_test_util.h"
@@ -115,6 +116,15 @@ TEST_CASE("render takes static information and workspaces: the workspace's requi
   CHECK(fractionDifferent(fromModel, fromWs, 8) < 0.001);
   const Image planningWs = r.render(ws, "workspace_planning", "--style transparent");
   CHECK(red(planningWs).fraction > 0.003);
+  // The workspace's view settings: its rendering style is the default (here: involved).
+  nlohmann::json wsJson = nlohmann::json::parse(readText(ws));
+  wsJson["view"] = {{"style", "involved"}};
+  const std::string wsInvolved = r.file("crate_involved.json");
+  std::ofstream(wsInvolved) << wsJson.dump();
+  const Image involvedSaved = r.render(wsInvolved, "workspace_involved", "");
+  const Image involvedAsked = r.render(ws, "workspace_style_involved", "--style involved");
+  CHECK(fractionDifferent(involvedSaved, involvedAsked, 8) < 0.001);
+  CHECK(fractionDifferent(involvedSaved, r.render(ws, "workspace_opaque", "--style opaque"), 20) > 0.02);
   // A designation in the workspace is replayed: the lid slides off along +x instead of rising,
   // so the explosion is wider than it is tall.
   const std::string wsSideways = r.file("crate_lid_x.json");
