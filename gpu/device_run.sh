@@ -19,13 +19,31 @@ if [ -x "$here/bin/gpu_blocking_bench" ]; then
   timeout "${BENCH_TIMEOUT_S:-300}" "$here/bin/gpu_blocking_bench" "$@" 2>&1 | tee "$out/bench.md"
   echo "bench exit code: ${PIPESTATUS[0]}"
 fi
+# End to end: the whole preprocessing on each backend must write the same bytes (SPEC §3: results
+# bit-identical between backends), for the bundled samples and the 512-part engine.
+if [ -x "$here/bin/dismantle" ] && [ -x "$here/bin/dismantle_samples_gen" ]; then
+  "$here/bin/dismantle_samples_gen" --engine 512 --triangles 537385 -o /tmp/engine512.obj 2>&1 | tail -1
+  for model in samples/press.obj samples/wheel.obj /tmp/engine512.obj; do
+    [ -f "$model" ] || continue
+    name=$(basename "$model" .obj)
+    for backend in cpu cuda; do
+      t0=$(date +%s.%N)
+      timeout 200 "$here/bin/dismantle" preprocess "$model" -o "/tmp/$name.$backend.dsi" --backend "$backend" \
+        --quiet 2>&1 | tail -2 | tee -a "$out/backends.txt"
+      echo "$name $backend: exit ${PIPESTATUS[0]}, $(awk "BEGIN{print $(date +%s.%N) - $t0}") s wall" | tee -a "$out/backends.txt"
+    done
+    if cmp -s "/tmp/$name.cpu.dsi" "/tmp/$name.cuda.dsi"; then r=identical; else r=DIFFERENT; fi
+    echo "$name: cpu and cuda static information $r" | tee -a "$out/backends.txt"
+  done
+fi
+
 # GPU render benchmark (issue 5: "smooth at 500K triangles on a real GPU"): the workbench runs
 # headless through NVIDIA's EGL device (no display there), orbiting the 512-part synthetic engine
 # at the default layout, the same script as RESULTS.md's llvmpipe rows. Needs the GL loaders
 # unpacked first (device README: the .gl folder).
 if [ -x "$here/bin/dismantle" ] && [ -x "$here/bin/dismantle_samples_gen" ]; then
   export __EGL_VENDOR_LIBRARY_FILENAMES=${__EGL_VENDOR_LIBRARY_FILENAMES:-/usr/local/nvidia/share/glvnd/egl_vendor.d/10_nvidia.json}
-  "$here/bin/dismantle_samples_gen" --engine 512 --triangles 537385 -o /tmp/engine512.obj 2>&1 | tail -2
+  [ -f /tmp/engine512.obj ] || "$here/bin/dismantle_samples_gen" --engine 512 --triangles 537385 -o /tmp/engine512.obj
   for size in "1280 800" "1920 1080"; do
     set -- $size
     printf 'autopreprocess off\nopen /tmp/engine512.obj\norbit 240 %s/orbit_%sx%s.json\nscreenshot %s/orbit_%sx%s.png\nquit\n' \
