@@ -10,7 +10,9 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <map>
+#include <memory>
 
 #include "engine/core/error.h"
 #include "engine/preprocess/cspace/box_cspace_impl.h"
@@ -216,6 +218,22 @@ void evaluate(const Context& cx, const std::vector<MeshTopology>& topo, const st
     byGroups[{cx.as.parts[t.a].group, cx.as.parts[t.b].group}].push_back(i);
   }
   std::vector<std::pair<std::pair<int, int>, std::vector<int>>> groupJobs(byGroups.begin(), byGroups.end());
+  // Chunk k's rays are cast (and decoded) on a second thread while chunk k + 1's C-space
+  // obstacles are built here: the GPU answers one chunk while the CPU cores build the next, so
+  // the stage takes about max(build, cast) per chunk instead of their sum. One cast at a time
+  // (casters are not reentrant); each writes only its own tasks' results.
+  struct CastOutcome {
+    double seconds = 0;
+  };
+  // A std::async future joins in its destructor, so a throw while building (cancel, errors) still
+  // waits for the cast that reads this frame.
+  std::future<CastOutcome> inFlight;
+  auto finishInFlight = [&] {
+    if (!inFlight.valid()) return;
+    const CastOutcome c = inFlight.get();  // rethrows the cast's error
+    st.castSeconds += c.seconds;
+    ++st.castCalls;
+  };
   std::size_t next = 0;
   while (next < groupJobs.size()) {
     ctx.throwIfCancelled();
@@ -229,16 +247,16 @@ void evaluate(const Context& cx, const std::vector<MeshTopology>& topo, const st
       budget += est;
       ++end;
     }
-    std::vector<CastJob> jobs(end - next);
+    auto jobs = std::make_shared<std::vector<CastJob>>(end - next);
     const auto t0 = Clock::now();
     std::atomic<bool> cancelled{false};
-    tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
+    tbb::parallel_for(std::size_t{0}, jobs->size(), [&](std::size_t j) {
       if (cancelled.load() || ctx.cancelled()) {
         cancelled = true;
         return;
       }
       const auto& [groups, idx] = groupJobs[next + j];
-      CastJob& job = jobs[j];
+      CastJob& job = (*jobs)[j];
       job.groupA = groups.first;
       job.groupB = groups.second;
       job.cs = CSpaceObject::build(topo[groups.first], topo[groups.second], /*cull=*/true);
@@ -246,28 +264,32 @@ void evaluate(const Context& cx, const std::vector<MeshTopology>& topo, const st
     });
     if (cancelled) throw Cancelled();
     st.buildSeconds += secondsSince(t0);
-    for (const CastJob& job : jobs) {
+    for (const CastJob& job : *jobs) {
       st.primitives += job.cs.primitiveCount();
       st.anyHitQueries += job.anyHit.size();
       st.firstStopQueries += job.firstStop.size();
     }
-    st.groupPairsBuilt += jobs.size();
-    const auto t1 = Clock::now();
-    caster.cast(jobs, cx.info.delta);
-    ++st.castCalls;
-    st.castSeconds += secondsSince(t1);
-    tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
-      const CastJob& job = jobs[j];
-      if (job.hit.size() != job.anyHit.size() || job.first.size() != job.firstStop.size())
-        throw Error("internal error: ray caster " + caster.name() + " left queries unanswered");
-      std::size_t ai = 0, fi = 0;
-      for (int i : groupJobs[next + j].second)
-        results[i] = cx.decode(tasks[i], dead ? &(*dead)[tasks[i].a] : nullptr, job, ai, fi);
+    st.groupPairsBuilt += jobs->size();
+    finishInFlight();  // the previous chunk, before the caster takes this one
+    inFlight = std::async(std::launch::async, [&cx, &caster, &groupJobs, &tasks, &results, dead, jobs, first = next] {
+      const auto t1 = Clock::now();
+      caster.cast(*jobs, cx.info.delta);
+      CastOutcome outcome{secondsSince(t1)};
+      tbb::parallel_for(std::size_t{0}, jobs->size(), [&](std::size_t j) {
+        const CastJob& job = (*jobs)[j];
+        if (job.hit.size() != job.anyHit.size() || job.first.size() != job.firstStop.size())
+          throw Error("internal error: ray caster " + caster.name() + " left queries unanswered");
+        std::size_t ai = 0, fi = 0;
+        for (int i : groupJobs[first + j].second)
+          results[i] = cx.decode(tasks[i], dead ? &(*dead)[tasks[i].a] : nullptr, job, ai, fi);
+      });
+      return outcome;
     });
     next = end;
     ctx.progress(progressBase + progressSpan * static_cast<double>(next) / static_cast<double>(groupJobs.size()),
                  "blocking");
   }
+  finishInFlight();
 }
 
 DeadInfo deadFromFixed(const PartActions& acts, int n) {

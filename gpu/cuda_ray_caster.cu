@@ -63,6 +63,7 @@ double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>
 }  // namespace
 
 struct CudaRayCaster::Impl {
+  int device = 0;
   const std::vector<cspace::MeshTopology>* topology = nullptr;  // from prepare(), outlives cast()
   DeviceBuffer<double> xyz;           // every group's representative, concatenated
   std::vector<std::size_t> xyzOffset; // per group, in doubles
@@ -78,7 +79,11 @@ struct CudaRayCaster::Impl {
 
 CudaRayCaster::CudaRayCaster() : impl_(std::make_unique<Impl>()) {
   const CudaDeviceInfo& dev = cudaDevice();  // throws with the reason when unusable
+  impl_->device = dev.device;
   DISMANTLE_CUDA_CHECK(cudaSetDevice(dev.device));
+  // The casting thread waits for the kernels asleep instead of spinning: the host's cores build
+  // the next chunk's C-space obstacles meanwhile (blocking_batch.cpp).
+  DISMANTLE_CUDA_CHECK(cudaSetDeviceFlags(cudaDeviceScheduleBlockingSync));
 }
 
 CudaRayCaster::~CudaRayCaster() = default;
@@ -117,6 +122,7 @@ std::vector<std::uint32_t> undecidedOf(const std::vector<T>& answers, T undecide
 void CudaRayCaster::cast(std::vector<CastJob>& jobs, double delta) {
   Impl& m = *impl_;
   if (!m.topology) throw Error("internal error: CudaRayCaster::cast before prepare");
+  DISMANTLE_CUDA_CHECK(cudaSetDevice(m.device));  // the current device is per host thread
   auto t0 = Clock::now();
   // The obstacles' own trees (CSpaceObject::nodes(), primitives in leaf order), concatenated;
   // node and primitive indices stay relative to their obstacle.

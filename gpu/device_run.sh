@@ -12,7 +12,7 @@ mkdir -p "$out"
   ldd --version | head -1
   nproc
 } 2>&1 | tee "$out/machine.txt"
-"$here/bin/test_gpu" --success=false 2>&1 | tee "$out/test_gpu.log"
+timeout "${TEST_TIMEOUT_S:-400}" "$here/bin/test_gpu" --success=false 2>&1 | tee "$out/test_gpu.log"
 test_rc=${PIPESTATUS[0]}
 echo "test_gpu exit code: $test_rc"
 if [ -x "$here/bin/gpu_blocking_bench" ]; then
@@ -28,12 +28,18 @@ if [ -x "$here/bin/dismantle" ] && [ -x "$here/bin/dismantle_samples_gen" ]; the
     name=$(basename "$model" .obj)
     for backend in cpu cuda; do
       t0=$(date +%s.%N)
-      timeout 200 "$here/bin/dismantle" preprocess "$model" -o "/tmp/$name.$backend.dsi" --backend "$backend" \
+      timeout "${PREPROCESS_TIMEOUT_S:-200}" "$here/bin/dismantle" preprocess "$model" -o "/tmp/$name.$backend.dsi" --backend "$backend" \
         --quiet 2>&1 | tail -2 | tee -a "$out/backends.txt"
       echo "$name $backend: exit ${PIPESTATUS[0]}, $(awk "BEGIN{print $(date +%s.%N) - $t0}") s wall" | tee -a "$out/backends.txt"
     done
-    if cmp -s "/tmp/$name.cpu.dsi" "/tmp/$name.cuda.dsi"; then r=identical; else r=DIFFERENT; fi
-    echo "$name: cpu and cuda static information $r" | tee -a "$out/backends.txt"
+    # The files differ in the backend they name (params.backend, backend_used) and the file name;
+    # everything else, every relation included, must be the same.
+    for backend in cpu cuda; do
+      "$here/bin/dismantle" blocking "/tmp/$name.$backend.dsi" --json |
+        sed -E 's/"file":"[^"]*"//; s/"backend(_used)?":"[^"]*"//g' > "/tmp/$name.$backend.json"
+    done
+    if cmp -s "/tmp/$name.cpu.json" "/tmp/$name.cuda.json"; then r=identical; else r=DIFFERENT; fi
+    echo "$name: cpu and cuda blocking relations (dismantle blocking --json) $r" | tee -a "$out/backends.txt"
   done
 fi
 
@@ -46,8 +52,8 @@ if [ -x "$here/bin/dismantle" ] && [ -x "$here/bin/dismantle_samples_gen" ]; the
   [ -f /tmp/engine512.obj ] || "$here/bin/dismantle_samples_gen" --engine 512 --triangles 537385 -o /tmp/engine512.obj
   for size in "1280 800" "1920 1080"; do
     set -- $size
-    printf 'autopreprocess off\nopen /tmp/engine512.obj\norbit 240 %s/orbit_%sx%s.json\nscreenshot %s/orbit_%sx%s.png\nquit\n' \
-      "$out" "$1" "$2" "$out" "$1" "$2" > /tmp/orbit.txt
+    printf 'autopreprocess off\nopen /tmp/engine512.obj\norbit %s %s/orbit_%sx%s.json\nscreenshot %s/orbit_%sx%s.png\nquit\n' \
+      "${ORBIT_FRAMES:-240}" "$out" "$1" "$2" "$out" "$1" "$2" > /tmp/orbit.txt
     timeout 120 "$here/bin/dismantle" --headless --width "$1" --height "$2" --script /tmp/orbit.txt 2>&1 | tee -a "$out/orbit.log"
     echo "orbit ${1}x${2} exit code: ${PIPESTATUS[0]}"
   done

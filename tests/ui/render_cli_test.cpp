@@ -179,7 +179,7 @@ TEST_CASE("render --ground draws under the model, --contacts draws the contact g
   CHECK(fractionDifferent(contacts, noContacts, 20) > 0.002);
 }
 
-TEST_CASE("render draws an unsolved plan and says so; bad files and options get clear errors") {
+TEST_CASE("render draws an unsolved plan and says so, and bad files and options get clear errors") {
   Renders r("render_errors");
   const std::string out = r.file("out.png");
   // The lid fixed: the cargo cannot come out, but the view is still drawn.

@@ -331,7 +331,9 @@ void CSpaceObject::buildBvh() {
   struct Job {
     int node, first, count;
   };
-  nodes_.reserve(n / 2 + 1);
+  // Ranges over 4 split in two halves of at least 2, so there are at most n/2 leaves and n nodes
+  // (n/2 was too few: the vector grew, ~2 % of the stage on the synthetic engine).
+  nodes_.reserve(n);
   nodes_.push_back({});
   std::vector<Job> stack{{0, 0, static_cast<int>(n)}};
   while (!stack.empty()) {
