@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <tbb/parallel_for.h>
+
 #include "engine/preprocess/cspace/culling_impl.h"
 
 namespace dismantle::cspace {
@@ -11,6 +13,34 @@ namespace {
 
 using pred::absd;
 using pred::kEps;
+
+// What one slice of a candidate scan keeps (CSpaceObject::build).
+struct ScanChunk {
+  std::vector<CPrim> prims;
+  CullStats stats;            // tested counts
+  std::uint64_t kept = 0;     // candidates that passed the rules (degenerate ones included)
+  std::uint64_t quads = 0;    // edge–edge candidates kept
+};
+
+// Runs scan(begin, end, chunk) over [0, n) in slices, in parallel when the scan is long enough
+// to pay for it: one group pair's obstacle can hold most of a stage's work (the 512-part engine's
+// crankcase pairs), and a serial build left the other cores idle. The slices are fixed by n
+// alone and returned in order, so the kept primitives are the serial scan's, in its order.
+template <class Scan>
+std::vector<ScanChunk> scanInChunks(std::size_t n, Scan&& scan) {
+  // At least 64 faces or edges per slice, at most 256 slices (each has its own scratch buffers).
+  const std::size_t slice = std::max<std::size_t>(64, (n + 255) / 256);
+  const std::size_t slices = n == 0 ? 0 : (n + slice - 1) / slice;
+  std::vector<ScanChunk> out(slices);
+  if (slices <= 1) {
+    if (slices == 1) scan(0, n, out[0]);
+    return out;
+  }
+  tbb::parallel_for(std::size_t{0}, slices, [&](std::size_t k) {
+    scan(k * slice, std::min(n, (k + 1) * slice), out[k]);
+  });
+  return out;
+}
 
 // Exact choice of a coordinate in which the C-triangle's normal is non-zero; -1 if degenerate.
 int chooseDropAxis(const MeshTopology& A, const MeshTopology& B, const CPrim& p) {
@@ -149,8 +179,8 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
   // i.e. −n_f in the vertex's normal cone) and the non-convex ones whose unoriented cone cap
   // contains ±n_f. The surface rule keeps face f only if ±n_f lies in the vertex's unoriented cone
   // (surface_gauss.h).
-  std::vector<std::uint32_t> cand;
-  auto vertexCandidates = [&](const MeshTopology& X, std::size_t f, const MeshTopology& Y) {
+  auto vertexCandidates = [&](const MeshTopology& X, std::size_t f, const MeshTopology& Y,
+                              std::vector<std::uint32_t>& cand) {
     cand.clear();
     const double* n = &X.faceNormal[3 * f];
     if (!cull || !buckets || (n[0] == 0 && n[1] == 0 && n[2] == 0)) {
@@ -170,52 +200,48 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
   };
   // Degenerate primitives (zero area) are covered by the closures of their neighbours. The order
   // of primitives does not matter: the BVH reorders them and every query is order-independent.
-  std::uint64_t kept = 0;
-  auto keep = [&](const CPrim& q) {
-    ++kept;
+  auto keep = [&](ScanChunk& out, const CPrim& q) {
+    ++out.kept;
     CPrim p = q;
     p.dropAxis = chooseDropAxis(A, B, p);
-    if (p.dropAxis >= 0) cs.prims_.push_back(p);
+    if (p.dropAxis >= 0) out.prims.push_back(p);
   };
-  // face(B) ⊕ vertex(−A)
-  for (std::size_t fi = 0; fi < B.triangles.size(); ++fi) {
-    const Tri& f = B.triangles[fi];
-    const FaceData fd = faceData(B, f);
-    vertexCandidates(B, fi, A);
-    st.testedTriangles += cand.size();
-    for (std::uint32_t v : cand) {
-      if (doCull && !rule1Keeps(B, f, fd, A, v)) continue;
-      if (surfaceCull && !surfaceRule1Keeps(B, f, fd, A, v)) continue;
-      keep({{f[0], f[1], f[2]}, {v, v, v}, 0});
-    }
-  }
-  // vertex(B) ⊕ face(−A)
-  for (std::size_t fi = 0; fi < A.triangles.size(); ++fi) {
-    const Tri& f = A.triangles[fi];
-    const FaceData fd = faceData(A, f);
-    vertexCandidates(A, fi, B);
-    st.testedTriangles += cand.size();
-    for (std::uint32_t v : cand) {
-      if (doCull && !rule1Keeps(A, f, fd, B, v)) continue;
-      if (surfaceCull && !surfaceRule1Keeps(A, f, fd, B, v)) continue;
-      keep({{v, v, v}, {f[0], f[1], f[2]}, 0});
-    }
-  }
-  st.keptTriangles = kept;
+  // face(X) ⊕ vertex(−Y) for X's faces [begin, end): X = B gives face(B) + vertex(−A), X = A gives
+  // vertex(B) + face(−A) (the primitive's b/a roles swap).
+  auto faceVertex = [&](const MeshTopology& X, const MeshTopology& Y, bool xIsB) {
+    return scanInChunks(X.triangles.size(), [&](std::size_t begin, std::size_t end, ScanChunk& out) {
+      std::vector<std::uint32_t> cand;
+      for (std::size_t fi = begin; fi < end; ++fi) {
+        const Tri& f = X.triangles[fi];
+        const FaceData fd = faceData(X, f);
+        vertexCandidates(X, fi, Y, cand);
+        out.stats.testedTriangles += cand.size();
+        for (std::uint32_t v : cand) {
+          if (doCull && !rule1Keeps(X, f, fd, Y, v)) continue;
+          if (surfaceCull && !surfaceRule1Keeps(X, f, fd, Y, v)) continue;
+          if (xIsB)
+            keep(out, {{f[0], f[1], f[2]}, {v, v, v}, 0});
+          else
+            keep(out, {{v, v, v}, {f[0], f[1], f[2]}, 0});
+        }
+      }
+    });
+  };
+  const std::vector<ScanChunk> faceB = faceVertex(B, A, true);
+  const std::vector<ScanChunk> faceA = faceVertex(A, B, false);
   // edge(B) ⊕ edge(−A): parallelogram b0−a0, b1−a0, b1−a1, b0−a1 as two closed triangles. With
   // culling, rule 2 can only pass where B's normal arc meets the negated arc of A's edge (for
   // surfaces: where the unoriented wedges meet).
-  std::size_t quads = 0;
-  std::vector<std::uint32_t> stamp(cull ? B.edges.size() : 0, 0);
-  std::uint32_t epoch = 0;
   // Edges of B whose (solid or surface) arc can meet edge ia's: through its cells' buckets.
-  auto edgeCandidates = [&](std::size_t ia) {
+  auto edgeCandidates = [&](std::size_t ia, std::vector<std::uint32_t>& cand, std::vector<std::uint32_t>& stamp,
+                            std::uint32_t& epoch) {
     cand.clear();
     const Cap& ca = doCull ? A.edgeCap[ia] : A.surfaceEdgeCap[ia];
     if (!cull || !buckets || ca.radius >= kWholeSphere) {
       for (std::uint32_t ib = 0; ib < B.edges.size(); ++ib) cand.push_back(ib);
       return;
     }
+    if (stamp.empty()) stamp.assign(B.edges.size(), 0);
     ++epoch;
     auto take = [&](std::uint32_t ib) {
       if (stamp[ib] != epoch) stamp[ib] = epoch, cand.push_back(ib);
@@ -238,31 +264,51 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
     const bool symmetric = ca.symmetric || cb.symmetric;
     return !(angleBetween(neg, cb.axis) <= reach || (symmetric && angleBetween(ca.axis, cb.axis) <= reach));
   };
-  for (std::size_t ia = 0; ia < A.edges.size(); ++ia) {
-    const TopoEdge& ea = A.edges[ia];
-    if (doCull && ea.reflex) continue;  // rule 3
-    edgeCandidates(ia);
-    st.testedQuads += cand.size();
-    for (std::uint32_t ib : cand) {
-      const TopoEdge& eb = B.edges[ib];
-      if (doCull) {
-        if (eb.reflex) continue;  // rule 3
-        if (buckets && capsApart(A.edgeCap[ia], B.edgeCap[ib])) continue;  // arcs cannot meet
-        if (!edgeEdgeMayContribute(A.vertex(ea.v0), A.vertex(ea.v1), A.vertex(ea.w0), A.vertex(ea.w1),
-                                   B.vertex(eb.v0), B.vertex(eb.v1), B.vertex(eb.w0), B.vertex(eb.w1)))
-          continue;  // rule 2
-      } else if (surfaceCull) {
-        if (buckets && capsApart(A.surfaceEdgeCap[ia], B.surfaceEdgeCap[ib])) continue;  // wedges cannot meet
-        if (!edgeEdgeMayContributeFast(A.vertex(ea.v0), A.vertex(ea.v1), A.vertex(ea.w0), A.vertex(ea.w1),
-                                       B.vertex(eb.v0), B.vertex(eb.v1), B.vertex(eb.w0), B.vertex(eb.w1)))
-          continue;  // rule 2 holds for surfaces too (it never uses the orientation)
-      }
-      ++quads;
-      keep({{eb.v0, eb.v1, eb.v1}, {ea.v0, ea.v0, ea.v1}, 0});
-      keep({{eb.v0, eb.v1, eb.v0}, {ea.v0, ea.v1, ea.v1}, 0});
+  const std::vector<ScanChunk> edges =
+      scanInChunks(A.edges.size(), [&](std::size_t begin, std::size_t end, ScanChunk& out) {
+        std::vector<std::uint32_t> cand, stamp;
+        std::uint32_t epoch = 0;
+        for (std::size_t ia = begin; ia < end; ++ia) {
+          const TopoEdge& ea = A.edges[ia];
+          if (doCull && ea.reflex) continue;  // rule 3
+          edgeCandidates(ia, cand, stamp, epoch);
+          out.stats.testedQuads += cand.size();
+          for (std::uint32_t ib : cand) {
+            const TopoEdge& eb = B.edges[ib];
+            if (doCull) {
+              if (eb.reflex) continue;  // rule 3
+              if (buckets && capsApart(A.edgeCap[ia], B.edgeCap[ib])) continue;  // arcs cannot meet
+              if (!edgeEdgeMayContribute(A.vertex(ea.v0), A.vertex(ea.v1), A.vertex(ea.w0), A.vertex(ea.w1),
+                                         B.vertex(eb.v0), B.vertex(eb.v1), B.vertex(eb.w0), B.vertex(eb.w1)))
+                continue;  // rule 2
+            } else if (surfaceCull) {
+              if (buckets && capsApart(A.surfaceEdgeCap[ia], B.surfaceEdgeCap[ib])) continue;  // wedges cannot meet
+              if (!edgeEdgeMayContributeFast(A.vertex(ea.v0), A.vertex(ea.v1), A.vertex(ea.w0), A.vertex(ea.w1),
+                                             B.vertex(eb.v0), B.vertex(eb.v1), B.vertex(eb.w0), B.vertex(eb.w1)))
+                continue;  // rule 2 holds for surfaces too (it never uses the orientation)
+            }
+            ++out.quads;
+            keep(out, {{eb.v0, eb.v1, eb.v1}, {ea.v0, ea.v0, ea.v1}, 0});
+            keep(out, {{eb.v0, eb.v1, eb.v0}, {ea.v0, ea.v1, ea.v1}, 0});
+          }
+        }
+      });
+  // In scan order, as a serial scan would have kept them.
+  std::size_t total = 0;
+  for (const auto* part : {&faceB, &faceA, &edges})
+    for (const ScanChunk& c : *part) total += c.prims.size();
+  cs.prims_.reserve(total);
+  std::uint64_t keptTriangles = 0, keptQuads = 0;
+  for (const auto* part : {&faceB, &faceA, &edges})
+    for (const ScanChunk& c : *part) {
+      cs.prims_.insert(cs.prims_.end(), c.prims.begin(), c.prims.end());
+      st.testedTriangles += c.stats.testedTriangles;
+      st.testedQuads += c.stats.testedQuads;
+      if (part != &edges) keptTriangles += c.kept;
+      keptQuads += c.quads;
     }
-  }
-  st.keptQuads = quads;
+  st.keptTriangles = keptTriangles;
+  st.keptQuads = keptQuads;
 
   double scale = 0;
   for (double x : A.xyz) scale = std::max(scale, std::abs(x));
