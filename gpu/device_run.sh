@@ -47,7 +47,7 @@ fi
 # headless through NVIDIA's EGL device (no display there), orbiting the 512-part synthetic engine
 # at the default layout, the same script as RESULTS.md's llvmpipe rows. Needs the GL loaders
 # unpacked first (device README: the .gl folder).
-if [ -x "$here/bin/dismantle" ] && [ -x "$here/bin/dismantle_samples_gen" ]; then
+if [ -z "${SKIP_ORBIT:-}" ] && [ -x "$here/bin/dismantle" ] && [ -x "$here/bin/dismantle_samples_gen" ]; then
   export __EGL_VENDOR_LIBRARY_FILENAMES=${__EGL_VENDOR_LIBRARY_FILENAMES:-/usr/local/nvidia/share/glvnd/egl_vendor.d/10_nvidia.json}
   [ -f /tmp/engine512.obj ] || "$here/bin/dismantle_samples_gen" --engine 512 --triangles 537385 -o /tmp/engine512.obj
   for size in "1280 800" "1920 1080"; do
