@@ -38,6 +38,13 @@ GLuint FramebufferTraits::create() {
 }
 void FramebufferTraits::destroy(GLuint id) noexcept { glDeleteFramebuffers(1, &id); }
 
+GLuint AnySamplesQueryTraits::create() {
+  GLuint id = 0;
+  glCreateQueries(GL_ANY_SAMPLES_PASSED, 1, &id);
+  return id;
+}
+void AnySamplesQueryTraits::destroy(GLuint id) noexcept { glDeleteQueries(1, &id); }
+
 void ShaderTraits::destroy(GLuint id) noexcept { glDeleteShader(id); }
 
 GLuint ProgramTraits::create() { return glCreateProgram(); }

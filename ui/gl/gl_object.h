@@ -65,6 +65,10 @@ struct ProgramTraits {
   static GLuint create();
   static void destroy(GLuint id) noexcept;
 };
+struct AnySamplesQueryTraits {  // occlusion query (GL_ANY_SAMPLES_PASSED)
+  static GLuint create();
+  static void destroy(GLuint id) noexcept;
+};
 
 using GlBuffer = GlObject<BufferTraits>;
 using GlVertexArray = GlObject<VertexArrayTraits>;
@@ -73,5 +77,6 @@ using GlRenderbuffer = GlObject<RenderbufferTraits>;
 using GlFramebuffer = GlObject<FramebufferTraits>;
 using GlShader = GlObject<ShaderTraits>;
 using GlProgram = GlObject<ProgramTraits>;
+using GlQuery = GlObject<AnySamplesQueryTraits>;
 
 }  // namespace dismantle::ui

@@ -28,7 +28,7 @@ std::vector<AnimationPhase> buildPhases(const PhaseModelInput& in) {
     for (int q : tree.node(s.partition).parts) lastPhase[std::size_t(q)] = std::max(lastPhase[std::size_t(q)], s.phase);
 
   PathTiming timing = in.timing;
-  if (!(timing.speed > 0)) timing.speed = std::max(as.diameter, 1e-9) / 2.5;
+  if (!(timing.speed > 0)) timing.speed = std::max(as.diameter, 1e-9) / 4.0;
   std::vector<AnimationPhase> phases(plan.phases.size());
   for (std::size_t k = 0; k < plan.phases.size(); ++k) {
     AnimationPhase& ph = phases[k];

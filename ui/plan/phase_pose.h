@@ -39,7 +39,7 @@ struct PhaseModelInput {
   const PartitionTree* tree = nullptr;
   const Assembly* assembly = nullptr;
   double delta = 0;         // Δ of the dual chains (a dual action's stop·Δ)
-  PathTiming timing;        // speed 0: L / 2.5 per second
+  PathTiming timing;        // speed 0: L / 4 per second (a path across the assembly in 4 s)
   double clearance = 0.04;  // paths end this far (fraction of L) clear of the remainders
 };
 

@@ -70,7 +70,9 @@ void AssemblyRenderer::setAppearance(const std::vector<PartAppearance>& parts) {
   transparentCount_ = 0;
   moving_ = false;
   drawnTriangles_ = 0;
+  slotOf_.assign(assembly_.parts.size(), InstanceSlot{});
   auto push = [&](int p) {
+    slotOf_[std::size_t(p)] = {assembly_.parts[std::size_t(p)].group, GLuint(data.size())};
     const PartAppearance& a = parts[std::size_t(p)];
     const Vec3& o = assembly_.parts[std::size_t(p)].offset;
     Instance in{};
@@ -138,6 +140,17 @@ void AssemblyRenderer::drawTransparent() const {
     glBindVertexArray(d.vao.id());
     glDrawArraysInstancedBaseInstance(GL_TRIANGLES, 0, d.vertexCount, GLsizei(d.transparentCount),
                                       d.transparentFirst);
+  }
+}
+
+void AssemblyRenderer::drawParts(const std::vector<int>& parts) const {
+  for (int p : parts) {
+    if (p < 0 || std::size_t(p) >= slotOf_.size() || slotOf_[std::size_t(p)].group < 0) continue;
+    const InstanceSlot& s = slotOf_[std::size_t(p)];
+    const GroupDraw& d = groups_[std::size_t(s.group)];
+    if (d.vertexCount == 0) continue;
+    glBindVertexArray(d.vao.id());
+    glDrawArraysInstancedBaseInstance(GL_TRIANGLES, 0, d.vertexCount, 1, s.index);
   }
 }
 

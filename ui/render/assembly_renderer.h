@@ -23,6 +23,8 @@ class AssemblyRenderer {
   void drawOpaqueMoving() const;
   void drawTransparent() const;
   void drawAll() const;  // for the ID buffer
+  // These parts only, as last given (hidden ones are skipped): one draw call per part.
+  void drawParts(const std::vector<int>& parts) const;
   bool hasTransparent() const { return transparentCount_ > 0; }
   bool hasMoving() const { return moving_; }  // a visible part has a displacement
   std::size_t triangleCount() const { return triangles_; }
@@ -41,6 +43,11 @@ class AssemblyRenderer {
   const Assembly& assembly_;
   std::vector<GroupDraw> groups_;
   GlBuffer instances_;
+  struct InstanceSlot {
+    int group = -1;  // −1: hidden
+    GLuint index = 0;
+  };
+  std::vector<InstanceSlot> slotOf_;  // per part, where setAppearance put its instance
   std::size_t transparentCount_ = 0;
   bool moving_ = false;
   std::size_t triangles_ = 0;

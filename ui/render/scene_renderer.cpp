@@ -36,6 +36,11 @@ void SceneRenderer::clearWithBackground() {
   glDepthMask(GL_TRUE);
   glClearColor(0, 0, 0, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  drawBackground();
+}
+
+void SceneRenderer::drawBackground() {
+  glDisable(GL_DEPTH_TEST);
   backgroundProgram_.use();
   backgroundProgram_.set("uTop", look_.backgroundTop);
   backgroundProgram_.set("uBottom", look_.backgroundBottom);
@@ -43,6 +48,43 @@ void SceneRenderer::clearWithBackground() {
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
+}
+
+void SceneRenderer::drawPasses(const OrbitCamera& camera, float aspect, bool overlays) {
+  drawBackground();
+  partProgram_.use();
+  setCommonUniforms(partProgram_, camera, aspect);
+  if (parts_) parts_->drawOpaque();
+  groundRenderer_.draw(ground_, Eigen::Matrix4f(camera.projection(aspect) * camera.view()), camera.eye());
+  if (overlays) {
+    overlayProgram_.use();
+    setCommonUniforms(overlayProgram_, camera, aspect);
+    overlay_.draw();
+  }
+  partProgram_.use();
+  drawTransparentParts();
+  glBindVertexArray(0);
+}
+
+bool SceneRenderer::anySamplePasses(const std::vector<int>& parts, const OrbitCamera& camera, float aspect) {
+  if (!parts_ || parts.empty()) return false;
+  if (!occlusionQuery_) occlusionQuery_ = GlQuery::create();
+  // Depth test only: nothing is written, so the tests of several partitions do not see each other.
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  partProgram_.use();
+  setCommonUniforms(partProgram_, camera, aspect);
+  glBeginQuery(GL_ANY_SAMPLES_PASSED, occlusionQuery_.id());
+  parts_->drawParts(parts);
+  glEndQuery(GL_ANY_SAMPLES_PASSED);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDepthMask(GL_TRUE);
+  glBindVertexArray(0);
+  GLuint passed = 0;
+  glGetQueryObjectuiv(occlusionQuery_.id(), GL_QUERY_RESULT, &passed);  // waits: the cue is for this frame
+  return passed != 0;
 }
 
 void SceneRenderer::drawTransparentParts() {
@@ -93,6 +135,7 @@ bool SceneRenderer::render(const OrbitCamera& camera, int width, int height) {
     partProgram_.use();
     drawTransparentParts();
     glBindVertexArray(0);
+    if (extra_) extra_(*this, camera, width, height);  // sharp frames only: the animation view is never blurred
     target_.resolve();
     return true;
   }

@@ -7,6 +7,7 @@
 // the blurred explosion preview (motion_blur.h): the parts that stay, the ground and the
 // overlays are rasterised once, the displaced parts once per blur frame.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -64,9 +65,24 @@ class SceneRenderer {
   // The part under pixel (x, y) of a width×height view, by the ID buffer.
   std::optional<int> pick(const OrbitCamera& camera, int width, int height, int x, int y);
 
+  // Drawing added to a frame after the scene's passes, before the resolve, with the frame's depth
+  // still bound (the animation view's cues: occlusion tests, rings, close-up insets). It runs only
+  // when the frame is drawn, so whatever changes what it draws must call touch().
+  using FrameExtra = std::function<void(SceneRenderer&, const OrbitCamera&, int width, int height)>;
+  void setFrameExtra(FrameExtra extra) { extra_ = std::move(extra), ++revision_; }
+  void touch() { ++revision_; }
+  // The scene's passes (background, parts, ground, overlays) into the bound framebuffer and
+  // viewport; `overlays` false leaves out the overlay primitives (phase snapshots).
+  void drawPasses(const OrbitCamera& camera, float aspect, bool overlays = true);
+  // Whether any sample of these parts passes the depth test against the frame drawn so far
+  // (GL occlusion query; the parts' own depth is in it, so only other parts can hide them).
+  // Call from a FrameExtra.
+  bool anySamplePasses(const std::vector<int>& parts, const OrbitCamera& camera, float aspect);
+
  private:
   void setCommonUniforms(const ShaderProgram& program, const OrbitCamera& camera, float aspect) const;
   void clearWithBackground();
+  void drawBackground();  // the gradient over the bound viewport; leaves the depth test on
   void drawTransparentParts();  // the see-through pass, with the part program bound
 
   ShaderProgram partProgram_, overlayProgram_, idProgram_, backgroundProgram_;
@@ -81,6 +97,8 @@ class SceneRenderer {
   MotionBlurParams blur_;
   PickTarget pickTarget_;
   ViewLook look_;
+  FrameExtra extra_;
+  GlQuery occlusionQuery_;
   // What the frame in target_ was drawn from.
   struct Drawn {
     Eigen::Matrix4f view = Eigen::Matrix4f::Zero(), projection = Eigen::Matrix4f::Zero();

@@ -60,7 +60,7 @@ std::vector<PartAppearance> computeAppearance(const Document& doc, const Appeara
   for (int p = 0; p < doc.partCount(); ++p) {
     PartAppearance& a = out[std::size_t(p)];
     const bool required = doc.isRequired(p);
-    if (required)
+    if (required && in.requiredRed)
       a.colour = kRequiredRed;
     else if (doc.isSeparator(p))
       a.colour = {0.70f, 0.52f, 0.30f, 1};

@@ -22,6 +22,9 @@ struct AppearanceInput {
   std::vector<char> inFocus;       // per part: inside the focus partition (empty: all)
   std::vector<int> focusChild;     // per part: index of the focus's child holding it, −1 outside (empty: P0)
   float transparentAlpha = 0.22f;
+  // Required parts in red (the planning view). The animation view keeps red for the partitions
+  // that move, so there a required part that stays is coloured like its group.
+  bool requiredRed = true;
 };
 
 inline const Eigen::Vector4f kRequiredRed{0.86f, 0.13f, 0.11f, 1.0f};

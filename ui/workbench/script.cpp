@@ -71,6 +71,11 @@ const std::map<std::string, Spec>& specs() {
       {"plan", {0, 1, "plan [solved|unsolved]    replan now (it also runs after every edit); fail unless as given"}},
       {"explode", {1, 1, "explode on|off            explosion preview of the plan"}},
       {"blur", {1, 2, "blur N [PERSISTENCE]      the explosion preview's static motion blur: N frames (0 = sharp, at most 64), persistence 0..1 (default 0.5)"}},
+      {"animation", {1, 1, "animation on|off          the animation view of the plan (its phases, snapshots, cues)"}},
+      {"phase", {1, 1, "phase K                   preview animation phase K (0 = the first), framed"}},
+      {"next", {0, 0, "next                      next preview (Space; confirms a phase being animated)"}},
+      {"animate", {0, 0, "animate                   animate the phase shown, looping (Right; again: confirm it)"}},
+      {"animate-step", {1, 1, "animate-step T|P%         hold the phase's animation at T seconds (or P% of its loop)"}},
       {"up", {1, 1, "up auto|y|z               the view's up axis"}},
       {"save", {1, 1, "save PATH                 save the workspace (atomically)"}},
       {"quit", {0, 0, "quit                      close the workbench"}},
@@ -364,6 +369,8 @@ void ScriptRunner::run(Workbench& wb, const ScriptCommand& c) {
   } else if (c.name == "autopreprocess") {
     if (a[0] != "on" && a[0] != "off") throw Error("autopreprocess on|off, got '" + a[0] + "'");
     wb.setAutoPreprocess(a[0] == "on");
+  } else if (runAnimationCommand(wb, c)) {
+    // the animation view (script_animation.cpp)
   } else if (runPlanCommand(wb, c)) {
     // a planning edit (script_plan.cpp)
   } else if (c.name == "explode") {

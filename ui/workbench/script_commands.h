@@ -7,6 +7,7 @@ namespace dismantle::ui {
 
 class Workbench;
 
-bool runPlanCommand(Workbench& wb, const ScriptCommand& c);  // script_plan.cpp
+bool runPlanCommand(Workbench& wb, const ScriptCommand& c);       // script_plan.cpp
+bool runAnimationCommand(Workbench& wb, const ScriptCommand& c);  // script_animation.cpp
 
 }  // namespace dismantle::ui

@@ -37,7 +37,16 @@ const std::vector<Shortcut>& shortcuts() {
          const bool on = !wb.document().isRequired(wb.selection().front());
          wb.setRequired(wb.selection(), on);
        }},
-      {"Escape", GLFW_KEY_ESCAPE, false, false, "Clear the selection", [](Workbench& wb) { wb.clearSelection(); }},
+      {"Escape", GLFW_KEY_ESCAPE, false, false, "Leave the animation view, else clear the selection",
+       [](Workbench& wb) { wb.animationShown() ? wb.setAnimation(false) : wb.clearSelection(); }},
+      // The animation view (§4.2.5): Space steps from preview to preview, Right animates the phase
+      // shown and, while it animates, confirms it (then the next preview follows).
+      {"A", GLFW_KEY_A, false, false, "Animation view on/off", [](Workbench& wb) { wb.setAnimation(!wb.animationShown()); }},
+      {"Space", GLFW_KEY_SPACE, false, false, "Animation: next preview (confirms an animated phase)",
+       [](Workbench& wb) { wb.animation().stage() == AnimationView::Stage::Animating ? wb.animatePhase() : wb.nextPreview(); }},
+      {"Right", GLFW_KEY_RIGHT, false, false, "Animation: animate the phase shown (again: confirm it)",
+       [](Workbench& wb) { wb.animatePhase(); }},
+      {"Left", GLFW_KEY_LEFT, false, false, "Animation: previous preview", [](Workbench& wb) { wb.previousPreview(); }},
       // The focus partition (§4.2.2): enter the selected partition, step back out to its parent.
       {"Enter", GLFW_KEY_ENTER, false, false, "Focus: enter the selected partition",
        [](Workbench& wb) { wb.focusSelected(); }},

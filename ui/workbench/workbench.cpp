@@ -150,8 +150,8 @@ void Workbench::handleDrops() {
 
 bool Workbench::frame() {
   const auto t0 = std::chrono::steady_clock::now();
-  if (frameIndex_ > 0)
-    frameStats_.record(std::chrono::duration<double, std::milli>(t0 - lastFrame_).count(), busy());
+  const double dt = frameIndex_ > 0 ? std::chrono::duration<double>(t0 - lastFrame_).count() : 0.0;
+  if (frameIndex_ > 0) frameStats_.record(1000.0 * dt, busy());
   lastFrame_ = t0;
   queue_.drain();
   handleDrops();
@@ -160,6 +160,7 @@ bool Workbench::frame() {
   beginFrame();
   if (script_ && !script_->finished()) script_->step(*this);
   handleShortcuts();
+  if (animationOn_) updateAnimation(dt);
   if (sceneDirty_) {
     rebuildScene();
     sceneDirty_ = false;

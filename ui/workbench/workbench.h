@@ -11,10 +11,13 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "ui/panels/panel.h"
 #include "ui/render/camera.h"
 #include "ui/render/gl_context.h"
 #include "ui/render/scene_renderer.h"
+#include "ui/workbench/animation_view.h"
 #include "ui/workbench/appearance.h"
 #include "ui/workbench/background_task.h"
 #include "ui/workbench/document.h"
@@ -111,6 +114,16 @@ class Workbench {
   void setExplosionBlur(const MotionBlurParams& blur) { settings_.explosionBlur = blur.clamped(), sceneDirty_ = true; }
   bool showProblems() const { return showProblems_; }
   void setShowProblems(bool on) { showProblems_ = on, sceneDirty_ = true; }
+  // ---- the animation view (thesis §4.2.5): the plan's animation phases, previewed or animated;
+  // entering it leaves the explosion preview, leaving it gives the planning view its camera back ----
+  bool animationShown() const { return animationOn_; }
+  void setAnimation(bool on);  // refused (logged) without a plan with phases
+  const AnimationView& animation() const { return animation_; }
+  void selectPhase(int phase);  // its preview, framed (§4.2.5.4)
+  void nextPreview();           // Space
+  void previousPreview();       // Left
+  void animatePhase();          // Right: animate the phase shown; while it animates, confirm it
+  void holdAnimation(double seconds);  // the current phase's animation held at this time (scripts)
   UpAxis upAxis() const { return upAxis_; }  // as chosen (Auto: from the model)
   void setUpAxis(UpAxis up);
 
@@ -177,6 +190,17 @@ class Workbench {
   void handleDrops();
   void rebuildScene();
   void placeGround();            // under what is shown, along the view's up axis
+  // How every part looks in the planning view (style, selection, diagnosis, focus), unmoved; in
+  // the animation view without the required parts' red, which is the actors' there.
+  std::vector<PartAppearance> planningAppearance() const;
+  float viewAspect() const;  // of the 3D view (the animation view's strip takes part of the viewport)
+  // The animation view, per frame: follow the plan, render the snapshots when stale, run the clock.
+  void updateAnimation(double dt);
+  void rebuildAnimationScene();
+  void applyAnimationPose();  // the actors moved, nothing else changed
+  void drawAnimationOverlay(const Rect& view);
+  void drawAnimationStrip(const Rect& strip);
+  void animationState(nlohmann::json& j) const;
   std::string taskLine() const;  // "Preprocessing  2/5 contacts 40%"
 
   // `params`: a workspace's preprocessing parameters, which the document takes over.
@@ -246,6 +270,14 @@ class Workbench {
   std::uint64_t planEdits_ = 0;
   bool explosion_ = false, showProblems_ = true;
   UpAxis upAxis_ = UpAxis::Auto;
+  bool animationOn_ = false;
+  AnimationView animation_;
+  OrbitCamera planningCamera_;              // given back when the animation view is left
+  std::uint64_t animationShown_ = ~0ull;    // animation_.revision() the scene shows
+  int shownPhase_ = -1;                     // phase and stage the scene was built for
+  AnimationView::Stage shownStage_ = AnimationView::Stage::Preview;
+  Rect animationView_, stripRect_;          // window pixels, as last drawn
+  std::vector<Rect> snapshotRects_;
   std::string unsavedWhat_;
   std::function<void()> unsavedProceed_;
   bool unsavedPromptPending_ = false;

@@ -176,6 +176,8 @@ void Workbench::closeDocument() {
   preprocessTask_.reset();
   loadTask_.reset();
   sweepTask_.reset();
+  setAnimation(false);
+  animation_.reset();
   doc_.plan.reset();
   doc_ = Document{};
   selection_.clear();

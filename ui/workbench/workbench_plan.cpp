@@ -141,6 +141,7 @@ void Workbench::flattenPartition(int x) {
 }
 
 void Workbench::setExplosion(bool on) {
+  if (on) setAnimation(false);  // one preview at a time
   explosion_ = on;
   sceneDirty_ = true;
   fitView(false);

@@ -98,6 +98,7 @@ std::string Workbench::stateJson() const {
   j["selected_partitions"] = nlohmann::json::array();
   for (int x : selectedPartitions_)
     j["selected_partitions"].push_back(doc_.plan ? doc_.plan->label(x) : std::to_string(x));
+  animationState(j);
   j["frame"] = frameIndex_;
   return j.dump(2);
 }

@@ -230,7 +230,9 @@ void Workbench::drawViewport(const Rect& r) {
   ImGui::Begin("##viewport", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
                    ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoScrollWithMouse);
-  const int w = std::max(1, int(r.w)), h = std::max(1, int(r.h));
+  // The animation view's snapshot strip takes the bottom of the viewport, under the 3D view.
+  const float strip = animationOn_ ? std::min(kAnimationStripHeight, r.h * 0.5f) : 0.0f;
+  const int w = std::max(1, int(r.w)), h = std::max(1, int(r.h - strip));
   if (fitPending_ && doc_.hasModel()) {
     fitView(false);
     fitPending_ = false;
@@ -289,6 +291,10 @@ void Workbench::drawViewport(const Rect& r) {
     const char* hint = "Open a model with Ctrl+O, or drop a file here";
     const ImVec2 size = ImGui::CalcTextSize(hint);
     dl->AddText(ImVec2(origin.x + (w - size.x) / 2, origin.y + (h - size.y) / 2), dim, hint);
+  }
+  if (animationOn_) {
+    drawAnimationOverlay(Rect{origin.x, origin.y, float(w), float(h)});
+    drawAnimationStrip(Rect{origin.x, origin.y + float(h), float(w), strip});
   }
   if (busy()) {
     const std::string text = taskLine();

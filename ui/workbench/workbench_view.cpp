@@ -28,6 +28,8 @@ void Workbench::fitView(bool selectionOnly) {
   };
   if (selectionOnly && !selection_.empty())
     for (int p : selection_) addBox(doc_.assembly->partBox(p));
+  else if (animationOn_ && animation_.current())  // every path of the phase stays in view (§4.2.5.4)
+    for (const Vec3& v : phaseFramePoints(*animation_.current(), *doc_.assembly)) points.push_back(v.cast<float>());
   else if (explosion_ && doc_.plan)
     addBox(doc_.plan->planner().explosion().bounds);  // the exploded parts, all of them
   else if (doc_.plan && focus_ != PartitionTree::kRoot) {
@@ -40,7 +42,7 @@ void Workbench::fitView(bool selectionOnly) {
   } else
     for (int p = 0; p < doc_.partCount(); ++p) addBox(doc_.assembly->partBox(p));
   if (points.empty()) addBox(doc_.assembly->bbox);
-  camera_.fit(points, viewportRect_.h > 0 ? viewportRect_.w / viewportRect_.h : 1.6f);
+  camera_.fit(points, viewAspect());
 }
 
 void Workbench::applyUpAxis() {
@@ -68,11 +70,25 @@ void Workbench::setViewPreset(ViewPreset preset) {
 
 void Workbench::requestScreenshot(const std::string& path) { screenshotRequests_.push_back(path); }
 
-void Workbench::rebuildScene() {
-  if (!doc_.hasModel()) return scene_->setGround(GroundPlane{});  // closed: no floor under nothing
+std::vector<PartAppearance> Workbench::planningAppearance() const {
   AppearanceInput in;
   in.style = style_;
+  in.requiredRed = !animationOn_;
   in.selection = selection_;
+  if (doc_.plan) {
+    in.involved = doc_.plan->involvedParts();
+    if (showProblems_) in.problem = doc_.plan->problemParts();  // the diagnosis, outlined
+    if (focus_ != PartitionTree::kRoot) {
+      in.inFocus = partsInFocus(doc_.plan->planner().tree(), focus_);
+      in.focusChild = childIndexInFocus(doc_.plan->planner().tree(), focus_);
+    }
+  }
+  return computeAppearance(doc_, in);
+}
+
+void Workbench::rebuildScene() {
+  if (!doc_.hasModel()) return scene_->setGround(GroundPlane{});  // closed: no floor under nothing
+  if (animationOn_ && animation_.current()) return rebuildAnimationScene();
   std::vector<Vec3> offsets;  // explosion preview (§3.4.4.1), per part
   std::vector<Guideline> guidelines;
   const bool exploded = explosion_ && doc_.plan;
@@ -83,15 +99,7 @@ void Workbench::rebuildScene() {
   }
   // Only the explosion preview is blurred: displacements elsewhere (animation) stay sharp.
   scene_->setMotionBlur(exploded ? settings_.explosionBlur : MotionBlurParams{});
-  if (doc_.plan) {
-    in.involved = doc_.plan->involvedParts();
-    if (showProblems_) in.problem = doc_.plan->problemParts();  // the diagnosis, outlined
-    if (focus_ != PartitionTree::kRoot) {
-      in.inFocus = partsInFocus(doc_.plan->planner().tree(), focus_);
-      in.focusChild = childIndexInFocus(doc_.plan->planner().tree(), focus_);
-    }
-  }
-  appearance_ = computeAppearance(doc_, in);
+  appearance_ = planningAppearance();
   for (std::size_t p = 0; p < offsets.size() && p < appearance_.size(); ++p)
     appearance_[p].displacement = offsets[p].cast<float>();
   scene_->parts()->setAppearance(appearance_);
@@ -108,6 +116,8 @@ void Workbench::placeGround() {
   // Under the exploded parts too, so the preview never sinks through the floor.
   Aabb box = doc_.assembly->bbox;
   if (explosion_ && doc_.plan) box.extend(doc_.plan->planner().explosion().bounds);
+  if (animationOn_ && animation_.current())
+    for (const Vec3& v : phaseFramePoints(*animation_.current(), *doc_.assembly)) box.extend(v);
   scene_->setGround(groundUnder(box, camera_.zUp));
 }
 }  // namespace dismantle::ui
