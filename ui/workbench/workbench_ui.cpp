@@ -120,6 +120,7 @@ void Workbench::drawMenuBar() {
     ImGui::Separator();
     if (ImGui::MenuItem("Contact Graph", "C", showContacts_, doc_.info != nullptr)) toggleContactGraph();
     if (ImGui::MenuItem("Ground", "G", showGround_)) setGround(!showGround_);
+    if (ImGui::MenuItem("Animation View", "A", animationOn_, doc_.plan != nullptr)) setAnimation(!animationOn_);
     if (ImGui::MenuItem("Fit All", "F")) fitView(false);
     if (ImGui::MenuItem("Fit Selection", "Shift+F", false, !selection_.empty())) fitView(true);
     if (ImGui::BeginMenu("Camera")) {
