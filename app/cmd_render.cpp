@@ -1,4 +1,4 @@
-// `dismantle render FILE|WORKSPACE --view planning|explosion -o out.png` (SPEC §6): headless
+// `dismantle render FILE|WORKSPACE --view planning|explosion|phase:K -o out.png` (SPEC §6): headless
 // (EGL) rendering of one view into a PNG. FILE is a model, a static-information file or a
 // workspace (render_input.h); the view is drawn as the workbench draws it (offscreen_view.h).
 #include <cstdio>
@@ -17,9 +17,11 @@ const char* kRenderHelp =
     "usage: dismantle render FILE -o OUT.png [options]\n"
     "  FILE                 a model (.iv .wrl .obj .gltf .glb), a static-information file or a workspace (.json);\n"
     "                       a model without cached static information is preprocessed first when the view\n"
-    "                       needs a plan (explosion, --require, --contacts, --style involved)\n"
+    "                       needs a plan (explosion, phase:K, --require, --contacts, --style involved)\n"
     "  --view planning      the planning view (default): a workspace's required parts red, its style\n"
     "  --view explosion     the planner's explosion diagram (§3.4.4.1) with static motion blur and guidelines\n"
+    "  --view phase:K       the animation view's preview of phase K (0 = the first, §4.2.5.3): its partitions\n"
+    "                       red where they end, guidelines to their start, rings and close-ups for small ones\n"
     "  --blur N             motion blur frames of the explosion (default 16, 0 = sharp, at most 64)\n"
     "  --persistence P      how much of the earlier frames survives each frame, 0..1 (default 0.5)\n"
     "  --require NAME       a part that must be removed (repeatable); the plan is computed\n"
@@ -72,7 +74,7 @@ int runRender(const std::vector<std::string>& argv) {
   if ((args.value("blur") || args.value("persistence")) && r.view != "explosion")
     throw UsageError{"--blur and --persistence are for --view explosion"};
 
-  const bool needPlan = r.view == "explosion" || !r.required.empty() || r.contacts || r.style == "involved";
+  const bool needPlan = r.view == "explosion" || r.view.rfind("phase:", 0) == 0 || !r.required.empty() || r.contacts || r.style == "involved";
   RenderInput input = loadRenderInput(args.positionals()[0], needPlan, args.values("fixed"));
   const ui::RenderReport report = ui::renderViewToPng(r, input.doc, input.viewJson);
   if (report.planned && !report.solved)
@@ -80,6 +82,11 @@ int runRender(const std::vector<std::string>& argv) {
                  report.problems);
   if (r.view == "explosion" && report.steps == 0)
     std::fprintf(stderr, "dismantle: nothing is exploded: the plan removes no partition (no required parts?)\n");
+  if (!report.cues.empty()) {
+    std::string line;
+    for (const std::string& c : report.cues) line += (line.empty() ? "" : ", ") + c;
+    std::fprintf(stderr, "dismantle: visual cues of the phase's partitions: %s\n", line.c_str());
+  }
   std::fprintf(stderr, "dismantle: wrote %s\n", r.output.c_str());
   return 0;
 }

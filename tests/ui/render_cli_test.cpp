@@ -200,9 +200,9 @@ TEST_CASE("render draws an unsolved plan and says so, and bad files and options 
   res = r.run("render '" + brokenInfo + "' -o '" + out + "'");
   CHECK(res.exitCode == 1);
   CHECK(res.err.find("broken.dsi") != std::string::npos);
-  res = r.run("render '" + kCrate + "' --view phase:2 -o '" + out + "'");
+  res = r.run("render '" + kCrate + "' --view phase:two -o '" + out + "'");  // phase:K itself: render_phase_test.cpp
   CHECK(res.exitCode == 2);
-  CHECK(res.err.find("--view phase:2 (a phase preview") != std::string::npos);
+  CHECK(res.err.find("--view phase:K needs K") != std::string::npos);
   res = r.run("render '" + kCrate + "' --view explosion --blur 99 -o '" + out + "'");
   CHECK(res.exitCode == 2);
   CHECK(res.err.find("--blur N needs N in 0..64") != std::string::npos);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ui/plan/explosion_guidelines.h"
 #include "ui/plan/plan_session.h"
 
 namespace dismantle::ui {
@@ -29,17 +30,42 @@ void applyPhaseLook(std::vector<PartAppearance>& parts, const AnimationPhase& ph
   }
 }
 
+std::vector<AnimationPhase> phasesOf(PlanSession& session) {
+  PhaseModelInput in;
+  in.plan = &session.plan();
+  in.tree = &session.planner().tree();
+  in.assembly = &session.assembly();
+  in.delta = session.info().delta;
+  return buildPhases(in);
+}
+
+std::vector<CueSubject> cueSubjects(const AnimationPhase& phase, const std::vector<Vec3>& offsets) {
+  std::vector<CueSubject> out;
+  for (const PhaseActor& a : phase.actors) {
+    const Vec3 o = offsets.empty() || a.parts.empty() ? Vec3::Zero() : offsets[std::size_t(a.parts.front())];
+    CueSubject s;
+    s.parts = a.parts;
+    s.home = a.home.center().cast<float>();
+    s.centre = (a.home.center() + o).cast<float>();
+    s.radius = float(0.5 * a.home.diagonal());  // the box's bounding sphere
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+void addPhaseGuidelines(OverlayRenderer& overlay, const AnimationPhase& phase, double diameter) {
+  std::vector<Guideline> lines;
+  const auto paths = phaseGuidelines(phase);
+  for (std::size_t i = 0; i < paths.size() && i < phase.actors.size(); ++i)
+    if (paths[i].size() >= 2) lines.push_back({phase.actors[i].partition, paths[i]});
+  addExplosionGuidelines(overlay, lines, diameter);
+}
+
 bool AnimationView::sync(PlanSession& session, std::uint64_t planEdits) {
   if (&session == session_ && planEdits == planEdits_) return false;
   session_ = &session;
   planEdits_ = planEdits;
-  const Planner& planner = session.planner();
-  PhaseModelInput in;
-  in.plan = &session.plan();
-  in.tree = &planner.tree();
-  in.assembly = &session.assembly();
-  in.delta = session.info().delta;
-  phases_ = buildPhases(in);
+  phases_ = phasesOf(session);
   phase_ = std::clamp(phase_, 0, std::max(phaseCount() - 1, 0));
   stage_ = Stage::Preview;
   time_ = 0;

@@ -28,6 +28,14 @@ inline constexpr float kAnimationStripHeight = PhaseSnapshots::kHeight + 44.0f;
 // may be empty).
 void applyPhaseLook(std::vector<PartAppearance>& parts, const AnimationPhase& phase, const std::vector<Vec3>& offsets);
 
+// The animation phases of the session's current plan, with its Δ.
+std::vector<AnimationPhase> phasesOf(PlanSession& session);
+// The cue subjects of a phase (§4.2.5.4): each actor's bounding sphere where `offsets` (per part)
+// shows it, and where it starts.
+std::vector<CueSubject> cueSubjects(const AnimationPhase& phase, const std::vector<Vec3>& offsets);
+// The preview's guidelines (§4.2.5.3), drawn as the explosion's are.
+void addPhaseGuidelines(OverlayRenderer& overlay, const AnimationPhase& phase, double diameter);
+
 class AnimationView {
  public:
   enum class Stage { Preview, Animating };

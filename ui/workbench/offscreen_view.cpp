@@ -9,7 +9,9 @@
 #include "ui/plan/explosion_guidelines.h"
 #include "ui/render/gl_context.h"
 #include "ui/render/png_writer.h"
+#include "ui/render/cue_pass.h"
 #include "ui/render/scene_renderer.h"
+#include "ui/workbench/animation_view.h"
 #include "ui/workbench/appearance.h"
 #include "ui/workbench/up_axis.h"
 
@@ -47,12 +49,22 @@ std::vector<Eigen::Vector3f> shownCorners(const Assembly& as, const std::vector<
 
 }  // namespace
 
+namespace {
+
+// K of "phase:K"; −1 for the other views.
+int phaseOfView(const std::string& view) {
+  if (view.rfind("phase:", 0) != 0) return -1;
+  const std::string k = view.substr(6);
+  if (k.empty() || k.size() > 6 || k.find_first_not_of("0123456789") != std::string::npos)
+    throw Error("render: --view phase:K needs K, the number of an animation phase (0 = the first), got '" + view + "'");
+  return std::stoi(k);
+}
+
+}  // namespace
+
 void checkRenderView(const std::string& view) {
-  if (view == "planning" || view == "explosion") return;
-  if (view.rfind("phase:", 0) == 0)
-    throw Error("render: --view " + view +
-                " (a phase preview of the animation view) is not drawn by this build yet; use planning or explosion");
-  throw Error("render: unknown view '" + view + "' (planning, explosion)");
+  if (view == "planning" || view == "explosion" || phaseOfView(view) >= 0) return;
+  throw Error("render: unknown view '" + view + "' (planning, explosion, phase:K)");
 }
 
 RenderReport renderViewToPng(const ViewRequest& r, Document& doc, const std::string& viewJson) {
@@ -67,8 +79,10 @@ RenderReport renderViewToPng(const ViewRequest& r, Document& doc, const std::str
     throw Error("render: unknown style '" + styleText + "' (transparent, opaque, involved)");
   const ViewPreset preset = presetNamed(r.camera);
   const bool explosion = r.view == "explosion";
-  if ((explosion || r.contacts) && !doc.plan)
-    throw InputError(doc.path, "no static information to plan with (the explosion and the contact graph need it)");
+  const int phase = phaseOfView(r.view);
+  if ((explosion || phase >= 0 || r.contacts) && !doc.plan)
+    throw InputError(doc.path,
+                     "no static information to plan with (the explosion, the phases and the contact graph need it)");
 
   auto find = [&](const std::string& name) {
     const auto p = doc.assembly->findPart(name);
@@ -77,6 +91,7 @@ RenderReport renderViewToPng(const ViewRequest& r, Document& doc, const std::str
   };
   AppearanceInput in;
   in.style = style;
+  in.requiredRed = phase < 0;  // in a phase preview red is for the partitions that move
   for (const auto& n : r.selected) in.selection.push_back(find(n));
   RenderReport report;
   std::vector<int> selectedPartitions;
@@ -104,9 +119,27 @@ RenderReport renderViewToPng(const ViewRequest& r, Document& doc, const std::str
       look[p].displacement = layout.partOffset[p].cast<float>();
     scene.setMotionBlur(r.blur.clamped());
   }
+  // A phase preview (§4.2.5.3) as the animation view shows it: the phase's actors red at the end of
+  // their paths, guidelines back to their start, their visual cues (§4.2.5.4).
+  std::vector<AnimationPhase> phases;
+  CuePass cues;
+  if (phase >= 0) {
+    phases = phasesOf(*doc.plan);
+    if (phase >= int(phases.size()))
+      throw Error("render: --view " + r.view + ": the plan has " +
+                  (phases.empty() ? std::string("no animation phases (no required parts?)")
+                                  : "phases 0.." + std::to_string(phases.size() - 1)));
+    const std::vector<Vec3> offsets = previewOffsets(phases[std::size_t(phase)]);
+    applyPhaseLook(look, phases[std::size_t(phase)], offsets);
+    cues.setSubjects(cueSubjects(phases[std::size_t(phase)], offsets));
+    scene.setFrameExtra([&cues](SceneRenderer& s, const OrbitCamera& c, int w, int h) { cues.draw(s, c, w, h); });
+  }
   scene.parts()->setAppearance(look);
   OverlayRenderer& overlay = scene.overlay();
-  if (doc.plan) addPlanArrows(overlay, *doc.plan, selectedPartitions, explosion ? layout.partOffset : std::vector<Vec3>{});
+  if (phase >= 0)
+    addPhaseGuidelines(overlay, phases[std::size_t(phase)], doc.assembly->diameter);
+  else if (doc.plan)
+    addPlanArrows(overlay, *doc.plan, selectedPartitions, explosion ? layout.partOffset : std::vector<Vec3>{});
   if (explosion) addExplosionGuidelines(overlay, explosionGuidelines(*doc.plan, layout), doc.assembly->diameter);
   if (r.contacts) addContactGraph(overlay, *doc.assembly, *doc.info);
 
@@ -116,6 +149,8 @@ RenderReport renderViewToPng(const ViewRequest& r, Document& doc, const std::str
   camera.zUp = up == UpAxis::Auto ? upAxisFor(*doc.assembly) == UpAxis::Z : up == UpAxis::Z;  // upright, as the workbench shows it
   camera.setPreset(preset);
   std::vector<Eigen::Vector3f> shown = shownCorners(*doc.assembly, look);
+  if (phase >= 0)  // every path of the phase in view, as the animation view frames it (§4.2.5.4)
+    for (const Vec3& v : phaseFramePoints(phases[std::size_t(phase)], *doc.assembly)) shown.push_back(v.cast<float>());
   Aabb box;
   for (const Eigen::Vector3f& c : shown) box.extend(c.cast<double>());
   if (shown.empty()) box = doc.assembly->bbox;
@@ -127,6 +162,7 @@ RenderReport renderViewToPng(const ViewRequest& r, Document& doc, const std::str
   if (r.ground) scene.setGround(groundUnder(box, camera.zUp));
   scene.render(camera, r.width, r.height);
   writePng(r.output, scene.target().read());
+  for (const CueResult& c : cues.results()) report.cues.push_back(cueName(c.cue));
   return report;
 }
 

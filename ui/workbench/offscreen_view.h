@@ -1,7 +1,8 @@
 #pragma once
 // `dismantle render`: one view of a disassembly problem, rendered headless (EGL) into a PNG, with
 // the same renderer, appearance rules and overlays as the workbench: the planning view, or the
-// explosion preview (§3.4.4.1, §4.2.4) with its static motion blur and guidelines.
+// explosion preview (§3.4.4.1, §4.2.4) with its static motion blur and guidelines, or the
+// animation view's preview of one phase (§4.2.5.3) with its visual cues.
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,7 +13,7 @@
 namespace dismantle::ui {
 
 struct ViewRequest {
-  std::string view = "planning";  // planning | explosion (phase:K is the animation view's)
+  std::string view = "planning";  // planning | explosion | phase:K (the animation view's preview of phase K)
   std::string output;
   std::optional<std::string> style;  // transparent | opaque | involved; default the workspace's, else opaque
   std::string camera = "iso";        // iso | front | back | left | right | top | bottom
@@ -27,6 +28,7 @@ struct RenderReport {
   bool planned = false;  // the document has a planner
   bool solved = false;
   std::size_t steps = 0, problems = 0;
+  std::vector<std::string> cues;  // phase:K: per actor its visual cue (none, ring, ring+closeup)
 };
 
 // Checks the request, applies it to `doc` (required parts go into its planner when it has one),
@@ -35,7 +37,7 @@ struct RenderReport {
 RenderReport renderViewToPng(const ViewRequest& request, Document& doc, const std::string& viewJson = "{}");
 
 // The views `render` knows, for its usage checks before anything is loaded; throws Error for
-// phase:K and unknown names.
+// unknown names and a phase:K without a number.
 void checkRenderView(const std::string& view);
 
 }  // namespace dismantle::ui

@@ -89,21 +89,11 @@ void Workbench::updateAnimation(double dt) {
 }
 
 void Workbench::applyAnimationPose() {
-  const AnimationPhase& ph = *animation_.current();
   const std::vector<Vec3> offsets = animation_.offsets();
-  std::vector<CueSubject> subjects;
-  for (const PhaseActor& a : ph.actors) {
-    const Vec3 o = offsets.empty() || a.parts.empty() ? Vec3::Zero() : offsets[std::size_t(a.parts.front())];
-    for (int q : a.parts) appearance_[std::size_t(q)].displacement = o.cast<float>();
-    CueSubject s;
-    s.parts = a.parts;
-    s.home = a.home.center().cast<float>();
-    s.centre = (a.home.center() + o).cast<float>();
-    s.radius = float(0.5 * a.home.diagonal());  // the box's bounding sphere
-    subjects.push_back(std::move(s));
-  }
+  for (std::size_t q = 0; q < offsets.size() && q < appearance_.size(); ++q)
+    appearance_[q].displacement = offsets[q].cast<float>();
   scene_->parts()->setAppearance(appearance_);
-  animation_.cues().setSubjects(std::move(subjects));
+  animation_.cues().setSubjects(cueSubjects(*animation_.current(), offsets));
   scene_->touch();
   animationShown_ = animation_.revision();
 }
@@ -115,18 +105,8 @@ void Workbench::rebuildAnimationScene() {
   placeGround();
   OverlayRenderer& overlay = scene_->overlay();
   overlay.clear();
-  if (animation_.stage() == AnimationView::Stage::Preview) {
-    // §4.2.5.3: guidelines from each actor's initial place along its path to where it is shown;
-    // a dot marks the initial place and each stop.
-    const float r = float(doc_.assembly->diameter) * 0.0016f;
-    const Eigen::Vector4f colour{0.93f, 0.91f, 0.86f, 1};
-    for (const auto& line : phaseGuidelines(ph)) {
-      for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-        overlay.addTube(line[i].cast<float>(), line[i + 1].cast<float>(), r, colour);
-        overlay.addSphere(line[i].cast<float>(), 2.4f * r, colour);
-      }
-    }
-  }
+  // §4.2.5.3: guidelines from each actor's initial place along its path to where it is shown.
+  if (animation_.stage() == AnimationView::Stage::Preview) addPhaseGuidelines(overlay, ph, doc_.assembly->diameter);
   shownPhase_ = animation_.phase();
   shownStage_ = animation_.stage();
   applyAnimationPose();
