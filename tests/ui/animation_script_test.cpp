@@ -22,8 +22,8 @@ const std::string kCrate = DISMANTLE_SOURCE_DIR "/samples/crate.obj";
 RunResult runScript(const std::string& name, const std::string& text) {
   const std::string script = testOutput(name);
   std::ofstream(script) << text;
-  return runShell("XDG_CONFIG_HOME=" + testOutput("config_animation") + " XDG_CACHE_HOME=" +
-                  testOutput("cache_animation_script") + " " + dismantleBinary() +
+  return runShell("XDG_CONFIG_HOME=" + testOutput("config_animation") +
+                  " XDG_CACHE_HOME=" + testOutput("cache_animation_script") + " " + dismantleBinary() +
                   " --headless --width 1200 --height 760 --script '" + script + "'");
 }
 
@@ -56,10 +56,16 @@ TEST_CASE("script: an occluded actor gets the ring only, a lifted one no cue (cr
                                                       "phase 1\n"
                                                       "view front\n"
                                                       "animate-step 0\n"
-                                                      "screenshot-view " + shot + "\n"
-                                                      "dump-state " + start + "\n"
+                                                      "screenshot-view " +
+                                                      shot +
+                                                      "\n"
+                                                      "dump-state " +
+                                                      start +
+                                                      "\n"
                                                       "phase 1\n"
-                                                      "dump-state " + preview + "\n"
+                                                      "dump-state " +
+                                                      preview +
+                                                      "\n"
                                                       "animation off\n"
                                                       "quit\n");
   INFO(r.err);

@@ -47,7 +47,8 @@ RedBlob redBlob(const Image& im) {
 double ringCoverage(const Image& im, double cx, double cy, double r) {
   int red = 0, n = 0;
   for (int k = 0; k < 360; ++k) {
-    const int x = int(std::lround(cx + r * std::cos(k * 3.14159265 / 180))), y = int(std::lround(cy + r * std::sin(k * 3.14159265 / 180)));
+    const int x = int(std::lround(cx + r * std::cos(k * 3.14159265 / 180))),
+              y = int(std::lround(cy + r * std::sin(k * 3.14159265 / 180)));
     if (x < 0 || y < 0 || x >= im.width || y >= im.height) continue;
     ++n;
     red += actorRed(im.pixel(x, y));

@@ -2,6 +2,8 @@
 // animation phase of the plan, its actors moving along paths that start at their initial place,
 // are continuous, end where the phase preview shows them (clear of what remains), and for a dual
 // action rest at the chosen stop before they turn; parts removed earlier are not drawn.
+#include "ui/plan/phase_pose.h"
+
 #include <doctest/doctest.h>
 
 #include <map>
@@ -11,7 +13,6 @@
 #include "engine/plan/planner.h"
 #include "engine/preprocess/pipeline.h"
 #include "samples/builders/samples.h"
-#include "ui/plan/phase_pose.h"
 
 using namespace dismantle;
 using namespace dismantle::ui;
@@ -70,7 +71,8 @@ void checkPaths(const Planned& p) {
       CHECK((path.at(path.duration() + 5) - path.end()).norm() == 0);
       // Continuity: smoothstep moves at most 1.5× the mean speed of its segment.
       double maxSpeed = 0;
-      for (const PathSegment& s : path.segments()) maxSpeed = std::max(maxSpeed, 1.5 * (s.to - s.from).norm() / s.duration);
+      for (const PathSegment& s : path.segments())
+        maxSpeed = std::max(maxSpeed, 1.5 * (s.to - s.from).norm() / s.duration);
       const double dt = path.duration() / 2000;
       for (int i = 0; i < 2000; ++i)
         REQUIRE((path.at((i + 1) * dt) - path.at(i * dt)).norm() <= maxSpeed * dt * (1 + 1e-9) + 1e-12 * L);

@@ -14,9 +14,9 @@ namespace dismantle::ui {
 // How fast paths play: constant speed per segment, eased at both ends, so a dual action visibly
 // comes to rest at its stop before it turns.
 struct PathTiming {
-  double speed = 0;        // world units per second; 0: buildPhases takes L / 4 (must be > 0 here)
-  double minSegment = 0.6; // seconds: a short leg still reads as a motion
-  double dwell = 0.3;      // seconds of rest at each intermediate stop
+  double speed = 0;         // world units per second; 0: buildPhases takes L / 4 (must be > 0 here)
+  double minSegment = 0.6;  // seconds: a short leg still reads as a motion
+  double dwell = 0.3;       // seconds of rest at each intermediate stop
 };
 
 struct PathSegment {

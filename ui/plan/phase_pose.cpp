@@ -61,8 +61,8 @@ std::vector<AnimationPhase> buildPhases(const PhaseModelInput& in) {
     for (PhaseActor& a : ph.actors) {
       const auto it = stepOf.find(a.partition);
       if (it == stepOf.end()) continue;  // not in the pruned sequence: it stays put
-      a.path = AnimationPath(finiteRemovalPath(it->second->action, in.delta, a.home, clearOf, 2 * in.clearance * as.diameter),
-                             timing);
+      a.path = AnimationPath(
+          finiteRemovalPath(it->second->action, in.delta, a.home, clearOf, 2 * in.clearance * as.diameter), timing);
       ph.duration = std::max(ph.duration, a.path.duration());
     }
   }

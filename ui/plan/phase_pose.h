@@ -38,9 +38,9 @@ struct PhaseModelInput {
   const PlanResult* plan = nullptr;
   const PartitionTree* tree = nullptr;
   const Assembly* assembly = nullptr;
-  double delta = 0;         // Δ of the dual chains (a dual action's stop·Δ)
-  PathTiming timing;        // speed 0: L / 4 per second (a path across the assembly in 4 s)
-  double clearance = 0.04;  // paths end this far (fraction of L) clear of the remainders
+  double delta = 0;        // Δ of the dual chains (a dual action's stop·Δ)
+  PathTiming timing;       // speed 0: L / 4 per second (a path across the assembly in 4 s)
+  double clearance = 0.1;  // paths end this far (fraction of L) clear of the remainders
 };
 
 // One AnimationPhase per plan.phases entry (the dependency layers in removal order, §3.4.2.2).

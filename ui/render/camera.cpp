@@ -153,4 +153,17 @@ bool OrbitCamera::project(const Eigen::Vector3f& p, float width, float height, E
   return true;
 }
 
+std::optional<Eigen::Vector4f> OrbitCamera::screenBox(const Aabb& b, float width, float height) const {
+  float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+  for (int c = 0; c < 8 && !b.empty(); ++c) {
+    const Eigen::Vector3f corner(float(c & 1 ? b.hi.x() : b.lo.x()), float(c & 2 ? b.hi.y() : b.lo.y()),
+                                 float(c & 4 ? b.hi.z() : b.lo.z()));
+    Eigen::Vector2f px;
+    if (!project(corner, width, height, px)) continue;
+    x0 = std::min(x0, px.x()), y0 = std::min(y0, px.y()), x1 = std::max(x1, px.x()), y1 = std::max(y1, px.y());
+  }
+  if (!(x1 >= x0)) return std::nullopt;
+  return Eigen::Vector4f(x0, y0, x1, y1);
+}
+
 }  // namespace dismantle::ui

@@ -4,6 +4,7 @@
 // axis is +Y or +Z (CAD exports are often Z-up): yaw and pitch are measured in a frame whose
 // "up" is that axis, so presets, orbiting and the horizon stay upright either way.
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,9 @@ class OrbitCamera {
 
   // World point → pixel (x right, y down) in a width×height viewport; false behind the eye.
   bool project(const Eigen::Vector3f& p, float width, float height, Eigen::Vector2f& pixel) const;
+  // The pixel rectangle (x0, y0, x1, y1) around the box's projected corners in front of the eye;
+  // empty when none is.
+  std::optional<Eigen::Vector4f> screenBox(const Aabb& box, float width, float height) const;
 };
 
 }  // namespace dismantle::ui

@@ -8,9 +8,12 @@ namespace dismantle::ui {
 
 const char* cueName(Cue cue) {
   switch (cue) {
-    case Cue::None: return "none";
-    case Cue::Ring: return "ring";
-    case Cue::RingAndCloseUp: return "ring+closeup";
+    case Cue::None:
+      return "none";
+    case Cue::Ring:
+      return "ring";
+    case Cue::RingAndCloseUp:
+      return "ring+closeup";
   }
   return "?";
 }

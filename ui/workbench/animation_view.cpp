@@ -23,8 +23,11 @@ void applyPhaseLook(std::vector<PartAppearance>& parts, const AnimationPhase& ph
         a.colour = kActorRed;
         a.visible = true;
         break;
-      case PhaseRole::Removed: a.visible = false; break;
-      case PhaseRole::Remainder: break;
+      case PhaseRole::Removed:
+        a.visible = false;
+        break;
+      case PhaseRole::Remainder:
+        break;
     }
     if (q < offsets.size()) a.displacement = offsets[q].cast<float>();
   }

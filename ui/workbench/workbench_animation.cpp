@@ -17,7 +17,8 @@ void Workbench::setAnimation(bool on) {
     animationOn_ = true;
     animation_.sync(*doc_.plan, planEdits_);
     animation_.select(animation_.phase());
-    scene_->setFrameExtra([this](SceneRenderer& s, const OrbitCamera& c, int w, int h) { animation_.cues().draw(s, c, w, h); });
+    scene_->setFrameExtra(
+        [this](SceneRenderer& s, const OrbitCamera& c, int w, int h) { animation_.cues().draw(s, c, w, h); });
     updateAnimation(0);  // snapshots, before the scene below takes the phase's look
     fitView(false);
   } else {

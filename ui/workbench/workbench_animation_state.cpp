@@ -41,17 +41,9 @@ void Workbench::animationState(nlohmann::json& j) const {
       const Vec3 o = actor.parts.empty() ? Vec3::Zero() : offsets[std::size_t(actor.parts.front())];
       e["offset"] = {o.x(), o.y(), o.z()};
       // Its box on screen (window pixels) where it is drawn now.
-      const Aabb b = actor.home.translated(o);
-      float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
-      for (int c = 0; c < 8; ++c) {
-        const Eigen::Vector3f corner(float(c & 1 ? b.hi.x() : b.lo.x()), float(c & 2 ? b.hi.y() : b.lo.y()),
-                                     float(c & 4 ? b.hi.z() : b.lo.z()));
-        Eigen::Vector2f px;
-        if (!camera_.project(corner, animationView_.w, animationView_.h, px)) continue;
-        x0 = std::min(x0, px.x()), y0 = std::min(y0, px.y()), x1 = std::max(x1, px.x()), y1 = std::max(y1, px.y());
-      }
-      if (x1 >= x0)
-        e["screen_box"] = {animationView_.x + x0, animationView_.y + y0, animationView_.x + x1, animationView_.y + y1};
+      if (const auto s = camera_.screenBox(actor.home.translated(o), animationView_.w, animationView_.h))
+        e["screen_box"] = {animationView_.x + s->x(), animationView_.y + s->y(), animationView_.x + s->z(),
+                           animationView_.y + s->w()};
       if (i < results.size()) {
         const CueResult& r = results[i];
         e["cue"] = cueName(r.cue);

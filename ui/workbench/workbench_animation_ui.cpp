@@ -70,8 +70,9 @@ void Workbench::drawAnimationStrip(const Rect& strip) {
     snapshotRects_.push_back(Rect{p.x, p.y, sw, sh});
     cl->AddImage(textureId(shots.texture(k)), p, ImVec2(p.x + sw, p.y + sh), ImVec2(0, 1), ImVec2(1, 0));
     const bool selected = int(k) == animation_.phase();
-    const ImU32 frame = selected ? IM_COL32(64, 200, 255, 255) : hovered ? IM_COL32(150, 156, 166, 255)
-                                                                         : IM_COL32(70, 74, 82, 255);
+    const ImU32 frame = selected  ? IM_COL32(64, 200, 255, 255)
+                        : hovered ? IM_COL32(150, 156, 166, 255)
+                                  : IM_COL32(70, 74, 82, 255);
     cl->AddRect(ImVec2(p.x - 1, p.y - 1), ImVec2(p.x + sw + 1, p.y + sh + 1), frame, 0, 0, selected ? 3.0f : 1.0f);
     char label[64];
     std::snprintf(label, sizeof label, "phase %zu  (%zu)", k, animation_.phases()[k].actors.size());

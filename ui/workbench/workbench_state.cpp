@@ -38,21 +38,18 @@ std::string Workbench::stateJson() const {
                {"drawn_frames", scene_->motionBlur().frames}};
   // Where the required parts are on screen (window pixels), so tests can look for their red.
   if (doc_.hasModel() && viewportRect_.w > 0) {
-    float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+    std::optional<Eigen::Vector4f> box;  // x0, y0, x1, y1 around each required part's projected box
     for (int p = 0; p < doc_.partCount(); ++p) {
       if (!doc_.isRequired(p)) continue;
-      const Aabb b = doc_.assembly->partBox(p);
-      for (int c = 0; c < 8; ++c) {
-        const Eigen::Vector3f corner(float(c & 1 ? b.hi.x() : b.lo.x()), float(c & 2 ? b.hi.y() : b.lo.y()),
-                                     float(c & 4 ? b.hi.z() : b.lo.z()));
-        Eigen::Vector2f px;
-        if (!camera_.project(corner, viewportRect_.w, viewportRect_.h, px)) continue;
-        x0 = std::min(x0, px.x()), y0 = std::min(y0, px.y()), x1 = std::max(x1, px.x()), y1 = std::max(y1, px.y());
-      }
+      const auto s = camera_.screenBox(doc_.assembly->partBox(p), viewportRect_.w, viewportRect_.h);
+      if (!s) continue;
+      if (!box) box = *s;
+      box->head<2>() = box->head<2>().cwiseMin(s->head<2>());
+      box->tail<2>() = box->tail<2>().cwiseMax(s->tail<2>());
     }
-    if (x1 >= x0)
-      j["required_screen_box"] = {viewportRect_.x + x0, viewportRect_.y + y0, viewportRect_.x + x1,
-                                  viewportRect_.y + y1};
+    if (box)
+      j["required_screen_box"] = {viewportRect_.x + box->x(), viewportRect_.y + box->y(), viewportRect_.x + box->z(),
+                                  viewportRect_.y + box->w()};
   }
   if (doc_.plan) {
     PlanSession& s = *doc_.plan;
