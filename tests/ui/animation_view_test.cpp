@@ -110,6 +110,27 @@ TEST_CASE("animation view: snapshots, Space, previews and animation move the act
       CHECK_MESSAGE(redBlob(im).count > 10, "phase " << k << ": no red actors in its snapshot");
       if (k > 0) CHECK(fractionDifferent(im, shots.read(k - 1), 20) > 0.002);
     }
+    // The window shows each picture where the state says (the strip is really drawn).
+    const std::string shot = testOutput("animation_window.png");
+    wb.requestScreenshot(shot);
+    wb.frame();
+    const Image window = loadPng(shot);
+    REQUIRE(window.width == 1280);
+    int visible = 0;  // a long plan's strip scrolls: check the pictures that fit in it
+    for (std::size_t k = 0; k < phases; ++k) {
+      const Image im = shots.read(k);
+      const int x0 = a["snapshot_rects"][k][0].get<int>(), y0 = a["snapshot_rects"][k][1].get<int>();
+      if (x0 + im.width > a["strip"][0].get<float>() + a["strip"][2].get<float>()) continue;
+      ++visible;
+      int same = 0;
+      for (int y = 0; y < im.height; ++y)
+        for (int x = 0; x < im.width; ++x) {
+          const std::uint8_t *p = im.pixel(x, y), *q = window.pixel(x0 + x, y0 + y);
+          same += std::abs(p[0] - q[0]) <= 12 && std::abs(p[1] - q[1]) <= 12 && std::abs(p[2] - q[2]) <= 12;
+        }
+      CHECK_MESSAGE(same > 0.9 * im.width * im.height, "snapshot " << k << " is not drawn in the strip");
+    }
+    CHECK(visible >= 3);
     // The strip lies under the 3D view, inside the viewport.
     const json vp = json::parse(wb.stateJson())["viewport"];
     CHECK(a["strip"][1].get<float>() >= a["view"][1].get<float>() + a["view"][3].get<float>() - 1);
