@@ -82,8 +82,10 @@ CudaRayCaster::CudaRayCaster() : impl_(std::make_unique<Impl>()) {
   impl_->device = dev.device;
   DISMANTLE_CUDA_CHECK(cudaSetDevice(dev.device));
   // The casting thread waits for the kernels asleep instead of spinning: the host's cores build
-  // the next chunk's C-space obstacles meanwhile (blocking_batch.cpp).
-  DISMANTLE_CUDA_CHECK(cudaSetDeviceFlags(cudaDeviceScheduleBlockingSync));
+  // the next chunk's C-space obstacles meanwhile (blocking_batch.cpp). Only a scheduling hint:
+  // older runtimes refuse it once the context exists (cudaErrorSetOnActiveProcess), and then the
+  // default (spinning) is kept and the error cleared.
+  if (cudaSetDeviceFlags(cudaDeviceScheduleBlockingSync) != cudaSuccess) (void)cudaGetLastError();
 }
 
 CudaRayCaster::~CudaRayCaster() = default;
