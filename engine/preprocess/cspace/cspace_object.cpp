@@ -150,15 +150,7 @@ bool surfaceRule1Keeps(const MeshTopology& X, const Tri& f, const FaceData& fd, 
 
 }  // namespace
 
-TriPoints CSpaceObject::points(const CPrim& p) const {
-  TriPoints t;
-  for (int i = 0; i < 3; ++i) {
-    t.b[i] = b_->vertex(p.b[i]);
-    t.a[i] = a_->vertex(p.a[i]);
-  }
-  t.dropAxis = p.dropAxis;
-  return t;
-}
+TriPoints CSpaceObject::points(const CPrim& p) const { return pointsOf(view(), p); }
 
 CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, bool cull, CullStats* stats,
                                  bool buckets) {

@@ -20,6 +20,13 @@ struct Scene {
   double b[3][3], a[3][3];
   RayOrigin r;
   double d[3];
+  // Rounded edge vectors of the C-space triangle (b_i − a_i).
+  void edges(double* e1, double* e2) const {
+    for (int c = 0; c < 3; ++c) {
+      e1[c] = (b[1][c] - a[1][c]) - (b[0][c] - a[0][c]);
+      e2[c] = (b[2][c] - a[2][c]) - (b[0][c] - a[0][c]);
+    }
+  }
   TriPoints tri() const {
     TriPoints t;
     for (int i = 0; i < 3; ++i) t.b[i] = b[i], t.a[i] = a[i];
@@ -27,10 +34,7 @@ struct Scene {
     // largest rounded component is enough for non-degenerate triangles, and degenerate ones are
     // skipped below).
     double e1[3], e2[3], n[3];
-    for (int c = 0; c < 3; ++c) {
-      e1[c] = (b[1][c] - a[1][c]) - (b[0][c] - a[0][c]);
-      e2[c] = (b[2][c] - a[2][c]) - (b[0][c] - a[0][c]);
-    }
+    edges(e1, e2);
     n[0] = e1[1] * e2[2] - e1[2] * e2[1];
     n[1] = e1[2] * e2[0] - e1[0] * e2[2];
     n[2] = e1[0] * e2[1] - e1[1] * e2[0];
@@ -40,13 +44,9 @@ struct Scene {
     return t;
   }
   bool flat() const {
-    const TriPoints t = tri();
     double e1[3], e2[3];
-    for (int c = 0; c < 3; ++c) {
-      e1[c] = (b[1][c] - a[1][c]) - (b[0][c] - a[0][c]);
-      e2[c] = (b[2][c] - a[2][c]) - (b[0][c] - a[0][c]);
-    }
-    const int k = t.dropAxis, u = (k + 1) % 3, v = (k + 2) % 3;
+    edges(e1, e2);
+    const int k = tri().dropAxis, u = (k + 1) % 3, v = (k + 2) % 3;
     return e1[u] * e2[v] - e1[v] * e2[u] == 0;
   }
 };
