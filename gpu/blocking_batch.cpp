@@ -17,6 +17,7 @@
 #include "engine/core/error.h"
 #include "engine/preprocess/cspace/box_cspace_impl.h"
 #include "engine/preprocess/cspace/sample_directions_impl.h"
+#include "engine/preprocess/cspace/start_overlap.h"
 
 namespace dismantle::gpu {
 namespace {
@@ -54,6 +55,7 @@ struct Context {
   const Assembly& as;
   const StaticInfo& info;
   const std::vector<SampleRays>& rays;
+  const OverlapShapes& overlap;  // the start check of the primaries, as the CPU reference does it
   int n, res2;
 
   void origin(const PairTask& t, double* o) const {
@@ -115,8 +117,12 @@ struct Context {
     }
     r.first.assign(acts.dual.size(), -1);
     r.stops.assign(acts.dual.size(), {});
+    double o[3];
+    origin(t, o);
+    PrimaryStartCheck start(overlap, as.parts[t.a].group, as.parts[t.b].group, o, info.delta);
     for (std::size_t k = 0; k < acts.dual.size(); ++k) {
-      if (t.prim[k] && primaryLast(dead, k) >= 1) r.first[k] = job.first[fi++];
+      if (t.prim[k] && primaryLast(dead, k) >= 1)
+        r.first[k] = start.firstBlockedStop(job.first[fi++], acts.dual[k].primary.data());
       for (int s = t.sec[k].first; s <= t.sec[k].second; ++s) {
         const bool hit = (dead && dead->deadStop(static_cast<int>(k), s)) ? true : job.hit[ai++] != 0;
         if (hit) appendStop(r.stops[k], s);
@@ -357,7 +363,8 @@ void computeBlockingBatched(const Assembly& as, StaticInfo& info, TaskContext& c
   }
   const double pad = 1e-9 * (info.diameter + maxAbs) + 1e-300;
 
-  const Context cx{as, info, rays, n, res * res};
+  const OverlapShapes overlap(topo);
+  const Context cx{as, info, rays, overlap, n, res * res};
   ctx.progress(0.0, "blocking: prefilter");
   const auto tPre = Clock::now();
   std::vector<PairTask> tasks;

@@ -15,6 +15,7 @@
 #include "engine/core/error.h"
 #include "engine/preprocess/cspace/box_cspace_impl.h"
 #include "engine/preprocess/cspace/sample_directions_impl.h"
+#include "engine/preprocess/cspace/start_overlap.h"
 #include "engine/preprocess/stages.h"
 
 namespace dismantle::cspace {
@@ -57,8 +58,8 @@ void appendStop(std::vector<StopRange>& r, int k) {
 
 class Evaluator {
  public:
-  Evaluator(const Assembly& as, const StaticInfo& info, const std::vector<Rays>& rays)
-      : as_(as), info_(info), rays_(rays), n_(info.params.stops) {}
+  Evaluator(const Assembly& as, const StaticInfo& info, const std::vector<Rays>& rays, const OverlapShapes& overlap)
+      : as_(as), info_(info), rays_(rays), overlap_(overlap), n_(info.params.stops) {}
 
   // Exact where live, conservative (box candidate) where dead.
   PairResult evaluate(const CSpaceObject& cs, const PairTask& t, const DeadInfo* dead, BlockingStats& st) const {
@@ -80,6 +81,7 @@ class Evaluator {
     }
     r.first.assign(acts.dual.size(), -1);
     r.stops.assign(acts.dual.size(), {});
+    PrimaryStartCheck start(overlap_, as_.parts[t.a].group, as_.parts[t.b].group, o, info_.delta);
     for (std::size_t k = 0; k < acts.dual.size(); ++k) {
       const DualAction& da = acts.dual[k];
       const double p[3] = {da.primary.x(), da.primary.y(), da.primary.z()};
@@ -88,7 +90,7 @@ class Evaluator {
         const int last = std::min(n_ - 1, dead ? dead->fFix[k] - 1 : n_ - 1);
         if (last >= 1) {
           ++st.raysCast;
-          r.first[k] = cs.firstBlockedStop(o, p, info_.delta, last);
+          r.first[k] = start.firstBlockedStop(cs.firstBlockedStop(o, p, info_.delta, last), p);
         }
       }
       const auto [k0, k1] = t.sec[k];
@@ -146,6 +148,7 @@ class Evaluator {
   const Assembly& as_;
   const StaticInfo& info_;
   const std::vector<Rays>& rays_;
+  const OverlapShapes& overlap_;
   int n_;
 };
 
@@ -379,7 +382,8 @@ void computeBlocking(const Assembly& as, StaticInfo& info, TaskContext& ctx, con
   const double pad = 1e-9 * (info.diameter + maxAbs) + 1e-300;
 
   ctx.progress(0.0, "blocking");
-  const Evaluator ev(as, info, rays);
+  const OverlapShapes overlap(topo);
+  const Evaluator ev(as, info, rays, overlap);
   const PassInput in{as, info, topo, rays, boxes, pad, ev, opt};
   Collector out(info);
   std::vector<DeadInfo> dead;

@@ -15,6 +15,9 @@
 //    "free" where the exact answer is "blocked"; on dead samples/stops it may say "blocked" where
 //    the exact answer is "free".
 //  * Live samples and stops of non-fixed blockers are exact.
+//  * A primary that starts in contact with B heading into it, or with A already overlapping B
+//    (SPEC §3.6's meaning of overlap), has first blocked stop 1 (start_overlap.h): the walk alone
+//    would answer the stop where the segment leaves C.
 //  * Primary blockers: a non-fixed part B is listed iff its exact first blocked stop f_B < fFix
 //    (and f_B <= n − 1); a B with f_B >= fFix could never lower the minimum and is omitted.
 //    Any part (fixed or not) whose first contact lies beyond the last stop n − 1 is not listed.

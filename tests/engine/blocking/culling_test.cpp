@@ -309,7 +309,7 @@ std::vector<bool> freeStops(const DualAction& d, int part, int stops) {
 }
 
 // Masks, secondary stops and the free stops of every dual equal (CHECKs); returns how many
-// primary first-blocked stops differ (allowed where the motion starts inside C, see below).
+// primary first-blocked stops differ.
 int checkSameFreeStops(const StaticInfo& x, const StaticInfo& y, int scene) {
   const int stops = x.params.stops;
   int differing = 0;
@@ -343,14 +343,14 @@ int checkSameFreeStops(const StaticInfo& x, const StaticInfo& y, int scene) {
 }  // namespace
 
 // When two parts interpenetrate (the origin lies inside C, which shrinking normally prevents),
-// the culled set has only boundary-side primitives left near the origin, so the stored first
-// blocked stop of the primary can be the exit from C instead of stop 1. Every stop before it
-// starts inside C, so its secondary ray is blocked (a ray from inside a closed C always meets its
-// boundary): the masks, the secondary stops and therefore every free stop are the same.
-TEST_CASE("interpenetrating parts: culled and unculled agree on masks, secondary stops and free stops") {
+// the culled set has only boundary-side primitives left near the origin, so the walk alone would
+// give the culled and unculled obstacles different primary answers (the exit from C against
+// some interior primitive). The start check (start_overlap.h) decides those on the meshes, so
+// every relation is the same, first blocked stops included.
+TEST_CASE("interpenetrating parts: culled and unculled agree on every relation, first blocked stops included") {
   std::mt19937_64 rng(77);
   std::uniform_real_distribution<double> U(0, 1);
-  int scenes = 0, overlapping = 0;
+  int scenes = 0, differing = 0, startBlocked = 0;
   for (int s = 0; s < 30; ++s) {
     SceneSpec spec;
     for (int k = 0; k < 3; ++k) {
@@ -367,10 +367,15 @@ TEST_CASE("interpenetrating parts: culled and unculled agree on masks, secondary
     computeBlocking(culled.as, culled.info, ctx, {true, false});
     computeBlocking(full.as, full.info, ctx, {false, false});
     ++scenes;
-    overlapping += checkSameFreeStops(culled.info, full.info, s);
+    differing += checkSameFreeStops(culled.info, full.info, s);
+    for (const PartActions& pa : culled.info.actions)
+      for (const DualAction& d : pa.dual)
+        for (const PrimaryBlocker& pb : d.primaryBlockers) startBlocked += pb.firstBlockedStop == 1;
   }
-  MESSAGE(scenes << " scenes, " << overlapping << " primary stops that differ between culled and unculled");
-  CHECK(overlapping > 0);  // the scenes do exercise the case
+  MESSAGE(scenes << " scenes, " << startBlocked << " primaries blocked at stop 1, " << differing
+                 << " first blocked stops that differ between culled and unculled");
+  CHECK(differing == 0);
+  CHECK(startBlocked > 0);  // the scenes do exercise the case
 }
 
 // CAD exports give every face patch its own vertex copies; the C-space topology welds them, so the
