@@ -1,0 +1,131 @@
+// Issues 18 and 19: every part of every sample and small data model required on its own, with
+// the default parameters; each solved plan is replayed on the shrunk meshes with the start of
+// every leg counted (start_sweep_oracle.h: contact or overlap where a leg begins, then the exact
+// sweep) — a dual step's primary leg as a bounded sweep, its secondary leg and every last leg to
+// infinity — against the parts present at that step. Unsolved plans must say why (problems).
+// DISMANTLE_REPLAY_MODELS=all adds 2CylinderEngine and the beam assembly (minutes; the long form
+// in tests/bench/RESULTS.md).
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <set>
+
+#include "engine/core/task.h"
+#include "engine/io/load.h"
+#include "engine/plan/planner.h"
+#include "engine/preprocess/cspace/mesh_topology.h"
+#include "engine/preprocess/pipeline.h"
+#include "samples/builders/samples.h"
+#include "start_sweep_oracle.h"
+
+using namespace dismantle;
+using namespace dismantle::test;
+
+namespace {
+
+struct ReplayTally {
+  int required = 0, solved = 0, diagnosed = 0, steps = 0, dualSteps = 0, collisions = 0, maxSteps = 0;
+  std::vector<std::string> errors;
+};
+
+// The first collision of the plan's sequence, or "".
+std::string replay(const Planner& planner, const PlanResult& plan, const std::vector<PlacedShape>& shapes, double eta) {
+  const PartitionTree& tree = planner.tree();
+  std::set<int> removed;
+  for (const SequenceStep& s : plan.sequence) {
+    const PartitionNode& x = tree.node(s.partition);
+    const std::vector<Vec3> legs = s.action.path(planner.info().delta);
+    for (int q : tree.node(x.parent).parts) {
+      if (std::binary_search(x.parts.begin(), x.parts.end(), q)) continue;
+      if (removed.count(tree.childOfAncestorContaining(x.parent, tree.leafOf(q)))) continue;  // already out
+      for (int i : x.parts) {
+        Vec3 start = Vec3::Zero();
+        for (std::size_t l = 0; l < legs.size(); ++l) {
+          const bool last = l + 1 == legs.size();
+          if (motionHits(shapes[i], start, shapes[q], legs[l], last ? SweepExtent::Ray : SweepExtent::Segment, eta))
+            return planner.assembly().parts[i].name + " (leg " + std::to_string(l) + ") hits " +
+                   planner.assembly().parts[q].name;
+          start += legs[l];
+        }
+      }
+    }
+    removed.insert(s.partition);
+  }
+  return {};
+}
+
+void replayEveryPart(const Assembly& as, const StaticInfo& info, const std::string& label, ReplayTally& t) {
+  std::vector<PlacedShape> shapes;
+  std::vector<bool> solid(as.groups.size());
+  for (std::size_t g = 0; g < as.groups.size(); ++g) solid[g] = cspace::buildTopology(info.shrunkShapes[g]).cullable;
+  for (const Part& p : as.parts) shapes.push_back(placeShape(info.shrunkShapes[p.group], p.offset, solid[p.group]));
+  for (const Part& part : as.parts) {
+    if (info.fixed[part.index]) continue;
+    Planner p(as, info);
+    p.setRequired(p.tree().leafOf(part.index), true);
+    const PlanResult& r = p.plan();
+    ++t.required;
+    if (!r.solved) {
+      t.diagnosed += !r.problems.empty();
+      if (r.problems.empty()) t.errors.push_back(label + ": " + part.name + " unsolved without a diagnosis");
+      continue;
+    }
+    ++t.solved;
+    t.steps += static_cast<int>(r.sequence.size());
+    t.maxSteps = std::max(t.maxSteps, static_cast<int>(r.sequence.size()));
+    for (const SequenceStep& s : r.sequence) t.dualSteps += s.action.type == ActionType::Dual;
+    const std::string hit = replay(p, r, shapes, 1e-9 * info.diameter);
+    if (!hit.empty()) {
+      ++t.collisions;
+      if (t.errors.size() < 12) t.errors.push_back(label + ": require " + part.name + ": " + hit);
+    }
+  }
+}
+
+StaticInfo preprocessDefault(const Assembly& as, const std::string& name) {
+  PreprocessParams params;
+  params.backend = "cpu";
+  NullTaskContext ctx;
+  return preprocess(as, params, ctx, "test:" + name);
+}
+
+void report(const ReplayTally& t, const std::string& label) {
+  MESSAGE(label << ": " << t.required << " parts required, " << t.solved << " solved (" << t.steps << " steps, "
+                << t.dualSteps << " dual, longest " << t.maxSteps << "), " << t.diagnosed << " diagnosed, "
+                << t.collisions << " plans that collide");
+  for (const std::string& e : t.errors) MESSAGE(e);
+  CHECK(t.collisions == 0);
+  CHECK(t.solved + t.diagnosed == t.required);
+}
+
+}  // namespace
+
+TEST_CASE("every plan of every sample replays on the shrunk meshes with the start of each leg counted") {
+  int dual = 0;
+  for (const samples::SampleSpec& spec : samples::allSamples()) {
+    const Assembly as = samples::buildSample(spec);
+    ReplayTally t;
+    replayEveryPart(as, preprocessDefault(as, spec.name), spec.name, t);
+    report(t, spec.name);
+    dual += t.dualSteps;
+  }
+  CHECK(dual > 0);  // dual actions are among the replayed steps
+}
+
+TEST_CASE("every plan of the data models replays on the shrunk meshes with the start of each leg counted") {
+  const std::string data = DISMANTLE_TEST_DATA;
+  std::vector<std::string> models = {"iv_vise/vise.iv", "brep_mal_nut_rod_screw/derived/mal_assembly.obj",
+                                     "iv_simpleEngine/simpleEngine.iv", "step_as1-oc-214/derived/as1-oc-214.glb"};
+  const char* all = std::getenv("DISMANTLE_REPLAY_MODELS");
+  if (all && std::string(all) == "all") {
+    models.push_back("gltf_2CylinderEngine/2CylinderEngine.gltf");
+    models.push_back("obj_asap_beam_assembly/derived/beam_assembly_from_viz_data.glb");
+  }
+  for (const std::string& m : models) {
+    const Assembly as = loadAssembly(data + "/" + m);
+    ReplayTally t;
+    replayEveryPart(as, preprocessDefault(as, m), m, t);
+    report(t, m);
+  }
+}
