@@ -23,9 +23,10 @@ fi
 # bit-identical between backends), for the bundled samples and the 512-part engine.
 if [ -x "$here/bin/dismantle" ] && [ -x "$here/bin/dismantle_samples_gen" ]; then
   "$here/bin/dismantle_samples_gen" --engine 512 --triangles 537385 -o /tmp/engine512.obj 2>&1 | tail -1
-  for model in samples/press.obj samples/wheel.obj /tmp/engine512.obj; do
+  for model in samples/press.obj samples/wheel.obj /tmp/engine512.obj tests/data/iv_vise/vise.iv \
+      tests/data/brep_mal_nut_rod_screw/derived/mal_assembly.obj tests/data/iv_simpleEngine/simpleEngine.iv; do
     [ -f "$model" ] || continue
-    name=$(basename "$model" .obj)
+    name=$(basename "${model%.*}")
     for backend in cpu cuda; do
       t0=$(date +%s.%N)
       timeout "${PREPROCESS_TIMEOUT_S:-200}" "$here/bin/dismantle" preprocess "$model" -o "/tmp/$name.$backend.dsi" --backend "$backend" \
@@ -41,6 +42,14 @@ if [ -x "$here/bin/dismantle" ] && [ -x "$here/bin/dismantle_samples_gen" ]; the
     if cmp -s "/tmp/$name.cpu.json" "/tmp/$name.cuda.json"; then r=identical; else r=DIFFERENT; fi
     echo "$name: cpu and cuda blocking relations (dismantle blocking --json) $r" | tee -a "$out/backends.txt"
   done
+fi
+
+# The long form of the plan replay (tests/engine/blocking/plan_replay_test.cpp) on the large data
+# models, which the dev VM's two cores preprocess too slowly: REPLAY_ALL=1.
+if [ -n "${REPLAY_ALL:-}" ] && [ -x "$here/bin/test_engine_blocking" ]; then
+  DISMANTLE_TEST_DATA_DIR="$PWD/tests/data" DISMANTLE_REPLAY_MODELS=all timeout "${REPLAY_TIMEOUT_S:-400}" \
+    "$here/bin/test_engine_blocking" -tc='every plan of the data models*' 2>&1 | tee "$out/replay_all.log"
+  echo "replay exit code: ${PIPESTATUS[0]}"
 fi
 
 # GPU render benchmark (issue 5: "smooth at 500K triangles on a real GPU"): the workbench runs

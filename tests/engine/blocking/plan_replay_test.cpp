@@ -17,6 +17,7 @@
 #include "engine/preprocess/cspace/mesh_topology.h"
 #include "engine/preprocess/pipeline.h"
 #include "samples/builders/samples.h"
+#include "relation_check_util.h"
 #include "start_sweep_oracle.h"
 
 using namespace dismantle;
@@ -114,7 +115,7 @@ TEST_CASE("every plan of every sample replays on the shrunk meshes with the star
 }
 
 TEST_CASE("every plan of the data models replays on the shrunk meshes with the start of each leg counted") {
-  const std::string data = DISMANTLE_TEST_DATA;
+  const std::string data = testDataDir();
   std::vector<std::string> models = {"iv_vise/vise.iv", "brep_mal_nut_rod_screw/derived/mal_assembly.obj",
                                      "iv_simpleEngine/simpleEngine.iv", "step_as1-oc-214/derived/as1-oc-214.glb"};
   const char* all = std::getenv("DISMANTLE_REPLAY_MODELS");

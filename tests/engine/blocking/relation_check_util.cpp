@@ -75,6 +75,11 @@ int samplesPerScene(int fallback) {
   return v ? std::max(1, std::atoi(v)) : fallback;
 }
 
+std::string testDataDir() {
+  const char* v = std::getenv("DISMANTLE_TEST_DATA_DIR");
+  return v ? v : DISMANTLE_TEST_DATA;
+}
+
 void checkDualChains(const Assembly& as, const StaticInfo& info, std::uint64_t seed, int samples,
                      const std::string& label, Tally& tally) {
   Scene sc(as, info, seed);

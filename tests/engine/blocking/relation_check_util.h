@@ -33,4 +33,8 @@ void checkSingularMasks(const Assembly& as, const StaticInfo& info, std::uint64_
 // DISMANTLE_ORACLE_SAMPLES when set, else fallback.
 int samplesPerScene(int fallback);
 
+// tests/data: DISMANTLE_TEST_DATA_DIR when set (a copy of the tree elsewhere, e.g. the device
+// machine), else the source tree's.
+std::string testDataDir();
+
 }  // namespace dismantle::test

@@ -101,7 +101,7 @@ TEST_CASE("blocking relations equal exact sweeps on every sample") {
 }
 
 TEST_CASE("blocking relations equal exact sweeps on the small data models") {
-  const std::string data = DISMANTLE_TEST_DATA;
+  const std::string data = testDataDir();
   for (const char* m : {"iv_vise/vise.iv", "brep_mal_nut_rod_screw/derived/mal_assembly.obj",
                         "iv_simpleEngine/simpleEngine.iv", "step_as1-oc-214/derived/as1-oc-214.glb"}) {
     const Assembly as = loadAssembly(data + "/" + m);
