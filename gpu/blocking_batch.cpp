@@ -16,6 +16,7 @@
 
 #include "engine/core/error.h"
 #include "engine/preprocess/cspace/box_cspace_impl.h"
+#include "engine/preprocess/cspace/group_meaning.h"
 #include "engine/preprocess/cspace/sample_directions_impl.h"
 #include "engine/preprocess/cspace/start_overlap.h"
 
@@ -330,6 +331,7 @@ void computeBlockingBatched(const Assembly& as, StaticInfo& info, TaskContext& c
 
   std::vector<MeshTopology> topo(as.groups.size());
   tbb::parallel_for(std::size_t{0}, as.groups.size(), [&](std::size_t g) { topo[g] = buildTopology(info.shrunkShapes[g]); });
+  logGroupMeanings(as, topo, ctx);
   caster.prepare(topo);
 
   // Sample directions of every singular action (SPEC §3.6), computed as the CPU reference does.

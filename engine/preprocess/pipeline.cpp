@@ -68,15 +68,16 @@ PreprocessParams resolveParams(const Assembly& as, const PreprocessParams& param
     names.push_back(name);
   };
   for (const Part& p : as.parts) {
-    if (p.separator) addName(used.separators, p.name);
-    else if (p.fixed) addName(used.fixed, p.name);
+    if (p.separator)
+      addName(used.separators, p.name);
+    else if (p.fixed)
+      addName(used.fixed, p.name);
   }
   return used;
 }
 
 StaticInfo runPipeline(const Assembly& as, const PreprocessParams& params, TaskContext& ctx,
-                       const std::string& modelHash, const PreprocessStages& stages,
-                       const std::string& backendName) {
+                       const std::string& modelHash, const PreprocessStages& stages, const std::string& backendName) {
   requireStages(stages);
   StaticInfo info;
   info.params = resolveParams(as, params);
@@ -124,6 +125,14 @@ StaticInfo runPipeline(const Assembly& as, const PreprocessParams& params, TaskC
   stage.begin(4);
   info.unities = stages.unities(info);
   checkPairs(info.unities, n, "unities");
+  // A movable part in a unity with a fixed part is fused into the base for good: say so, since
+  // it is usually a sign of a missing direction or of parts that interpenetrate (issue 18).
+  for (const auto& [i, j] : info.unities)
+    if (info.fixed[i] != info.fixed[j]) {
+      const int movable = info.fixed[i] ? j : i, base = info.fixed[i] ? i : j;
+      stage.warn("part '" + as.parts[movable].name + "' cannot be separated from the fixed part '" +
+                 as.parts[base].name + "' by any evaluated action: it stays with it (a unity, SPEC 3.9)");
+    }
   stage.throwIfCancelled();
   stage.end();
 

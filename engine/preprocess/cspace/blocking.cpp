@@ -14,6 +14,7 @@
 
 #include "engine/core/error.h"
 #include "engine/preprocess/cspace/box_cspace_impl.h"
+#include "engine/preprocess/cspace/group_meaning.h"
 #include "engine/preprocess/cspace/sample_directions_impl.h"
 #include "engine/preprocess/cspace/start_overlap.h"
 #include "engine/preprocess/stages.h"
@@ -350,6 +351,7 @@ void computeBlocking(const Assembly& as, StaticInfo& info, TaskContext& ctx, con
   // Per group: topology of the shrunk representative (rules 1–3 need it once per group).
   std::vector<MeshTopology> topo(as.groups.size());
   tbb::parallel_for(std::size_t{0}, as.groups.size(), [&](std::size_t g) { topo[g] = buildTopology(info.shrunkShapes[g]); });
+  logGroupMeanings(as, topo, ctx);
 
   // Sample directions of every singular action (SPEC §3.6).
   const double h = std::tan(info.params.fovDeg * kPi / 360.0);

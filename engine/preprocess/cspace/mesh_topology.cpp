@@ -1,13 +1,13 @@
 #include "engine/preprocess/cspace/mesh_topology.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <tuple>
 
-#include <Eigen/Geometry>
-
 #include "engine/geometry/mesh_topology.h"
 #include "engine/geometry/predicates_impl.h"
+#include "engine/geometry/self_intersection.h"
 #include "engine/preprocess/cspace/surface_gauss.h"
 
 namespace dismantle::cspace {
@@ -37,7 +37,8 @@ void buildGaussData(MeshTopology& t, const std::vector<std::vector<std::uint32_t
       const Tri& tri = t.triangles[f];
       for (std::uint32_t k = t.nbrStart[v]; k < t.nbrStart[v + 1] && convex; ++k)
         convex = t.orientation * pred::diffDet3Sign(t.vertex(tri[0]), t.vertex(tri[1]), t.vertex(tri[0]),
-                                                    t.vertex(tri[2]), t.vertex(v), t.vertex(t.nbr[k])) <= 0;
+                                                    t.vertex(tri[2]), t.vertex(v), t.vertex(t.nbr[k])) <=
+                 0;
     }
     std::vector<const double*> pts;
     for (std::uint32_t f : faces[v]) pts.push_back(&t.faceNormal[3 * f]);
@@ -47,8 +48,8 @@ void buildGaussData(MeshTopology& t, const std::vector<std::vector<std::uint32_t
       const Tri& tri = t.triangles[faces[v][0]];
       bool flat = true;
       for (std::uint32_t k = t.nbrStart[v]; k < t.nbrStart[v + 1] && flat; ++k)
-        flat = pred::diffDet3Sign(t.vertex(tri[0]), t.vertex(tri[1]), t.vertex(tri[0]), t.vertex(tri[2]),
-                                  t.vertex(v), t.vertex(t.nbr[k])) == 0;
+        flat = pred::diffDet3Sign(t.vertex(tri[0]), t.vertex(tri[1]), t.vertex(tri[0]), t.vertex(tri[2]), t.vertex(v),
+                                  t.vertex(t.nbr[k])) == 0;
       vcap[v].symmetric = flat;
     }
     t.convexVertex[v] = convex;
@@ -72,8 +73,10 @@ void buildGaussData(MeshTopology& t, const std::vector<std::vector<std::uint32_t
       const Tri& tri = t.triangles[f];
       bool hasV1 = false, hasW0 = false, hasW1 = false;
       for (auto x : tri) hasV1 |= x == e.v1, hasW0 |= x == e.w0, hasW1 |= x == e.w1;
-      if (hasV1 && hasW0 && !n0) n0 = &t.faceNormal[3 * f];
-      else if (hasV1 && hasW1) n1 = &t.faceNormal[3 * f];
+      if (hasV1 && hasW0 && !n0)
+        n0 = &t.faceNormal[3 * f];
+      else if (hasV1 && hasW1)
+        n1 = &t.faceNormal[3 * f];
     }
     if (!n0 || !n1) {
       t.edgeCap[i].radius = kWholeSphere;
@@ -167,13 +170,24 @@ MeshTopology buildTopology(const Mesh& input) {
   }
   t.orientation = vol >= 0 ? 1 : -1;
   t.cullable = manifold && std::abs(vol) > 1e-9 * scale;
+  if (!manifold) {
+    t.surfaceReason = "open or non-manifold";
+  } else if (!t.cullable) {
+    t.surfaceReason = "no clear volume";
+  } else if (const SelfIntersection x = findSelfIntersection(mesh); x.found()) {
+    // Shrinking a thin shell or closing cracks can leave it crossing itself: the solid rules
+    // would then cull primitives that bound C (issue 18), so it is a surface.
+    t.cullable = false;
+    t.surfaceReason =
+        "intersects itself (triangles " + std::to_string(x.first) + " and " + std::to_string(x.second) + ")";
+  }
 
   // Edge convexity (rule 3): face 0 = (v0, v1, w0) has normal n0 = orientation·(v1−v0)×(w0−v0)
   // pointing out; the edge is reflex iff w1 lies strictly above that plane.
   if (manifold) {
     for (TopoEdge& e : t.edges) {
-      const int s = pred::diffDet3Sign(t.vertex(e.v0), t.vertex(e.v1), t.vertex(e.v0), t.vertex(e.w0),
-                                       t.vertex(e.v0), t.vertex(e.w1));
+      const int s = pred::diffDet3Sign(t.vertex(e.v0), t.vertex(e.v1), t.vertex(e.v0), t.vertex(e.w0), t.vertex(e.v0),
+                                       t.vertex(e.w1));
       e.reflex = s * t.orientation > 0;
     }
   }

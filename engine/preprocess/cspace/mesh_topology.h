@@ -3,6 +3,7 @@
 // (§4.1.5.1): vertex neighbourhoods (rule 1), edges with their two faces (rule 2) and convexity
 // of edges (rule 3). Computed once per group; independent of the parts it is tested against.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "engine/geometry/mesh.h"
@@ -28,9 +29,13 @@ struct MeshTopology {
   std::vector<std::uint32_t> nbrStart, nbr;
   // +1 when faces are oriented outwards (positive signed volume), −1 when inwards.
   int orientation = 1;
-  // Closed, consistently oriented 2-manifold with a clear volume sign: only then are the solid
-  // culling rules applied (otherwise the weaker surface rules of culling_impl.h).
+  // Closed, consistently oriented 2-manifold with a clear volume sign that does not intersect
+  // itself: only then are the solid culling rules applied and does "overlap" have SPEC §3.6's
+  // inside meaning (otherwise the weaker surface rules of culling_impl.h: surfaces block only
+  // by crossing).
   bool cullable = false;
+  // Why not (for the log): "open or non-manifold", "no clear volume", "intersects itself".
+  std::string surfaceReason;
 
   // Unit outward face normals (every mesh; zero for a face too small or thin to have one that
   // rounding cannot turn by kCapMargin).

@@ -1,0 +1,22 @@
+#include "engine/preprocess/cspace/group_meaning.h"
+
+#include <string>
+
+namespace dismantle::cspace {
+
+void logGroupMeanings(const Assembly& as, const std::vector<MeshTopology>& topology, TaskContext& ctx) {
+  std::size_t surfaces = 0;
+  for (std::size_t g = 0; g < topology.size() && g < as.groups.size(); ++g) {
+    if (topology[g].cullable) continue;
+    ++surfaces;
+    const PartGroup& group = as.groups[g];
+    const std::string who = group.members.empty() ? std::string("?") : as.parts[group.members.front()].name;
+    ctx.warn("part group " + std::to_string(g) + " ('" + who + "'): shrunk mesh " + topology[g].surfaceReason +
+             ": a surface for blocking (it blocks only by crossing; overlap has no meaning there)");
+  }
+  if (surfaces > 0)
+    ctx.warn("blocking: " + std::to_string(topology.size() - surfaces) + " part groups are solids, " +
+             std::to_string(surfaces) + " surfaces (SPEC 3.6)");
+}
+
+}  // namespace dismantle::cspace
