@@ -51,6 +51,13 @@ if [ -n "${REPLAY_ALL:-}" ] && [ -x "$here/bin/test_engine_blocking" ]; then
     "$here/bin/test_engine_blocking" -tc='every plan of the data models*' 2>&1 | tee "$out/replay_all.log"
   echo "replay exit code: ${PIPESTATUS[0]}"
 fi
+# ... and of the relation oracle (tests/engine/blocking/relations_oracle_test.cpp): ORACLE_ALL=1.
+if [ -n "${ORACLE_ALL:-}" ] && [ -x "$here/bin/test_engine_blocking" ]; then
+  DISMANTLE_TEST_DATA_DIR="$PWD/tests/data" DISMANTLE_ORACLE_MODELS=all timeout "${ORACLE_TIMEOUT_S:-400}" \
+    "$here/bin/test_engine_blocking" -tc='blocking relations equal exact sweeps on the small data models' 2>&1 |
+    tee "$out/oracle_all.log"
+  echo "oracle exit code: ${PIPESTATUS[0]}"
+fi
 
 # GPU render benchmark (issue 5: "smooth at 500K triangles on a real GPU"): the workbench runs
 # headless through NVIDIA's EGL device (no display there), orbiting the 512-part synthetic engine

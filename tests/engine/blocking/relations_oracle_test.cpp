@@ -11,6 +11,7 @@
 // DISMANTLE_ORACLE_SAMPLES per scene (default 120; the long form in tests/bench/RESULTS.md).
 #include <doctest/doctest.h>
 
+#include <cstdlib>
 #include <random>
 
 #include "engine/core/task.h"
@@ -101,9 +102,16 @@ TEST_CASE("blocking relations equal exact sweeps on every sample") {
 }
 
 TEST_CASE("blocking relations equal exact sweeps on the small data models") {
+  // DISMANTLE_ORACLE_MODELS=all adds 2CylinderEngine and the beam assembly (minutes: the long form).
   const std::string data = testDataDir();
-  for (const char* m : {"iv_vise/vise.iv", "brep_mal_nut_rod_screw/derived/mal_assembly.obj",
-                        "iv_simpleEngine/simpleEngine.iv", "step_as1-oc-214/derived/as1-oc-214.glb"}) {
+  std::vector<std::string> models = {"iv_vise/vise.iv", "brep_mal_nut_rod_screw/derived/mal_assembly.obj",
+                                     "iv_simpleEngine/simpleEngine.iv", "step_as1-oc-214/derived/as1-oc-214.glb"};
+  const char* all = std::getenv("DISMANTLE_ORACLE_MODELS");
+  if (all && std::string(all) == "all") {
+    models.push_back("gltf_2CylinderEngine/2CylinderEngine.gltf");
+    models.push_back("obj_asap_beam_assembly/derived/beam_assembly_from_viz_data.glb");
+  }
+  for (const std::string& m : models) {
     const Assembly as = loadAssembly(data + "/" + m);
     const StaticInfo info = preprocessExactly(as, m);
     Tally t;
