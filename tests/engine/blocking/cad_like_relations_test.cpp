@@ -20,17 +20,6 @@ using namespace dismantle::test;
 
 namespace {
 
-StaticInfo preprocessExactly(const Assembly& as) {
-  PreprocessStages stages = cpuStages();
-  stages.blocking = [](const Assembly& a, StaticInfo& info, TaskContext& ctx) {
-    cspace::computeBlocking(a, info, ctx, cspace::BlockingOptions{true, false});
-  };
-  PreprocessParams params;
-  params.backend = "cpu";
-  NullTaskContext ctx;
-  return runPipeline(as, params, ctx, "test:cad-like", stages, "cpu");
-}
-
 int scenesToRun() {
   const char* v = std::getenv("DISMANTLE_CAD_SCENES");
   return v ? std::max(1, std::atoi(v)) : 12;
@@ -46,7 +35,7 @@ TEST_CASE("blocking relations equal exact sweeps on CAD-like scenes (crack repai
     std::vector<RawPart> parts = cadLikeScene(rng, s % 5);
     Assembly as = buildAssembly(parts, "cad-like", "memory");
     if (s % 3 == 0) as.parts[0].fixed = true;
-    const StaticInfo info = preprocessExactly(as);
+    const StaticInfo info = preprocessExactly(as, "cad-like");
     Tally t;
     const std::string label = "scene " + std::to_string(s) + " (kind " + std::to_string(s % 5) + ")";
     checkSingularMasks(as, info, 100 + s, samplesPerScene(120), label, t);

@@ -16,8 +16,8 @@
 #include "engine/plan/planner.h"
 #include "engine/preprocess/cspace/mesh_topology.h"
 #include "engine/preprocess/pipeline.h"
-#include "samples/builders/samples.h"
 #include "relation_check_util.h"
+#include "samples/builders/samples.h"
 #include "start_sweep_oracle.h"
 
 using namespace dismantle;
@@ -116,14 +116,7 @@ TEST_CASE("every plan of every sample replays on the shrunk meshes with the star
 
 TEST_CASE("every plan of the data models replays on the shrunk meshes with the start of each leg counted") {
   const std::string data = testDataDir();
-  std::vector<std::string> models = {"iv_vise/vise.iv", "brep_mal_nut_rod_screw/derived/mal_assembly.obj",
-                                     "iv_simpleEngine/simpleEngine.iv", "step_as1-oc-214/derived/as1-oc-214.glb"};
-  const char* all = std::getenv("DISMANTLE_REPLAY_MODELS");
-  if (all && std::string(all) == "all") {
-    models.push_back("gltf_2CylinderEngine/2CylinderEngine.gltf");
-    models.push_back("obj_asap_beam_assembly/derived/beam_assembly_from_viz_data.glb");
-  }
-  for (const std::string& m : models) {
+  for (const std::string& m : dataModels("DISMANTLE_REPLAY_MODELS")) {
     const Assembly as = loadAssembly(data + "/" + m);
     ReplayTally t;
     replayEveryPart(as, preprocessDefault(as, m), m, t);

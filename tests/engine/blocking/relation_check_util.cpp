@@ -6,9 +6,13 @@
 #include <sstream>
 #include <tuple>
 
+#include "engine/core/task.h"
 #include "engine/geometry/triangle_distance.h"
+#include "engine/preprocess/cspace/blocking.h"
 #include "engine/preprocess/cspace/mesh_topology.h"
 #include "engine/preprocess/cspace/sample_directions_impl.h"
+#include "engine/preprocess/pipeline.h"
+#include "engine/preprocess/stages.h"
 #include "start_sweep_oracle.h"
 
 namespace dismantle::test {
@@ -73,6 +77,28 @@ void Tally::wrong(bool falselyFree, const std::string& what) {
 int samplesPerScene(int fallback) {
   const char* v = std::getenv("DISMANTLE_ORACLE_SAMPLES");
   return v ? std::max(1, std::atoi(v)) : fallback;
+}
+
+StaticInfo preprocessExactly(const Assembly& as, const std::string& name) {
+  PreprocessStages stages = cpuStages();
+  stages.blocking = [](const Assembly& a, StaticInfo& info, TaskContext& ctx) {
+    cspace::computeBlocking(a, info, ctx, cspace::BlockingOptions{true, false});
+  };
+  PreprocessParams params;
+  params.backend = "cpu";
+  NullTaskContext ctx;
+  return runPipeline(as, params, ctx, "test:" + name, stages, "cpu");
+}
+
+std::vector<std::string> dataModels(const char* allVar) {
+  std::vector<std::string> models = {"iv_vise/vise.iv", "brep_mal_nut_rod_screw/derived/mal_assembly.obj",
+                                     "iv_simpleEngine/simpleEngine.iv", "step_as1-oc-214/derived/as1-oc-214.glb"};
+  const char* all = std::getenv(allVar);
+  if (all && std::string(all) == "all") {
+    models.push_back("gltf_2CylinderEngine/2CylinderEngine.gltf");
+    models.push_back("obj_asap_beam_assembly/derived/beam_assembly_from_viz_data.glb");
+  }
+  return models;
 }
 
 std::string testDataDir() {

@@ -33,6 +33,15 @@ void checkSingularMasks(const Assembly& as, const StaticInfo& info, std::uint64_
 // DISMANTLE_ORACLE_SAMPLES when set, else fallback.
 int samplesPerScene(int fallback);
 
+// The pipeline with default parameters (CPU), its blocking stage exact: no fixed-part occlusion,
+// whose filled-in dead samples and stops are conservative by design.
+StaticInfo preprocessExactly(const Assembly& as, const std::string& name);
+
+// The ../shared/data models the oracle tests run on, relative to testDataDir(): the four small
+// ones, and 2CylinderEngine and the beam assembly too when the environment variable `allVar` is
+// "all" (minutes: the long form).
+std::vector<std::string> dataModels(const char* allVar);
+
 // tests/data: DISMANTLE_TEST_DATA_DIR when set (a copy of the tree elsewhere, e.g. the device
 // machine), else the source tree's.
 std::string testDataDir();

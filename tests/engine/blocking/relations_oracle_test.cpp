@@ -36,18 +36,6 @@ void report(const Tally& t, const std::string& label) {
   CHECK(t.falseBlocked == 0);
 }
 
-// The pipeline with default parameters, its blocking stage exact (no fixed-part occlusion).
-StaticInfo preprocessExactly(const Assembly& as, const std::string& name) {
-  PreprocessStages stages = cpuStages();
-  stages.blocking = [](const Assembly& a, StaticInfo& info, TaskContext& ctx) {
-    cspace::computeBlocking(a, info, ctx, cspace::BlockingOptions{true, false});
-  };
-  PreprocessParams params;
-  params.backend = "cpu";
-  NullTaskContext ctx;
-  return runPipeline(as, params, ctx, "test:" + name, stages, "cpu");
-}
-
 // Parts on a grid of whole numbers: boxes and L-prisms that touch face to face, edge to edge,
 // or overlap (σ = 0: these meshes are the shrunk ones).
 SceneSpec touchingScene(std::mt19937_64& rng) {
@@ -104,14 +92,7 @@ TEST_CASE("blocking relations equal exact sweeps on every sample") {
 TEST_CASE("blocking relations equal exact sweeps on the small data models") {
   // DISMANTLE_ORACLE_MODELS=all adds 2CylinderEngine and the beam assembly (minutes: the long form).
   const std::string data = testDataDir();
-  std::vector<std::string> models = {"iv_vise/vise.iv", "brep_mal_nut_rod_screw/derived/mal_assembly.obj",
-                                     "iv_simpleEngine/simpleEngine.iv", "step_as1-oc-214/derived/as1-oc-214.glb"};
-  const char* all = std::getenv("DISMANTLE_ORACLE_MODELS");
-  if (all && std::string(all) == "all") {
-    models.push_back("gltf_2CylinderEngine/2CylinderEngine.gltf");
-    models.push_back("obj_asap_beam_assembly/derived/beam_assembly_from_viz_data.glb");
-  }
-  for (const std::string& m : models) {
+  for (const std::string& m : dataModels("DISMANTLE_ORACLE_MODELS")) {
     const Assembly as = loadAssembly(data + "/" + m);
     const StaticInfo info = preprocessExactly(as, m);
     Tally t;
