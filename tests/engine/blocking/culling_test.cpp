@@ -65,8 +65,8 @@ bool samePrimitives(const CSpaceObject& x, const CSpaceObject& y) {
   std::vector<std::array<std::uint32_t, 6>> missing;
   std::set_difference(ky.begin(), ky.end(), kx.begin(), kx.end(), std::back_inserter(missing));
   for (std::size_t i = 0; i < missing.size() && i < 3; ++i)
-    MESSAGE("bucketed set lacks b(" << missing[i][0] << "," << missing[i][1] << "," << missing[i][2] << ") a("
-                                    << missing[i][3] << "," << missing[i][4] << "," << missing[i][5] << ")");
+    MESSAGE("bucketed set lacks b(" << missing[i][0] << "," << missing[i][1] << "," << missing[i][2] << ") a(" << missing[i][3]
+                                    << "," << missing[i][4] << "," << missing[i][5] << ")");
   return false;
 }
 
@@ -75,8 +75,7 @@ bool sameActions(const StaticInfo& x, const StaticInfo& y) {
     const PartActions &a = x.actions[p], &b = y.actions[p];
     for (std::size_t k = 0; k < a.singular.size(); ++k) {
       if (a.singular[k].blockers.size() != b.singular[k].blockers.size()) {
-        MESSAGE("part " << p << " S" << k << " blockers " << a.singular[k].blockers.size() << " vs "
-                        << b.singular[k].blockers.size());
+        MESSAGE("part " << p << " S" << k << " blockers " << a.singular[k].blockers.size() << " vs " << b.singular[k].blockers.size());
         return false;
       }
       for (std::size_t i = 0; i < a.singular[k].blockers.size(); ++i)
@@ -86,19 +85,14 @@ bool sameActions(const StaticInfo& x, const StaticInfo& y) {
     }
     for (std::size_t k = 0; k < a.dual.size(); ++k) {
       const DualAction &da = a.dual[k], &db = b.dual[k];
-      if (da.primaryBlockers.size() != db.primaryBlockers.size() ||
-          da.secondaryBlockers.size() != db.secondaryBlockers.size()) {
-        MESSAGE("part " << p << " D" << k << " primaries " << da.primaryBlockers.size() << " vs "
-                        << db.primaryBlockers.size() << " secondaries " << da.secondaryBlockers.size() << " vs "
-                        << db.secondaryBlockers.size());
+      if (da.primaryBlockers.size() != db.primaryBlockers.size() || da.secondaryBlockers.size() != db.secondaryBlockers.size()) {
+        MESSAGE("part " << p << " D" << k << " primaries " << da.primaryBlockers.size() << " vs " << db.primaryBlockers.size() << " secondaries " << da.secondaryBlockers.size() << " vs " << db.secondaryBlockers.size());
         return false;
       }
       for (std::size_t i = 0; i < da.primaryBlockers.size(); ++i)
         if (da.primaryBlockers[i].part != db.primaryBlockers[i].part ||
             da.primaryBlockers[i].firstBlockedStop != db.primaryBlockers[i].firstBlockedStop) {
-          MESSAGE("part " << p << " D" << k << " first " << da.primaryBlockers[i].part << ":"
-                          << da.primaryBlockers[i].firstBlockedStop << " vs " << db.primaryBlockers[i].part << ":"
-                          << db.primaryBlockers[i].firstBlockedStop);
+          MESSAGE("part " << p << " D" << k << " first " << da.primaryBlockers[i].part << ":" << da.primaryBlockers[i].firstBlockedStop << " vs " << db.primaryBlockers[i].part << ":" << db.primaryBlockers[i].firstBlockedStop);
           return false;
         }
       for (std::size_t i = 0; i < da.secondaryBlockers.size(); ++i) {
@@ -133,8 +127,7 @@ void compareRayAnswers(const PreparedScene& ps, bool touching, std::mt19937_64& 
         Vec3 org = o, d;
         if (touching) {
           // axis rays from grid-aligned origins: rays in face planes, along edges, through vertices
-          static const Vec3 axes[6] = {Vec3::UnitX(),  -Vec3::UnitX(), Vec3::UnitY(),
-                                       -Vec3::UnitY(), Vec3::UnitZ(),  -Vec3::UnitZ()};
+          static const Vec3 axes[6] = {Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(), -Vec3::UnitY(), Vec3::UnitZ(), -Vec3::UnitZ()};
           d = axes[r % 6];
           if (r >= 6) {
             org = o + Vec3(std::floor(N(rng) * 2), std::floor(N(rng) * 2), std::floor(N(rng) * 2)) * 0.5;
@@ -170,8 +163,7 @@ TEST_CASE("culled and unculled C-space objects give identical ray answers") {
     NullTaskContext ctx;
     computeBlocking(ps.as, ps.info, ctx, {true, false});
     computeBlocking(other.as, other.info, ctx, {false, false});
-    CHECK_MESSAGE(sameActions(ps.info, other.info),
-                  "scene " << s << (touching ? std::string(" touching") : std::string()));
+    CHECK_MESSAGE(sameActions(ps.info, other.info), "scene " << s << (touching ? std::string(" touching") : std::string()));
   }
   const double cullT = 1.0 - static_cast<double>(stats.keptTriangles) / static_cast<double>(stats.candidateTriangles);
   const double cullQ = 1.0 - static_cast<double>(stats.keptQuads) / static_cast<double>(stats.candidateQuads);
@@ -218,9 +210,9 @@ TEST_CASE("rays that touch a C-space only at an edge or a vertex hit it (waterti
     CHECK(hit(Vec3(0.25, 0, 0), Vec3(1, 0.5, 0.25)));
     // first blocked stops along +x from x = −3: contact at distance 2 exactly
     const double o[3] = {-3, 0, 0}, p[3] = {1, 0, 0};
-    CHECK(c.firstBlockedStop(o, p, 0.5, 100) == 4);  // 4·0.5 = 2 is the contact: unreachable
-    CHECK(c.firstBlockedStop(o, p, 0.3, 100) == 7);  // ⌈2/0.3⌉ = 7
-    CHECK(c.firstBlockedStop(o, p, 0.5, 3) == -1);   // contact beyond the last stop
+    CHECK(c.firstBlockedStop(o, p, 0.5, 100) == 4);   // 4·0.5 = 2 is the contact: unreachable
+    CHECK(c.firstBlockedStop(o, p, 0.3, 100) == 7);   // ⌈2/0.3⌉ = 7
+    CHECK(c.firstBlockedStop(o, p, 0.5, 3) == -1);    // contact beyond the last stop
     const double inside[3] = {0.5, 0, 0};
     CHECK(c.firstBlockedStop(inside, p, 0.5, 100) == 1);
   }
@@ -255,11 +247,11 @@ TEST_CASE("culling with Gauss-map buckets keeps every contributing primitive on 
         bad += h1 != h2;
       }
     }
-  MESSAGE("groups "
-          << ng << ", rays " << rays << ", hits " << hits << ", disagreements " << bad << "; culled triangles "
-          << 100.0 * (1 - static_cast<double>(stats.keptTriangles) / static_cast<double>(stats.candidateTriangles))
-          << "%, quads "
-          << 100.0 * (1 - static_cast<double>(stats.keptQuads) / static_cast<double>(stats.candidateQuads)) << "%");
+  MESSAGE("groups " << ng << ", rays " << rays << ", hits " << hits << ", disagreements " << bad
+                    << "; culled triangles "
+                    << 100.0 * (1 - static_cast<double>(stats.keptTriangles) / static_cast<double>(stats.candidateTriangles))
+                    << "%, quads "
+                    << 100.0 * (1 - static_cast<double>(stats.keptQuads) / static_cast<double>(stats.candidateQuads)) << "%");
   CHECK(hits > rays / 10);
   CHECK(bad == 0);
 }
@@ -483,8 +475,7 @@ TEST_CASE("surface culling on open and non-manifold meshes keeps every ray answe
   const double cullT = 1.0 - static_cast<double>(stats.keptTriangles) / static_cast<double>(stats.candidateTriangles);
   const double cullQ = 1.0 - static_cast<double>(stats.keptQuads) / static_cast<double>(stats.candidateQuads);
   MESSAGE(scenes << " scenes, " << surfaces << " open or non-manifold meshes; rays " << rays << ", hits " << hits
-                 << ", disagreements " << bad << "; culled triangles " << cullT * 100 << "%, quads " << cullQ * 100
-                 << "%");
+                 << ", disagreements " << bad << "; culled triangles " << cullT * 100 << "%, quads " << cullQ * 100 << "%");
   CHECK(surfaces > 60);
   CHECK(hits > rays / 10);
   CHECK(bad == 0);

@@ -117,9 +117,10 @@ TEST_CASE("a lid in a crate is free only upwards") {
 TEST_CASE("a bolt through two plates with a nut") {
   SceneSpec s;
   const double hole = 0.3, shank = 0.25;
-  s.parts = {
-      part("plate1", squareFrameMesh(2.0, hole, 0, 0.5)), part("plate2", squareFrameMesh(2.0, hole, 0.5 + g, 1.0)),
-      part("bolt", tPrismMesh(shank, -0.8, 1.0 + g, 0.6, 0.3)), part("nut", squareFrameMesh(0.5, 0.27, -0.6, -g))};
+  s.parts = {part("plate1", squareFrameMesh(2.0, hole, 0, 0.5)),
+             part("plate2", squareFrameMesh(2.0, hole, 0.5 + g, 1.0)),
+             part("bolt", tPrismMesh(shank, -0.8, 1.0 + g, 0.6, 0.3)),
+             part("nut", squareFrameMesh(0.5, 0.27, -0.6, -g))};
   s.fixed = {false, false, false, false};
   const PreparedScene ps = run(s);
   const StaticInfo& info = ps.info;
@@ -180,8 +181,8 @@ TEST_CASE("a grid of blocks on a fixed floor") {
   s.parts.push_back(boxPart("floor", {-1, -1, -1}, {4, 4, -g}));
   for (int j = 0; j < 3; ++j)
     for (int i = 0; i < 3; ++i)
-      s.parts.push_back(
-          boxPart("b" + std::to_string(i) + std::to_string(j), Vec3(i, j, 0), Vec3(i + 1 - g, j + 1 - g, 1)));
+      s.parts.push_back(boxPart("b" + std::to_string(i) + std::to_string(j), Vec3(i, j, 0),
+                                Vec3(i + 1 - g, j + 1 - g, 1)));
   s.fixed.assign(s.parts.size(), false);
   s.fixed[0] = true;
   const PreparedScene ps = run(s);
@@ -207,9 +208,9 @@ TEST_CASE("a part sealed in a hollow box forms a unity with it") {
   SceneSpec s;
   s.parts = {part("shell", hollowBoxMesh({0, 0, 0}, {3, 3, 3}, {0.5, 0.5, 0.5}, {2.5, 2.5, 2.5})),
              boxPart("inside", {0.5 + g, 0.5 + g, 0.5 + g}, {2.5 - g, 2.5 - g, 2.5 - g}),
-             boxPart("outside", {4, 0, 0}, {5, 1, 1}), boxPart("stuck-on-fixed", {-3, 0, 0}, {-2, 1, 1}),
-             part("fixed-cage",
-                  hollowBoxMesh({-3.5, -0.5, -0.5}, {-1.5, 1.5, 1.5}, {-3 - g, -g, -g}, {-2 + g, 1 + g, 1 + g}))};
+             boxPart("outside", {4, 0, 0}, {5, 1, 1}),
+             boxPart("stuck-on-fixed", {-3, 0, 0}, {-2, 1, 1}),
+             part("fixed-cage", hollowBoxMesh({-3.5, -0.5, -0.5}, {-1.5, 1.5, 1.5}, {-3 - g, -g, -g}, {-2 + g, 1 + g, 1 + g}))};
   s.fixed = {false, false, false, false, true};
   const PreparedScene ps = run(s);
   for (const Vec3& d : kAxes) {

@@ -1,6 +1,7 @@
 // Fixed-part occlusion (SPEC §3.8) omits exactly what blocking.h documents, and results do not
 // depend on the number of threads.
 #include <doctest/doctest.h>
+
 #include <tbb/global_control.h>
 
 #include <map>
@@ -105,8 +106,7 @@ bool identical(const StaticInfo& x, const StaticInfo& y) {
     }
     for (std::size_t k = 0; k < X.dual.size(); ++k) {
       const auto &dx = X.dual[k], &dy = Y.dual[k];
-      if (dx.primaryBlockers.size() != dy.primaryBlockers.size() ||
-          dx.secondaryBlockers.size() != dy.secondaryBlockers.size())
+      if (dx.primaryBlockers.size() != dy.primaryBlockers.size() || dx.secondaryBlockers.size() != dy.secondaryBlockers.size())
         return false;
       for (std::size_t i = 0; i < dx.primaryBlockers.size(); ++i)
         if (dx.primaryBlockers[i].part != dy.primaryBlockers[i].part ||

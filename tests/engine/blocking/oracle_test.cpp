@@ -17,8 +17,8 @@ using namespace dismantle::test;
 namespace {
 
 struct Tally {
-  long bits = 0, centreBits = 0, centreBlocked = 0, partialMasks = 0, primaries = 0, primaryBlockers = 0, stops = 0,
-       stopsBlocked = 0, bad = 0;
+  long bits = 0, centreBits = 0, centreBlocked = 0, partialMasks = 0, primaries = 0, primaryBlockers = 0,
+       stops = 0, stopsBlocked = 0, bad = 0;
 };
 
 void compareScene(const PreparedScene& ps, Tally& t, int sceneIndex) {
@@ -65,8 +65,7 @@ void compareScene(const PreparedScene& ps, Tally& t, int sceneIndex) {
         t.primaryBlockers += o.first[k][b] >= 0;
         if (f != o.first[k][b]) {
           ++t.bad;
-          if (t.bad < 10)
-            std::printf("scene %d: D%zu part %d vs %d: first %d, oracle %d\n", sceneIndex, k, a, b, f, o.first[k][b]);
+          if (t.bad < 10) std::printf("scene %d: D%zu part %d vs %d: first %d, oracle %d\n", sceneIndex, k, a, b, f, o.first[k][b]);
         }
         const std::vector<bool> v = sec.count(b) ? sec[b] : std::vector<bool>(n, false);
         for (int q = 0; q < n; ++q) {

@@ -114,9 +114,9 @@ TEST_CASE("filter-only ray tests answer exactly or kUndecided, on generic and de
         REQUIRE(fs == int(seg));
       }
     }
-    MESSAGE("integer=" << integer << ": ray decided " << ray.decided << " undecided " << ray.undecided << "; point "
-                       << point.decided << "/" << point.undecided << "; segment " << segment.decided << "/"
-                       << segment.undecided << "; exact hits " << hits);
+    MESSAGE("integer=" << integer << ": ray decided " << ray.decided << " undecided " << ray.undecided
+                       << "; point " << point.decided << "/" << point.undecided << "; segment " << segment.decided
+                       << "/" << segment.undecided << "; exact hits " << hits);
     CHECK(hits > 1000);  // both answers occur, so agreement is not trivial
     if (integer) {
       // Rays through vertices, edges and planes: the filter must give up on many (the exact
@@ -206,9 +206,10 @@ TEST_CASE("filtered any-hit and first-stop walks answer like the exact queries o
       }
   }
   for (int kind = 0; kind < 2; ++kind)
-    MESSAGE(std::string(kind ? "touching grids" : "gapped scenes")
-            << ": any-hit " << anyDecided[kind] << " decided, " << anyUndecided[kind] << " undecided; first stop "
-            << stopDecided[kind] << " decided, " << stopUndecided[kind] << " undecided");
+    MESSAGE(std::string(kind ? "touching grids" : "gapped scenes") << ": any-hit " << anyDecided[kind] << " decided, "
+                                                                  << anyUndecided[kind] << " undecided; first stop "
+                                                                  << stopDecided[kind] << " decided, "
+                                                                  << stopUndecided[kind] << " undecided");
   MESSAGE(hits << " exact hits, " << blocked << " blocked primaries");
   CHECK(hits > 100);
   CHECK(blocked > 100);

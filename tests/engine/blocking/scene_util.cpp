@@ -13,10 +13,10 @@ Mesh boxMesh(const Vec3& lo, const Vec3& hi) {
   // outward, counter-clockwise seen from outside
   const int q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (const auto& f : q) {
-    m.triangles.push_back(
-        {static_cast<std::uint32_t>(f[0]), static_cast<std::uint32_t>(f[1]), static_cast<std::uint32_t>(f[2])});
-    m.triangles.push_back(
-        {static_cast<std::uint32_t>(f[0]), static_cast<std::uint32_t>(f[2]), static_cast<std::uint32_t>(f[3])});
+    m.triangles.push_back({static_cast<std::uint32_t>(f[0]), static_cast<std::uint32_t>(f[1]),
+                           static_cast<std::uint32_t>(f[2])});
+    m.triangles.push_back({static_cast<std::uint32_t>(f[0]), static_cast<std::uint32_t>(f[2]),
+                           static_cast<std::uint32_t>(f[3])});
   }
   return m;
 }
@@ -44,8 +44,7 @@ Mesh extrude(const std::vector<std::array<double, 2>>& poly, const std::vector<s
   for (const auto& p : poly) m.vertices.push_back(place(p[0], p[1], e0));
   for (const auto& p : poly) m.vertices.push_back(place(p[0], p[1], e1));
   auto tri = [&](int a, int b, int c) {
-    m.triangles.push_back(
-        {static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(c)});
+    m.triangles.push_back({static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(c)});
   };
   // for axis 1 the map (a, b, e) -> (a, e, b) is a reflection: flip every face
   const bool flip = axis == 1;
@@ -82,8 +81,7 @@ Mesh squareFrameMesh(double outer, double inner, double z0, double z1) {
     for (int k = 0; k < 4; ++k) m.vertices.push_back(Vec3(ix[k], iy[k], z));
   }
   auto tri = [&](int a, int b, int c) {
-    m.triangles.push_back(
-        {static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(c)});
+    m.triangles.push_back({static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(c)});
   };
   for (int k = 0; k < 4; ++k) {
     const int j = (k + 1) % 4;
@@ -114,8 +112,7 @@ Mesh hollowBoxMesh(const Vec3& lo, const Vec3& hi, const Vec3& innerLo, const Ve
 Mesh tPrismMesh(double w, double z0, double z1, double headHalf, double headH) {
   const double H = headHalf, zt = z1 + headH;
   // counter-clockwise in (x, z)
-  const std::vector<std::array<double, 2>> poly = {{-w, z0}, {w, z0},  {w, z1},  {H, z1},
-                                                   {H, zt},  {-H, zt}, {-H, z1}, {-w, z1}};
+  const std::vector<std::array<double, 2>> poly = {{-w, z0}, {w, z0}, {w, z1}, {H, z1}, {H, zt}, {-H, zt}, {-H, z1}, {-w, z1}};
   const std::vector<std::array<int, 3>> cap = {{0, 1, 2}, {0, 2, 7}, {7, 2, 4}, {2, 3, 4}, {7, 4, 5}, {7, 5, 6}};
   return extrude(poly, cap, -w, w, 1);
 }
@@ -130,8 +127,8 @@ Mesh lPrismMesh(double s, double h) {
   for (const auto& f : fan) {
     m.triangles.push_back({static_cast<std::uint32_t>(6 + f[0]), static_cast<std::uint32_t>(6 + f[1]),
                            static_cast<std::uint32_t>(6 + f[2])});
-    m.triangles.push_back(
-        {static_cast<std::uint32_t>(f[0]), static_cast<std::uint32_t>(f[2]), static_cast<std::uint32_t>(f[1])});
+    m.triangles.push_back({static_cast<std::uint32_t>(f[0]), static_cast<std::uint32_t>(f[2]),
+                           static_cast<std::uint32_t>(f[1])});
   }
   for (std::uint32_t k = 0; k < 6; ++k) {
     const std::uint32_t j = (k + 1) % 6;
@@ -157,8 +154,7 @@ PreparedScene prepareScene(const SceneSpec& spec, int res, double fovDeg, int st
   for (std::size_t p = 0; p < np && p < spec.fixed.size(); ++p) info.fixed[p] = spec.fixed[p];
   for (const PartGroup& g : ps.as.groups) info.shrunkShapes.push_back(g.shape);
   info.actions.resize(np);
-  const std::vector<Vec3> axes = {Vec3::UnitX(),  -Vec3::UnitX(), Vec3::UnitY(),
-                                  -Vec3::UnitY(), Vec3::UnitZ(),  -Vec3::UnitZ()};
+  const std::vector<Vec3> axes = {Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(), -Vec3::UnitY(), Vec3::UnitZ(), -Vec3::UnitZ()};
   for (std::size_t p = 0; p < np; ++p) {
     if (info.fixed[p]) continue;
     PartActions& a = info.actions[p];
@@ -219,7 +215,8 @@ SceneSpec axisAlignedScene(std::mt19937_64& rng, int count) {
       const int axis = static_cast<int>(U(rng) * 3) % 3;
       const bool plus = U(rng) < 0.5;
       const double gap = 0.02 + 0.18 * U(rng);
-      for (int c = 0; c < 3; ++c) t[c] = ob.lo[c] + (ob.hi[c] - ob.lo[c]) * U(rng) - (mine.hi[c] - mine.lo[c]) * U(rng);
+      for (int c = 0; c < 3; ++c)
+        t[c] = ob.lo[c] + (ob.hi[c] - ob.lo[c]) * U(rng) - (mine.hi[c] - mine.lo[c]) * U(rng);
       t[axis] = plus ? ob.hi[axis] + gap - mine.lo[axis] : ob.lo[axis] - gap - mine.hi[axis];
     }
     Blob placed;
