@@ -11,6 +11,7 @@
 #include "engine/core/error.h"
 #include "engine/plan/action_syntax.h"
 #include "engine/plan/plan_json.h"
+#include "engine/plan/plan_text.h"
 #include "engine/plan/planner.h"
 #include "engine/plan/workspace.h"
 #include "engine/store/static_info_file.h"
@@ -137,13 +138,17 @@ int runPlan(const std::vector<std::string>& argv) {
       std::string names;
       for (int q : planner.tree().node(s.partition).parts) names += (names.empty() ? "" : ",") + as.parts[q].name;
       std::printf("  phase %d  %-30s %s\n", s.phase, names.c_str(), formatAction(s.action).c_str());
+      for (const InseparableSet& set : plan.inseparable)
+        if (set.target == s.partition) std::printf("           %s\n", inseparableSentence(set, planner.tree(), as).c_str());
     }
+    // Issue 17: each problem leads with its sentence; the per-action table is folded under it.
     for (const Problem& pr : plan.problems) {
-      std::string names;
-      for (int q : planner.tree().node(pr.partition).parts) names += (names.empty() ? "" : ",") + as.parts[q].name;
-      std::printf("  problem: %s (%s), blocked by partitions", names.c_str(), pr.reason.c_str());
-      for (int b : pr.blockers) std::printf(" %d", b);
-      std::printf("\n");
+      std::printf("  %s\n", problemSentence(pr, planner.tree(), as).c_str());
+      for (const Problem::ActionBlockers& a : pr.perAction) {
+        std::vector<std::string> names;
+        for (int b : a.blockers) names.push_back(partitionName(planner.tree(), as, b));
+        std::printf("      %-16s %s\n", actionKeyText(a.key).c_str(), a.blockers.empty() ? "free" : listText(names).c_str());
+      }
     }
   }
   return plan.solved ? 0 : 4;

@@ -22,4 +22,11 @@ struct ActionText {
 ActionText parseActionText(const std::string& text);
 std::string formatAction(const ChosenAction& a);
 
+// How actions read in sentences and the workbench: axis directions by name ("S(+z)",
+// "D(+z, -y)"), any other direction as three numbers.
+// The direction stored in an action key (which = 0: singular d or dual primary, 1: dual secondary).
+Vec3 keyDirection(const ActionKey& key, int which);
+std::string directionText(const Vec3& d);
+std::string actionKeyText(const ActionKey& key);
+
 }  // namespace dismantle

@@ -16,20 +16,36 @@ std::vector<int> unionOf(const std::vector<Problem::ActionBlockers>& per) {
 
 bool hasDesignation(const PartitionNode& n) { return n.designated.has_value() || n.extendedLegs.has_value(); }
 
+// The blocker named by most actions (lowest id on ties), and the fewest partitions to remove.
+void explain(const PeelingRun& run, Problem& p) {
+  std::map<int, int> count;
+  for (const auto& a : p.perAction)
+    for (int b : a.blockers) ++count[b];
+  for (const auto& [b, c] : count)
+    if (c > p.mostBlockingCount) p.mostBlocking = b, p.mostBlockingCount = c;
+  PeelingRun::FreeingSet f = run.smallestFreeingSet(p.partition);
+  p.freedByRemoving = std::move(f.partitions);
+  p.freedAction = f.key;
+  p.freedByFusing = f.fusionFrees;
+}
+
 }  // namespace
 
-std::vector<Problem> diagnose(const PeelingRun& run) {
+std::vector<Problem> diagnose(const PeelingRun& run, const std::vector<int>& settled) {
   const PartitionTree& tree = run.tree();
   std::vector<Problem> problems;
   std::set<std::pair<int, std::string>> reported;
   auto report = [&](Problem p) {
-    if (reported.insert({p.partition, p.reason}).second) problems.push_back(std::move(p));
+    if (!reported.insert({p.partition, p.reason}).second) return;
+    if (p.reason == "stuck" || p.reason == "problem") explain(run, p);
+    problems.push_back(std::move(p));
   };
 
   // Stuck partitions: observed, not removed, holding a required partition.
   std::vector<int> stuck;
   for (int x : run.observedList())
-    if (!run.removed(x) && run.containsRequired(x)) stuck.push_back(x);
+    if (!run.removed(x) && run.containsRequired(x) && std::find(settled.begin(), settled.end(), x) == settled.end())
+      stuck.push_back(x);
   std::sort(stuck.begin(), stuck.end());
 
   // Designated-action graph: x -> partitions blocking x's designated action right now.
@@ -123,6 +139,10 @@ std::vector<Problem> diagnose(const PeelingRun& run) {
   for (auto& [k, v] : designatedEdges) keys.push_back(k);
   for (int k : keys)
     if (!index.count(k)) strong(k);
+  // The stuck partitions lead (what the user asked for), the partitions behind them follow.
+  std::stable_sort(problems.begin(), problems.end(), [](const Problem& a, const Problem& b) {
+    return (a.reason == "stuck") > (b.reason == "stuck");
+  });
   return problems;
 }
 

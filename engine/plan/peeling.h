@@ -71,6 +71,18 @@ class PeelingRun {
   std::vector<Problem::ActionBlockers> activeBlockers(int x) const;
   bool blockedByFixedAlone(int x) const;
   bool hasAnyAction(int x) const;
+  // The fewest sibling partitions whose removal would free X along one of its actions (at one
+  // sample of a singular action, one stop of a dual one; only the designated or extended action if
+  // set), never a partition holding a fixed part; ties go to the first action (singular first).
+  // Empty partitions and no key when none exists.
+  // Among sets of that size, one whose fusion with X frees the fused partition too is preferred
+  // (fusionFrees; never claimed for an extended motion, which is swept for X alone).
+  struct FreeingSet {
+    std::vector<int> partitions;
+    std::optional<ActionKey> key;
+    bool fusionFrees = false;
+  };
+  FreeingSet smallestFreeingSet(int x) const;
   // Keys of the evaluated actions X has (those every part of X has; none if X holds a fixed part).
   std::vector<ActionKey> actionKeys(int x) const;
   // Per stop k of X's dual action `key` at the current state (§3.3.5.3, Fig. 3.17): which stops
@@ -119,6 +131,10 @@ class PeelingRun {
   // Blocking parts of an action at the current state; `onlyFixed` restricts to fixed parts.
   std::vector<int> blockingParts(int x, const NodeActions& na, const PartitionAction& a, bool onlyFixed) const;
   std::vector<int> partsToPartitions(int x, const std::vector<int>& parts) const;
+  // The active blocker parts of X's action `a` at sample k (singular) or stop k (dual), appended.
+  void blockersAt(int x, const NodeActions& na, const PartitionAction& a, int k, std::vector<int>& parts) const;
+  // Whether X fused with these siblings would be free along `key` at sample / stop k.
+  bool fusionFrees(int x, const std::vector<int>& set, const ActionKey& key, int k) const;
   const Aabb& partitionBoxCached(int x) const;
   void observe(int x, int phase, const PeelReuse* reuse);
   void markDirty(int y, std::vector<int>& dirtyList);

@@ -94,6 +94,89 @@ std::vector<Problem::ActionBlockers> PeelingRun::activeBlockers(int x) const {
   return out;
 }
 
+void PeelingRun::blockersAt(int x, const NodeActions& na, const PartitionAction& a, int k, std::vector<int>& parts) const {
+  const StaticInfo& info = index_->info();
+  const bool singular = a.key().type == ActionType::Singular;
+  auto active = [&](const Member& m, int q) { return isActive(q, x) && !erasedRel(m.part, a.key(), q); };
+  forMembers(x, na, a, [&](const Member& m) {
+    if (singular) {
+      for (const SingularBlocker& b : info.actions[m.part].singular[m.index].blockers)
+        if (((b.mask >> k) & 1) && active(m, b.part)) parts.push_back(b.part);
+      return;
+    }
+    const DualAction& da = info.actions[m.part].dual[m.index];
+    for (const PrimaryBlocker& b : da.primaryBlockers)
+      if (b.firstBlockedStop <= k && active(m, b.part)) parts.push_back(b.part);
+    for (const SecondaryBlocker& b : da.secondaryBlockers)
+      for (const StopRange& r : b.stops)
+        if (r.first <= k && k <= r.last && active(m, b.part)) parts.push_back(b.part);
+  });
+}
+
+bool PeelingRun::fusionFrees(int x, const std::vector<int>& set, const ActionKey& key, int k) const {
+  // The fused partition X ∪ set has the action if every member has it (§3.4.1.1), and is free at
+  // k if no member is blocked there by a part outside the fusion.
+  std::vector<int> inside = tree().node(x).parts;
+  for (int y : set) inside.insert(inside.end(), tree().node(y).parts.begin(), tree().node(y).parts.end());
+  std::sort(inside.begin(), inside.end());
+  std::vector<int> parts;
+  for (int y : set) {
+    if (tree().node(y).extendedLegs) return false;
+    const NodeActions& na = actionsOf(y);
+    const auto a = std::find_if(na.actions.begin(), na.actions.end(), [&](const PartitionAction& pa) { return pa.key() == key; });
+    if (a == na.actions.end()) return false;
+    parts.clear();
+    blockersAt(y, na, *a, k, parts);
+    for (int q : parts)
+      if (!std::binary_search(inside.begin(), inside.end(), q)) return false;
+  }
+  return true;
+}
+
+PeelingRun::FreeingSet PeelingRun::smallestFreeingSet(int x) const {
+  FreeingSet best;
+  auto offer = [&](const std::vector<int>& parts, const ActionKey& key, int k) {
+    std::vector<int> set = partsToPartitions(x, parts);
+    for (int p : set)
+      if (fixedNode_[p]) return;  // a fixed part never leaves (§3.3.1)
+    if (best.key && set.size() > best.partitions.size()) return;
+    if (best.key && set.size() == best.partitions.size() && (best.fusionFrees || k < 0)) return;
+    // Among the smallest, one whose fusion frees X as well (then "remove or fuse" both work).
+    const bool fuses = k >= 0 && !set.empty() && fusionFrees(x, set, key, k);
+    if (!best.key || set.size() < best.partitions.size() || fuses) best = {std::move(set), key, fuses};
+  };
+  const PartitionNode& nd = tree().node(x);
+  if (nd.extendedLegs) {
+    std::vector<int> parts;
+    for (int q : nd.extendedBlockers) {
+      bool erased = true;  // as extendedFree: erased only when erased for every part of X
+      for (int p : nd.parts) erased = erased && erasedRel(p, extendedKey(), q);
+      if (isActive(q, x) && !erased) parts.push_back(q);
+    }
+    offer(parts, extendedKey(), -1);  // an extended motion is swept for X alone: no fusion claim
+    return best;
+  }
+  const NodeActions& na = actionsOf(x);
+  std::vector<int> parts;
+  for (ActionType type : {ActionType::Singular, ActionType::Dual})
+    for (const PartitionAction& a : na.actions) {
+      if (a.key().type != type || (nd.designated && !(nd.designated->key == a.key()))) continue;
+      const bool singular = type == ActionType::Singular;
+      // What must go for sample k (singular: every blocker whose mask has k) or stop k (dual: the
+      // primary blockers at or before k, and the secondary blockers whose ranges hold k).
+      const int count = singular ? index_->res() * index_->res() : index_->stops();
+      for (int k = 0; k < count; ++k) {
+        if (nd.designated && ((singular && nd.designated->sample && *nd.designated->sample != k) ||
+                              (!singular && nd.designated->stop && *nd.designated->stop != k)))
+          continue;
+        parts.clear();
+        blockersAt(x, na, a, k, parts);
+        offer(parts, a.key(), k);
+      }
+    }
+  return best;
+}
+
 bool PeelingRun::blockedByFixedAlone(int x) const {
   // Re-evaluate the designated (or extended) action as if only fixed parts were present.
   const PartitionNode& nd = tree().node(x);

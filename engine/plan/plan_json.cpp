@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/core/error.h"
+#include "engine/plan/plan_text.h"
 
 namespace dismantle {
 namespace {
@@ -95,23 +96,50 @@ nlohmann::json planJson(const PlanResult& plan, const PartitionTree& tree, const
     j["phases"].push_back({{"actors", actors}});
   }
   j["layers"] = plan.layers;
+  // Issue 17: a step that takes required parts out with the parts they cannot be separated from.
+  std::map<int, const InseparableSet*> inseparableAt;
+  for (const InseparableSet& s : plan.inseparable) inseparableAt[s.target] = &s;
   j["sequence"] = nlohmann::json::array();
-  for (const SequenceStep& s : plan.sequence)
-    j["sequence"].push_back({{"partition", s.partition},
-                             {"parts", partNames(tree, as, s.partition)},
-                             {"phase", s.phase},
-                             {"layer", s.layer},
-                             {"dependencies", s.dependencies},
-                             {"action", chosenActionJson(s.action, delta, true)}});
+  for (const SequenceStep& s : plan.sequence) {
+    nlohmann::json st{{"partition", s.partition},
+                      {"parts", partNames(tree, as, s.partition)},
+                      {"phase", s.phase},
+                      {"layer", s.layer},
+                      {"dependencies", s.dependencies},
+                      {"action", chosenActionJson(s.action, delta, true)}};
+    if (auto it = inseparableAt.find(s.partition); it != inseparableAt.end()) {
+      st["inseparable"] = true;
+      st["note"] = inseparableSentence(*it->second, tree, as);
+    }
+    j["sequence"].push_back(std::move(st));
+  }
+  j["inseparable"] = nlohmann::json::array();
+  for (const InseparableSet& s : plan.inseparable) {
+    nlohmann::json required = nlohmann::json::array(), together = nlohmann::json::array();
+    for (int r : s.required) required.push_back(partitionName(tree, as, r));
+    for (int q : s.together) together.push_back(as.parts[q].name);
+    j["inseparable"].push_back({{"partition", s.target},
+                                {"required", required},
+                                {"parts", together},
+                                {"stuck", s.stuck},
+                                {"sentence", inseparableSentence(s, tree, as)}});
+  }
   j["problems"] = nlohmann::json::array();
   for (const Problem& p : plan.problems) {
     nlohmann::json per = nlohmann::json::array();
     for (const auto& a : p.perAction) per.push_back({{"action", actionKeyJson(a.key)}, {"blockers", a.blockers}});
-    j["problems"].push_back({{"partition", p.partition},
-                             {"parts", partNames(tree, as, p.partition)},
-                             {"reason", p.reason},
-                             {"blockers", p.blockers},
-                             {"per_action", per}});
+    nlohmann::json pj{{"partition", p.partition},
+                      {"parts", partNames(tree, as, p.partition)},
+                      {"reason", p.reason},
+                      {"sentence", problemSentence(p, tree, as)},
+                      {"blockers", p.blockers},
+                      {"per_action", per}};
+    if (p.mostBlocking >= 0) pj["most_blocking"] = {{"partition", p.mostBlocking}, {"actions", p.mostBlockingCount}};
+    if (p.freedAction)
+      pj["freed_by_removing"] = {{"partitions", p.freedByRemoving},
+                                 {"action", actionKeyJson(*p.freedAction)},
+                                 {"fusing_frees_too", p.freedByFusing}};
+    j["problems"].push_back(std::move(pj));
   }
   j["peeled"] = plan.peeledCount();
   nlohmann::json peeling = nlohmann::json::array();

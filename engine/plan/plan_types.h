@@ -79,7 +79,27 @@ struct Problem {
     bool operator==(const ActionBlockers&) const = default;
   };
   std::vector<ActionBlockers> perAction;
+  // The partition named in most of perAction (−1: none) and in how many of its actions.
+  int mostBlocking = -1;
+  int mostBlockingCount = 0;
+  // The smallest set of removable partitions (siblings) whose removal would free one action of
+  // this partition (at one sample or stop), and that action; empty when only fixed parts block
+  // every action or the partition has none. Filled for "stuck" and "problem" partitions.
+  std::vector<int> freedByRemoving;
+  std::optional<ActionKey> freedAction;
+  bool freedByFusing = false;  // fusing it with freedByRemoving frees the fused partition too
   bool operator==(const Problem&) const = default;
+};
+
+// A required partition that peeling could not split off from the partition it sits in (a unity
+// fused by §3.4.1.1, or any fused partition whose children block each other in every evaluated
+// action): the smallest removed partition enclosing it is removed as the target instead.
+struct InseparableSet {
+  int target = 0;               // removed by the plan in one step
+  std::vector<int> stuck;       // observed children of target that could not leave it (ascending)
+  std::vector<int> required;    // required partitions that come out inside target (ascending)
+  std::vector<int> together;    // parts still in target when it leaves (ascending part index)
+  bool operator==(const InseparableSet&) const = default;
 };
 
 struct SequenceStep {
@@ -98,6 +118,7 @@ struct PlanResult {
   std::vector<std::vector<int>> phases;       // animation phases (layers in removal order)
   std::vector<SequenceStep> sequence;         // pruned plan in removal order
   std::vector<Problem> problems;              // empty when solved
+  std::vector<InseparableSet> inseparable;    // required partitions that come out with others
   std::size_t peeledCount() const;
   bool operator==(const PlanResult&) const = default;
 };

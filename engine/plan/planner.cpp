@@ -8,6 +8,7 @@
 #include "engine/core/error.h"
 #include "engine/plan/diagnosis.h"
 #include "engine/plan/hierarchy.h"
+#include "engine/plan/inseparable.h"
 #include "engine/plan/peeling.h"
 
 namespace dismantle {
@@ -37,7 +38,9 @@ Planner& Planner::operator=(Planner&&) noexcept = default;
 
 namespace {
 
-// Peels `state` (replaying `reuse` where given), then diagnoses or builds the hierarchy.
+// Peels `state` (replaying `reuse` where given), then diagnoses or builds the hierarchy. Required
+// partitions stuck inside a removed partition make it their target (inseparable.h); the plan is
+// solved when that accounts for every required partition peeling left.
 PlanResult planWith(const BlockingIndex& index, const ProblemState& state, const std::vector<int>& groupOfPart,
                     const PeelReuse* reuse, PeelRecord* record, std::size_t* evaluations = nullptr) {
   PlanResult res;
@@ -46,7 +49,13 @@ PlanResult planWith(const BlockingIndex& index, const ProblemState& state, const
   if (evaluations) *evaluations = run.evaluations();
   res.solved = run.solved();
   if (!res.solved) {
-    res.problems = diagnose(run);
+    res.inseparable = findInseparable(run);
+    res.solved = coversRemainingRequired(run, res.inseparable);
+  }
+  if (!res.solved) {
+    std::vector<int> settled;
+    for (const InseparableSet& s : res.inseparable) settled.insert(settled.end(), s.stuck.begin(), s.stuck.end());
+    res.problems = diagnose(run, settled);
     return res;
   }
   HierarchyInput in;
@@ -57,6 +66,7 @@ PlanResult planWith(const BlockingIndex& index, const ProblemState& state, const
   in.blockersOf = [&](int x) { return actorOf[x] ? run.instanceBlockers(x, actorOf[x]->action) : std::vector<int>{}; };
   for (const PartitionNode& nd : state.tree.nodes())
     if (nd.alive && nd.required && nd.id != PartitionTree::kRoot) in.required.push_back(nd.id);
+  for (const InseparableSet& s : res.inseparable) in.required.push_back(s.target);
   in.tree = &state.tree;
   in.groupOfPart = &groupOfPart;
   buildHierarchy(in, res);

@@ -20,6 +20,8 @@ const std::vector<SampleSpec>& allSamples() {
       {"wheel", "hub with 8 rotated roller units (mecanum-like, §5.2.5)", {"hub"}, {}, [] { return wheelParts(8); }, 33, 25},
       {"threaded_bolt", "threaded bolt and nut, separable only after shrinking (§3.3.4)", {}, {},
        [] { return threadedBoltParts(); }, 2, 2},
+      {"rocker_cover", "rocker arm, shaft and spacer that come out as one, under a cover (issue 17)", {"head"}, {},
+       rockerCoverParts, 10, 9},
       {"synthetic_engine", "synthetic engine, 66 parts at the lowest tessellation (benchmarks scale it)", {"crankcase"}, {},
        [] { return syntheticEngineParts({66, 24, 1}); }, 66, 7},
   };

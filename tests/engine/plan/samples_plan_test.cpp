@@ -156,3 +156,30 @@ TEST_CASE("press: the anvil screws come out with a dual motion D(+z, ±y)") {
   CHECK(std::abs(a.secondary.y()) == doctest::Approx(1.0));
   CHECK(replayCollision(p, r).empty());
 }
+
+// Issue 17 (samples/README.md): the rocker arm cannot leave its shaft; required, the plan takes the
+// shaft set out in one step after the clamps, the cap and the cover, and that replays.
+TEST_CASE("rocker_cover: --require rocker_arm removes the unity of arm, shaft and spacer as one step") {
+  const Prepared& s = prepared("rocker_cover");
+  std::set<std::pair<int, int>> unities(s.info.unities.begin(), s.info.unities.end());
+  const int shaft = *s.as.findPart("rocker_shaft"), arm = *s.as.findPart("rocker_arm"), spacer = *s.as.findPart("spacer");
+  CHECK(unities.count({std::min(shaft, arm), std::max(shaft, arm)}));
+  CHECK(unities.count({std::min(shaft, spacer), std::max(shaft, spacer)}));
+  for (const char* required : {"rocker_arm", "spacer", "rocker_shaft"}) {
+    CAPTURE(required);
+    Planner p(s.as, s.info);
+    p.setRequired(*p.partitionByPartName(required), true);
+    const PlanResult& r = p.plan();
+    REQUIRE(r.solved);
+    REQUIRE(r.inseparable.size() == 1);
+    REQUIRE_FALSE(r.sequence.empty());
+    const SequenceStep& last = r.sequence.back();
+    CHECK(last.partition == r.inseparable[0].target);
+    CHECK(names(p, last.partition) == "rocker_shaft+rocker_arm+spacer");
+    CHECK(last.action.type == ActionType::Singular);  // +z, or sliding off the pedestals along ±y
+    std::multiset<std::string> before;
+    for (std::size_t k = 0; k + 1 < r.sequence.size(); ++k) before.insert(names(p, r.sequence[k].partition));
+    CHECK(before == std::multiset<std::string>{"clamp_left", "clamp_right", "oil_cap", "cover"});
+    CHECK(replayCollision(p, r).empty());
+  }
+}

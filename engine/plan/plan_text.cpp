@@ -1,0 +1,87 @@
+#include "engine/plan/plan_text.h"
+
+#include <algorithm>
+
+#include "engine/plan/action_syntax.h"
+
+namespace dismantle {
+namespace {
+
+std::vector<std::string> namesOf(const PartitionTree& tree, const Assembly& as, const std::vector<int>& partitions) {
+  std::vector<std::string> out;
+  for (int x : partitions) out.push_back(partitionName(tree, as, x));
+  return out;
+}
+
+std::string actionsPhrase(std::size_t n) {
+  if (n == 1) return "its only action";
+  return n == 2 ? "both its actions" : "all " + std::to_string(n) + " of its actions";
+}
+
+}  // namespace
+
+std::string partitionName(const PartitionTree& tree, const Assembly& as, int partition, std::size_t max) {
+  if (partition == PartitionTree::kRoot) return "the whole assembly";
+  const std::vector<int>& parts = tree.node(partition).parts;
+  if (parts.size() == 1) return as.parts[parts[0]].name;
+  std::string s = "{";
+  for (std::size_t k = 0; k < parts.size() && k < max; ++k) s += (k ? ", " : "") + as.parts[parts[k]].name;
+  if (parts.size() > max) s += " +" + std::to_string(parts.size() - max);
+  return s + "}";
+}
+
+std::string listText(const std::vector<std::string>& items) {
+  std::string s;
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    if (k) s += k + 1 == items.size() ? " and " : ", ";
+    s += items[k];
+  }
+  return s;
+}
+
+std::string inseparableSentence(const InseparableSet& set, const PartitionTree& tree, const Assembly& as) {
+  std::vector<int> requiredParts;
+  for (int r : set.required)
+    requiredParts.insert(requiredParts.end(), tree.node(r).parts.begin(), tree.node(r).parts.end());
+  std::sort(requiredParts.begin(), requiredParts.end());
+  std::vector<std::string> who, with;
+  for (int q : set.together)
+    (std::binary_search(requiredParts.begin(), requiredParts.end(), q) ? who : with).push_back(as.parts[q].name);
+  const std::string subject = listText(who);
+  if (with.empty())  // every part left in the target is required: it is the set itself
+    return subject + " come out together as one (they cannot be separated by the evaluated motions)";
+  return subject + (who.size() == 1 ? " comes" : " come") + " out together with " + listText(with) +
+         " (they cannot be separated by the evaluated motions)";
+}
+
+std::string problemSentence(const Problem& p, const PartitionTree& tree, const Assembly& as) {
+  const std::string name = partitionName(tree, as, p.partition);
+  const std::vector<std::string> blockers = namesOf(tree, as, p.blockers);
+  if (p.reason == "no_actions")
+    return name + " has no evaluated removal action (it holds a fixed part, or its parts share no action)";
+  if (p.reason == "futile")
+    return name + "'s designated action is blocked by the fixed " + listText(blockers) + ", so it never becomes free";
+  if (p.reason == "circular")
+    return name + "'s designated action waits for " + listText(blockers) + ", whose designated actions wait for it";
+  std::string s = name + (p.reason == "stuck" ? " is stuck" : " cannot be removed either");
+  if (p.mostBlocking >= 0) {
+    const std::size_t n = p.perAction.size();
+    const std::string most = partitionName(tree, as, p.mostBlocking);
+    s += ": " + most + " blocks " +
+         (std::size_t(p.mostBlockingCount) == n ? actionsPhrase(n) : std::to_string(p.mostBlockingCount) + " of its " +
+                                                                          std::to_string(n) + " actions");
+  }
+  if (p.freedAction) {
+    const std::vector<std::string> set = namesOf(tree, as, p.freedByRemoving);
+    s += "; removing " + listText(set) + (p.freedByFusing ? std::string(" (or fusing it with ") +
+                                                                 (set.size() == 1 ? "it" : "them") + ")"
+                                                           : std::string()) +
+         " would free it along " + actionKeyText(*p.freedAction);
+  } else {
+    s += "; only fixed parts hold it in every action (check what is fixed, erase a wrong blocking relation, or give it "
+         "an extended motion)";
+  }
+  return s;
+}
+
+}  // namespace dismantle

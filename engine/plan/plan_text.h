@@ -1,0 +1,26 @@
+#pragma once
+// The sentences that lead a plan's explanation (issue 17), written once here for the CLI text, the
+// JSON and the workbench: how a required part that cannot come out alone leaves with its set, and
+// per problem partition what holds it (most often) and the fewest partitions whose removal would
+// free it. Partitions are named by their parts ("part3", "{a, b, c}"), so the text needs no ids.
+#include <string>
+#include <vector>
+
+#include "engine/assembly/assembly.h"
+#include "engine/plan/partition_tree.h"
+
+namespace dismantle {
+
+// "lid", or "{cargo_small, cargo_small#2}" for a fused partition (at most `max` names, then "+N").
+std::string partitionName(const PartitionTree& tree, const Assembly& as, int partition, std::size_t max = 4);
+// "a", "a and b", "a, b and c".
+std::string listText(const std::vector<std::string>& items);
+
+// "part3 comes out together with part2 and part7 (they cannot be separated by the evaluated motions)".
+std::string inseparableSentence(const InseparableSet& set, const PartitionTree& tree, const Assembly& as);
+
+// One sentence per problem, e.g. "part3 is stuck: part2 blocks 11 of its 12 actions; removing part2
+// and part7 would free it along S(+z)."
+std::string problemSentence(const Problem& problem, const PartitionTree& tree, const Assembly& as);
+
+}  // namespace dismantle
