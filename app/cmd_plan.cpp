@@ -144,11 +144,8 @@ int runPlan(const std::vector<std::string>& argv) {
     // Issue 17: each problem leads with its sentence; the per-action table is folded under it.
     for (const Problem& pr : plan.problems) {
       std::printf("  %s\n", problemSentence(pr, planner.tree(), as).c_str());
-      for (const Problem::ActionBlockers& a : pr.perAction) {
-        std::vector<std::string> names;
-        for (int b : a.blockers) names.push_back(partitionName(planner.tree(), as, b));
-        std::printf("      %-16s %s\n", actionKeyText(a.key).c_str(), a.blockers.empty() ? "free" : listText(names).c_str());
-      }
+      for (const BlockerGroup& g : groupByBlockers(pr))
+        std::printf("      %s\n", blockerGroupText(g, planner.tree(), as).c_str());
     }
   }
   return plan.solved ? 0 : 4;

@@ -10,6 +10,7 @@ uniform vec3 uEye;
 uniform vec3 uKeyDir;
 uniform vec3 uFillDir;
 uniform vec3 uHighlight;  // selection colour (sRGB)
+uniform bool uXray;       // the x-ray pass: fragments hidden behind other parts (scene_renderer.h)
 
 out vec4 fragColour;
 
@@ -40,6 +41,15 @@ void main() {
     colour = mix(colour, hl * (0.35 + 0.65 * key), 0.35) + hl * rim * 1.6;
   }
   if ((vFlags & kProblem) != 0u) colour += vec3(0.9, 0.45, 0.0) * rim * 1.4;
+  if (uXray) {
+    // Flat and strong enough to read through any part in front, brighter at the silhouette: the
+    // part's own colour (required red), the selection colour, orange for the diagnosis.
+    vec3 x = base;
+    if ((vFlags & kSelected) != 0u) x = toLinear(uHighlight);
+    if ((vFlags & kProblem) != 0u) x = mix(x, vec3(0.9, 0.45, 0.0), 0.5);
+    fragColour = vec4(pow(x * (0.85 + 0.6 * rim), vec3(1.0 / 2.2)), clamp(0.62 + 0.3 * rim, 0.0, 1.0));
+    return;
+  }
   float alpha = vColour.a;
   // Transparent parts stay legible: silhouettes are more opaque than faces seen head-on.
   if (alpha < 1.0) alpha = clamp(mix(alpha, alpha * 3.0 + 0.15, rim), 0.0, 1.0);

@@ -73,14 +73,30 @@ std::string problemSentence(const Problem& p, const PartitionTree& tree, const A
   }
   if (p.freedAction) {
     const std::vector<std::string> set = namesOf(tree, as, p.freedByRemoving);
-    s += "; removing " + listText(set) + (p.freedByFusing ? std::string(" (or fusing it with ") +
-                                                                 (set.size() == 1 ? "it" : "them") + ")"
-                                                           : std::string()) +
-         " would free it along " + actionKeyText(*p.freedAction);
+    const char* fusing = set.size() == 1 ? " (or fusing the two)" : " (or fusing it with them)";
+    s += "; removing " + listText(set) + (p.freedByFusing ? fusing : "") + " would free it along " +
+         actionKeyText(*p.freedAction);
   } else {
     s += "; only fixed parts hold it in every action (check what is fixed, erase a wrong blocking relation, or give it "
          "an extended motion)";
   }
+  return s;
+}
+
+std::vector<BlockerGroup> groupByBlockers(const Problem& p) {
+  std::vector<BlockerGroup> out;
+  for (const Problem::ActionBlockers& a : p.perAction) {
+    auto it = std::find_if(out.begin(), out.end(), [&](const BlockerGroup& g) { return g.blockers == a.blockers; });
+    if (it == out.end()) it = out.insert(out.end(), BlockerGroup{a.blockers, {}});
+    it->actions.push_back(a.key);
+  }
+  return out;
+}
+
+std::string blockerGroupText(const BlockerGroup& g, const PartitionTree& tree, const Assembly& as) {
+  std::string s = g.blockers.empty() ? "free" : listText(namesOf(tree, as, g.blockers));
+  s += g.actions.size() == 1 ? ":" : " (" + std::to_string(g.actions.size()) + " actions):";
+  for (const ActionKey& k : g.actions) s += " " + actionKeyText(k);
   return s;
 }
 

@@ -23,4 +23,14 @@ std::string inseparableSentence(const InseparableSet& set, const PartitionTree& 
 // and part7 would free it along S(+z)."
 std::string problemSentence(const Problem& problem, const PartitionTree& tree, const Assembly& as);
 
+// The per-action table folded under a problem's sentence, grouped by blocker set in the order the
+// sets first appear: thirty actions blocked by the same few parts read as a few lines.
+struct BlockerGroup {
+  std::vector<int> blockers;       // partitions; empty: the actions are free
+  std::vector<ActionKey> actions;
+};
+std::vector<BlockerGroup> groupByBlockers(const Problem& problem);
+// "crate (21 actions): S(+x) S(-x) ..." for one group.
+std::string blockerGroupText(const BlockerGroup& group, const PartitionTree& tree, const Assembly& as);
+
 }  // namespace dismantle

@@ -61,5 +61,7 @@ TEST_CASE("plan: an unsolved plan's diagnosis starts with the stuck partition's 
   CHECK(text.exitCode == 4);
   const std::size_t first = text.out.find('\n') + 1;  // after the summary line
   CHECK(text.out.compare(first, sentence.size() + 3, "  " + sentence + "\n") == 0);
-  CHECK(text.out.find("      S(+z)", first) != std::string::npos);  // the per-action table, folded under it
+  // The per-action table folded under it, grouped by blockers: the crate holds most actions.
+  CHECK(text.out.find("\n      crate (", first) != std::string::npos);
+  CHECK(text.out.find(" S(+z)", first) != std::string::npos);
 }

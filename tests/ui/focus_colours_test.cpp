@@ -43,7 +43,9 @@ double hueDistance(double a, double b) {
 }
 
 // The mean colour of each part's pixels in the view, by the ID buffer (every 4th pixel).
-std::vector<Seen> seenByPart(Workbench& wb, const std::string& png) {
+// With `reddish` set, the pixels that are clearly red (a hidden required part drawn through the
+// parts in front of it, issue 17) are counted apart, under `reddish`, not in the front part's mean.
+std::vector<Seen> seenByPart(Workbench& wb, const std::string& png, int* reddish = nullptr) {
   for (int i = 0; i < 3; ++i) wb.frame();
   const Image img = wb.scene().target().read();
   writePng(testOutput(png), img);
@@ -52,6 +54,10 @@ std::vector<Seen> seenByPart(Workbench& wb, const std::string& png) {
     for (int x = 2; x < img.width; x += 4)
       if (const auto hit = wb.scene().pick(wb.camera(), img.width, img.height, x, y)) {
         const std::uint8_t* p = img.pixel(x, y);
+        if (reddish && p[0] > p[1] + 40 && p[0] > p[2] + 40) {
+          ++*reddish;
+          continue;
+        }
         Seen& s = seen[std::size_t(*hit)];
         s.r += p[0], s.g += p[1], s.b += p[2], ++s.n;
       }
@@ -96,8 +102,12 @@ TEST_CASE("inside a focus partition sibling children differ in hue and required 
   const int gA = part(wb, "block_0_0_0"), gB = part(wb, "block_1_0_0"), single = part(wb, "block_1_1_0");
   const int required = part(wb, "block_0_1_0");
 
-  // At P0 the blocks share one part group, so one colour (the top layer hides most of F).
-  auto seen = seenByPart(wb, "focus_colours_p0.png");
+  // At P0 the blocks share one part group, so one colour (the top layer hides most of F, and the
+  // required block, hidden, shows through the blocks in front of it).
+  int throughFront = 0;
+  auto seen = seenByPart(wb, "focus_colours_p0.png", &throughFront);
+  MESSAGE("red samples through the blocks in front of the required one: " << throughFront);
+  CHECK(throughFront > 20);
   std::vector<double> hues;
   for (int p = 0; p < wb.document().partCount(); ++p)
     if (p != required && seen[std::size_t(p)].n > 20) hues.push_back(seen[std::size_t(p)].hueDeg());

@@ -58,9 +58,10 @@ TEST_CASE("render --view phase:K draws the phase preview with its cues, and refu
   CHECK(rb.count > 200);  // the large cargo, lifted out
   CHECK(fractionDifferent(a, b, 20) > 0.02);
   CHECK(fractionDifferent(a, c, 20) > 0.02);
-  // In the planning view the required cargo (red) is shut in the crate under its lid; phase 0
-  // shows the lid red, lifted off.
-  CHECK(rc.count < ra.count / 4);
+  // In the planning view the required cargo (red) is shut in the crate under its lid and shown
+  // through them (x-ray, issue 17), below where phase 0 shows the lid red, lifted off.
+  CHECK(rc.count > 200);
+  CHECK(rc.y > ra.y);
 
   r = render("--view phase:9 -o '" + p0 + "'");
   CHECK(r.exitCode == 1);

@@ -45,6 +45,7 @@ const std::vector<Expected>& expectedUp() {
       {DISMANTLE_SOURCE_DIR "/samples/dual_bolts.obj", UpAxis::Z},
       {DISMANTLE_SOURCE_DIR "/samples/fused_pair.obj", UpAxis::Z},
       {DISMANTLE_SOURCE_DIR "/samples/heavy_part.obj", UpAxis::Z},
+      {DISMANTLE_SOURCE_DIR "/samples/rocker_cover.obj", UpAxis::Z},  // head plate at the bottom
       {DISMANTLE_SOURCE_DIR "/samples/separator_stacks.obj", UpAxis::Z},  // open tray, wall upright
       {DISMANTLE_SOURCE_DIR "/samples/synthetic_engine.obj", UpAxis::Z},
       {DISMANTLE_SOURCE_DIR "/samples/threaded_bolt.obj", UpAxis::Z},

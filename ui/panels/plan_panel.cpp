@@ -5,6 +5,7 @@
 // the focus and lists the steps inside it (the plan of its children), or all steps on request.
 #include <imgui.h>
 
+#include "engine/plan/plan_text.h"
 #include "ui/panels/panel.h"
 #include "ui/plan/action_text.h"
 #include "ui/plan/focus.h"
@@ -61,6 +62,7 @@ class PlanPanel final : public Panel {
     if (wb.focusPartition() != PartitionTree::kRoot) focusSummary(wb, *session, plan);
     if (!plan.problems.empty() && ImGui::CollapsingHeader("Diagnosis", ImGuiTreeNodeFlags_DefaultOpen))
       problems(wb, *session, plan);
+    if (plan.solved && !plan.inseparable.empty()) inseparable(wb, *session, plan);
     if (ImGui::CollapsingHeader("Sequence", ImGuiTreeNodeFlags_DefaultOpen)) sequence(wb, *session, plan);
   }
 
@@ -92,26 +94,34 @@ class PlanPanel final : public Panel {
     ImGui::Checkbox("Only steps inside the focus", &insideOnly_);
   }
 
+  // Issue 17: each problem leads with its sentence (engine/plan/plan_text.h); the partition link
+  // and the per-action table are folded under it.
   static void problems(Workbench& wb, PlanSession& s, const PlanResult& plan) {
+    const PartitionTree& tree = s.planner().tree();
     for (std::size_t i = 0; i < plan.problems.size(); ++i) {
       const Problem& p = plan.problems[i];
       ImGui::PushID(int(i));
-      ImGui::TextColored(ImVec4(1, 0.62f, 0.25f, 1), "%s", p.reason.c_str());
-      ImGui::SameLine();
-      partitionLink(wb, s, p.partition, "p");
-      ImGui::Indent();
-      if (!p.blockers.empty()) {
-        std::string names;
-        for (int b : p.blockers) names += (names.empty() ? "" : ", ") + s.label(b);
-        ImGui::TextWrapped("blocked by %s", names.c_str());
+      ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.62f, 0.25f, 1));
+      ImGui::TextWrapped("%s", problemSentence(p, tree, s.assembly()).c_str());
+      ImGui::PopStyleColor();
+      if (ImGui::TreeNode("details", "%s, %zu actions", p.reason.c_str(), p.perAction.size())) {
+        partitionLink(wb, s, p.partition, "p");
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        for (const BlockerGroup& g : groupByBlockers(p)) ImGui::TextWrapped("%s", blockerGroupText(g, tree, s.assembly()).c_str());
+        ImGui::PopStyleColor();
+        ImGui::TreePop();
       }
-      for (const Problem::ActionBlockers& a : p.perAction) {
-        if (a.blockers.empty()) continue;
-        std::string names;
-        for (int b : a.blockers) names += (names.empty() ? "" : ", ") + s.label(b);
-        ImGui::TextDisabled("%s: %s", actionKeyText(a.key).c_str(), names.c_str());
-      }
-      ImGui::Unindent();
+      ImGui::PopID();
+    }
+  }
+
+  // The steps that take required parts out with parts they cannot be separated from.
+  static void inseparable(Workbench& wb, PlanSession& s, const PlanResult& plan) {
+    for (std::size_t i = 0; i < plan.inseparable.size(); ++i) {
+      const InseparableSet& set = plan.inseparable[i];
+      ImGui::PushID(int(i));
+      ImGui::TextWrapped("%s", inseparableSentence(set, s.planner().tree(), s.assembly()).c_str());
+      partitionLink(wb, s, set.target, "t");
       ImGui::PopID();
     }
   }

@@ -71,6 +71,9 @@ void AssemblyRenderer::setAppearance(const std::vector<PartAppearance>& parts) {
   moving_ = false;
   drawnTriangles_ = 0;
   slotOf_.assign(assembly_.parts.size(), InstanceSlot{});
+  xray_.clear();
+  for (std::size_t p = 0; p < parts.size() && p < assembly_.parts.size(); ++p)
+    if (parts[p].visible && parts[p].xray) xray_.push_back(int(p));
   auto push = [&](int p) {
     slotOf_[std::size_t(p)] = {assembly_.parts[std::size_t(p)].group, GLuint(data.size())};
     const PartAppearance& a = parts[std::size_t(p)];

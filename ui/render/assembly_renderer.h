@@ -26,6 +26,8 @@ class AssemblyRenderer {
   // These parts only, as last given (hidden ones are skipped): one draw call per part.
   void drawParts(const std::vector<int>& parts) const;
   bool hasTransparent() const { return transparentCount_ > 0; }
+  // The visible parts given with `xray` (ascending), for SceneRenderer's x-ray pass.
+  const std::vector<int>& xrayParts() const { return xray_; }
   bool hasMoving() const { return moving_; }  // a visible part has a displacement
   std::size_t triangleCount() const { return triangles_; }
   // What drawAll() draws with the current appearance (hidden parts are not drawn).
@@ -49,6 +51,7 @@ class AssemblyRenderer {
   };
   std::vector<InstanceSlot> slotOf_;  // per part, where setAppearance put its instance
   std::size_t transparentCount_ = 0;
+  std::vector<int> xray_;
   bool moving_ = false;
   std::size_t triangles_ = 0;
   std::size_t drawnTriangles_ = 0;

@@ -11,6 +11,9 @@ struct PartAppearance {
   bool selected = false;  // highlight rim (selection)
   bool problem = false;   // orange rim (diagnosis, §3.4.3)
   bool pickable = true;   // false: context outside the focus partition, clicks go through it
+  // Shown through whatever hides it (issue 17): required, selected and diagnosed parts, so a part
+  // enclosed by others is still found on screen, in every style.
+  bool xray = false;
 };
 
 }  // namespace dismantle::ui

@@ -51,15 +51,16 @@ void RenderTarget::resize(int width, int height, int samples) {
     msaaColor_ = GlRenderbuffer::create();
     glNamedRenderbufferStorageMultisample(msaaColor_.id(), samples, GL_RGBA8, width, height);
     msaaDepth_ = GlRenderbuffer::create();
-    glNamedRenderbufferStorageMultisample(msaaDepth_.id(), samples, GL_DEPTH_COMPONENT24, width, height);
+    // Depth with stencil: the x-ray pass marks where its parts are in front (scene_renderer.h).
+    glNamedRenderbufferStorageMultisample(msaaDepth_.id(), samples, GL_DEPTH24_STENCIL8, width, height);
     msaaFbo_ = GlFramebuffer::create();
     glNamedFramebufferRenderbuffer(msaaFbo_.id(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaaColor_.id());
-    glNamedFramebufferRenderbuffer(msaaFbo_.id(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaaDepth_.id());
+    glNamedFramebufferRenderbuffer(msaaFbo_.id(), GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msaaDepth_.id());
     checkComplete(msaaFbo_.id(), "the multisampled 3D view");
   } else {
     resolvedDepth_ = GlRenderbuffer::create();
-    glNamedRenderbufferStorage(resolvedDepth_.id(), GL_DEPTH_COMPONENT24, width, height);
-    glNamedFramebufferRenderbuffer(resolvedFbo_.id(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, resolvedDepth_.id());
+    glNamedRenderbufferStorage(resolvedDepth_.id(), GL_DEPTH24_STENCIL8, width, height);
+    glNamedFramebufferRenderbuffer(resolvedFbo_.id(), GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, resolvedDepth_.id());
   }
   checkComplete(resolvedFbo_.id(), "the 3D view");
 }

@@ -87,6 +87,52 @@ bool SceneRenderer::anySamplePasses(const std::vector<int>& parts, const OrbitCa
   return passed != 0;
 }
 
+void SceneRenderer::drawXray() {
+  if (!parts_ || parts_->xrayParts().empty()) return;
+  if (!occlusionQuery_) occlusionQuery_ = GlQuery::create();
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  std::vector<int> xray;  // the ones no sample of which is in front
+  for (int p : parts_->xrayParts()) {
+    glBeginQuery(GL_ANY_SAMPLES_PASSED, occlusionQuery_.id());
+    parts_->drawParts({p});
+    glEndQuery(GL_ANY_SAMPLES_PASSED);
+    GLuint passed = 0;
+    glGetQueryObjectuiv(occlusionQuery_.id(), GL_QUERY_RESULT, &passed);  // waits: few parts, this frame
+    if (!passed) xray.push_back(p);
+  }
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDepthMask(GL_TRUE);
+  if (xray.empty()) return;
+  glEnable(GL_STENCIL_TEST);
+  glStencilMask(0xFF);
+  glClearStencil(0);
+  glClear(GL_STENCIL_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthMask(GL_FALSE);
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  glDepthFunc(GL_LEQUAL);
+  glStencilFunc(GL_ALWAYS, 1, 0xFF);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+  parts_->drawParts(xray);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDepthFunc(GL_GREATER);
+  glStencilFunc(GL_EQUAL, 0, 0xFF);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  partProgram_.set("uXray", 1);
+  parts_->drawParts(xray);
+  partProgram_.set("uXray", 0);
+  glDisable(GL_BLEND);
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_STENCIL_TEST);
+  glBindVertexArray(0);
+}
+
 void SceneRenderer::drawTransparentParts() {
   if (!parts_ || !parts_->hasTransparent()) return;
   // Unsorted blending with depth writes off: faces of see-through parts never hide each other.
@@ -134,6 +180,7 @@ bool SceneRenderer::render(const OrbitCamera& camera, int width, int height) {
   if (!blurred) {
     partProgram_.use();
     drawTransparentParts();
+    drawXray();
     glBindVertexArray(0);
     if (extra_) extra_(*this, camera, width, height);  // sharp frames only: the animation view is never blurred
     target_.resolve();
@@ -148,6 +195,7 @@ bool SceneRenderer::render(const OrbitCamera& camera, int width, int height) {
     partProgram_.set("uTravel", travel);
     parts_->drawOpaqueMoving();
     drawTransparentParts();  // the see-through parts that stay too: they blend over what moves
+    drawXray();  // as in a sharp frame, so the blur is the mean of sharp frames
     glBindVertexArray(0);
     target_.resolve();
   });

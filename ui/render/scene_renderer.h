@@ -84,6 +84,14 @@ class SceneRenderer {
   void clearWithBackground();
   void drawBackground();  // the gradient over the bound viewport; leaves the depth test on
   void drawTransparentParts();  // the see-through pass, with the part program bound
+  // Issue 17: the x-ray parts (PartAppearance::xray) that other parts hide completely (an
+  // occlusion query passes no sample, as the animation view's cues test it) are blended over
+  // whatever hides them, once per pixel: a stencil pass marks where they are in front (depth
+  // equal), then their fragments behind the depth buffer draw where nothing is marked. A part
+  // partly in sight is left as it is, so the parts around it keep their colours. After the
+  // see-through pass (which writes no depth): in the transparent style only opaque parts hide.
+  // Needs the part program bound with the frame's uniforms (travel included).
+  void drawXray();
 
   ShaderProgram partProgram_, overlayProgram_, idProgram_, backgroundProgram_;
   GlVertexArray emptyVao_;

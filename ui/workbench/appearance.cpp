@@ -73,6 +73,8 @@ std::vector<PartAppearance> computeAppearance(const Document& doc, const Appeara
     a.selected = selected[std::size_t(p)] != 0;
     a.problem = !in.problem.empty() && in.problem[std::size_t(p)];
     const bool emphasised = required || a.selected || a.problem;
+    // Issue 17: what the user works on is found even when other parts enclose it, in every style.
+    a.xray = (required && in.requiredRed) || a.selected || a.problem;
     bool seeThrough = false;
     switch (in.style) {
       case RenderStyle::Opaque: break;
@@ -87,6 +89,7 @@ std::vector<PartAppearance> computeAppearance(const Document& doc, const Appeara
       // the working set is already see-through; in the involved style only the path's parts stay.
       a.selected = false;
       a.pickable = false;
+      a.xray = false;
       a.colour.w() = kContextAlpha;
       const bool involved = !in.involved.empty() && in.involved[std::size_t(p)];
       a.visible = in.style == RenderStyle::Opaque || (in.style == RenderStyle::Involved && involved);

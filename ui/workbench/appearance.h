@@ -3,6 +3,7 @@
 // hue, so groups are visible at a glance; inside a focus partition by child instead), required
 // parts red (SPEC §5), fixed parts slate, separators bronze, and the rendering styles of §4.2.6: transparent (everything see-through but
 // what matters), opaque, involved (only parts that take part in the disassembly stay opaque).
+// Required, selected and diagnosed parts are also drawn through the parts that hide them (x-ray).
 #include <vector>
 
 #include "ui/render/part_appearance.h"

@@ -2,6 +2,7 @@
 // selection, flags, the plan and the focus without reading pixels.
 #include <nlohmann/json.hpp>
 
+#include "engine/plan/plan_text.h"
 #include "ui/plan/action_text.h"
 #include "ui/plan/focus.h"
 #include "ui/workbench/workbench.h"
@@ -59,8 +60,14 @@ std::string Workbench::stateJson() const {
     pj["phases"] = plan.phases.size();
     pj["steps"] = plan.sequence.size();
     pj["problems"] = nlohmann::json::array();
+    // In the Plan panel's order, each with the sentence it leads with (issue 17).
     for (const Problem& pr : plan.problems)
-      pj["problems"].push_back({{"partition", s.label(pr.partition)}, {"reason", pr.reason}});
+      pj["problems"].push_back({{"partition", s.label(pr.partition)},
+                                {"reason", pr.reason},
+                                {"sentence", problemSentence(pr, s.planner().tree(), s.assembly())}});
+    pj["inseparable"] = nlohmann::json::array();
+    for (const InseparableSet& set : plan.inseparable)
+      pj["inseparable"].push_back(inseparableSentence(set, s.planner().tree(), s.assembly()));
     pj["sequence"] = nlohmann::json::array();
     for (const SequenceStep& st : plan.sequence) pj["sequence"].push_back(s.label(st.partition));
     nlohmann::json fused = nlohmann::json::array(), designated = nlohmann::json::array();

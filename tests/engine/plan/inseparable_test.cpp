@@ -175,6 +175,10 @@ TEST_CASE("a unity that cannot leave is stuck, and the diagnosis leads with its 
   CHECK(problemSentence(lead, p.tree(), h.as) ==
         "{p0, p1, p2} is stuck: p3 blocks both its actions; only fixed parts hold it in every action (check what "
         "is fixed, erase a wrong blocking relation, or give it an extended motion)");
+  // The table under it: both actions have the same blocker, one line.
+  const auto groups = groupByBlockers(lead);
+  REQUIRE(groups.size() == 1);
+  CHECK(blockerGroupText(groups[0], p.tree(), h.as) == "p3 (2 actions): S(+z) S(+x)");
 }
 
 TEST_CASE("a required part with a designated action is not taken out with its unity") {
