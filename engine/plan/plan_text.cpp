@@ -68,8 +68,9 @@ std::string problemSentence(const Problem& p, const PartitionTree& tree, const A
     const std::size_t n = p.perAction.size();
     const std::string most = partitionName(tree, as, p.mostBlocking);
     s += ": " + most + " blocks " +
-         (std::size_t(p.mostBlockingCount) == n ? actionsPhrase(n) : std::to_string(p.mostBlockingCount) + " of its " +
-                                                                          std::to_string(n) + " actions");
+         (std::size_t(p.mostBlockingCount) == n
+              ? actionsPhrase(n)
+              : std::to_string(p.mostBlockingCount) + " of its " + std::to_string(n) + " actions");
   }
   if (p.freedAction) {
     const std::vector<std::string> set = namesOf(tree, as, p.freedByRemoving);

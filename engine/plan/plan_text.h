@@ -26,7 +26,7 @@ std::string problemSentence(const Problem& problem, const PartitionTree& tree, c
 // The per-action table folded under a problem's sentence, grouped by blocker set in the order the
 // sets first appear: thirty actions blocked by the same few parts read as a few lines.
 struct BlockerGroup {
-  std::vector<int> blockers;       // partitions; empty: the actions are free
+  std::vector<int> blockers;  // partitions; empty: the actions are free
   std::vector<ActionKey> actions;
 };
 std::vector<BlockerGroup> groupByBlockers(const Problem& problem);

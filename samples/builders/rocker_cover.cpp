@@ -34,8 +34,10 @@ std::vector<RawPart> rockerCoverParts() {
   CellSolidSpec spacer;
   spacer.boxes = ringBoxes(60, 102);
   CellSolidSpec cover;  // open at the bottom: x 0..120, y 0..40, z 10..56, walls and top 4
-  cover.boxes = {{Vec3(0, 0, 52), Vec3(120, 40, 56)}, {Vec3(0, 0, 10), Vec3(120, 4, 52)},
-                 {Vec3(0, 36, 10), Vec3(120, 40, 52)}, {Vec3(0, 4, 10), Vec3(4, 36, 52)},
+  cover.boxes = {{Vec3(0, 0, 52), Vec3(120, 40, 56)},
+                 {Vec3(0, 0, 10), Vec3(120, 4, 52)},
+                 {Vec3(0, 36, 10), Vec3(120, 40, 52)},
+                 {Vec3(0, 4, 10), Vec3(4, 36, 52)},
                  {Vec3(116, 4, 10), Vec3(120, 36, 52)}};
   CellSolidSpec clampLeft;  // stands on the head beside the cover, hooks over its top edge
   clampLeft.boxes = {{Vec3(-6, 14, 10), Vec3(0, 26, 60)}, {Vec3(0, 14, 56), Vec3(8, 26, 60)}};

@@ -19,7 +19,8 @@ std::string sample(const std::string& name) { return std::string(DISMANTLE_SOURC
 TEST_CASE("plan on rocker_cover: the arm comes out with its shaft and spacer as one inseparable step") {
   ScratchDir dir;
   const std::string info = dir.file("rocker.dsi");
-  const RunResult pre = runDismantle("preprocess " + quote(sample("rocker_cover.obj")) + " -o " + quote(info) + " --fixed head");
+  const RunResult pre =
+      runDismantle("preprocess " + quote(sample("rocker_cover.obj")) + " -o " + quote(info) + " --fixed head");
   REQUIRE_MESSAGE(pre.exitCode == 0, pre.err);
   const RunResult r = runDismantle("plan " + quote(info) + " --require rocker_arm --json");
   REQUIRE_MESSAGE(r.exitCode == 0, r.err);
@@ -29,7 +30,8 @@ TEST_CASE("plan on rocker_cover: the arm comes out with its shaft and spacer as 
   const json& last = j["sequence"].back();
   CHECK(last["parts"] == json::array({"rocker_shaft", "rocker_arm", "spacer"}));
   CHECK(last["inseparable"] == true);
-  const std::string sentence = "rocker_arm comes out together with rocker_shaft and spacer (they cannot be separated by the evaluated motions)";
+  const std::string sentence =
+      "rocker_arm comes out together with rocker_shaft and spacer (they cannot be separated by the evaluated motions)";
   CHECK(last["note"] == sentence);
   for (std::size_t k = 0; k + 1 < j["sequence"].size(); ++k) CHECK_FALSE(j["sequence"][k].contains("inseparable"));
   REQUIRE(j["inseparable"].size() == 1);
@@ -43,7 +45,8 @@ TEST_CASE("plan on rocker_cover: the arm comes out with its shaft and spacer as 
 TEST_CASE("plan: an unsolved plan's diagnosis starts with the stuck partition's sentence, the table under it") {
   ScratchDir dir;
   const std::string info = dir.file("crate.dsi");
-  const RunResult pre = runDismantle("preprocess " + quote(sample("crate.obj")) + " -o " + quote(info) + " --fixed crate");
+  const RunResult pre =
+      runDismantle("preprocess " + quote(sample("crate.obj")) + " -o " + quote(info) + " --fixed crate");
   REQUIRE_MESSAGE(pre.exitCode == 0, pre.err);
   // The lid designated down into the fixed crate: the large cargo stays under it and the small ones.
   const std::string args = " --require cargo_large --designate 'lid=S(-z)'";

@@ -50,8 +50,9 @@ TEST_CASE("workbench: the required rocker arm shows through the cover and comes 
   const nlohmann::json state = nlohmann::json::parse(wb.stateJson());
   CHECK(state["plan"]["solved"] == true);
   REQUIRE(state["plan"]["inseparable"].size() == 1);
-  CHECK(state["plan"]["inseparable"][0] ==
-        "rocker_arm comes out together with rocker_shaft and spacer (they cannot be separated by the evaluated motions)");
+  CHECK(
+      state["plan"]["inseparable"][0] ==
+      "rocker_arm comes out together with rocker_shaft and spacer (they cannot be separated by the evaluated motions)");
 }
 
 TEST_CASE("workbench: a stuck plan's diagnosis starts with its sentence") {

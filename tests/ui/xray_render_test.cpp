@@ -17,9 +17,9 @@ constexpr int W = 480, H = 320;
 
 double redShare(const std::string& dir, const std::string& model, const std::string& name, const std::string& options) {
   const std::string out = dir + "/" + name + ".png";
-  const RunResult r = runShell("XDG_CACHE_HOME='" + dir + "/cache' " + dismantleBinary() + " render '" + model +
-                               "' -o '" + out + "' --width " + std::to_string(W) + " --height " + std::to_string(H) + " " +
-                               options);
+  const RunResult r =
+      runShell("XDG_CACHE_HOME='" + dir + "/cache' " + dismantleBinary() + " render '" + model + "' -o '" + out +
+               "' --width " + std::to_string(W) + " --height " + std::to_string(H) + " " + options);
   INFO(r.err);
   REQUIRE(r.exitCode == 0);
   const dismantle::ui::Image im = loadPng(out);
@@ -37,10 +37,10 @@ TEST_CASE("a required part enclosed by others has red pixels on screen, in every
   const std::string rocker = DISMANTLE_SOURCE_DIR "/samples/rocker_cover.obj";
   for (const std::string style : {"opaque", "involved", "transparent"}) {
     CAPTURE(style);
-    const double cargo = redShare(dir, crate, "crate_" + style,
-                                  std::string("--fixed crate --require cargo_large --style ") + style);
-    const double arm = redShare(dir, rocker, "rocker_" + style,
-                                std::string("--fixed head --require rocker_arm --style ") + style);
+    const double cargo =
+        redShare(dir, crate, "crate_" + style, std::string("--fixed crate --require cargo_large --style ") + style);
+    const double arm =
+        redShare(dir, rocker, "rocker_" + style, std::string("--fixed head --require rocker_arm --style ") + style);
     MESSAGE("red share: cargo_large " << cargo << ", rocker_arm " << arm);
     CHECK(cargo > 0.01);
     CHECK(arm > 0.005);

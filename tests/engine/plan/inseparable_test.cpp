@@ -26,7 +26,8 @@ struct Hand {
   StaticInfo info;
   explicit Hand(int n) {
     std::vector<PartSpec> specs;
-    for (int i = 0; i < n; ++i) specs.push_back({"p" + std::to_string(i), {{Vec3(2.0 * i, 0, 0), Vec3(2.0 * i + 1, 1, 1)}}});
+    for (int i = 0; i < n; ++i)
+      specs.push_back({"p" + std::to_string(i), {{Vec3(2.0 * i, 0, 0), Vec3(2.0 * i + 1, 1, 1)}}});
     as = buildScene(specs);
     info.params.res = 1;
     info.params.stops = 8;
@@ -74,9 +75,9 @@ SyntheticScene interlockedSynthetic(int n, std::mt19937& rng) {
       a.blockers.erase(std::remove_if(a.blockers.begin(), a.blockers.end(), [&](const auto&) { return u(rng) < 0.5; }),
                        a.blockers.end());
     for (DualAction& d : pa.dual)
-      d.secondaryBlockers.erase(
-          std::remove_if(d.secondaryBlockers.begin(), d.secondaryBlockers.end(), [&](const auto&) { return u(rng) < 0.5; }),
-          d.secondaryBlockers.end());
+      d.secondaryBlockers.erase(std::remove_if(d.secondaryBlockers.begin(), d.secondaryBlockers.end(),
+                                               [&](const auto&) { return u(rng) < 0.5; }),
+                                d.secondaryBlockers.end());
   }
   const SampleMask full = fullMask(s.info.params.res);
   for (auto [a, b] : s.info.unities)
@@ -195,8 +196,9 @@ TEST_CASE("a required part with a designated action is not taken out with its un
   CHECK(r.problems[0].reason == "stuck");
   // Removing its two siblings would free it along the designated +z.
   CHECK(r.problems[0].freedByRemoving == std::vector<int>{p.tree().leafOf(0), p.tree().leafOf(2)});
-  CHECK(problemSentence(r.problems[0], p.tree(), h.as) ==
-        "p1 is stuck: p0 blocks its only action; removing p0 and p2 (or fusing it with them) would free it along S(+z)");
+  CHECK(
+      problemSentence(r.problems[0], p.tree(), h.as) ==
+      "p1 is stuck: p0 blocks its only action; removing p0 and p2 (or fusing it with them) would free it along S(+z)");
 }
 
 TEST_CASE("inside a fused partition, what can leave it does, and the rest stays with the stuck required part") {
@@ -229,7 +231,7 @@ TEST_CASE("solved with inseparable sets exactly when naive peeling leaves every 
   for (int it = 0; it < 80; ++it) {
     const int n = 6 + static_cast<int>(rng() % 20);
     SyntheticScene s = interlockedSynthetic(n, rng);
-    Planner p(s.as, s.info);  // fuses the random unities
+    Planner p(s.as, s.info);               // fuses the random unities
     for (int k = 0; k < 1 + n / 8; ++k) {  // half of them in unities, where there are any
       int q = static_cast<int>(rng() % n);
       if (!s.info.unities.empty() && rng() % 2) {
