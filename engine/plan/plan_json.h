@@ -1,7 +1,10 @@
 #pragma once
 // The plan as SPEC §6's JSON (`plan --json`): {"solved", "phases":[{"actors":[{"partition",
 // "parts", "action"}]}], "layers", "sequence":[{"partition","parts","phase","action":{…,
-// "distance"}}], "problems":[{"partition","reason","blockers"}]} plus extra fields (never renamed).
+// "distance"}}], "problems":[{"partition","reason","blockers"}]} plus extra fields (never renamed):
+// issue 17's "inseparable" (per set: "partition", "required", "parts", "sentence"; its step has
+// "inseparable": true and the sentence as "note") and per problem "sentence", "per_action",
+// "most_blocking", "freed_by_removing".
 #include <nlohmann/json_fwd.hpp>
 
 #include "engine/assembly/assembly.h"
