@@ -15,7 +15,8 @@ namespace {
 
 constexpr int W = 480, H = 320;
 
-double redShare(const std::string& dir, const std::string& model, const std::string& name, const std::string& options) {
+dismantle::ui::Image renderTo(const std::string& dir, const std::string& model, const std::string& name,
+                              const std::string& options) {
   const std::string out = dir + "/" + name + ".png";
   const RunResult r =
       runShell("XDG_CACHE_HOME='" + dir + "/cache' " + dismantleBinary() + " render '" + model + "' -o '" + out +
@@ -24,7 +25,22 @@ double redShare(const std::string& dir, const std::string& model, const std::str
   REQUIRE(r.exitCode == 0);
   const dismantle::ui::Image im = loadPng(out);
   REQUIRE(im.width == W);
-  return fractionRed(im, 0, 0, W, H);
+  return im;
+}
+
+double redShare(const std::string& dir, const std::string& model, const std::string& name, const std::string& options) {
+  return fractionRed(renderTo(dir, model, name, options), 0, 0, W, H);
+}
+
+// Pixels in the selection's cyan (look().highlight 0.25, 0.85, 1.0), which nothing else here has.
+double cyanShare(const dismantle::ui::Image& im) {
+  int n = 0;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x) {
+      const std::uint8_t* p = im.pixel(x, y);
+      n += p[2] > 150 && p[1] > 130 && p[0] < 120;
+    }
+  return double(n) / (double(im.width) * im.height);
 }
 
 }  // namespace
@@ -47,4 +63,17 @@ TEST_CASE("a required part enclosed by others has red pixels on screen, in every
   }
   // Nothing required, nothing red: the red comes from the required part, not from the model.
   CHECK(redShare(dir, crate, "crate_none", "--fixed crate --style opaque") < 0.0005);
+}
+
+TEST_CASE("a selected part enclosed by others shows through them in the selection colour") {
+  const std::string dir = testOutput("xray_select");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string crate = DISMANTLE_SOURCE_DIR "/samples/crate.obj";
+  const double selected =
+      cyanShare(renderTo(dir, crate, "selected", "--fixed crate --select cargo_large --style opaque"));
+  const double none = cyanShare(renderTo(dir, crate, "none", "--fixed crate --style opaque"));
+  MESSAGE("cyan share: cargo_large selected " << selected << ", nothing selected " << none);
+  CHECK(selected > 0.01);
+  CHECK(none < 0.0005);
 }
