@@ -43,11 +43,12 @@ void main() {
   if ((vFlags & kProblem) != 0u) colour += vec3(0.9, 0.45, 0.0) * rim * 1.4;
   if (uXray) {
     // Flat and strong enough to read through any part in front, brighter at the silhouette: the
-    // part's own colour (required red), the selection colour, orange for the diagnosis.
-    vec3 x = base;
-    if ((vFlags & kSelected) != 0u) x = toLinear(uHighlight);
-    if ((vFlags & kProblem) != 0u) x = mix(x, vec3(0.9, 0.45, 0.0), 0.5);
-    fragColour = vec4(pow(x * (0.85 + 0.6 * rim), vec3(1.0 / 2.2)), clamp(0.62 + 0.3 * rim, 0.0, 1.0));
+    // part's own colour (required red) or the selection colour; the diagnosis adds its orange rim
+    // as in the normal shading, so a stuck required part stays red.
+    vec3 x = (vFlags & kSelected) != 0u ? toLinear(uHighlight) : base;
+    x *= 0.85 + 0.6 * rim;
+    if ((vFlags & kProblem) != 0u) x += vec3(0.9, 0.45, 0.0) * rim * 1.4;
+    fragColour = vec4(pow(x, vec3(1.0 / 2.2)), clamp(0.62 + 0.3 * rim, 0.0, 1.0));
     return;
   }
   float alpha = vColour.a;

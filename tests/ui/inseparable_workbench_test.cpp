@@ -1,7 +1,8 @@
 // Issue 17 in the Workbench (in process, EGL): the rocker arm, required inside its unity and
 // under the cover, is red on screen in the opaque style and the Plan panel says it comes out with
 // the shaft and the spacer; a stuck plan's diagnosis (what dump-state reports, in the panel's
-// order) starts with the stuck partition's sentence.
+// order) starts with the stuck partition's sentence, and the stuck cargo inside the crate is on
+// screen.
 #include <doctest/doctest.h>
 
 #include <nlohmann/json.hpp>
@@ -66,7 +67,10 @@ TEST_CASE("workbench: a stuck plan's diagnosis starts with its sentence") {
   const auto down = s.planner().findAction(lid, ActionType::Singular, {Vec3(0, 0, -1)});
   REQUIRE(down);
   wb.designate(lid, Designation{*down, std::nullopt, std::nullopt});  // into the fixed crate: futile
-  wb.frame();
+  wb.setStyle(RenderStyle::Opaque);
+  // The stuck cargo, diagnosed and shut in the crate, is on screen (red, with the orange rim).
+  const Image shot = view(wb);
+  CHECK(fractionRed(shot, 0, 0, shot.width, shot.height) > 0.003);
   const nlohmann::json state = nlohmann::json::parse(wb.stateJson());
   CHECK(state["plan"]["solved"] == false);
   const nlohmann::json& problems = state["plan"]["problems"];
