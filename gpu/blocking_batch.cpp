@@ -15,42 +15,17 @@
 #include <memory>
 
 #include "engine/core/error.h"
-#include "engine/preprocess/cspace/box_cspace_impl.h"
+#include "engine/preprocess/cspace/blocking_rules.h"
 #include "engine/preprocess/cspace/group_meaning.h"
-#include "engine/preprocess/cspace/sample_directions_impl.h"
 #include "engine/preprocess/cspace/start_overlap.h"
 
 namespace dismantle::gpu {
 namespace {
 
 using namespace dismantle::cspace;
-constexpr double kPi = 3.14159265358979323846;
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-struct PairResult {
-  std::vector<SampleMask> masks;              // per singular action
-  std::vector<int> first;                     // per dual: first blocked stop, -1 = not a primary blocker
-  std::vector<std::vector<StopRange>> stops;  // per dual
-};
-
-// Per moving part: what fixed parts make dead for good (SPEC §3.8).
-struct DeadInfo {
-  std::vector<SampleMask> sing;
-  std::vector<int> fFix;                        // per dual: min first-blocked stop of fixed parts (n if none)
-  std::vector<std::vector<std::uint64_t>> sec;  // per dual: stops with a fixed secondary blocker
-  bool deadStop(int dual, int k) const { return k >= fFix[dual] || ((sec[dual][k >> 6] >> (k & 63)) & 1); }
-};
-
-using SampleRays = std::vector<std::vector<double>>;  // per singular action: res² directions, 3 each
-
-void appendStop(std::vector<StopRange>& r, int k) {
-  if (!r.empty() && r.back().last == k - 1)
-    r.back().last = k;
-  else
-    r.push_back({k, k});
-}
 
 struct Context {
   const Assembly& as;
@@ -63,9 +38,7 @@ struct Context {
     const Vec3 ov = as.parts[t.a].offset - as.parts[t.b].offset;  // o = t_A − t_B (§3.3.5.1)
     o[0] = ov.x(), o[1] = ov.y(), o[2] = ov.z();
   }
-  int primaryLast(const DeadInfo* dead, std::size_t k) const {
-    return std::min(n - 1, dead ? dead->fFix[k] - 1 : n - 1);
-  }
+  int primaryLast(const DeadInfo* dead, std::size_t k) const { return primaryLastStop(dead, k, n); }
 
   // The exact queries of one task, in a fixed order that decode() replays.
   void plan(const PairTask& t, const DeadInfo* dead, CastJob& job) const {
@@ -132,33 +105,12 @@ struct Context {
     return r;
   }
 
-  bool hasLiveWork(const PairTask& t, const DeadInfo* dead) const {
-    if (!dead) return true;
-    for (std::size_t k = 0; k < t.sing.size(); ++k)
-      if (t.sing[k] & ~dead->sing[k]) return true;
-    for (std::size_t k = 0; k < t.prim.size(); ++k) {
-      if (t.prim[k] && primaryLast(dead, k) >= 1) return true;
-      for (int s = t.sec[k].first; s <= t.sec[k].second; ++s)
-        if (!dead->deadStop(static_cast<int>(k), s)) return true;
-    }
-    return false;
-  }
-
-  PairResult deadOnly(const PairTask& t, const DeadInfo& dead) const {
-    const PartActions& acts = info.actions[t.a];
-    PairResult r;
-    r.masks.assign(acts.singular.size(), 0);
-    for (std::size_t k = 0; k < acts.singular.size(); ++k) r.masks[k] = t.sing[k] & dead.sing[k];
-    r.first.assign(acts.dual.size(), -1);
-    r.stops.assign(acts.dual.size(), {});
-    for (std::size_t k = 0; k < acts.dual.size(); ++k)
-      for (int s = t.sec[k].first; s <= t.sec[k].second; ++s) appendStop(r.stops[k], s);
-    return r;
-  }
+  bool hasLiveWork(const PairTask& t, const DeadInfo* dead) const { return cspace::hasLiveWork(t, dead, n); }
+  PairResult deadOnly(const PairTask& t, const DeadInfo& dead) const { return cspace::deadOnly(info, t, dead); }
 };
 
 // Box prefilter for every ordered pair (§3.3.5.4); tasks sorted by (A, B).
-std::vector<PairTask> prefilter(const Context& cx, const std::vector<Aabb>& boxes, double pad, TaskContext& ctx) {
+std::vector<PairTask> prefilter(const Context& cx, const PartBoxes& boxes, TaskContext& ctx) {
   const int np = static_cast<int>(cx.as.parts.size());
   std::vector<std::vector<PairTask>> perA(np);
   std::atomic<bool> cancelled{false};
@@ -168,32 +120,9 @@ std::vector<PairTask> prefilter(const Context& cx, const std::vector<Aabb>& boxe
       cancelled = true;
       return;
     }
-    const PartActions& acts = cx.info.actions[a];
-    const double zero[3] = {0, 0, 0};
     for (int b = 0; b < np; ++b) {
-      if (b == a) continue;
-      const BoxC c = boxCSpace(boxes[a].lo.data(), boxes[a].hi.data(), boxes[b].lo.data(), boxes[b].hi.data(), pad);
       PairTask t;
-      t.a = a;
-      t.b = b;
-      bool any = false;
-      t.sing.assign(acts.singular.size(), 0);
-      for (std::size_t k = 0; k < acts.singular.size(); ++k) {
-        for (int j = 0; j < cx.res2; ++j)
-          if (boxRayHits(c, zero, &cx.rays[a][k][3 * j])) t.sing[k] |= SampleMask{1} << j;
-        any = any || t.sing[k];
-      }
-      t.prim.assign(acts.dual.size(), 0);
-      t.sec.assign(acts.dual.size(), {1, 0});
-      for (std::size_t k = 0; k < acts.dual.size(); ++k) {
-        const double* p = acts.dual[k].primary.data();
-        const double* s = acts.dual[k].secondary.data();
-        t.prim[k] = boxRayHits(c, zero, p) ? 1 : 0;
-        int k0, k1;
-        if (boxStopRange(c, p, s, cx.info.delta, cx.n, pad, k0, k1)) t.sec[k] = {k0, k1};
-        any = any || t.prim[k] || t.sec[k].first <= t.sec[k].second;
-      }
-      if (any) perA[a].push_back(std::move(t));
+      if (b != a && prefilterPair(cx.info, cx.rays, boxes, a, b, t)) perA[a].push_back(std::move(t));
     }
   });
   if (cancelled) throw Cancelled();
@@ -299,23 +228,6 @@ void evaluate(const Context& cx, const std::vector<MeshTopology>& topo, const st
   finishInFlight();
 }
 
-DeadInfo deadFromFixed(const PartActions& acts, int n) {
-  DeadInfo d;
-  d.sing.assign(acts.singular.size(), 0);
-  d.fFix.assign(acts.dual.size(), n);
-  d.sec.assign(acts.dual.size(), std::vector<std::uint64_t>((n + 63) / 64, 0));
-  return d;
-}
-
-void addFixedResult(DeadInfo& d, const PairResult& r) {
-  for (std::size_t k = 0; k < r.masks.size(); ++k) d.sing[k] |= r.masks[k];
-  for (std::size_t k = 0; k < r.first.size(); ++k) {
-    if (r.first[k] >= 1) d.fFix[k] = std::min(d.fFix[k], r.first[k]);
-    for (const StopRange& sr : r.stops[k])
-      for (int q = sr.first; q <= sr.last; ++q) d.sec[k][q >> 6] |= std::uint64_t{1} << (q & 63);
-  }
-}
-
 }  // namespace
 
 void computeBlockingBatched(const Assembly& as, StaticInfo& info, TaskContext& ctx, RayCaster& caster,
@@ -334,44 +246,16 @@ void computeBlockingBatched(const Assembly& as, StaticInfo& info, TaskContext& c
   logGroupMeanings(as, topo, ctx);
   caster.prepare(topo);
 
-  // Sample directions of every singular action (SPEC §3.6), computed as the CPU reference does.
-  const double h = std::tan(info.params.fovDeg * kPi / 360.0);
-  std::vector<SampleRays> rays(np);
-  for (int a = 0; a < np; ++a) {
-    for (SingularAction& sa : info.actions[a].singular) {
-      sa.blockers.clear();
-      std::vector<double> dirs(3 * res * res);
-      double u[3], w[3];
-      frustumBasis(sa.dir.data(), u, w);
-      for (int j = 0; j < res; ++j)
-        for (int i = 0; i < res; ++i) sampleDirection(sa.dir.data(), u, w, h, res, i, j, &dirs[3 * (j * res + i)]);
-      rays[a].push_back(std::move(dirs));
-    }
-    for (DualAction& da : info.actions[a].dual) {
-      da.primaryBlockers.clear();
-      da.secondaryBlockers.clear();
-    }
-  }
-
-  // World boxes of the shrunk parts and the padding that keeps the box filter conservative.
-  std::vector<Aabb> boxes(np);
-  double maxAbs = 0;
-  std::vector<Aabb> groupBox(as.groups.size());
-  for (std::size_t g = 0; g < as.groups.size(); ++g) groupBox[g] = info.shrunkShapes[g].bbox();
-  for (int p = 0; p < np; ++p) {
-    boxes[p] = groupBox[as.parts[p].group].translated(as.parts[p].offset);
-    if (!boxes[p].empty())
-      maxAbs = std::max({maxAbs, boxes[p].lo.cwiseAbs().maxCoeff(), boxes[p].hi.cwiseAbs().maxCoeff()});
-  }
-  const double pad = 1e-9 * (info.diameter + maxAbs) + 1e-300;
+  const std::vector<SampleRays> rays = prepareSampleRays(info);  // SPEC §3.6, as the CPU reference
+  const PartBoxes boxes = shrunkPartBoxes(as, info);
 
   const OverlapShapes overlap(topo);
   const Context cx{as, info, rays, overlap, n, res * res};
   ctx.progress(0.0, "blocking: prefilter");
   const auto tPre = Clock::now();
   std::vector<PairTask> tasks;
-  const PrefilterInput pin{&as, &info, &rays, &boxes, pad};
-  if (!caster.prefilter(pin, tasks, ctx)) tasks = prefilter(cx, boxes, pad, ctx);
+  const PrefilterInput pin{&as, &info, &rays, &boxes.boxes, boxes.pad};
+  if (!caster.prefilter(pin, tasks, ctx)) tasks = prefilter(cx, boxes, ctx);
   st.prefilterSeconds = secondsSince(tPre);
   st.partPairs = tasks.size();
   std::vector<PairResult> results(tasks.size());

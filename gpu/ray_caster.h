@@ -9,6 +9,7 @@
 
 #include "engine/assembly/assembly.h"
 #include "engine/core/task.h"
+#include "engine/preprocess/cspace/blocking_rules.h"
 #include "engine/preprocess/cspace/cspace_object.h"
 #include "engine/preprocess/static_info.h"
 
@@ -38,12 +39,7 @@ struct CastJob {
 };
 
 // Box-prefilter candidates of one ordered part pair (A moving, B blocking), §3.3.5.4.
-struct PairTask {
-  int a = 0, b = 0;
-  std::vector<SampleMask> sing;          // per singular action: box-candidate samples
-  std::vector<std::uint8_t> prim;        // per dual: primary ray meets the box C-space
-  std::vector<std::pair<int, int>> sec;  // per dual: box-candidate stops [first, last]; first > last = none
-};
+using PairTask = cspace::PairTask;
 
 // What the box prefilter reads: world boxes of the shrunk parts, the padding, and per part the
 // sample directions of its singular actions (res² × 3 doubles each).

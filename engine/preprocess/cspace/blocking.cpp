@@ -13,53 +13,18 @@
 #include <mutex>
 
 #include "engine/core/error.h"
-#include "engine/preprocess/cspace/box_cspace_impl.h"
+#include "engine/preprocess/cspace/blocking_rules.h"
 #include "engine/preprocess/cspace/group_meaning.h"
-#include "engine/preprocess/cspace/sample_directions_impl.h"
 #include "engine/preprocess/cspace/start_overlap.h"
 #include "engine/preprocess/stages.h"
 
 namespace dismantle::cspace {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-// Candidate work for one ordered part pair (A moving, B blocking), from the box prefilter.
-struct PairTask {
-  int a = 0, b = 0;
-  std::vector<SampleMask> sing;         // per singular action: box-candidate samples
-  std::vector<std::uint8_t> prim;       // per dual: primary ray meets the box C-space
-  std::vector<std::pair<int, int>> sec; // per dual: box-candidate stops [first, last], first > last = none
-};
-
-struct PairResult {
-  std::vector<SampleMask> masks;               // per singular action
-  std::vector<int> first;                      // per dual: first blocked stop, -1 = not a primary blocker
-  std::vector<std::vector<StopRange>> stops;   // per dual
-};
-
-// Per (A, action): what fixed parts make dead for good.
-struct DeadInfo {
-  std::vector<SampleMask> sing;              // per singular action
-  std::vector<int> fFix;                     // per dual: min first-blocked stop of fixed parts (n if none)
-  std::vector<std::vector<std::uint64_t>> sec;  // per dual: stops with a fixed secondary blocker
-  bool deadStop(int dual, int k) const { return k >= fFix[dual] || ((sec[dual][k >> 6] >> (k & 63)) & 1); }
-};
-
-struct Rays {
-  std::vector<std::vector<double>> samples;  // per singular action: res² directions, 3 each
-};
-
-void appendStop(std::vector<StopRange>& r, int k) {
-  if (!r.empty() && r.back().last == k - 1)
-    r.back().last = k;
-  else
-    r.push_back({k, k});
-}
 
 class Evaluator {
  public:
-  Evaluator(const Assembly& as, const StaticInfo& info, const std::vector<Rays>& rays, const OverlapShapes& overlap)
+  Evaluator(const Assembly& as, const StaticInfo& info, const std::vector<SampleRays>& rays, const OverlapShapes& overlap)
       : as_(as), info_(info), rays_(rays), overlap_(overlap), n_(info.params.stops) {}
 
   // Exact where live, conservative (box candidate) where dead.
@@ -77,7 +42,7 @@ class Evaluator {
       st.deadSkipped += static_cast<std::uint64_t>(__builtin_popcountll(cand & d));
       const SampleMask live = cand & ~d;
       st.raysCast += static_cast<std::uint64_t>(__builtin_popcountll(live));
-      m |= cs.sampleHits(o, rays_[t.a].samples[k].data(), live);
+      m |= cs.sampleHits(o, rays_[t.a][k].data(), live);
       r.masks[k] = m;
     }
     r.first.assign(acts.dual.size(), -1);
@@ -88,7 +53,7 @@ class Evaluator {
       const double p[3] = {da.primary.x(), da.primary.y(), da.primary.z()};
       const double s[3] = {da.secondary.x(), da.secondary.y(), da.secondary.z()};
       if (t.prim[k]) {
-        const int last = std::min(n_ - 1, dead ? dead->fFix[k] - 1 : n_ - 1);
+        const int last = primaryLastStop(dead, k, n_);
         if (last >= 1) {
           ++st.raysCast;
           r.first[k] = start.firstBlockedStop(cs.firstBlockedStop(o, p, info_.delta, last), p);
@@ -115,73 +80,23 @@ class Evaluator {
 
   // Only the conservative part (when a pair has no live work, no C-space is built).
   PairResult deadOnly(const PairTask& t, const DeadInfo& dead, BlockingStats& st) const {
-    const PartActions& acts = info_.actions[t.a];
-    PairResult r;
-    r.masks.assign(acts.singular.size(), 0);
-    for (std::size_t k = 0; k < acts.singular.size(); ++k) {
-      r.masks[k] = t.sing[k] & dead.sing[k];
+    PairResult r = cspace::deadOnly(info_, t, dead);
+    for (std::size_t k = 0; k < r.masks.size(); ++k)
       st.deadSkipped += static_cast<std::uint64_t>(__builtin_popcountll(r.masks[k]));
-    }
-    r.first.assign(acts.dual.size(), -1);
-    r.stops.assign(acts.dual.size(), {});
-    for (std::size_t k = 0; k < acts.dual.size(); ++k)
-      for (int q = t.sec[k].first; q <= t.sec[k].second; ++q) {
-        appendStop(r.stops[k], q);
-        ++st.deadSkipped;
-      }
+    for (const auto& stops : r.stops)
+      for (const StopRange& sr : stops) st.deadSkipped += static_cast<std::uint64_t>(sr.last - sr.first + 1);
     return r;
   }
 
-  // Whether any live work remains for this pair.
-  bool hasLiveWork(const PairTask& t, const DeadInfo* dead) const {
-    if (!dead) return true;
-    for (std::size_t k = 0; k < t.sing.size(); ++k)
-      if (t.sing[k] & ~dead->sing[k]) return true;
-    for (std::size_t k = 0; k < t.prim.size(); ++k) {
-      if (t.prim[k] && std::min(n_ - 1, dead->fFix[k] - 1) >= 1) return true;
-      for (int q = t.sec[k].first; q <= t.sec[k].second; ++q)
-        if (!dead->deadStop(static_cast<int>(k), q)) return true;
-    }
-    return false;
-  }
+  bool hasLiveWork(const PairTask& t, const DeadInfo* dead) const { return cspace::hasLiveWork(t, dead, n_); }
 
  private:
   const Assembly& as_;
   const StaticInfo& info_;
-  const std::vector<Rays>& rays_;
+  const std::vector<SampleRays>& rays_;
   const OverlapShapes& overlap_;
   int n_;
 };
-
-// Box prefilter of one ordered pair (§3.3.5.4); false when no action has a candidate.
-bool prefilterPair(const StaticInfo& info, const std::vector<Rays>& rays, const std::vector<Aabb>& boxes, double pad,
-                   int a, int b, PairTask& t) {
-  const int n = info.params.stops, res2 = info.params.res * info.params.res;
-  const PartActions& acts = info.actions[a];
-  const double zero[3] = {0, 0, 0};
-  const BoxC c = boxCSpace(boxes[a].lo.data(), boxes[a].hi.data(), boxes[b].lo.data(), boxes[b].hi.data(), pad);
-  t.a = a;
-  t.b = b;
-  bool any = false;
-  t.sing.assign(acts.singular.size(), 0);
-  for (std::size_t k = 0; k < acts.singular.size(); ++k) {
-    // the frustum's samples are tested one by one (cheap slab tests)
-    for (int j = 0; j < res2; ++j)
-      if (boxRayHits(c, zero, &rays[a].samples[k][3 * j])) t.sing[k] |= SampleMask{1} << j;
-    any = any || t.sing[k];
-  }
-  t.prim.assign(acts.dual.size(), 0);
-  t.sec.assign(acts.dual.size(), {1, 0});
-  for (std::size_t k = 0; k < acts.dual.size(); ++k) {
-    const double* p = acts.dual[k].primary.data();
-    const double* s = acts.dual[k].secondary.data();
-    t.prim[k] = boxRayHits(c, zero, p) ? 1 : 0;
-    int k0, k1;
-    if (boxStopRange(c, p, s, info.delta, n, pad, k0, k1)) t.sec[k] = {k0, k1};
-    any = any || t.prim[k] || t.sec[k].first <= t.sec[k].second;
-  }
-  return any;
-}
 
 // The relations found so far, per moving part, in the order they arrive; sorted by blocker at the
 // end. A pair's result goes in as soon as it is known, so no pair's task or result is kept.
@@ -232,9 +147,8 @@ struct PassInput {
   const Assembly& as;
   const StaticInfo& info;
   const std::vector<MeshTopology>& topo;
-  const std::vector<Rays>& rays;
-  const std::vector<Aabb>& boxes;
-  double pad;
+  const std::vector<SampleRays>& rays;
+  const PartBoxes& boxes;
   const Evaluator& ev;
   const BlockingOptions& opt;
 };
@@ -270,7 +184,7 @@ void runPass(const PassInput& in, WantB&& wantB, const std::vector<DeadInfo>* de
       PairTask t;
       for (std::size_t i = 0; i < movA.size() && !need; ++i)
         for (int b : blkB)
-          if (b != movA[i] && prefilterPair(in.info, in.rays, in.boxes, in.pad, movA[i], b, t) &&
+          if (b != movA[i] && prefilterPair(in.info, in.rays, in.boxes, movA[i], b, t) &&
               in.ev.hasLiveWork(t, dead ? &(*dead)[movA[i]] : nullptr)) {
             need = true;
             break;
@@ -294,7 +208,7 @@ void runPass(const PassInput& in, WantB&& wantB, const std::vector<DeadInfo>* de
       BlockingStats mine;
       PairTask t;
       for (int b : blkB) {
-        if (b == a || !prefilterPair(in.info, in.rays, in.boxes, in.pad, a, b, t)) continue;
+        if (b == a || !prefilterPair(in.info, in.rays, in.boxes, a, b, t)) continue;
         ++mine.partPairs;
         const PairResult r = in.ev.hasLiveWork(t, d) ? in.ev.evaluate(cs, t, d, mine) : in.ev.deadOnly(t, *d, mine);
         onResult(t, r);
@@ -319,23 +233,6 @@ void runPass(const PassInput& in, WantB&& wantB, const std::vector<DeadInfo>* de
   if (cancelled) throw Cancelled();
 }
 
-DeadInfo deadFromFixed(const PartActions& acts, int n) {
-  DeadInfo d;
-  d.sing.assign(acts.singular.size(), 0);
-  d.fFix.assign(acts.dual.size(), n);
-  d.sec.assign(acts.dual.size(), std::vector<std::uint64_t>((n + 63) / 64, 0));
-  return d;
-}
-
-void addFixedResult(DeadInfo& d, const PairResult& r) {
-  for (std::size_t k = 0; k < r.masks.size(); ++k) d.sing[k] |= r.masks[k];
-  for (std::size_t k = 0; k < r.first.size(); ++k) {
-    if (r.first[k] >= 1) d.fFix[k] = std::min(d.fFix[k], r.first[k]);
-    for (const StopRange& sr : r.stops[k])
-      for (int q = sr.first; q <= sr.last; ++q) d.sec[k][q >> 6] |= std::uint64_t{1} << (q & 63);
-  }
-}
-
 }  // namespace
 
 void computeBlocking(const Assembly& as, StaticInfo& info, TaskContext& ctx, const BlockingOptions& opt,
@@ -353,40 +250,13 @@ void computeBlocking(const Assembly& as, StaticInfo& info, TaskContext& ctx, con
   tbb::parallel_for(std::size_t{0}, as.groups.size(), [&](std::size_t g) { topo[g] = buildTopology(info.shrunkShapes[g]); });
   logGroupMeanings(as, topo, ctx);
 
-  // Sample directions of every singular action (SPEC §3.6).
-  const double h = std::tan(info.params.fovDeg * kPi / 360.0);
-  std::vector<Rays> rays(np);
-  for (int a = 0; a < np; ++a) {
-    for (SingularAction& sa : info.actions[a].singular) {
-      sa.blockers.clear();
-      std::vector<double> dirs(3 * res * res);
-      double u[3], w[3];
-      frustumBasis(sa.dir.data(), u, w);
-      for (int j = 0; j < res; ++j)
-        for (int i = 0; i < res; ++i) sampleDirection(sa.dir.data(), u, w, h, res, i, j, &dirs[3 * (j * res + i)]);
-      rays[a].samples.push_back(std::move(dirs));
-    }
-    for (DualAction& da : info.actions[a].dual) {
-      da.primaryBlockers.clear();
-      da.secondaryBlockers.clear();
-    }
-  }
-
-  // World boxes of the shrunk parts; padding covers every rounding of the box arithmetic.
-  std::vector<Aabb> boxes(np);
-  double maxAbs = 0;
-  std::vector<Aabb> groupBox(as.groups.size());
-  for (std::size_t g = 0; g < as.groups.size(); ++g) groupBox[g] = info.shrunkShapes[g].bbox();
-  for (int p = 0; p < np; ++p) {
-    boxes[p] = groupBox[as.parts[p].group].translated(as.parts[p].offset);
-    if (!boxes[p].empty()) maxAbs = std::max({maxAbs, boxes[p].lo.cwiseAbs().maxCoeff(), boxes[p].hi.cwiseAbs().maxCoeff()});
-  }
-  const double pad = 1e-9 * (info.diameter + maxAbs) + 1e-300;
+  const std::vector<SampleRays> rays = prepareSampleRays(info);  // SPEC §3.6
+  const PartBoxes boxes = shrunkPartBoxes(as, info);
 
   ctx.progress(0.0, "blocking");
   const OverlapShapes overlap(topo);
   const Evaluator ev(as, info, rays, overlap);
-  const PassInput in{as, info, topo, rays, boxes, pad, ev, opt};
+  const PassInput in{as, info, topo, rays, boxes, ev, opt};
   Collector out(info);
   std::vector<DeadInfo> dead;
   if (opt.occlusion) {
