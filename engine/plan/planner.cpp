@@ -66,6 +66,7 @@ PlanResult planWith(const BlockingIndex& index, const ProblemState& state, const
   in.blockersOf = [&](int x) { return actorOf[x] ? run.instanceBlockers(x, actorOf[x]->action) : std::vector<int>{}; };
   for (const PartitionNode& nd : state.tree.nodes())
     if (nd.alive && nd.required && nd.id != PartitionTree::kRoot) in.required.push_back(nd.id);
+  // Alg. 4.4 starts from the targets as from required partitions: they and their blockers stay.
   for (const InseparableSet& s : res.inseparable) in.required.push_back(s.target);
   in.tree = &state.tree;
   in.groupOfPart = &groupOfPart;
