@@ -1,6 +1,8 @@
 #include "app/args.h"
 
+#include <cmath>
 #include <cstdlib>
+#include <limits>
 
 namespace dismantle::app {
 
@@ -50,6 +52,15 @@ double Args::number(const std::string& name, double fallback) const {
   char* end = nullptr;
   double d = std::strtod(v->c_str(), &end);
   if (end == v->c_str() || *end != '\0') throw UsageError{"--" + name + " expects a number, got '" + *v + "'"};
+  return d;
+}
+
+double Args::tolerance(const std::string& name, double fallback) const {
+  const auto v = value(name);
+  if (!v) return fallback;
+  if (*v == "off") return std::numeric_limits<double>::infinity();
+  const double d = number(name, fallback);
+  if (!std::isfinite(d) || d < 0) throw UsageError{"--" + name + " expects a distance >= 0 in model units or 'off', got '" + *v + "'"};
   return d;
 }
 

@@ -20,6 +20,8 @@ class Args {
   std::vector<std::string> values(const std::string& name) const;
   double number(const std::string& name, double fallback) const;  // throws UsageError if not a number
   int integer(const std::string& name, int fallback) const;
+  // A distance >= 0 or "off" (+inf), e.g. --tolerance (SPEC §3.2).
+  double tolerance(const std::string& name, double fallback) const;
 
  private:
   std::vector<std::string> positionals_;

@@ -1,6 +1,7 @@
 // `dismantle plan FILE --require NAME… [--designate NAME=ACTION]… [--workspace W] [--json]`
 // (SPEC §6): loads the static information (FILE is a static-information file, or a workspace that
 // names one), applies the problem given on the command line, plans, and prints the plan.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -13,6 +14,7 @@
 #include "engine/plan/plan_json.h"
 #include "engine/plan/plan_text.h"
 #include "engine/plan/planner.h"
+#include "engine/plan/tolerant_plan.h"
 #include "engine/plan/workspace.h"
 #include "engine/store/static_info_file.h"
 
@@ -32,6 +34,9 @@ const char* kPlanHelp =
     "  --workspace W        start from workspace W if it exists; write the resulting problem to W\n"
     "  --model PATH         the model, when it is not where the static information says\n"
     "  --explode            add the explosion layout (per-part offsets) to the JSON\n"
+    "  --tolerance T|off    steps interfering with the original meshes by more than T (model units)\n"
+    "                       are infeasible; default: the tolerance the static information was made\n"
+    "                       with; off: interference is reported only\n"
     "  --json               print the plan as JSON (SPEC 6), else a short summary\n"
     "exit status: 0 solved, 4 not solved (the problems are listed), 1 bad input, 2 bad usage\n";
 
@@ -60,6 +65,32 @@ void applyDesignation(Planner& p, const std::string& spec) {
   p.designate(x, Designation{*key, a.sample, a.stop});
 }
 
+// Per step "interference" (model units) and "interference_with" / "interference_part" (names, or
+// null), plus the tolerance and the relations added to keep every step within it.
+void addInterferenceJson(nlohmann::json& j, const TolerantPlan& t, const InterferenceMeter& meter, const Assembly& as) {
+  const bool off = !std::isfinite(meter.tolerance());
+  j["tolerance"] = off ? nlohmann::json("off") : nlohmann::json(meter.tolerance());
+  j["interference_precision"] = meter.precision();
+  double worst = 0;
+  for (std::size_t i = 0; i < t.interference.size() && i < j["sequence"].size(); ++i) {
+    const StepInterference& x = t.interference[i];
+    nlohmann::json& step = j["sequence"][i];
+    step["interference"] = x.depth;
+    step["interference_with"] = x.withPart >= 0 ? nlohmann::json(as.parts[x.withPart].name) : nlohmann::json(nullptr);
+    step["interference_part"] = x.movingPart >= 0 ? nlohmann::json(as.parts[x.movingPart].name) : nlohmann::json(nullptr);
+    step["within_tolerance"] = off || x.depth <= meter.tolerance();
+    worst = std::max(worst, x.depth);
+  }
+  j["max_interference"] = worst;
+  j["within_tolerance"] = t.overTolerance.empty() || off;
+  nlohmann::json added = nlohmann::json::array();
+  for (const AddedRelation& r : t.added)
+    added.push_back({{"part", as.parts[r.part].name}, {"action", actionKeyJson(r.key)}, {"blocker", as.parts[r.blocker].name},
+                     {"sample", r.sample}, {"stop", r.stop}, {"primary", r.primary}, {"interference", r.depth}});
+  j["tolerance_relations"] = added;
+  j["tolerance_rounds"] = t.rounds;
+}
+
 }  // namespace
 
 int runPlan(const std::vector<std::string>& argv) {
@@ -67,7 +98,7 @@ int runPlan(const std::vector<std::string>& argv) {
     std::fputs(kPlanHelp, stdout);
     return 0;
   }
-  Args args(argv, {"require", "designate", "workspace", "model", "fuse"}, {"json", "explode", "help"});
+  Args args(argv, {"require", "designate", "workspace", "model", "fuse", "tolerance"}, {"json", "explode", "help"});
   if (args.flag("help")) {
     std::fputs(kPlanHelp, stdout);
     return 0;
@@ -83,6 +114,7 @@ int runPlan(const std::vector<std::string>& argv) {
   const auto wsPath = args.value("workspace");
   if (!startWs && wsPath && std::filesystem::exists(*wsPath)) startWs = peekWorkspace(*wsPath);
   const StaticInfo info = readStaticInfo(file);
+  const double toleranceOverride = args.tolerance("tolerance", -1);
   std::optional<std::string> model = args.value("model");
   if (!model && startWs && !startWs->modelFile.empty()) model = startWs->modelFile;
   const Assembly as = loadModelFor(info, file, model);
@@ -110,7 +142,15 @@ int runPlan(const std::vector<std::string>& argv) {
   for (const std::string& name : required) planner.setRequired(partitionOfName(planner, name), true);
   for (const std::string& d : args.values("designate")) applyDesignation(planner, d);
 
-  const PlanResult& plan = planner.plan();
+  // Steps over τ are infeasible (SPEC §3.2): plan on a copy of the information that gains a
+  // blocking relation for every such step, then use a planner on that copy for what follows.
+  const InterferenceMeter meter(as, info, toleranceOverride);
+  StaticInfo checked = info;
+  const TolerantPlan tolerant =
+      planWithinTolerance(as, checked, planner.state(), meter, std::isfinite(meter.tolerance()) ? 32 : 1);
+  Planner final(as, checked);
+  final.setState(planner.state());
+  const PlanResult& plan = final.plan();
   if (wsPath) {
     Workspace ws;
     ws.staticInfoFile = std::filesystem::absolute(file).string();
@@ -121,10 +161,11 @@ int runPlan(const std::vector<std::string>& argv) {
     saveWorkspace(*wsPath, ws);
   }
   if (args.flag("json")) {
-    nlohmann::json j = planJson(plan, planner.tree(), as, info.delta);
+    nlohmann::json j = planJson(plan, final.tree(), as, info.delta);
     j["file"] = file;
+    addInterferenceJson(j, tolerant, meter, as);
     if (args.flag("explode")) {
-      const ExplosionLayout lay = planner.explosion();
+      const ExplosionLayout lay = final.explosion();
       nlohmann::json offsets = nlohmann::json::object();
       for (std::size_t q = 0; q < lay.partOffset.size(); ++q)
         if (lay.partOffset[q].squaredNorm() > 0) offsets[as.parts[q].name] = vecJson(lay.partOffset[q]);
@@ -132,20 +173,26 @@ int runPlan(const std::vector<std::string>& argv) {
     }
     std::cout << j.dump(2) << "\n";
   } else {
-    std::printf("%s: %s, %zu steps in %zu phases (%zu removals peeled)\n", file.c_str(),
-                plan.solved ? "solved" : "NOT solved", plan.sequence.size(), plan.phases.size(), plan.peeledCount());
-    for (const SequenceStep& s : plan.sequence) {
+    std::printf("%s: %s, %zu steps in %zu phases (%zu removals peeled); tolerance %g\n", file.c_str(),
+                plan.solved ? "solved" : "NOT solved", plan.sequence.size(), plan.phases.size(), plan.peeledCount(),
+                meter.tolerance());
+    for (std::size_t i = 0; i < plan.sequence.size(); ++i) {
+      const SequenceStep& s = plan.sequence[i];
       std::string names;
-      for (int q : planner.tree().node(s.partition).parts) names += (names.empty() ? "" : ",") + as.parts[q].name;
-      std::printf("  phase %d  %-30s %s\n", s.phase, names.c_str(), formatAction(s.action).c_str());
+      for (int q : final.tree().node(s.partition).parts) names += (names.empty() ? "" : ",") + as.parts[q].name;
+      const StepInterference& x = tolerant.interference[i];
+      const std::string note = x.depth > meter.tolerance() ? "  OVER TOLERANCE: passes only because of shrinking: " + interferenceText(x, as)
+                               : x.depth > 0                ? "  interference " + interferenceText(x, as)
+                                                            : "";
+      std::printf("  phase %d  %-30s %s%s\n", s.phase, names.c_str(), formatAction(s.action).c_str(), note.c_str());
       for (const InseparableSet& set : plan.inseparable)
-        if (set.target == s.partition) std::printf("           %s\n", inseparableSentence(set, planner.tree(), as).c_str());
+        if (set.target == s.partition) std::printf("           %s\n", inseparableSentence(set, final.tree(), as).c_str());
     }
     // Issue 17: each problem leads with its sentence; the per-action table is folded under it.
     for (const Problem& pr : plan.problems) {
-      std::printf("  %s\n", problemSentence(pr, planner.tree(), as).c_str());
+      std::printf("  %s\n", problemSentence(pr, final.tree(), as).c_str());
       for (const BlockerGroup& g : groupByBlockers(pr))
-        std::printf("      %s\n", blockerGroupText(g, planner.tree(), as).c_str());
+        std::printf("      %s\n", blockerGroupText(g, final.tree(), as).c_str());
     }
   }
   return plan.solved ? 0 : 4;

@@ -34,7 +34,7 @@ Vec3 parseDirection(const std::string& text) {
 
 int runPreprocess(const std::vector<std::string>& argv) {
   Args args(expandShortOptions(argv),
-            {"output", "sigma", "lambda", "crack-tolerance", "fov", "res", "contact", "stops", "fixed", "separator", "direction", "backend"},
+            {"output", "tolerance", "sigma", "lambda", "crack-tolerance", "fov", "res", "contact", "stops", "fixed", "separator", "direction", "backend"},
             {"quiet"});
   if (args.positionals().size() != 1) throw UsageError{"preprocess needs exactly one MODEL"};
   const auto out = args.value("output");
@@ -42,6 +42,7 @@ int runPreprocess(const std::vector<std::string>& argv) {
   const std::string& model = args.positionals()[0];
 
   PreprocessParams params;
+  params.tolerance = args.tolerance("tolerance", params.tolerance);
   params.sigma = args.number("sigma", params.sigma);
   params.lambda = args.integer("lambda", params.lambda);
   params.crackTolerance = args.number("crack-tolerance", params.crackTolerance);
@@ -78,8 +79,9 @@ int runPreprocess(const std::vector<std::string>& argv) {
     ctx.throwIfCancelled();
     writeStaticInfo(*out, info);
     if (!args.flag("quiet"))
-      std::fprintf(stderr, "preprocess: wrote %s (%ju bytes, backend %s)\n", out->c_str(),
-                   static_cast<std::uintmax_t>(fs::file_size(*out, ec)), info.backendUsed.c_str());
+      std::fprintf(stderr, "preprocess: wrote %s (%ju bytes, backend %s, tolerance %g%s)\n", out->c_str(),
+                   static_cast<std::uintmax_t>(fs::file_size(*out, ec)), info.backendUsed.c_str(), info.params.tolerance,
+                   params.tolerance < 0 ? (" = " + std::to_string(kDefaultToleranceOfL) + " L, the default").c_str() : "");
   } catch (const Cancelled&) {
     ctx.finish();
     std::fprintf(stderr, "dismantle: preprocessing cancelled; %s was not written\n", out->c_str());

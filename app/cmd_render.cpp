@@ -27,6 +27,8 @@ const char* kRenderHelp =
     "  --require NAME       a part that must be removed (repeatable); the plan is computed\n"
     "  --select NAME        highlight a part (repeatable); its partition's action gets its arrows\n"
     "  --fixed NAME         a fixed part (repeatable)\n"
+    "  --tolerance T|off    interference tolerance in model units for a model preprocessed here\n"
+    "                       (default: a fraction of the assembly diagonal, as in preprocess)\n"
     "  --style S            transparent | opaque | involved (default: the workspace's, else opaque)\n"
     "  --camera C           iso | front | back | left | right | top | bottom (default iso)\n"
     "  --ground             the ground grid under what is shown\n"
@@ -42,7 +44,8 @@ int runRender(const std::vector<std::string>& argv) {
     return 0;
   }
   Args args(expandShortOptions(argv),
-            {"view", "output", "style", "camera", "require", "select", "fixed", "width", "height", "blur", "persistence"},
+            {"view", "output", "style", "camera", "require", "select", "fixed", "width", "height", "blur", "persistence",
+             "tolerance"},
             {"contacts", "ground", "help"});
   if (args.flag("help")) {
     std::fputs(kRenderHelp, stdout);
@@ -75,7 +78,7 @@ int runRender(const std::vector<std::string>& argv) {
     throw UsageError{"--blur and --persistence are for --view explosion"};
 
   const bool needPlan = r.view == "explosion" || r.view.rfind("phase:", 0) == 0 || !r.required.empty() || r.contacts || r.style == "involved";
-  RenderInput input = loadRenderInput(args.positionals()[0], needPlan, args.values("fixed"));
+  RenderInput input = loadRenderInput(args.positionals()[0], needPlan, args.values("fixed"), args.tolerance("tolerance", -1));
   const ui::RenderReport report = ui::renderViewToPng(r, input.doc, input.viewJson);
   if (report.planned && !report.solved)
     std::fprintf(stderr, "dismantle: the plan is not solved (%zu problems); drawn as far as it goes\n",

@@ -30,7 +30,7 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"info", "FILE|MODEL [--json] [--part-level auto|shape|top|named]", runInfo},
       {"preprocess",
-       "MODEL -o FILE [--sigma S] [--lambda N] [--crack-tolerance F] [--fov DEG] [--res R] [--contact D] [--stops N] [--fixed NAME]... "
+       "MODEL -o FILE [--tolerance T|off] [--sigma S] [--lambda N] [--crack-tolerance F] [--fov DEG] [--res R] [--contact D] [--stops N] [--fixed NAME]... "
        "[--separator NAME]... [--direction X,Y,Z]... [--backend auto|cpu|cuda] [--quiet]",
        runPreprocess},
       {"blocking", "FILE [--part NAME] [--json]", runBlocking},

@@ -41,7 +41,7 @@ std::shared_ptr<StaticInfo> staticInfoFor(const Assembly& as, const std::string&
 
 }  // namespace
 
-RenderInput loadRenderInput(const std::string& file, bool needPlan, const std::vector<std::string>& fixed) {
+RenderInput loadRenderInput(const std::string& file, bool needPlan, const std::vector<std::string>& fixed, double tolerance) {
   RenderInput in;
   ui::Document& doc = in.doc;
   doc.path = file;
@@ -67,7 +67,8 @@ RenderInput loadRenderInput(const std::string& file, bool needPlan, const std::v
     // A workspace's parameters choose its information; a plain model takes what was cached last
     // unless parts are fixed for it.
     std::optional<PreprocessParams> params;
-    if (ws || !fixed.empty()) params = doc.params;
+    if (!ws && tolerance >= 0) doc.params.tolerance = tolerance;
+    if (ws || !fixed.empty() || tolerance >= 0) params = doc.params;
     doc.info = staticInfoFor(*doc.assembly, doc.path, doc.modelHash, params, ws ? ws->staticInfoFile : "");
   }
   doc.required.assign(doc.assembly->parts.size(), 0);

@@ -39,6 +39,7 @@ nlohmann::json paramsJson(const StaticInfo& info) {
   nlohmann::json directions = nlohmann::json::array();
   for (const Vec3& d : p.extraDirections) directions.push_back(vecJson(d));
   return {{"sigma", p.sigma},
+          {"tolerance", p.toleranceOff() ? nlohmann::json("off") : nlohmann::json(p.tolerance)},
           {"lambda", p.lambda},
           {"fov_deg", p.fovDeg},
           {"res", p.res},
@@ -113,8 +114,8 @@ int runInfoOnStaticInfo(const std::string& file, bool json) {
   std::printf("  model %s (%s), backend %s\n", info.modelFile.c_str(), info.modelHash.c_str(), info.backendUsed.c_str());
   std::printf("  parts %zu (fixed %zu, separators %zu)  groups %zu  contacts %zu  unities %zu\n", info.partNames.size(),
               count(info.fixed), count(info.separator), info.shrunkShapes.size(), info.contacts.size(), info.unities.size());
-  std::printf("  sigma %g  lambda %d  fov %g deg  res %d  D %g  stops %d  delta %g  L %g\n", p.sigma, p.lambda, p.fovDeg, p.res,
-              p.contactD, p.stops, info.delta, info.diameter);
+  std::printf("  tolerance %g  sigma %g  lambda %d  fov %g deg  res %d  D %g  stops %d  delta %g  L %g\n", p.tolerance, p.sigma,
+              p.lambda, p.fovDeg, p.res, p.contactD, p.stops, info.delta, info.diameter);
   std::printf("  actions: %zu singular, %zu dual; blocking relations: %zu singular, %zu primary, %zu secondary\n", singular,
               dual, singularRelations, primaryRelations, secondaryRelations);
   for (const std::string& w : info.warnings) std::printf("  warning: %s\n", w.c_str());

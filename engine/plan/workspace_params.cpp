@@ -9,7 +9,9 @@ namespace dismantle {
 nlohmann::json paramsToJson(const PreprocessParams& p) {
   nlohmann::json dirs = nlohmann::json::array();
   for (const Vec3& d : p.extraDirections) dirs.push_back({d.x(), d.y(), d.z()});
-  return {{"sigma", p.sigma},      {"lambda", p.lambda}, {"crack_tolerance", p.crackTolerance},  {"fov_deg", p.fovDeg}, {"res", p.res},
+  // τ: a number, or "off" (JSON has no infinity); absent or negative = the default.
+  const nlohmann::json tolerance = p.toleranceOff() ? nlohmann::json("off") : nlohmann::json(p.tolerance);
+  return {{"sigma", p.sigma},      {"tolerance", tolerance},      {"lambda", p.lambda}, {"crack_tolerance", p.crackTolerance},  {"fov_deg", p.fovDeg}, {"res", p.res},
           {"contact", p.contactD}, {"stops", p.stops},    {"fixed", p.fixed},    {"separators", p.separators},
           {"directions", dirs},    {"backend", p.backend}};
 }
@@ -20,6 +22,12 @@ PreprocessParams paramsFromJson(const nlohmann::json& j) {
   try {
     p.sigma = j.value("sigma", p.sigma);
     p.lambda = j.value("lambda", p.lambda);
+    if (j.contains("tolerance")) {
+      const nlohmann::json& t = j.at("tolerance");
+      if (t.is_string() && t.get<std::string>() == "off") p.tolerance = PreprocessParams::kToleranceOff;
+      else if (t.is_number()) p.tolerance = t.get<double>();
+      else throw Error("preprocess parameters: tolerance must be a number or \"off\"");
+    }
     p.crackTolerance = j.value("crack_tolerance", p.crackTolerance);
     p.fovDeg = j.value("fov_deg", p.fovDeg);
     p.res = j.value("res", p.res);

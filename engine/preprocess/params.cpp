@@ -6,6 +6,7 @@ namespace dismantle {
 
 std::string PreprocessParams::validate() const {
   if (!std::isfinite(sigma) || sigma < 0 || sigma >= 0.5) return "--sigma must be in [0, 0.5), got " + std::to_string(sigma);
+  if (std::isnan(tolerance)) return "--tolerance must be a distance in model units or 'off', got nan";
   if (!std::isfinite(crackTolerance) || crackTolerance < 0 || crackTolerance > 0.01)
     return "--crack-tolerance must be in [0, 0.01], got " + std::to_string(crackTolerance);
   if (lambda < 0 || lambda > 1000) return "--lambda must be in [0, 1000], got " + std::to_string(lambda);

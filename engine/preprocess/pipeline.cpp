@@ -62,6 +62,7 @@ PreprocessParams resolveParams(const Assembly& as, const PreprocessParams& param
   if (std::string problem = params.validate(); !problem.empty()) throw Error("invalid parameter: " + problem);
   PreprocessParams used = params;
   if (used.contactD < 0) used.contactD = 0.001 * as.diameter;  // SPEC §3 default D = 0.001·L
+  used.tolerance = used.toleranceFor(as.diameter);  // SPEC §3.2 default τ
   auto addName = [](std::vector<std::string>& names, const std::string& name) {
     for (const std::string& n : names)
       if (n == name) return;

@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <optional>
@@ -292,12 +293,14 @@ std::vector<Mesh> shrinkShapes(const Assembly& as, const PreprocessParams& param
                " one-triangle holes filled, within " +
                std::to_string(params.crackTolerance) + " of the diagonal): boundary edges " +
                std::to_string(crack.boundaryEdgesBefore) + " -> " + std::to_string(crack.boundaryEdgesAfter));
-    if (!(params.sigma > 0) || params.lambda <= 0) {
+    // τ/2 per part (SPEC §3.2): two parts that are free shrunk then overlap by at most about τ.
+    const double cap = std::min(params.sigma * diagonal, 0.5 * params.toleranceFor(as.diameter));
+    if (!(cap > 0) || params.lambda <= 0) {
       out.push_back(shape);
       continue;
     }
     ShrinkReport rep;
-    out.push_back(shrinkMesh(shape, params.sigma * diagonal, params.lambda, ctx, &rep, done, share));
+    out.push_back(shrinkMesh(shape, cap, params.lambda, ctx, &rep, done, share));
     done += share;
     if (!rep.problem.empty()) ctx.warn(who + ": mesh has " + rep.problem);
   }

@@ -66,7 +66,7 @@ struct PartActions {
 };
 
 struct StaticInfo {
-  static constexpr int kFormatVersion = 2;  // 2: crack tolerance in the parameters
+  static constexpr int kFormatVersion = 3;  // 2: crack tolerance in the parameters; 3: tolerance τ
 
   PreprocessParams params;       // as used (contactD resolved to its value)
   std::string modelHash;         // content hash of the model file the info was computed from

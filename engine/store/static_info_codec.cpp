@@ -100,6 +100,7 @@ void putParams(ByteWriter& w, const PreprocessParams& p) {
   w.f64(p.sigma);
   w.svarint(p.lambda);
   w.f64(p.crackTolerance);
+  w.f64(p.tolerance);
   w.f64(p.fovDeg);
   w.svarint(p.res);
   w.f64(p.contactD);
@@ -115,6 +116,7 @@ PreprocessParams getParams(ByteReader& r) {
   p.sigma = r.f64("sigma");
   p.lambda = r.integer("lambda", kIntMin, kIntMax);
   p.crackTolerance = r.f64("crack tolerance");
+  p.tolerance = r.f64("tolerance");
   p.fovDeg = r.f64("fov");
   p.res = r.integer("res", kIntMin, kIntMax);
   p.contactD = r.f64("contact distance");

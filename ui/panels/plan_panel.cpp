@@ -14,6 +14,8 @@
 namespace dismantle::ui {
 namespace {
 
+const ImVec4 kOverTolerance(1.0f, 0.62f, 0.25f, 1.0f);
+
 class PlanPanel final : public Panel {
  public:
   const char* id() const override { return "plan"; }
@@ -52,8 +54,13 @@ class PlanPanel final : public Panel {
       ImGui::TextDisabled("Mark required parts (R, or the Partitions panel).");
       return;
     }
-    if (plan.solved)
+    // SPEC §3.2: a step above τ passes only because of shrinking; such a plan is not green.
+    const std::size_t over = session->stepsOverTolerance();
+    if (plan.solved && over == 0)
       ImGui::TextColored(ImVec4(0.45f, 0.85f, 0.5f, 1), "Solved");
+    else if (plan.solved)
+      ImGui::TextColored(kOverTolerance, "Solved on shrunk meshes only: %zu %s over the tolerance", over,
+                         over == 1 ? "step" : "steps");
     else
       ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "Not solved");
     ImGui::SameLine();
@@ -129,13 +136,16 @@ class PlanPanel final : public Panel {
   void sequence(Workbench& wb, PlanSession& s, const PlanResult& plan) const {
     const int f = wb.focusPartition();
     const bool filter = insideOnly_ && f != PartitionTree::kRoot;
-    if (!ImGui::BeginTable("sequence", 3,
+    const std::vector<StepInterference>& interference = s.interference();
+    const double tolerance = s.meter().tolerance();
+    if (!ImGui::BeginTable("sequence", 4,
                            ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_ScrollY,
                            ImVec2(0, 0)))
       return;
     ImGui::TableSetupColumn("phase", ImGuiTableColumnFlags_WidthFixed, 44);
     ImGui::TableSetupColumn("partition");
     ImGui::TableSetupColumn("action");
+    ImGui::TableSetupColumn("interference");
     ImGui::TableSetupScrollFreeze(0, 1);
     ImGui::TableHeadersRow();
     for (std::size_t i = 0; i < plan.sequence.size(); ++i) {
@@ -148,6 +158,19 @@ class PlanPanel final : public Panel {
       partitionLink(wb, s, st.partition, "s");
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(chosenActionText(st.action).c_str());
+      ImGui::TableNextColumn();
+      const StepInterference& x = interference[i];
+      if (x.depth > tolerance) {
+        ImGui::PushStyleColor(ImGuiCol_Text, kOverTolerance);
+        ImGui::TextWrapped("passes only because of shrinking: %s", interferenceText(x, s.assembly()).c_str());
+        ImGui::PopStyleColor();
+      } else if (x.depth > 0) {
+        ImGui::TextDisabled("%.3g", x.depth);
+        if (ImGui::IsItemHovered())
+          ImGui::SetTooltip("%s: within the tolerance %.3g", interferenceText(x, s.assembly()).c_str(), tolerance);
+      } else {
+        ImGui::TextDisabled("0");
+      }
     }
     ImGui::EndTable();
   }

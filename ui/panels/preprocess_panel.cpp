@@ -29,6 +29,23 @@ class PreprocessPanel final : public Panel {
     ImGui::BeginDisabled(running);
     ImGui::PushItemWidth(-130);
     bool changed = false;
+    // τ (SPEC §3.2): model units; the default follows the assembly's size, "off" is the thesis.
+    const double L = doc.assembly->diameter;
+    int mode = p.toleranceOff() ? 2 : p.tolerance < 0 ? 0 : 1;
+    const std::string automatic = "tolerance = " + std::to_string(kDefaultToleranceOfL) + "·L";
+    const char* modes[] = {automatic.c_str(), "tolerance  τ", "tolerance off (σ only)"};
+    if (ImGui::Combo("interference", &mode, modes, 3)) {
+      p.tolerance = mode == 0 ? -1.0 : mode == 2 ? PreprocessParams::kToleranceOff : p.toleranceFor(L);
+      if (mode == 1 && !std::isfinite(p.tolerance)) p.tolerance = kDefaultToleranceOfL * L;
+      changed = true;
+    }
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Steps interfering with the original meshes by more than τ are infeasible;\n"
+                        "each part shrinks by at most τ/2. Default %.4g here.", kDefaultToleranceOfL * L);
+    if (mode == 1) {
+      float t = float(p.tolerance);
+      if (ImGui::InputFloat("tolerance  τ", &t, 0, 0, "%.5g")) p.tolerance = std::max(0.0f, t), changed = true;
+    }
     float sigma = float(p.sigma), fov = float(p.fovDeg);
     changed |= ImGui::SliderFloat("shrink limit  σ", &sigma, 0.0f, 0.1f, "%.3f");
     changed |= ImGui::SliderInt("iterations  λ", &p.lambda, 0, 60);
@@ -129,8 +146,8 @@ class PreprocessPanel final : public Panel {
     }
     ImGui::Text("%zu contacts, %zu unities", info.contacts.size(), info.unities.size());
     ImGui::Text("%zu singular + %zu dual actions", singular, dual);
-    ImGui::TextDisabled("σ %.3f  λ %d  α %.2f°  res %d  D %.4g  n %d", info.params.sigma, info.params.lambda,
-                        info.params.fovDeg, info.params.res, info.params.contactD, info.params.stops);
+    ImGui::TextDisabled("τ %.4g  σ %.3f  λ %d  α %.2f°  res %d  D %.4g  n %d", info.params.tolerance, info.params.sigma,
+                        info.params.lambda, info.params.fovDeg, info.params.res, info.params.contactD, info.params.stops);
     for (const std::string& w : info.warnings) ImGui::TextColored(ImVec4(1, 0.8f, 0.35f, 1), "%s", w.c_str());
   }
 

@@ -9,6 +9,26 @@ namespace dismantle::ui {
 PlanSession::PlanSession(std::shared_ptr<const Assembly> assembly, std::shared_ptr<const StaticInfo> info)
     : assembly_(std::move(assembly)), info_(std::move(info)), planner_(std::make_unique<Planner>(*assembly_, *info_)) {}
 
+const InterferenceMeter& PlanSession::meter() {
+  if (!meter_) meter_ = std::make_unique<InterferenceMeter>(*assembly_, *info_);
+  return *meter_;
+}
+
+const std::vector<StepInterference>& PlanSession::interference() {
+  const PlanResult& p = plan();
+  if (interference_.size() != p.sequence.size() || measured_ != p.sequence) {
+    interference_ = meter().measurePlan(p, planner_->tree());
+    measured_ = p.sequence;
+  }
+  return interference_;
+}
+
+std::size_t PlanSession::stepsOverTolerance() {
+  std::size_t n = 0;
+  for (const StepInterference& x : interference()) n += x.depth > meter().tolerance();
+  return n;
+}
+
 int PlanSession::topPartitionOf(int part) const {
   const PartitionTree& t = planner_->tree();
   return t.childOfAncestorContaining(PartitionTree::kRoot, t.leafOf(part));

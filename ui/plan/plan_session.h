@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/plan/interference.h"
 #include "engine/plan/peeling.h"
 #include "engine/plan/planner.h"
 
@@ -60,10 +61,20 @@ class PlanSession {
   // does not remove it.
   std::vector<StopState> dualStopsWhenRemoved(int partition, const ActionKey& key);
 
+  // Per step of the current plan's sequence, its interference with the original meshes (SPEC
+  // §3.2); measured on first use after the sequence changes (pairs are memoised across plans).
+  const std::vector<StepInterference>& interference();
+  const InterferenceMeter& meter();
+  // Steps of the current plan above the tolerance: they pass only because of shrinking.
+  std::size_t stepsOverTolerance();
+
  private:
   std::shared_ptr<const Assembly> assembly_;
   std::shared_ptr<const StaticInfo> info_;
   std::unique_ptr<Planner> planner_;
+  std::unique_ptr<InterferenceMeter> meter_;
+  std::vector<SequenceStep> measured_;  // the sequence interference_ is for
+  std::vector<StepInterference> interference_;
 };
 
 }  // namespace dismantle::ui

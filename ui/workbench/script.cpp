@@ -55,7 +55,7 @@ const std::map<std::string, Spec>& specs() {
       {"answer", {1, 1, "answer save|discard|cancel  answer the unsaved-changes prompt (does not wait)"}},
       {"orbit", {1, 2, "orbit N [PATH]            render benchmark: turn the camera once around in N frames, print median/p90 frame time and triangles (JSON to PATH)"}},
       {"frame-stats", {1, 2, "frame-stats start|stop [PATH]  record frame times; stop prints median/p90/max (and writes JSON to PATH)"}},
-      {"param", {2, 2, "param NAME VALUE          sigma|lambda|fov|res|contact|stops|backend"}},
+      {"param", {2, 2, "param NAME VALUE          tolerance|sigma|lambda|fov|res|contact|stops|backend"}},
       {"autopreprocess", {1, 1, "autopreprocess on|off     preprocess models as they open (default on)"}},
       {"designate", {2, 2, "designate NAME ACTION     designate S(+z), S(+z)#k, D(+z,+y)@stop for NAME's partition"}},
       {"undesignate", {1, 1, "undesignate NAME          clear the designated action of NAME's partition"}},
@@ -350,10 +350,14 @@ void ScriptRunner::run(Workbench& wb, const ScriptCommand& c) {
     const bool number = end && *end == '\0' && !v.empty();
     if (a[0] == "backend")
       p.backend = v;
+    else if (a[0] == "tolerance" && v == "off")
+      p.tolerance = PreprocessParams::kToleranceOff;
     else if (!number)
       throw Error("param " + a[0] + ": '" + v + "' is not a number");
     else if (a[0] == "sigma")
       p.sigma = x;
+    else if (a[0] == "tolerance")
+      p.tolerance = x;  // < 0: the default
     else if (a[0] == "lambda")
       p.lambda = int(x);
     else if (a[0] == "fov")

@@ -32,8 +32,8 @@ std::string fileStem(const std::string& modelHash) {
 std::string paramsKey(const PreprocessParams& p) {
   // Exact bit patterns of the doubles (%a), names sorted: equal parameters, equal key.
   char numbers[256];
-  std::snprintf(numbers, sizeof numbers, "%a %d %a %a %d %a %d", p.sigma, p.lambda, p.crackTolerance, p.fovDeg, p.res, p.contactD,
-                p.stops);
+  std::snprintf(numbers, sizeof numbers, "%a %d %a %a %d %a %d %a", p.sigma, p.lambda, p.crackTolerance, p.fovDeg, p.res, p.contactD,
+                p.stops, p.tolerance);
   std::string text = numbers;
   for (std::vector<std::string> names : {p.fixed, p.separators}) {
     std::sort(names.begin(), names.end());

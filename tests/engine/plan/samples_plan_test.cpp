@@ -12,6 +12,7 @@
 #include "engine/plan/planner.h"
 #include "engine/preprocess/pipeline.h"
 #include "samples/builders/samples.h"
+#include "sample_prep_util.h"
 #include "scene_util.h"
 
 using namespace dismantle;
@@ -19,26 +20,9 @@ using namespace dismantle::test;
 
 namespace {
 
-struct Prepared {
-  Assembly as;
-  StaticInfo info;
-};
+using Prepared = PreparedSample;
 
-// Preprocessing is the slow part: once per sample for the whole test binary.
-const Prepared& prepared(const std::string& name, double sigma = PreprocessParams{}.sigma) {
-  static std::map<std::pair<std::string, double>, std::unique_ptr<Prepared>> cache;
-  auto& slot = cache[{name, sigma}];
-  if (!slot) {
-    slot = std::make_unique<Prepared>();
-    slot->as = samples::buildSample(samples::sampleByName(name));
-    PreprocessParams params;
-    params.backend = "cpu";
-    params.sigma = sigma;
-    NullTaskContext ctx;
-    slot->info = preprocess(slot->as, params, ctx, "sample:" + name);
-  }
-  return *slot;
-}
+const Prepared& prepared(const std::string& name) { return preparedSample(name); }
 
 std::string names(const Planner& p, int x) {
   std::string s;
@@ -120,12 +104,11 @@ TEST_CASE("replanning on the samples: one planner through many edits equals fres
   }
 }
 
-// samples/README.md states this for the original meshes. With the default σ = 0.02 of each part's
-// own diagonal the tall columns shrink by up to 4.8 mm, their r15 shoulders then pass through the
-// crosshead's (equally widened) r10 holes, and the shorter plan "columns up, platen sideways" is
-// valid for that static information (it replays). A small σ keeps the shoulders.
+// samples/README.md states this for the original meshes. Shrinking is bounded by τ/2 per part
+// (SPEC §3.2), so the columns' r15 shoulders keep them from passing the crosshead's r10 holes
+// (with the thesis's σ = 0.02 of each part's diagonal alone they shrank by up to 4.8 mm and did).
 TEST_CASE("press: --require platen removes the chain above it and nothing else") {
-  const Prepared& s = prepared("press", 0.002);
+  const Prepared& s = prepared("press");
   Planner p(s.as, s.info);
   p.setRequired(*p.partitionByPartName("platen"), true);
   const PlanResult& r = p.plan();

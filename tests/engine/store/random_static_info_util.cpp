@@ -67,6 +67,7 @@ StaticInfo randomStaticInfo(std::mt19937_64& rng, int maxParts) {
   p.sigma = std::uniform_real_distribution<double>(0, 0.49)(rng);
   p.lambda = uniform(rng, 0, 1000);
   p.crackTolerance = std::uniform_real_distribution<double>(0, 0.01)(rng);
+  p.tolerance = rng() % 4 == 0 ? PreprocessParams::kToleranceOff : std::uniform_real_distribution<double>(0, 10)(rng);
   p.fovDeg = std::uniform_real_distribution<double>(0, 89)(rng);
   p.res = 2 * uniform(rng, 0, 3) + 1;
   p.contactD = std::uniform_real_distribution<double>(0, 1)(rng);
@@ -143,7 +144,7 @@ StaticInfo randomStaticInfo(std::mt19937_64& rng, int maxParts) {
 
 std::string firstDifference(const StaticInfo& a, const StaticInfo& b) {
   const PreprocessParams &p = a.params, &q = b.params;
-  if (!sameBits(p.sigma, q.sigma) || p.lambda != q.lambda || !sameBits(p.crackTolerance, q.crackTolerance) || !sameBits(p.fovDeg, q.fovDeg) || p.res != q.res ||
+  if (!sameBits(p.sigma, q.sigma) || p.lambda != q.lambda || !sameBits(p.crackTolerance, q.crackTolerance) || !sameBits(p.tolerance, q.tolerance) || !sameBits(p.fovDeg, q.fovDeg) || p.res != q.res ||
       !sameBits(p.contactD, q.contactD) || p.stops != q.stops || p.fixed != q.fixed || p.separators != q.separators ||
       p.backend != q.backend || p.extraDirections.size() != q.extraDirections.size())
     return "params";

@@ -1,0 +1,112 @@
+#include "engine/plan/tolerant_plan.h"
+
+#include <algorithm>
+
+namespace dismantle {
+namespace {
+
+std::optional<int> singularIndex(const PartActions& a, const ActionKey& key) {
+  for (std::size_t i = 0; i < a.singular.size(); ++i)
+    if (singularKey(a.singular[i].dir) == key) return static_cast<int>(i);
+  return std::nullopt;
+}
+
+std::optional<int> dualIndex(const PartActions& a, const ActionKey& key) {
+  for (std::size_t i = 0; i < a.dual.size(); ++i)
+    if (dualKey(a.dual[i].primary, a.dual[i].secondary) == key) return static_cast<int>(i);
+  return std::nullopt;
+}
+
+void blockSample(SingularAction& s, int blocker, int sample) {
+  auto it = std::lower_bound(s.blockers.begin(), s.blockers.end(), blocker,
+                             [](const SingularBlocker& b, int part) { return b.part < part; });
+  if (it == s.blockers.end() || it->part != blocker) it = s.blockers.insert(it, SingularBlocker{blocker, 0});
+  it->mask |= SampleMask{1} << sample;
+}
+
+void blockPrimaryFrom(DualAction& d, int blocker, int stop) {
+  auto it = std::lower_bound(d.primaryBlockers.begin(), d.primaryBlockers.end(), blocker,
+                             [](const PrimaryBlocker& b, int part) { return b.part < part; });
+  if (it == d.primaryBlockers.end() || it->part != blocker)
+    it = d.primaryBlockers.insert(it, PrimaryBlocker{blocker, std::max(1, stop)});
+  it->firstBlockedStop = std::min(it->firstBlockedStop, std::max(1, stop));
+}
+
+void blockSecondaryStop(DualAction& d, int blocker, int stop) {
+  auto it = std::lower_bound(d.secondaryBlockers.begin(), d.secondaryBlockers.end(), blocker,
+                             [](const SecondaryBlocker& b, int part) { return b.part < part; });
+  if (it == d.secondaryBlockers.end() || it->part != blocker) it = d.secondaryBlockers.insert(it, SecondaryBlocker{blocker, {}});
+  std::vector<StopRange>& r = it->stops;
+  r.push_back({stop, stop});
+  std::sort(r.begin(), r.end(), [](const StopRange& a, const StopRange& b) { return a.first < b.first; });
+  std::vector<StopRange> merged;  // sorted, disjoint (and adjacent ranges joined)
+  for (const StopRange& x : r)
+    if (!merged.empty() && x.first <= merged.back().last + 1) merged.back().last = std::max(merged.back().last, x.last);
+    else merged.push_back(x);
+  r = std::move(merged);
+}
+
+}  // namespace
+
+std::vector<AddedRelation> addRelationsForSteps(StaticInfo& info, const Assembly& as, const PlanResult& plan,
+                                                const PartitionTree& tree, const std::vector<StepInterference>& steps,
+                                                const InterferenceMeter& meter) {
+  std::vector<AddedRelation> added;
+  const auto presentPerStep = partsPresentPerStep(plan, tree, static_cast<int>(as.parts.size()));
+  for (std::size_t i = 0; i < plan.sequence.size(); ++i) {
+    const SequenceStep& step = plan.sequence[i];
+    const ChosenAction& a = step.action;
+    const StepInterference& x = steps[i];
+    const std::vector<char>& present = presentPerStep[i];
+    if (x.depth > meter.tolerance() && a.type != ActionType::Extended) {
+      // Every moving part over τ against every present part, so one round settles the step.
+      for (int m : tree.node(step.partition).parts) {
+        PartActions& acts = info.actions[m];
+        for (int b = 0; b < static_cast<int>(as.parts.size()); ++b) {
+          if (!present[b]) continue;
+          const double d = meter.pairDepth(m, b, a.path(info.delta));
+          if (!(d > meter.tolerance())) continue;
+          AddedRelation r{m, a.key, b, -1, -1, false, d};
+          if (a.type == ActionType::Singular) {
+            const auto s = singularIndex(acts, a.key);
+            if (!s || a.sample < 0) continue;
+            blockSample(acts.singular[*s], b, a.sample);
+            r.sample = a.sample;
+          } else {
+            const auto k = dualIndex(acts, a.key);
+            if (!k) continue;
+            r.stop = a.stop;
+            // The primary leg alone (finite) already too deep: every stop from here on is.
+            const Vec3 primaryLeg = a.primary * (a.stop * info.delta);
+            r.primary = a.stop > 0 && meter.pairDepth(m, b, {primaryLeg}, false) > meter.tolerance();
+            if (r.primary) blockPrimaryFrom(acts.dual[*k], b, a.stop);
+            else blockSecondaryStop(acts.dual[*k], b, a.stop);
+          }
+          added.push_back(r);
+        }
+      }
+    }
+  }
+  return added;
+}
+
+TolerantPlan planWithinTolerance(const Assembly& as, StaticInfo& info, const ProblemState& state,
+                                 const InterferenceMeter& meter, int maxRounds) {
+  TolerantPlan out;
+  for (out.rounds = 1;; ++out.rounds) {
+    Planner planner(as, info);
+    planner.setState(state);
+    out.plan = planner.plan();
+    out.interference = meter.measurePlan(out.plan, planner.tree());
+    if (out.rounds >= maxRounds) break;
+    std::vector<AddedRelation> more = addRelationsForSteps(info, as, out.plan, planner.tree(), out.interference, meter);
+    if (more.empty()) break;
+    out.added.insert(out.added.end(), more.begin(), more.end());
+  }
+  out.overTolerance.clear();
+  for (std::size_t i = 0; i < out.interference.size(); ++i)
+    if (out.interference[i].depth > meter.tolerance()) out.overTolerance.push_back(static_cast<int>(i));
+  return out;
+}
+
+}  // namespace dismantle
