@@ -4,6 +4,7 @@
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -76,7 +77,7 @@ std::pair<double, double> legInBox(const Polyline& path, std::size_t k, const Ve
 // Largest signed distance in `solid` (its frame) of the point p0 + sign·position(s) over the path;
 // floor only speeds the skips up; depths up to `rounding` count as 0.
 double walkPoint(const DepthSolid& solid, const Polyline& path, const Vec3& p0, double sign, double step, double floor,
-                 const Aabb& box, double rounding) {
+                 const Aabb& box, double rounding, double stopAbove) {
   double best = 0;
   std::vector<double> ts;
   for (std::size_t k = 0; k < path.legs(); ++k) {
@@ -97,31 +98,36 @@ double walkPoint(const DepthSolid& solid, const Polyline& path, const Vec3& p0, 
       if (!(u1 > u0) && e > 0) continue;
       const auto at = [&](double s) { return solid.signedDistance(start + (s / len) * w); };
       // Constant side between events: outside or on the surface at both ends and the middle
-      // means the whole piece is (up to rounding).
+      // means the whole piece is (up to rounding); inside, distances need no more inside tests.
       const double v0 = at(u0), v1 = at(u1), vm = at(0.5 * (u0 + u1));
       if (std::max({v0, v1, vm}) <= rounding) continue;
       best = std::max({best, v0, v1, vm});
-      for (double s = u0; s <= u1;) {
-        const double v = at(s);
+      const bool inside = vm > rounding && v0 >= -rounding && v1 >= -rounding;  // else a crossing was missed
+      for (double s = u0; s <= u1 && best <= stopAbove;) {
+        const double v = inside ? solid.distance(start + (s / len) * w) : at(s);
         best = std::max(best, v);
-        s += std::max(std::max(best, floor) + step - v, step);
+        const double b = std::max(best, floor), h = std::max(step, b / 16);
+        s += std::max(b + h - v, h);
       }
+      if (best > stopAbove) return best;
     }
   }
   return best > rounding ? best : 0.0;
 }
 
 double walkAll(const DepthSolid& solid, const Vec3& solidOffset, const std::vector<Vec3>& points, const Vec3& pointsOffset,
-               const Polyline& path, double sign, double step, double floor) {
+               const Polyline& path, double sign, double step, double floor, double stopAbove) {
   // Point in the solid's frame: point + pointsOffset − solidOffset (+ sign · motion).
   const Vec3 shift = pointsOffset - solidOffset;
   const Aabb box{solid.box().lo - Vec3::Constant(step), solid.box().hi + Vec3::Constant(step)};
   const double rounding = 1e-9 * (1.0 + box.diagonal() + box.hi.cwiseAbs().maxCoeff() + shift.norm() + path.length());
+  std::atomic<bool> found{false};  // some point is deeper than stopAbove: the rest may stop
   return tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, points.size(), 64), 0.0,
       [&](const tbb::blocked_range<std::size_t>& r, double m) {
-        for (std::size_t i = r.begin(); i < r.end(); ++i)
-          m = std::max(m, walkPoint(solid, path, points[i] + shift, sign, step, floor, box, rounding));
+        for (std::size_t i = r.begin(); i < r.end() && !(m > stopAbove) && !found.load(std::memory_order_relaxed); ++i)
+          m = std::max(m, walkPoint(solid, path, points[i] + shift, sign, step, floor, box, rounding, stopAbove));
+        if (m > stopAbove) found.store(true, std::memory_order_relaxed);
         return m;
       },
       [](double a, double b) { return std::max(a, b); });
@@ -146,7 +152,7 @@ DepthSolid::DepthSolid(Mesh mesh, double spacing) : mesh_(std::make_unique<Mesh>
   points_ = featurePointsOf(*mesh_, spacing);
 }
 
-double DepthSolid::signedDistance(const Vec3& p) const {
+double DepthSolid::distance(const Vec3& p) const {
   double bound = std::numeric_limits<double>::infinity();
   const Mesh& m = *mesh_;
   bvh_.nearestFirst(
@@ -159,8 +165,14 @@ double DepthSolid::signedDistance(const Vec3& p) const {
         bound = std::min(bound, pointTriangleDistanceSq(p, m.vertices[tri[0]], m.vertices[tri[1]], m.vertices[tri[2]]));
       },
       bound);
-  const double d = std::sqrt(bound);
-  return closed_ && d > 0 && inside_->inside(p) ? d : -d;
+  return std::sqrt(bound);
+}
+
+double DepthSolid::signedDistance(const Vec3& p) const {
+  const double d = distance(p);
+  // On the surface (resting contacts) the inside test is ambiguous and slow, and the depth 0 anyway.
+  const double rounding = 1e-9 * (box_.diagonal() + box_.hi.cwiseAbs().maxCoeff() + p.cwiseAbs().maxCoeff());
+  return closed_ && d > rounding && inside_->inside(p) ? d : -d;
 }
 
 void DepthSolid::segmentEvents(const Vec3& a, const Vec3& b, std::vector<double>& ts) const {
@@ -239,9 +251,11 @@ double maxPenetration(const PenetrationQuery& q, double floor) {
   // (which, relative to it, move backwards).
   double best = floor;
   if (q.still->closed())
-    best = std::max(best, walkAll(*q.still, q.stillOffset, q.moving->featurePoints(), q.movingOffset, path, 1.0, q.step, best));
-  if (q.moving->closed())
-    best = std::max(best, walkAll(*q.moving, q.movingOffset, q.still->featurePoints(), q.stillOffset, path, -1.0, q.step, best));
+    best = std::max(best, walkAll(*q.still, q.stillOffset, q.moving->featurePoints(), q.movingOffset, path, 1.0, q.step, best,
+                                  q.stopAbove));
+  if (q.moving->closed() && !(best > q.stopAbove))
+    best = std::max(best, walkAll(*q.moving, q.movingOffset, q.still->featurePoints(), q.stillOffset, path, -1.0, q.step, best,
+                                  q.stopAbove));
   return best;
 }
 

@@ -12,8 +12,10 @@
 // b + step (sphere tracing). Depths within rounding of the surface (1e-9 of the boxes) are 0. The result is therefore at most `step` below the
 // largest depth over the sampled points (and at most step + spacing/2 below the supremum over all
 // edge points), and never above the true supremum: every value it returns is a depth some point
-// really reaches. Meshes that do not bound a volume (open, non-manifold, misoriented) have no
+// really reaches. Deep walks are coarser: the step grows to 1/16 of the depth found, so a large
+// depth is within 6% (e.g. 5 mm to 0.31). Meshes that do not bound a volume (open, non-manifold, misoriented) have no
 // inside; points are never inside them.
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -36,7 +38,9 @@ class DepthSolid {
   // Vertices, then points along every edge at most `spacing` apart (ends excluded).
   const std::vector<Vec3>& featurePoints() const { return points_; }
   // > 0: inside, at that distance from the surface; <= 0: outside (or open), minus the distance.
+  // Points within rounding (1e-9 of the box) of the surface are taken as on it (−distance).
   double signedDistance(const Vec3& p) const;
+  double distance(const Vec3& p) const;  // to the surface, unsigned
   // Parameters t in [0,1] at which the segment a→b meets a triangle it is not parallel to,
   // appended to ts (with a little slack, so a crossing at an edge or vertex is never missed).
   // Between two consecutive ones the segment stays inside or stays outside (or on the surface).
@@ -59,7 +63,10 @@ struct PenetrationQuery {
   Vec3 stillOffset = Vec3::Zero();
   std::vector<Vec3> legs;
   bool toInfinity = true;  // the last leg continues to infinity (else every leg is finite)
-  double step = 0;  // precision of the walk along each trajectory (> 0)
+  double step = 0;  // precision of the walk along each trajectory (> 0); 1/16 of the depth when larger
+  // Stop as soon as a depth above this is found (then the result is some depth above it, not the
+  // largest): for feasibility tests that only ask "more than τ?".
+  double stopAbove = std::numeric_limits<double>::infinity();
 };
 
 // The penetration of the motion, as described above. `floor`: a value the caller already has

@@ -42,13 +42,19 @@ bool finitePathHits(const SweepShape& moving, const SweepShape& still, const std
 
 }  // namespace
 
-double InterferenceMeter::pairDepth(int moving, int still, const std::vector<Vec3>& legs, bool toInfinity) const {
-  std::vector<double> key;
+double InterferenceMeter::pairDepth(int moving, int still, const std::vector<Vec3>& legs, bool toInfinity,
+                                    double stopAbove) const {
+  // A pair's depth depends only on the groups' shapes, their relative placement and the motion,
+  // so repeated parts (a nut on each of two columns) share one measurement.
+  const Vec3 relative = as_.parts[still].offset - as_.parts[moving].offset;
+  std::vector<double> key{relative.x(), relative.y(), relative.z()};
   for (const Vec3& w : legs) key.insert(key.end(), {w.x(), w.y(), w.z()});
-  const auto memoKey = std::make_tuple(moving, still, toInfinity, std::move(key));
+  const auto memoKey = std::make_tuple(as_.parts[moving].group, as_.parts[still].group, toInfinity, std::move(key));
   {
     std::lock_guard lock(mutex_);
-    if (auto it = memo_.find(memoKey); it != memo_.end()) return it->second;
+    // An early stop answers every later question it can: "above x" for any x below its depth.
+    if (auto it = memo_.find(memoKey); it != memo_.end() && (it->second.exact || it->second.depth > stopAbove))
+      return it->second.depth;
   }
   double depth = 0;
   const bool hits = toInfinity ? pathBoxMeets(sweeps_[moving].box(), legs, sweeps_[still].box()) &&
@@ -63,23 +69,25 @@ double InterferenceMeter::pairDepth(int moving, int still, const std::vector<Vec
     q.legs = legs;
     q.toInfinity = toInfinity;
     q.step = precision_ / 2;
+    q.stopAbove = stopAbove;
     depth = maxPenetration(q);
   }
   std::lock_guard lock(mutex_);
-  memo_.emplace(memoKey, depth);
+  memo_[memoKey] = Memo{depth, !(depth > stopAbove)};
   return depth;
 }
 
 StepInterference InterferenceMeter::measure(const std::vector<int>& moving, const std::vector<char>& present,
-                                            const std::vector<Vec3>& legs) const {
+                                            const std::vector<Vec3>& legs, double stopAbove) const {
   std::vector<char> isMoving(as_.parts.size(), 0);
   for (int m : moving) isMoving[m] = 1;
   StepInterference out;
   for (int m : moving)
     for (int s = 0; s < static_cast<int>(as_.parts.size()); ++s) {
       if (!present[s] || isMoving[s]) continue;
-      const double d = pairDepth(m, s, legs);
+      const double d = pairDepth(m, s, legs, true, stopAbove);
       if (d > out.depth) out = {d, m, s};
+      if (out.depth > stopAbove) return out;
     }
   return out;
 }
@@ -100,11 +108,13 @@ std::vector<std::vector<char>> partsPresentPerStep(const PlanResult& plan, const
   return out;
 }
 
-std::vector<StepInterference> InterferenceMeter::measurePlan(const PlanResult& plan, const PartitionTree& tree) const {
+std::vector<StepInterference> InterferenceMeter::measurePlan(const PlanResult& plan, const PartitionTree& tree,
+                                                             double stopAbove) const {
   const auto present = partsPresentPerStep(plan, tree, static_cast<int>(as_.parts.size()));
   std::vector<StepInterference> out;
   for (std::size_t i = 0; i < plan.sequence.size(); ++i)
-    out.push_back(measure(tree.node(plan.sequence[i].partition).parts, present[i], plan.sequence[i].action.path(delta_)));
+    out.push_back(
+        measure(tree.node(plan.sequence[i].partition).parts, present[i], plan.sequence[i].action.path(delta_), stopAbove));
   return out;
 }
 

@@ -64,7 +64,7 @@ std::vector<AddedRelation> addRelationsForSteps(StaticInfo& info, const Assembly
         PartActions& acts = info.actions[m];
         for (int b = 0; b < static_cast<int>(as.parts.size()); ++b) {
           if (!present[b]) continue;
-          const double d = meter.pairDepth(m, b, a.path(info.delta));
+          const double d = meter.pairDepth(m, b, a.path(info.delta), true, meter.tolerance());
           if (!(d > meter.tolerance())) continue;
           AddedRelation r{m, a.key, b, -1, -1, false, d};
           if (a.type == ActionType::Singular) {
@@ -78,7 +78,7 @@ std::vector<AddedRelation> addRelationsForSteps(StaticInfo& info, const Assembly
             r.stop = a.stop;
             // The primary leg alone (finite) already too deep: every stop from here on is.
             const Vec3 primaryLeg = a.primary * (a.stop * info.delta);
-            r.primary = a.stop > 0 && meter.pairDepth(m, b, {primaryLeg}, false) > meter.tolerance();
+            r.primary = a.stop > 0 && meter.pairDepth(m, b, {primaryLeg}, false, meter.tolerance()) > meter.tolerance();
             if (r.primary) blockPrimaryFrom(acts.dual[*k], b, a.stop);
             else blockSecondaryStop(acts.dual[*k], b, a.stop);
           }
@@ -97,13 +97,16 @@ TolerantPlan planWithinTolerance(const Assembly& as, StaticInfo& info, const Pro
     Planner planner(as, info);
     planner.setState(state);
     out.plan = planner.plan();
-    out.interference = meter.measurePlan(out.plan, planner.tree());
-    if (out.rounds >= maxRounds) break;
-    std::vector<AddedRelation> more = addRelationsForSteps(info, as, out.plan, planner.tree(), out.interference, meter);
-    if (more.empty()) break;
+    // "Over τ?" is all a round needs; the plan that comes out is measured in full.
+    const auto over = meter.measurePlan(out.plan, planner.tree(), meter.tolerance());
+    std::vector<AddedRelation> more;
+    if (out.rounds < maxRounds) more = addRelationsForSteps(info, as, out.plan, planner.tree(), over, meter);
+    if (more.empty()) {
+      out.interference = meter.measurePlan(out.plan, planner.tree());
+      break;
+    }
     out.added.insert(out.added.end(), more.begin(), more.end());
   }
-  out.overTolerance.clear();
   for (std::size_t i = 0; i < out.interference.size(); ++i)
     if (out.interference[i].depth > meter.tolerance()) out.overTolerance.push_back(static_cast<int>(i));
   return out;

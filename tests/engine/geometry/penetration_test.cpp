@@ -72,9 +72,9 @@ TEST_CASE("the walk equals the brute-force oracle on random small scenes; a clea
     const PenetrationQuery q = query(a, at, b, Vec3::Zero(), legs, step);
     const double fast = maxPenetration(q);
     const double slow = maxPenetrationBruteForce(q);
-    // Both sample the same feature points; the walk is certified to `step` below the supremum over
-    // the motion, the oracle's uniform steps are within step/2 of it (1-Lipschitz).
-    CHECK(fast >= slow - step - 1e-12);
+    // Both sample the same feature points; the walk is certified to max(step, depth/16) below the
+    // supremum over the motion, the oracle's uniform steps are within step/2 of it (1-Lipschitz).
+    CHECK(fast >= slow - std::max(step, slow / 16) - 1e-12);
     CHECK(fast <= slow + step / 2 + 1e-12);
     if (!pathHits(SweepShape(ma, at), SweepShape(mb, Vec3::Zero()), legs)) {
       ++clear;

@@ -69,7 +69,11 @@ TEST_CASE("press: the chain above the platen in the README's order, then the pla
   for (const char* x : {"spindle", "spindle_nut", "column_nut", "column_nut#2", "washer", "washer#2"})
     CHECK(at(p, x) < at(p, "crosshead"));
   CHECK(along(p.actions[at(p, "crosshead")], Z));
-  for (const std::string& n : p.order) CHECK(n.find("column") == std::string::npos ? true : n.rfind("column_nut", 0) == 0);
+  // The columns stay (their r15 shoulders are under the crosshead's r10 holes), and so do their bolts.
+  for (const std::string& n : p.order) {
+    const bool columnOrBolt = n.rfind("column", 0) == 0 && n.rfind("column_nut", 0) != 0;
+    CHECK_MESSAGE(!columnOrBolt, n);
+  }
 }
 
 TEST_CASE("crate: lid, both small cargo, then the large cargo") {
