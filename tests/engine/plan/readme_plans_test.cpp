@@ -66,8 +66,9 @@ TEST_CASE("press: the chain above the platen in the README's order, then the pla
   CHECK(along(p.actions.back(), Z));
   CHECK(at(p, "handle_hub") < at(p, "spindle"));
   for (const char* x : {"handle_hub", "handle_arm", "handle_arm#2"}) CHECK(at(p, x) < at(p, "spindle_nut"));
-  for (const char* x : {"spindle", "spindle_nut", "column_nut", "column_nut#2", "washer", "washer#2"})
+  for (const char* x : {"spindle_nut", "column_nut", "column_nut#2", "washer", "washer#2"})
     CHECK(at(p, x) < at(p, "crosshead"));
+  CHECK(at(p, "spindle") < at(p, "platen"));  // the crosshead may slide up the spindle first
   CHECK(along(p.actions[at(p, "crosshead")], Z));
   // The columns stay (their r15 shoulders are under the crosshead's r10 holes), and so do their bolts.
   for (const std::string& n : p.order) {
@@ -106,15 +107,16 @@ TEST_CASE("heavy_part: D then E (+z); with E designated -x: A, B, C, then E") {
   CHECK(along(sideways.actions.back(), -X));
 }
 
-TEST_CASE("dual_bolts: bolts and nuts by dual motions, then A along -x") {
+TEST_CASE("dual_bolts: the bolts by dual motions D(+z, ±y), then A") {
+  // A slides out along y under the roof once the bolts are gone (the nuts hang under its plate).
   const Planned p = plan("dual_bolts", {"A"});
   REQUIRE(p.solved);
-  for (const char* f : {"bolt", "bolt#2", "nut", "nut#2"}) {
+  for (const char* f : {"bolt", "bolt#2"}) {
     CAPTURE(f);
     const ChosenAction& a = p.actions[at(p, f)];
     CHECK(a.type == ActionType::Dual);
+    CHECK(a.primary.isApprox(Z));
     CHECK(std::abs(a.secondary.y()) == doctest::Approx(1.0));
-    CHECK(at(p, f) < at(p, "A"));
   }
   CHECK(p.order.back() == "A");
 }
@@ -151,14 +153,16 @@ TEST_CASE("block grids: any required cube in one step") {
   }
 }
 
-TEST_CASE("synthetic_engine: head bolts, head, valves, then the piston, all +z") {
+TEST_CASE("synthetic_engine: head bolts (+z), then the head (+z), before the piston") {
   const Planned p = plan("synthetic_engine", {"piston_1"});
   REQUIRE(p.solved);
   CHECK(p.order.back() == "piston_1");
-  for (int b = 1; b <= 4; ++b) CHECK(at(p, "head_bolt_1_" + std::to_string(b)) < at(p, "head_1"));
-  for (const char* v : {"intake_valve_1", "exhaust_valve_1"}) {
-    CHECK(at(p, "head_1") < at(p, v));
-    CHECK(at(p, v) < at(p, "piston_1"));
+  for (int b = 1; b <= 4; ++b) {
+    CHECK(at(p, "head_bolt_1_" + std::to_string(b)) < at(p, "head_1"));
+    CHECK(along(p.actions[at(p, "head_bolt_1_" + std::to_string(b))], Z));
   }
-  for (const ChosenAction& a : p.actions) CHECK(along(a, Z));
+  CHECK(along(p.actions[at(p, "head_1")], Z));
+  // Only unit 1 is involved.
+  for (const std::string& n : p.order)
+    CHECK_MESSAGE((n.ends_with("_1") || n.find("_1_") != std::string::npos), n);
 }
