@@ -99,6 +99,9 @@ TEST_CASE("a different format version is refused and says which") {
   bytes[8] = static_cast<char>(StaticInfo::kFormatVersion + 1);
   const std::string expected = "format version " + std::to_string(StaticInfo::kFormatVersion + 1);
   CHECK_THROWS_WITH(decodeStaticInfo(bytes, "f.dsi"), doctest::Contains(expected.c_str()));
+  // Version 2 (before the tolerance τ) is refused with the way out, not misread.
+  bytes[8] = 2;
+  CHECK_THROWS_WITH(decodeStaticInfo(bytes, "f.dsi"), doctest::Contains("version 2, this build reads version 3; run `dismantle preprocess` again"));
 }
 
 TEST_CASE("tampered payloads with a correct checksum decode or fail cleanly, never crash") {
@@ -124,6 +127,7 @@ TEST_CASE("absurd length fields are refused before anything is allocated") {
   w.f64(0.02);
   w.svarint(20);
   w.f64(1e-3);  // crack tolerance
+  w.f64(3.0);   // tolerance τ (format 3)
   w.f64(2.0);
   w.svarint(5);
   w.f64(0.1);
