@@ -51,7 +51,7 @@ TEST_CASE("touching faces that slide along each other do not interfere") {
   CHECK(maxPenetration(query(a, Vec3::Zero(), b, Vec3::Zero(), {Vec3(0, 0, 1)}, 0.05)) == 0.0);
 }
 
-TEST_CASE("the walk equals the brute-force oracle on random small scenes; a clear exact sweep gives 0") {
+TEST_CASE("the walk equals the brute-force oracle on random small scenes, and a clear exact sweep gives 0") {
   std::mt19937 rng(20);
   std::uniform_real_distribution<double> u(-1.5, 1.5), unit(-1, 1);
   int positive = 0, clear = 0;

@@ -94,7 +94,7 @@ TEST_CASE("separator_stacks: left_4, left_3, left_2, left_1, all +z") {
   for (const ChosenAction& a : p.actions) CHECK(along(a, Z));
 }
 
-TEST_CASE("heavy_part: D then E (+z); with E designated -x: A, B, C, then E") {
+TEST_CASE("heavy_part: D then E (+z), and with E designated -x: A, B, C, then E") {
   const Planned shortest = plan("heavy_part", {"E"});
   REQUIRE(shortest.solved);
   CHECK(shortest.order == std::vector<std::string>{"D", "E"});
