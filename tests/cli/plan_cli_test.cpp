@@ -106,7 +106,19 @@ TEST_CASE("plan --json on the crate: lid, then the small cargo, then the large o
   for (const json& s : j["sequence"]) {
     CHECK(s["action"]["type"] == "singular");
     CHECK(s["action"]["dir"] == json::array({0.0, 0.0, 1.0}));
+    // SPEC §3.2: lifted straight out of a box, nothing passes through anything.
+    CHECK(s["interference"] == 0.0);
+    CHECK(s["interference_with"].is_null());
+    CHECK(s["within_tolerance"] == true);
   }
+  CHECK(j["tolerance"].get<double>() > 0);  // the default, 0.0075 of the diagonal
+  CHECK(j["max_interference"] == 0.0);
+  CHECK(j["tolerance_relations"].empty());
+  // With the tolerance off the plan is the same and the interference only reported.
+  const json off = json::parse(c.plan("--require cargo_large --json --tolerance off").out);
+  CHECK(off["tolerance"] == "off");
+  CHECK(off["sequence"] == j["sequence"]);
+  CHECK(c.plan("--require cargo_large --tolerance -1").exitCode == 2);
   // Without --json: a summary, same exit status.
   const RunResult text = c.plan("--require cargo_large");
   CHECK(text.exitCode == 0);
