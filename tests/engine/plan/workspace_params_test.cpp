@@ -21,6 +21,7 @@ PreprocessParams unusualParams() {
   PreprocessParams p;
   p.sigma = 0.0312345678901234;  // not a short decimal: must come back bit for bit
   p.lambda = 7;
+  p.tolerance = 0.123456789012345;  // τ in model units, bit for bit
   p.crackTolerance = 0.0021;
   p.fovDeg = 3.5;
   p.res = 3;
@@ -36,6 +37,7 @@ PreprocessParams unusualParams() {
 void checkSame(const PreprocessParams& a, const PreprocessParams& b) {
   CHECK(a.sigma == b.sigma);
   CHECK(a.lambda == b.lambda);
+  CHECK(a.tolerance == b.tolerance);
   CHECK(a.crackTolerance == b.crackTolerance);
   CHECK(a.fovDeg == b.fovDeg);
   CHECK(a.res == b.res);
@@ -64,6 +66,14 @@ TEST_CASE("workspace version 2 round-trips every preprocessing parameter exactly
   checkSame(*back.params, unusualParams());
   CHECK(back.state == ws.state);
   checkSame(paramsFromJson(paramsToJson(PreprocessParams{})), PreprocessParams{});
+  // τ off (the thesis) has no JSON number: it is written "off" and read back as +inf.
+  PreprocessParams off;
+  off.tolerance = PreprocessParams::kToleranceOff;
+  CHECK(paramsToJson(off).at("tolerance") == "off");
+  CHECK(paramsFromJson(paramsToJson(off)).toleranceOff());
+  nlohmann::json bad = paramsToJson(off);
+  bad["tolerance"] = "wide";
+  CHECK_THROWS_WITH(paramsFromJson(bad), doctest::Contains("tolerance must be a number or \"off\""));
 }
 
 TEST_CASE("a version 1 workspace (saved before parameters were recorded) still opens, without parameters") {
