@@ -10,8 +10,8 @@ using testing::blockerOf;
 
 namespace {
 const Vec3 X(1, 0, 0), Y(0, 1, 0), Z(0, 0, 1);
-const std::vector<Vec3> kSideways = kSideways;
-const std::vector<Vec3> kAxes = kAxes;
+const std::vector<Vec3> kSideways = {X, -X, Y, -Y};
+const std::vector<Vec3> kAxes = {X, -X, Y, -Y, Z, -Z};
 Assembly sample(const char* name) { return samples::buildSample(samples::sampleByName(name)); }
 int id(const Assembly& as, const std::string& n) { return *as.findPart(n); }
 }  // namespace
