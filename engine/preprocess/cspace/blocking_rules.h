@@ -5,6 +5,7 @@
 // the box prefilter (§3.3.5.4), fixed-part occlusion with its dead samples and stops filled
 // conservatively (SPEC §3.8), and what a pair's result holds. One copy of each rule, so the
 // backends cannot drift apart; only the order of evaluation is theirs.
+#include <algorithm>
 #include <cstdint>
 #include <utility>
 #include <vector>
