@@ -13,32 +13,6 @@ using namespace dismantle::test;
 
 namespace {
 
-struct Hand {
-  Assembly as;
-  StaticInfo info;
-  explicit Hand(int n) {
-    std::vector<PartSpec> specs;
-    for (int i = 0; i < n; ++i) specs.push_back({"p" + std::to_string(i), {{Vec3(2.0 * i, 0, 0), Vec3(2.0 * i + 1, 1, 1)}}});
-    as = buildScene(specs);
-    info.params.res = 1;
-    info.params.stops = 8;
-    info.diameter = as.diameter;
-    info.delta = as.diameter / 8;
-    info.fixed.assign(n, false);
-    info.separator.assign(n, false);
-    info.actions.resize(n);
-  }
-  void fix(int i) {
-    info.fixed[i] = true;
-    info.actions[i] = {};
-  }
-  void singular(int i, const Vec3& d, std::vector<int> blockers) {
-    SingularAction a{d, {}};
-    for (int b : blockers) a.blockers.push_back({b, 1});
-    info.actions[i].singular.push_back(a);
-  }
-};
-
 const Problem* find(const PlanResult& r, int partition, const std::string& reason) {
   for (const Problem& p : r.problems)
     if (p.partition == partition && p.reason == reason) return &p;
@@ -48,7 +22,7 @@ const Problem* find(const PlanResult& r, int partition, const std::string& reaso
 }  // namespace
 
 TEST_CASE("a designated action through a fixed part is futile") {
-  Hand h(3);
+  HandScene h(3);
   h.fix(2);
   h.singular(0, Vec3::UnitZ(), {2});
   h.singular(0, Vec3::UnitX(), {});
@@ -65,7 +39,7 @@ TEST_CASE("a designated action through a fixed part is futile") {
 }
 
 TEST_CASE("designated actions that block each other are a circular dependency, erasing a relation breaks it") {
-  Hand h(3);
+  HandScene h(3);
   h.singular(0, Vec3::UnitZ(), {1});
   h.singular(0, Vec3::UnitX(), {});
   h.singular(1, Vec3::UnitZ(), {0});
@@ -90,7 +64,7 @@ TEST_CASE("designated actions that block each other are a circular dependency, e
 }
 
 TEST_CASE("following designated blockers leads to the irremovable partition without one") {
-  Hand h(4);
+  HandScene h(4);
   h.singular(0, Vec3::UnitZ(), {1});  // required 0 designated +z, blocked by 1
   h.singular(0, Vec3::UnitX(), {});
   h.singular(1, Vec3::UnitZ(), {2});  // 1 designated +z, blocked by 2
@@ -113,7 +87,7 @@ TEST_CASE("following designated blockers leads to the irremovable partition with
 }
 
 TEST_CASE("a stuck required partition without a designation: designated blockers are followed, not blamed") {
-  Hand h(4);
+  HandScene h(4);
   h.fix(3);
   h.singular(0, Vec3::UnitZ(), {1, 2});  // required 0 (no designation) is held by 1 and 2
   h.singular(1, Vec3::UnitZ(), {3});     // 1 designated +z through the fixed part 3: futile

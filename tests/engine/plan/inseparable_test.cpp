@@ -1,6 +1,6 @@
 // Issue 17: a required partition stuck inside a removed partition makes that partition the target
 // (engine/plan/inseparable.h), and the diagnosis's lead (the fewest partitions whose removal would
-// free a stuck one). Hand-made static information, and random problems against oracles written
+// free a stuck one). HandScene-made static information, and random problems against oracles written
 // from the definitions (naive peeling; subsets of blockers tried by erasing their relations).
 #include <doctest/doctest.h>
 
@@ -20,37 +20,9 @@ using namespace dismantle::test;
 
 namespace {
 
-// n unit cubes in a row with hand-written singular actions (one sample: res 1).
-struct Hand {
-  Assembly as;
-  StaticInfo info;
-  explicit Hand(int n) {
-    std::vector<PartSpec> specs;
-    for (int i = 0; i < n; ++i)
-      specs.push_back({"p" + std::to_string(i), {{Vec3(2.0 * i, 0, 0), Vec3(2.0 * i + 1, 1, 1)}}});
-    as = buildScene(specs);
-    info.params.res = 1;
-    info.params.stops = 8;
-    info.diameter = as.diameter;
-    info.delta = as.diameter / 8;
-    info.fixed.assign(n, false);
-    info.separator.assign(n, false);
-    info.actions.resize(n);
-  }
-  void fix(int i) {
-    info.fixed[i] = true;
-    info.actions[i] = {};
-  }
-  void singular(int i, const Vec3& d, std::vector<int> blockers) {
-    SingularAction a{d, {}};
-    for (int b : blockers) a.blockers.push_back({b, 1});
-    info.actions[i].singular.push_back(a);
-  }
-};
-
 // Parts 0, 1, 2 block each other along +z and +x (a unity cluster); part 3 lies over them.
-Hand unityUnderLid() {
-  Hand h(4);
+HandScene unityUnderLid() {
+  HandScene h(4);
   for (int i = 0; i < 3; ++i) {
     std::vector<int> others;
     for (int j = 0; j < 3; ++j)
@@ -131,7 +103,7 @@ SyntheticScene blockedSynthetic(std::mt19937& rng) {
 }  // namespace
 
 TEST_CASE("a required part inside a unity: the unity is removed as one step, the part comes out with it") {
-  Hand h = unityUnderLid();
+  HandScene h = unityUnderLid();
   Planner p(h.as, h.info);
   const int unity = p.tree().node(p.tree().leafOf(1)).parent;
   REQUIRE(unity != PartitionTree::kRoot);
@@ -160,7 +132,7 @@ TEST_CASE("a required part inside a unity: the unity is removed as one step, the
 }
 
 TEST_CASE("a unity that cannot leave is stuck, and the diagnosis leads with its sentence") {
-  Hand h = unityUnderLid();
+  HandScene h = unityUnderLid();
   h.fix(3);  // the lid never leaves
   Planner p(h.as, h.info);
   p.setRequired(p.tree().leafOf(1), true);
@@ -183,7 +155,7 @@ TEST_CASE("a unity that cannot leave is stuck, and the diagnosis leads with its 
 }
 
 TEST_CASE("a required part with a designated action is not taken out with its unity") {
-  Hand h = unityUnderLid();
+  HandScene h = unityUnderLid();
   Planner p(h.as, h.info);
   const int leaf = p.tree().leafOf(1);
   p.setRequired(leaf, true);
@@ -203,7 +175,7 @@ TEST_CASE("a required part with a designated action is not taken out with its un
 
 TEST_CASE("inside a fused partition, what can leave it does, and the rest stays with the stuck required part") {
   // a (0) and b (1) block each other; c (2) leaves them along +y; d (3) lies over all three.
-  Hand h(4);
+  HandScene h(4);
   h.singular(0, Vec3::UnitZ(), {1, 3});
   h.singular(1, Vec3::UnitZ(), {0, 3});
   h.singular(2, Vec3::UnitZ(), {3});

@@ -34,6 +34,35 @@ StaticInfo sweepStaticInfo(const Assembly& as, int res = 3, int stops = 32, doub
 // the step's context (the parent partition's other parts). Returns "" or the first collision.
 std::string replayCollision(const Planner& planner, const PlanResult& plan);
 
+// n unit cubes in a row with hand-written singular actions (one sample: res 1, 8 stops), for
+// planner tests that state the blocking relations themselves.
+struct HandScene {
+  Assembly as;
+  StaticInfo info;
+  explicit HandScene(int n) {
+    std::vector<PartSpec> specs;
+    for (int i = 0; i < n; ++i)
+      specs.push_back({"p" + std::to_string(i), {{Vec3(2.0 * i, 0, 0), Vec3(2.0 * i + 1, 1, 1)}}});
+    as = buildScene(specs);
+    info.params.res = 1;
+    info.params.stops = 8;
+    info.diameter = as.diameter;
+    info.delta = as.diameter / 8;
+    info.fixed.assign(n, false);
+    info.separator.assign(n, false);
+    info.actions.resize(n);
+  }
+  void fix(int i) {
+    info.fixed[i] = true;
+    info.actions[i] = {};
+  }
+  void singular(int i, const Vec3& d, std::vector<int> blockers) {
+    SingularAction a{d, {}};
+    for (int b : blockers) a.blockers.push_back({b, 1});
+    info.actions[i].singular.push_back(a);
+  }
+};
+
 int partitionOf(const Planner& p, const std::string& partName);
 
 // Random static information without geometry: n parts on a line-ish layout, each with a few
