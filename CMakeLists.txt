@@ -30,6 +30,9 @@ endif()
 
 if(DISMANTLE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # Line tables only (-g1 after the build type's -g): reports still name file and line, and the
+  # instrumented build compiles in about half the time, which CI's 2 cores need.
+  add_compile_options(-g1)
   add_link_options(-fsanitize=address,undefined)
   # GCC 12 reports false -Wrestrict/-Wstringop-overflow in libstdc++'s std::string under ASan at
   # -O2 (GCC bug 105329 and relatives); they stay warnings there, never errors.

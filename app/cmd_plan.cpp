@@ -142,15 +142,13 @@ int runPlan(const std::vector<std::string>& argv) {
   for (const std::string& name : required) planner.setRequired(partitionOfName(planner, name), true);
   for (const std::string& d : args.values("designate")) applyDesignation(planner, d);
 
-  // Steps over τ are infeasible (SPEC §3.2): plan on a copy of the information that gains a
-  // blocking relation for every such step, then use a planner on that copy for what follows.
+  // Steps over τ are infeasible (SPEC §3.2): the planner's information gains a blocking relation
+  // for every such step until none is left (the workbench's plan session does the same).
   const InterferenceMeter meter(as, info, toleranceOverride);
-  StaticInfo checked = info;
+  CheckedInfo checked(info);
   const TolerantPlan tolerant =
-      planWithinTolerance(as, checked, planner.state(), meter, std::isfinite(meter.tolerance()) ? 32 : 1);
-  Planner final(as, checked);
-  final.setState(planner.state());
-  const PlanResult& plan = final.plan();
+      planWithinTolerance(planner, checked, meter, std::isfinite(meter.tolerance()) ? 32 : 1);
+  const PlanResult& plan = planner.plan();
   if (wsPath) {
     Workspace ws;
     ws.staticInfoFile = std::filesystem::absolute(file).string();
@@ -161,11 +159,11 @@ int runPlan(const std::vector<std::string>& argv) {
     saveWorkspace(*wsPath, ws);
   }
   if (args.flag("json")) {
-    nlohmann::json j = planJson(plan, final.tree(), as, info.delta);
+    nlohmann::json j = planJson(plan, planner.tree(), as, info.delta);
     j["file"] = file;
     addInterferenceJson(j, tolerant, meter, as);
     if (args.flag("explode")) {
-      const ExplosionLayout lay = final.explosion();
+      const ExplosionLayout lay = planner.explosion();
       nlohmann::json offsets = nlohmann::json::object();
       for (std::size_t q = 0; q < lay.partOffset.size(); ++q)
         if (lay.partOffset[q].squaredNorm() > 0) offsets[as.parts[q].name] = vecJson(lay.partOffset[q]);
@@ -179,20 +177,20 @@ int runPlan(const std::vector<std::string>& argv) {
     for (std::size_t i = 0; i < plan.sequence.size(); ++i) {
       const SequenceStep& s = plan.sequence[i];
       std::string names;
-      for (int q : final.tree().node(s.partition).parts) names += (names.empty() ? "" : ",") + as.parts[q].name;
+      for (int q : planner.tree().node(s.partition).parts) names += (names.empty() ? "" : ",") + as.parts[q].name;
       const StepInterference& x = tolerant.interference[i];
       const std::string note = x.depth > meter.tolerance() ? "  OVER TOLERANCE: passes only because of shrinking: " + interferenceText(x, as)
                                : x.depth > 0                ? "  interference " + interferenceText(x, as)
                                                             : "";
       std::printf("  phase %d  %-30s %s%s\n", s.phase, names.c_str(), formatAction(s.action).c_str(), note.c_str());
       for (const InseparableSet& set : plan.inseparable)
-        if (set.target == s.partition) std::printf("           %s\n", inseparableSentence(set, final.tree(), as).c_str());
+        if (set.target == s.partition) std::printf("           %s\n", inseparableSentence(set, planner.tree(), as).c_str());
     }
     // Issue 17: each problem leads with its sentence; the per-action table is folded under it.
     for (const Problem& pr : plan.problems) {
-      std::printf("  %s\n", problemSentence(pr, final.tree(), as).c_str());
+      std::printf("  %s\n", problemSentence(pr, planner.tree(), as).c_str());
       for (const BlockerGroup& g : groupByBlockers(pr))
-        std::printf("      %s\n", blockerGroupText(g, final.tree(), as).c_str());
+        std::printf("      %s\n", blockerGroupText(g, planner.tree(), as).c_str());
     }
   }
   return plan.solved ? 0 : 4;

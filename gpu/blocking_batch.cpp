@@ -241,9 +241,7 @@ void computeBlockingBatched(const Assembly& as, StaticInfo& info, TaskContext& c
   if (res < 1 || res > 7 || n < 1 || !(info.delta > 0)) throw Error("internal error: bad blocking parameters");
   BatchStats st;
 
-  std::vector<MeshTopology> topo(as.groups.size());
-  tbb::parallel_for(std::size_t{0}, as.groups.size(), [&](std::size_t g) { topo[g] = buildTopology(info.shrunkShapes[g]); });
-  logGroupMeanings(as, topo, ctx);
+  const std::vector<MeshTopology> topo = groupTopologies(as, info, ctx);
   caster.prepare(topo);
 
   const std::vector<SampleRays> rays = prepareSampleRays(info);  // SPEC §3.6, as the CPU reference

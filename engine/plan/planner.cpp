@@ -92,7 +92,18 @@ const PlanResult& Planner::plan() {
   }
   memo->state = state_;
   memo_ = std::move(memo);
+  ++stats_.plans;
   return *cached_;
+}
+
+void Planner::rebase(const StaticInfo& info) {
+  if (info.actions.size() != info_->actions.size() || info.shrunkShapes.size() != info_->shrunkShapes.size())
+    throw Error("internal error: rebase onto the information of another model");
+  info_ = &info;
+  index_ = BlockingIndex(*as_, info);
+  shapes_.reset();
+  cached_.reset();
+  memo_.reset();
 }
 
 void Planner::invalidate() {

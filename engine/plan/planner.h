@@ -3,6 +3,7 @@
 // prepares the per-part blocking structures, and replans after every edit. Every edit is undoable
 // (records only the partitions it touches), and planning is a pure function of the problem state,
 // so replanning after any edit equals planning the same state from scratch.
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -39,6 +40,8 @@ class Planner {
   struct PlanStats {
     bool replayed = false;
     std::size_t evaluations = 0;
+    // Plans computed so far: what a caller derived from plan() is stale when this has moved.
+    std::uint64_t plans = 0;
   };
   const PlanStats& lastPlanStats() const { return stats_; }
   // The plan of any state, with this planner's prepared structures (no cache involved).
@@ -62,6 +65,10 @@ class Planner {
   void eraseRelation(int partition, const ActionKey& key, int blockerPartition);
   // Replaces the whole state (e.g. a loaded workspace); undoable like any edit.
   void setState(const ProblemState& s);
+  // Plans from now on with `info`: the same model's information with blocking relations added
+  // (planWithinTolerance, tolerant_plan.h). The state and the undo history stay; the next plan()
+  // is computed afresh (the previous peel cannot be replayed against other relations).
+  void rebase(const StaticInfo& info);
 
   bool undo();
   bool redo();

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "engine/core/error.h"
+
 namespace dismantle {
 namespace {
 
@@ -48,63 +50,75 @@ void blockSecondaryStop(DualAction& d, int blocker, int stop) {
 
 }  // namespace
 
-std::vector<AddedRelation> addRelationsForSteps(StaticInfo& info, const Assembly& as, const PlanResult& plan,
-                                                const PartitionTree& tree, const std::vector<StepInterference>& steps,
-                                                const InterferenceMeter& meter) {
+StaticInfo& CheckedInfo::writable() {
+  if (!copy_) copy_ = std::make_unique<StaticInfo>(*original_);
+  return *copy_;
+}
+
+std::vector<AddedRelation> relationsForSteps(const StaticInfo& info, const Assembly& as, const PlanResult& plan,
+                                             const PartitionTree& tree, const std::vector<StepInterference>& steps,
+                                             const InterferenceMeter& meter) {
   std::vector<AddedRelation> added;
   const auto presentPerStep = partsPresentPerStep(plan, tree, static_cast<int>(as.parts.size()));
   for (std::size_t i = 0; i < plan.sequence.size(); ++i) {
     const SequenceStep& step = plan.sequence[i];
     const ChosenAction& a = step.action;
-    const StepInterference& x = steps[i];
+    if (!(steps[i].depth > meter.tolerance()) || a.type == ActionType::Extended) continue;
     const std::vector<char>& present = presentPerStep[i];
-    if (x.depth > meter.tolerance() && a.type != ActionType::Extended) {
-      // Every moving part over τ against every present part, so one round settles the step.
-      for (int m : tree.node(step.partition).parts) {
-        PartActions& acts = info.actions[m];
-        for (int b = 0; b < static_cast<int>(as.parts.size()); ++b) {
-          if (!present[b]) continue;
-          const double d = meter.pairDepth(m, b, a.path(info.delta), true, meter.tolerance());
-          if (!(d > meter.tolerance())) continue;
-          AddedRelation r{m, a.key, b, -1, -1, false, d};
-          if (a.type == ActionType::Singular) {
-            const auto s = singularIndex(acts, a.key);
-            if (!s || a.sample < 0) continue;
-            blockSample(acts.singular[*s], b, a.sample);
-            r.sample = a.sample;
-          } else {
-            const auto k = dualIndex(acts, a.key);
-            if (!k) continue;
-            r.stop = a.stop;
-            // The primary leg alone (finite) already too deep: every stop from here on is.
-            const Vec3 primaryLeg = a.primary * (a.stop * info.delta);
-            r.primary = a.stop > 0 && meter.pairDepth(m, b, {primaryLeg}, false, meter.tolerance()) > meter.tolerance();
-            if (r.primary) blockPrimaryFrom(acts.dual[*k], b, a.stop);
-            else blockSecondaryStop(acts.dual[*k], b, a.stop);
-          }
-          added.push_back(r);
+    // Every moving part over τ against every present part, so one round settles the step.
+    for (int m : tree.node(step.partition).parts) {
+      const PartActions& acts = info.actions[m];
+      const bool known = a.type == ActionType::Singular ? singularIndex(acts, a.key) && a.sample >= 0
+                                                        : dualIndex(acts, a.key).has_value();
+      if (!known) continue;
+      for (int b = 0; b < static_cast<int>(as.parts.size()); ++b) {
+        if (!present[b]) continue;
+        const double d = meter.pairDepth(m, b, a.path(info.delta), true, meter.tolerance());
+        if (!(d > meter.tolerance())) continue;
+        AddedRelation r{m, a.key, b, -1, -1, false, d};
+        if (a.type == ActionType::Singular) {
+          r.sample = a.sample;
+        } else {
+          r.stop = a.stop;
+          // The primary leg alone (finite) already too deep: every stop from here on is.
+          const Vec3 primaryLeg = a.primary * (a.stop * info.delta);
+          r.primary = a.stop > 0 && meter.pairDepth(m, b, {primaryLeg}, false, meter.tolerance()) > meter.tolerance();
         }
+        added.push_back(r);
       }
     }
   }
   return added;
 }
 
-TolerantPlan planWithinTolerance(const Assembly& as, StaticInfo& info, const ProblemState& state,
-                                 const InterferenceMeter& meter, int maxRounds) {
+void addRelations(StaticInfo& info, const std::vector<AddedRelation>& relations) {
+  for (const AddedRelation& r : relations) {
+    PartActions& acts = info.actions[r.part];
+    if (r.key.type == ActionType::Singular) {
+      blockSample(acts.singular[*singularIndex(acts, r.key)], r.blocker, r.sample);
+    } else {
+      DualAction& d = acts.dual[*dualIndex(acts, r.key)];
+      if (r.primary) blockPrimaryFrom(d, r.blocker, r.stop);
+      else blockSecondaryStop(d, r.blocker, r.stop);
+    }
+  }
+}
+
+TolerantPlan planWithinTolerance(Planner& planner, CheckedInfo& info, const InterferenceMeter& meter, int maxRounds) {
+  if (&planner.info() != &info.current()) throw Error("internal error: the planner plans on other information");
   TolerantPlan out;
   for (out.rounds = 1;; ++out.rounds) {
-    Planner planner(as, info);
-    planner.setState(state);
-    out.plan = planner.plan();
+    const PlanResult& plan = planner.plan();
     // "Over τ?" is all a round needs; the plan that comes out is measured in full.
-    const auto over = meter.measurePlan(out.plan, planner.tree(), meter.tolerance());
+    const auto over = meter.measurePlan(plan, planner.tree(), meter.tolerance());
     std::vector<AddedRelation> more;
-    if (out.rounds < maxRounds) more = addRelationsForSteps(info, as, out.plan, planner.tree(), over, meter);
+    if (out.rounds < maxRounds) more = relationsForSteps(info.current(), planner.assembly(), plan, planner.tree(), over, meter);
     if (more.empty()) {
-      out.interference = meter.measurePlan(out.plan, planner.tree());
+      out.interference = meter.measurePlan(plan, planner.tree());
       break;
     }
+    addRelations(info.writable(), more);
+    planner.rebase(info.current());
     out.added.insert(out.added.end(), more.begin(), more.end());
   }
   for (std::size_t i = 0; i < out.interference.size(); ++i)

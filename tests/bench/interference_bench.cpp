@@ -51,13 +51,14 @@ void runCase(const std::string& label, const Assembly& as, double tolerance, int
     ++planned;
     Planner p(as, info);
     p.setRequired(p.tree().leafOf(part.index), true);
-    StaticInfo checked = info;
-    const TolerantPlan t = planWithinTolerance(as, checked, p.state(), meter, off ? 1 : 32);
+    CheckedInfo checked(info);
+    const TolerantPlan t = planWithinTolerance(p, checked, meter, off ? 1 : 32);
     added += static_cast<int>(t.added.size());
-    if (!t.plan.solved) continue;
+    const PlanResult& plan = p.plan();
+    if (!plan.solved) continue;
     ++solved;
-    steps += t.plan.sequence.size();
-    maxSteps = std::max(maxSteps, t.plan.sequence.size());
+    steps += plan.sequence.size();
+    maxSteps = std::max(maxSteps, plan.sequence.size());
     double planWorst = 0;
     for (const StepInterference& x : t.interference) {
       planWorst = std::max(planWorst, x.depth);

@@ -42,6 +42,15 @@ double cancelSeconds(const std::string& err) {
   return std::strtod(err.c_str() + at + said.size(), nullptr);
 }
 
+// What a user calls prompt: the window is gone within 3 s of the close. Under AddressSanitizer
+// (CI's second pass, on 2 loaded cores) every instruction costs several times more, the last
+// uninterruptible piece of work included, so the bound scales with it.
+#ifdef __SANITIZE_ADDRESS__
+constexpr double kPromptSeconds = 3.0 * 4;
+#else
+constexpr double kPromptSeconds = 3.0;
+#endif
+
 RunResult runScript(const std::string& env, const std::string& name, const std::string& text) {
   const std::string script = testOutput(name + ".txt");
   writeFileForTest(script, text);
@@ -63,7 +72,7 @@ TEST_CASE("closing while preprocessing runs exits promptly with code 0 and cache
   const double stop = cancelSeconds(r.err);
   MESSAGE("closed during blocking: the task stopped in " << stop << " s; the run took " << seconds << " s");
   CHECK(stop >= 0);
-  CHECK(stop < 3.0);
+  CHECK(stop < kPromptSeconds);
   CHECK(cachedFiles(cache) == 0);
 }
 
@@ -102,7 +111,7 @@ TEST_CASE("cancel midway, run again, then close with unsaved edits during a thir
   CHECK(s0["busy"] == false);
   const double stop = cancelSeconds(r.err);
   CHECK(stop >= 0);
-  CHECK(stop < 3.0);
+  CHECK(stop < kPromptSeconds);
   // The workspace has both required parts and the parameters set before closing.
   const auto w = nlohmann::json::parse(readText(ws));
   CHECK(w["preprocess"]["sigma"] == 0.03);

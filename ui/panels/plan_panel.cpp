@@ -66,6 +66,13 @@ class PlanPanel final : public Panel {
     ImGui::SameLine();
     ImGui::TextDisabled("  %zu phases, %zu steps, %zu removals peeled", plan.phases.size(), plan.sequence.size(),
                         plan.peeledCount());
+    if (const std::size_t added = session->toleranceRelations(); added > 0) {
+      ImGui::TextDisabled("%zu %s added where the original meshes interfere by more than the tolerance (%.4g)", added,
+                          added == 1 ? "blocking relation" : "blocking relations", session->meter().tolerance());
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Shrinking let these motions pass; the real parts cannot (SPEC 3.2). The planner\n"
+                          "treats them as blocked, so every step shown is feasible on the original meshes.");
+    }
     if (wb.focusPartition() != PartitionTree::kRoot) focusSummary(wb, *session, plan);
     if (!plan.problems.empty() && ImGui::CollapsingHeader("Diagnosis", ImGuiTreeNodeFlags_DefaultOpen))
       problems(wb, *session, plan);

@@ -1,32 +1,42 @@
 #include "ui/plan/plan_session.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "engine/plan/peeling.h"
 
 namespace dismantle::ui {
 
 PlanSession::PlanSession(std::shared_ptr<const Assembly> assembly, std::shared_ptr<const StaticInfo> info)
-    : assembly_(std::move(assembly)), info_(std::move(info)), planner_(std::make_unique<Planner>(*assembly_, *info_)) {}
+    : assembly_(std::move(assembly)),
+      info_(std::move(info)),
+      checked_(*info_),
+      planner_(std::make_unique<Planner>(*assembly_, checked_.current())) {}
 
 const InterferenceMeter& PlanSession::meter() {
   if (!meter_) meter_ = std::make_unique<InterferenceMeter>(*assembly_, *info_);
   return *meter_;
 }
 
+const PlanResult& PlanSession::plan() {
+  const PlanResult& current = planner_->plan();
+  if (checkedPlan_ != 0 && checkedPlan_ == planner_->lastPlanStats().plans) return current;
+  // 'off' measures and reports only: one round.
+  tolerant_ = planWithinTolerance(*planner_, checked_, meter(), std::isfinite(meter().tolerance()) ? 32 : 1);
+  toleranceRelations_ += tolerant_.added.size();
+  const PlanResult& checked = planner_->plan();
+  checkedPlan_ = planner_->lastPlanStats().plans;
+  return checked;
+}
+
 const std::vector<StepInterference>& PlanSession::interference() {
-  const PlanResult& p = plan();
-  if (interference_.size() != p.sequence.size() || measured_ != p.sequence) {
-    interference_ = meter().measurePlan(p, planner_->tree());
-    measured_ = p.sequence;
-  }
-  return interference_;
+  plan();
+  return tolerant_.interference;
 }
 
 std::size_t PlanSession::stepsOverTolerance() {
-  std::size_t n = 0;
-  for (const StepInterference& x : interference()) n += x.depth > meter().tolerance();
-  return n;
+  plan();
+  return tolerant_.overTolerance.size();
 }
 
 int PlanSession::topPartitionOf(int part) const {

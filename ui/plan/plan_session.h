@@ -4,6 +4,7 @@
 // path or named by the diagnosis, how partitions are labelled, and the free/blocked state of
 // every evaluated action of a partition in the assembly as it stands (the removal-action editor).
 // Owns shared references to the assembly and static information the planner points into.
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -12,6 +13,7 @@
 #include "engine/plan/interference.h"
 #include "engine/plan/peeling.h"
 #include "engine/plan/planner.h"
+#include "engine/plan/tolerant_plan.h"
 
 namespace dismantle::ui {
 
@@ -24,7 +26,9 @@ class PlanSession {
   const Assembly& assembly() const { return *assembly_; }
   const StaticInfo& info() const { return *info_; }
   // The plan of the current state; replanned on first use after an edit (the planner caches it).
-  const PlanResult& plan() { return planner_->plan(); }
+  // Steps over the tolerance are infeasible (SPEC §3.2): the planner's information gains their
+  // relations and plans again until none is left, as `dismantle plan` does (tolerant_plan.h).
+  const PlanResult& plan();
 
   // The partition a click on `part` acts on: the child of P0 holding it, the piece that is
   // removed as one from the assembly (§3.4.1.1).
@@ -62,19 +66,24 @@ class PlanSession {
   std::vector<StopState> dualStopsWhenRemoved(int partition, const ActionKey& key);
 
   // Per step of the current plan's sequence, its interference with the original meshes (SPEC
-  // §3.2); measured on first use after the sequence changes (pairs are memoised across plans).
+  // §3.2), measured by plan() (pairs are memoised across plans).
   const std::vector<StepInterference>& interference();
   const InterferenceMeter& meter();
-  // Steps of the current plan above the tolerance: they pass only because of shrinking.
+  // Steps of the current plan still above the tolerance (extended motions, which are taken as
+  // the user drew them, or the round limit): they pass only because of shrinking.
   std::size_t stepsOverTolerance();
+  // The relations interference added to the preprocessed information in this session.
+  std::size_t toleranceRelations() const { return toleranceRelations_; }
 
  private:
   std::shared_ptr<const Assembly> assembly_;
   std::shared_ptr<const StaticInfo> info_;
+  CheckedInfo checked_;  // what the planner plans on: info_ plus the tolerance's relations
   std::unique_ptr<Planner> planner_;
   std::unique_ptr<InterferenceMeter> meter_;
-  std::vector<SequenceStep> measured_;  // the sequence interference_ is for
-  std::vector<StepInterference> interference_;
+  std::uint64_t checkedPlan_ = 0;  // Planner::PlanStats::plans when plan() last checked
+  TolerantPlan tolerant_;
+  std::size_t toleranceRelations_ = 0;
 };
 
 }  // namespace dismantle::ui

@@ -174,7 +174,11 @@ void runPass(const PassInput& in, WantB&& wantB, const std::vector<DeadInfo>* de
   std::atomic<std::size_t> done{0};
   std::mutex statsMutex, progressMutex;
   tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
-    if (cancelled.load()) return;
+    // Polled before each group pair: its C-space build is the stage's longest uninterrupted work.
+    if (cancelled.load() || ctx.cancelled()) {
+      cancelled = true;
+      return;
+    }
     const auto [ga, gb] = jobs[j];
     const std::vector<int>& movA = movers[ga];
     const std::vector<int>& blkB = blockers[gb];
@@ -208,6 +212,7 @@ void runPass(const PassInput& in, WantB&& wantB, const std::vector<DeadInfo>* de
       BlockingStats mine;
       PairTask t;
       for (int b : blkB) {
+        if (cancelled.load()) return;
         if (b == a || !prefilterPair(in.info, in.rays, in.boxes, a, b, t)) continue;
         ++mine.partPairs;
         const PairResult r = in.ev.hasLiveWork(t, d) ? in.ev.evaluate(cs, t, d, mine) : in.ev.deadOnly(t, *d, mine);
@@ -246,9 +251,7 @@ void computeBlocking(const Assembly& as, StaticInfo& info, TaskContext& ctx, con
   BlockingStats stats;
 
   // Per group: topology of the shrunk representative (rules 1–3 need it once per group).
-  std::vector<MeshTopology> topo(as.groups.size());
-  tbb::parallel_for(std::size_t{0}, as.groups.size(), [&](std::size_t g) { topo[g] = buildTopology(info.shrunkShapes[g]); });
-  logGroupMeanings(as, topo, ctx);
+  const std::vector<MeshTopology> topo = groupTopologies(as, info, ctx);
 
   const std::vector<SampleRays> rays = prepareSampleRays(info);  // SPEC §3.6
   const PartBoxes boxes = shrunkPartBoxes(as, info);

@@ -1,6 +1,11 @@
 #include "engine/preprocess/cspace/group_meaning.h"
 
+#include <tbb/parallel_for.h>
+
+#include <atomic>
 #include <string>
+
+#include "engine/core/error.h"
 
 namespace dismantle::cspace {
 
@@ -17,6 +22,21 @@ void logGroupMeanings(const Assembly& as, const std::vector<MeshTopology>& topol
   if (surfaces > 0)
     ctx.warn("blocking: " + std::to_string(topology.size() - surfaces) + " part groups are solids, " +
              std::to_string(surfaces) + " surfaces (SPEC 3.6)");
+}
+
+std::vector<MeshTopology> groupTopologies(const Assembly& as, const StaticInfo& info, TaskContext& ctx) {
+  std::vector<MeshTopology> topo(as.groups.size());
+  std::atomic<bool> cancelled{false};
+  tbb::parallel_for(std::size_t{0}, as.groups.size(), [&](std::size_t g) {
+    if (cancelled.load() || ctx.cancelled()) {
+      cancelled = true;
+      return;
+    }
+    topo[g] = buildTopology(info.shrunkShapes[g]);
+  });
+  if (cancelled) throw Cancelled();
+  logGroupMeanings(as, topo, ctx);
+  return topo;
 }
 
 }  // namespace dismantle::cspace

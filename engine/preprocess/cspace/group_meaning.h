@@ -7,11 +7,18 @@
 
 #include "engine/assembly/assembly.h"
 #include "engine/core/task.h"
+#include "engine/preprocess/static_info.h"
 #include "engine/preprocess/cspace/mesh_topology.h"
 
 namespace dismantle::cspace {
 
 // One warning per surface group (with its reason) and a summary line when there is any.
 void logGroupMeanings(const Assembly& as, const std::vector<MeshTopology>& topology, TaskContext& ctx);
+
+// The topology of every group's shrunk representative (rules 1–3 and the meaning need it once
+// per group), built in parallel and polling ctx between groups (the self-intersection check of a
+// large shrunk mesh takes seconds: a close must not wait for all of them), then logged as above.
+// Throws Cancelled.
+std::vector<MeshTopology> groupTopologies(const Assembly& as, const StaticInfo& info, TaskContext& ctx);
 
 }  // namespace dismantle::cspace

@@ -54,13 +54,20 @@ TEST_CASE("press, thesis shrinking: the plan pulls a column through the crosshea
   CHECK(interferenceText(worst, s.as).find("crosshead") != std::string::npos);
 
   SUBCASE("with τ enforced on the same information, the loop adds relations and finds the real plan") {
-    StaticInfo info = s.info;
-    const InterferenceMeter strict(s.as, info, kDefaultToleranceOfL * s.as.diameter);
-    const TolerantPlan t = planWithinTolerance(s.as, info, p.state(), strict);
-    CHECK(t.plan.solved);
+    const InterferenceMeter strict(s.as, s.info, kDefaultToleranceOfL * s.as.diameter);
+    CheckedInfo info(s.info);
+    const TolerantPlan t = planWithinTolerance(p, info, strict);
+    CHECK(p.plan().solved);
     CHECK_FALSE(t.added.empty());
+    CHECK(info.changed());
+    CHECK(&p.info() == &info.current());
     CHECK(t.overTolerance.empty());
+    REQUIRE(t.interference.size() == p.plan().sequence.size());
     for (const StepInterference& x : t.interference) CHECK(x.depth <= strict.tolerance());
+    // The edits made before the relations were added stay undoable (Planner::rebase).
+    CHECK(p.canUndo());
+    REQUIRE(p.undo());
+    CHECK_FALSE(p.tree().node(*p.partitionByPartName("platen")).required);
   }
 }
 
@@ -81,10 +88,12 @@ TEST_CASE("press, defaults: the README's plan for the platen, every step within 
     CHECK(steps[i].depth <= meter.tolerance());
   }
   // The tolerant planner has nothing to add: bounded shrinking already keeps the relations right.
-  StaticInfo info = s.info;
-  const TolerantPlan t = planWithinTolerance(s.as, info, p.state(), meter);
+  const PlanResult before = r;
+  CheckedInfo info(s.info);
+  const TolerantPlan t = planWithinTolerance(p, info, meter);
   CHECK(t.added.empty());
-  CHECK(t.plan == r);
+  CHECK_FALSE(info.changed());
+  CHECK(p.plan() == before);
 }
 
 TEST_CASE("threaded bolt, defaults: the nut comes off, interfering by about the thread depth") {
