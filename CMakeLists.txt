@@ -1,4 +1,8 @@
 cmake_minimum_required(VERSION 3.25)
+# RelWithDebInfo (the default) with line tables only: backtraces, sanitizer reports and profilers
+# keep file and line, and a clean build compiles in about two thirds of the time of full -g (CI's
+# two cores build twice). A debugger session that needs locals: -DCMAKE_BUILD_TYPE=Debug.
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG" CACHE STRING "C++ flags of RelWithDebInfo builds")
 project(dismantle VERSION 0.1 LANGUAGES C CXX)
 
 # Options (ARCHITECTURE.md): CUDA is additive, the CPU reference is always built.

@@ -14,6 +14,7 @@
 #include "engine/plan/plan_json.h"
 #include "engine/plan/plan_text.h"
 #include "engine/plan/planner.h"
+#include "engine/plan/suggestions.h"
 #include "engine/plan/tolerant_plan.h"
 #include "engine/plan/workspace.h"
 #include "engine/store/static_info_file.h"
@@ -37,6 +38,10 @@ const char* kPlanHelp =
     "  --tolerance T|off    steps interfering with the original meshes by more than T (model units)\n"
     "                       are infeasible; default: the tolerance the static information was made\n"
     "                       with; off: interference is reported only\n"
+    "  --suggest            add the subassemblies that would leave as one where peeling stalls\n"
+    "                       (JSON \"suggestions\"; the summary always lists them)\n"
+    "  --auto-fuse          fuse the first suggestion of every stuck partition and plan again,\n"
+    "                       until solved or nothing helps (JSON \"auto_fused\")\n"
     "  --json               print the plan as JSON (SPEC 6), else a short summary\n"
     "exit status: 0 solved, 4 not solved (the problems are listed), 1 bad input, 2 bad usage\n";
 
@@ -98,7 +103,7 @@ int runPlan(const std::vector<std::string>& argv) {
     std::fputs(kPlanHelp, stdout);
     return 0;
   }
-  Args args(argv, {"require", "designate", "workspace", "model", "fuse", "tolerance"}, {"json", "explode", "help"});
+  Args args(argv, {"require", "designate", "workspace", "model", "fuse", "tolerance"}, {"json", "explode", "help", "suggest", "auto-fuse"});
   if (args.flag("help")) {
     std::fputs(kPlanHelp, stdout);
     return 0;
@@ -146,8 +151,19 @@ int runPlan(const std::vector<std::string>& argv) {
   // for every such step until none is left (the workbench's plan session does the same).
   const InterferenceMeter meter(as, info, toleranceOverride);
   CheckedInfo checked(info);
-  const TolerantPlan tolerant =
-      planWithinTolerance(planner, checked, meter, std::isfinite(meter.tolerance()) ? 32 : 1);
+  const int rounds = std::isfinite(meter.tolerance()) ? 32 : 1;
+  TolerantPlan tolerant = planWithinTolerance(planner, checked, meter, rounds);
+  // Issue 12: fuse the suggested subassemblies round by round; each new plan is held to τ again
+  // (the relations found so far stay in `checked`).
+  std::vector<int> autoFused;
+  while (args.flag("auto-fuse") && !planner.plan().solved) {
+    const std::vector<int> fused = fuseSuggestions(planner, 1);
+    if (fused.empty()) break;
+    autoFused.insert(autoFused.end(), fused.begin(), fused.end());
+    std::vector<AddedRelation> added = std::move(tolerant.added);
+    tolerant = planWithinTolerance(planner, checked, meter, rounds);
+    tolerant.added.insert(tolerant.added.begin(), added.begin(), added.end());
+  }
   const PlanResult& plan = planner.plan();
   if (wsPath) {
     Workspace ws;
@@ -162,6 +178,15 @@ int runPlan(const std::vector<std::string>& argv) {
     nlohmann::json j = planJson(plan, planner.tree(), as, info.delta);
     j["file"] = file;
     addInterferenceJson(j, tolerant, meter, as);
+    if (!args.flag("suggest") && !args.flag("auto-fuse")) j.erase("suggestions");
+    if (args.flag("auto-fuse")) {
+      j["auto_fused"] = nlohmann::json::array();
+      for (int x : autoFused) {
+        nlohmann::json names = nlohmann::json::array();
+        for (int q : planner.tree().node(x).parts) names.push_back(as.parts[q].name);
+        j["auto_fused"].push_back({{"partition", x}, {"parts", names}});
+      }
+    }
     if (args.flag("explode")) {
       const ExplosionLayout lay = planner.explosion();
       nlohmann::json offsets = nlohmann::json::object();
@@ -192,6 +217,9 @@ int runPlan(const std::vector<std::string>& argv) {
       for (const BlockerGroup& g : groupByBlockers(pr))
         std::printf("      %s\n", blockerGroupText(g, planner.tree(), as).c_str());
     }
+    for (const FusionSuggestion& sg : plan.suggestions)
+      std::printf("  suggestion: %s\n", suggestionSentence(sg, planner.tree(), as).c_str());
+    if (!autoFused.empty()) std::printf("  %zu subassemblies fused by --auto-fuse\n", autoFused.size());
   }
   return plan.solved ? 0 : 4;
 }

@@ -83,6 +83,12 @@ class PeelingRun {
     bool fusionFrees = false;
   };
   FreeingSet smallestFreeingSet(int x) const;
+  // The sibling partitions that must move with X for the fused set to be free along `key` at
+  // sample / stop k with everything else in place: the closure of {X} under "blocked by" at
+  // (key, k) (Wilson's non-directional blocking graph, one direction). Empty optional when the
+  // closure reaches a partition holding a fixed part, one without that action, or one with an
+  // extended motion; an empty set when X alone is free there. Ascending.
+  std::optional<std::vector<int>> fusionClosure(int x, const ActionKey& key, int k) const;
   // Keys of the evaluated actions X has (those every part of X has; none if X holds a fixed part).
   std::vector<ActionKey> actionKeys(int x) const;
   // Per stop k of X's dual action `key` at the current state (§3.3.5.3, Fig. 3.17): which stops

@@ -133,6 +133,32 @@ bool PeelingRun::fusionFrees(int x, const std::vector<int>& set, const ActionKey
   return true;
 }
 
+std::optional<std::vector<int>> PeelingRun::fusionClosure(int x, const ActionKey& key, int k) const {
+  // Breadth first from X: every member's blockers at (key, k), as the siblings holding them,
+  // join the set. A sibling is blocked (isActive) by X and the other members too, which the set
+  // holds anyway, so the closure is exactly "no member is blocked from outside" (fusionFrees).
+  std::vector<int> members{x}, parts;
+  std::vector<char> in(tree().nodes().size(), 0);
+  in[x] = 1;
+  for (std::size_t at = 0; at < members.size(); ++at) {
+    const int y = members[at];
+    if (fixedNode_[y] || tree().node(y).extendedLegs) return std::nullopt;
+    const NodeActions& na = actionsOf(y);
+    const auto a = std::find_if(na.actions.begin(), na.actions.end(), [&](const PartitionAction& pa) { return pa.key() == key; });
+    if (a == na.actions.end()) return std::nullopt;
+    parts.clear();
+    blockersAt(y, na, *a, k, parts);
+    for (int z : partsToPartitions(y, parts))
+      if (!in[z]) {
+        in[z] = 1;
+        members.push_back(z);
+      }
+  }
+  members.erase(members.begin());
+  std::sort(members.begin(), members.end());
+  return members;
+}
+
 PeelingRun::FreeingSet PeelingRun::smallestFreeingSet(int x) const {
   FreeingSet best;
   auto offer = [&](const std::vector<int>& parts, const ActionKey& key, int k) {

@@ -141,6 +141,22 @@ nlohmann::json planJson(const PlanResult& plan, const PartitionTree& tree, const
                                  {"fusing_frees_too", p.freedByFusing}};
     j["problems"].push_back(std::move(pj));
   }
+  // Issue 12: subassemblies that would leave as one ("parts": every part of the fused set,
+  // "fuse": the partitions to fuse, the stuck one first).
+  j["suggestions"] = nlohmann::json::array();
+  for (const FusionSuggestion& s : plan.suggestions) {
+    std::vector<int> fuse{s.stuck};
+    fuse.insert(fuse.end(), s.partitions.begin(), s.partitions.end());
+    nlohmann::json parts = nlohmann::json::array(), frees = nlohmann::json::array();
+    for (int x : fuse)
+      for (const auto& name : partNames(tree, as, x)) parts.push_back(name);
+    for (int x : s.frees)
+      for (const auto& name : partNames(tree, as, x)) frees.push_back(name);
+    nlohmann::json action = actionKeyJson(s.key);
+    action[s.key.type == ActionType::Singular ? "sample" : "stop"] = s.k;
+    j["suggestions"].push_back({{"stuck", s.stuck}, {"fuse", fuse}, {"parts", parts}, {"action", action},
+                                {"frees", frees}, {"contact_connected", s.connected}});
+  }
   j["peeled"] = plan.peeledCount();
   nlohmann::json peeling = nlohmann::json::array();
   for (const PeelingPhase& ph : plan.peeling) {

@@ -84,6 +84,15 @@ std::string problemSentence(const Problem& p, const PartitionTree& tree, const A
   return s;
 }
 
+std::string suggestionSentence(const FusionSuggestion& sg, const PartitionTree& tree, const Assembly& as) {
+  std::string s = "fuse " + partitionName(tree, as, sg.stuck) + " with " + listText(namesOf(tree, as, sg.partitions)) +
+                  ": together they leave along " + actionKeyText(sg.key) +
+                  (sg.key.type == ActionType::Singular ? " (sample " : " (stop ") + std::to_string(sg.k) + ")";
+  if (!sg.frees.empty()) s += ", taking " + listText(namesOf(tree, as, sg.frees)) + " out";
+  if (!sg.connected) s += " (they do not all touch: more than one piece moved at once)";
+  return s;
+}
+
 std::vector<BlockerGroup> groupByBlockers(const Problem& p) {
   std::vector<BlockerGroup> out;
   for (const Problem::ActionBlockers& a : p.perAction) {

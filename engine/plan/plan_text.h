@@ -23,6 +23,10 @@ std::string inseparableSentence(const InseparableSet& set, const PartitionTree& 
 // and part7 would free it along S(+z)."
 std::string problemSentence(const Problem& problem, const PartitionTree& tree, const Assembly& as);
 
+// "fuse part3 with part2 and part7: together they leave along S(+z) (sample 4), taking part3 out"
+// (issue 12), with "(they do not touch: two pieces moved at once)" when not contact-connected.
+std::string suggestionSentence(const FusionSuggestion& s, const PartitionTree& tree, const Assembly& as);
+
 // The per-action table folded under a problem's sentence, grouped by blocker set in the order the
 // sets first appear: thirty actions blocked by the same few parts read as a few lines.
 struct BlockerGroup {

@@ -102,6 +102,18 @@ struct InseparableSet {
   bool operator==(const InseparableSet&) const = default;
 };
 
+// A set of sibling partitions that, fused with a stuck partition, can leave as one along an
+// evaluated action with the rest in place (suggestions.h).
+struct FusionSuggestion {
+  int stuck = 0;                 // the stuck partition
+  std::vector<int> partitions;   // its siblings to fuse with it (ascending)
+  ActionKey key;                 // the action the fused partition is free along
+  int k = 0;                     // at this sample (singular) or stop (dual)
+  bool connected = true;         // the fused parts touch each other (one contact-connected piece)
+  std::vector<int> frees;        // required partitions among the fused ones (ascending)
+  bool operator==(const FusionSuggestion&) const = default;
+};
+
 struct SequenceStep {
   int partition = 0;
   int phase = 0;  // animation phase
@@ -119,6 +131,7 @@ struct PlanResult {
   std::vector<SequenceStep> sequence;         // pruned plan in removal order
   std::vector<Problem> problems;              // empty when solved
   std::vector<InseparableSet> inseparable;    // required partitions that come out with others
+  std::vector<FusionSuggestion> suggestions;  // when not solved: what to fuse (suggestions.h)
   std::size_t peeledCount() const;
   bool operator==(const PlanResult&) const = default;
 };

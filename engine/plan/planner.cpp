@@ -10,6 +10,7 @@
 #include "engine/plan/hierarchy.h"
 #include "engine/plan/inseparable.h"
 #include "engine/plan/peeling.h"
+#include "engine/plan/suggestions.h"
 
 namespace dismantle {
 
@@ -56,6 +57,7 @@ PlanResult planWith(const BlockingIndex& index, const ProblemState& state, const
     std::vector<int> settled;
     for (const InseparableSet& s : res.inseparable) settled.insert(settled.end(), s.stuck.begin(), s.stuck.end());
     res.problems = diagnose(run, settled);
+    res.suggestions = suggestFusions(run, res.problems, index.info());
     return res;
   }
   HierarchyInput in;

@@ -247,3 +247,44 @@ TEST_CASE("plan: bad input gets a clear message and the documented exit status, 
   }
   CHECK(runDismantle("plan").exitCode == 2);
 }
+
+// Issue 12 / SPEC §6: where peeling stalls, --suggest names the subassembly that leaves as one,
+// and --auto-fuse fuses it and plans inside it (fused_pair, Fig. 3.5: B and C interlock in the
+// fixed tunnel A; fused they slide out along +x, then B lifts off C).
+TEST_CASE("plan --suggest names the interlocked combs, --auto-fuse solves with them") {
+  ScratchDir dir;
+  const std::string info = dir.file("pair.dsi");
+  const RunResult pre =
+      runDismantle("preprocess " + quote(sample("fused_pair.obj")) + " --fixed A -o " + quote(info));
+  REQUIRE_MESSAGE(pre.exitCode == 0, pre.err);
+
+  const RunResult stuck = runDismantle("plan " + quote(info) + " --require B --suggest --json");
+  CHECK(stuck.exitCode == 4);
+  const json s = json::parse(stuck.out);
+  CHECK(s["solved"] == false);
+  REQUIRE(s["suggestions"].size() >= 1);
+  const json& first = s["suggestions"][0];
+  CHECK(names(first["parts"]) == std::vector<std::string>{"B", "C"});
+  CHECK(names(first["frees"]) == std::vector<std::string>{"B"});
+  CHECK(first["action"]["type"] == "singular");
+  CHECK(first["action"]["dir"] == json::array({1.0, 0.0, 0.0}));
+  CHECK(first["contact_connected"] == true);
+  // Without --suggest the field is not there (SPEC §6: the flag adds it) ...
+  const RunResult plain = runDismantle("plan " + quote(info) + " --require B --json");
+  CHECK_FALSE(json::parse(plain.out).contains("suggestions"));
+  // ... and the summary lists the suggestion as a sentence.
+  const RunResult text = runDismantle("plan " + quote(info) + " --require B");
+  CHECK(text.out.find("suggestion: fuse B with C") != std::string::npos);
+
+  const RunResult fused = runDismantle("plan " + quote(info) + " --require B --auto-fuse --json");
+  REQUIRE_MESSAGE(fused.exitCode == 0, fused.err);
+  const json f = json::parse(fused.out);
+  CHECK(f["solved"] == true);
+  REQUIRE(f["auto_fused"].size() == 1);
+  CHECK(names(f["auto_fused"][0]["parts"]) == std::vector<std::string>{"B", "C"});
+  REQUIRE(f["sequence"].size() == 2);
+  CHECK(names(f["sequence"][0]["parts"]) == std::vector<std::string>{"B", "C"});  // the fused set moves as one
+  CHECK(f["sequence"][0]["action"]["dir"] == json::array({1.0, 0.0, 0.0}));
+  CHECK(names(f["sequence"][1]["parts"]) == std::vector<std::string>{"B"});
+  CHECK(f["within_tolerance"] == true);
+}
