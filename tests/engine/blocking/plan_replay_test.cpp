@@ -2,7 +2,8 @@
 // the default parameters; each solved plan is replayed on the shrunk meshes with the start of
 // every leg counted (start_sweep_oracle.h: contact or overlap where a leg begins, then the exact
 // sweep) — a dual step's primary leg as a bounded sweep, its secondary leg and every last leg to
-// infinity — against the parts present at that step. Unsolved plans must say why (problems).
+// infinity — against the parts present at that step. Unsolved plans must say why (problems);
+// their suggested subassemblies are fused (issue 12) and a plan solved so is replayed as well.
 // DISMANTLE_REPLAY_MODELS=all adds 2CylinderEngine and the beam assembly (minutes; the long form
 // in tests/bench/RESULTS.md).
 #include <doctest/doctest.h>
@@ -14,6 +15,7 @@
 #include "engine/core/task.h"
 #include "engine/io/load.h"
 #include "engine/plan/planner.h"
+#include "engine/plan/suggestions.h"
 #include "engine/preprocess/cspace/mesh_topology.h"
 #include "engine/preprocess/pipeline.h"
 #include "relation_check_util.h"
@@ -27,6 +29,7 @@ namespace {
 
 struct ReplayTally {
   int required = 0, solved = 0, diagnosed = 0, steps = 0, dualSteps = 0, collisions = 0, maxSteps = 0;
+  int autoFused = 0;  // solved only once the suggested subassemblies were fused (issue 12)
   std::vector<std::string> errors;
 };
 
@@ -65,14 +68,19 @@ void replayEveryPart(const Assembly& as, const StaticInfo& info, const std::stri
     if (info.fixed[part.index]) continue;
     Planner p(as, info);
     p.setRequired(p.tree().leafOf(part.index), true);
-    const PlanResult& r = p.plan();
     ++t.required;
-    if (!r.solved) {
+    if (!p.plan().solved) {
+      const PlanResult& r = p.plan();
       t.diagnosed += !r.problems.empty();
       if (r.problems.empty()) t.errors.push_back(label + ": " + part.name + " unsolved without a diagnosis");
-      continue;
+      // Issue 12: fuse what the planner suggests; a plan solved so is replayed like any other
+      // (each fused set moves as one step, then its parts come off it in their own steps).
+      if (fuseSuggestions(p).empty() || !p.plan().solved) continue;
+      ++t.autoFused;
+    } else {
+      ++t.solved;
     }
-    ++t.solved;
+    const PlanResult& r = p.plan();
     t.steps += static_cast<int>(r.sequence.size());
     t.maxSteps = std::max(t.maxSteps, static_cast<int>(r.sequence.size()));
     for (const SequenceStep& s : r.sequence) t.dualSteps += s.action.type == ActionType::Dual;
@@ -92,12 +100,14 @@ StaticInfo preprocessDefault(const Assembly& as, const std::string& name) {
 }
 
 void report(const ReplayTally& t, const std::string& label) {
-  MESSAGE(label << ": " << t.required << " parts required, " << t.solved << " solved (" << t.steps << " steps, "
-                << t.dualSteps << " dual, longest " << t.maxSteps << "), " << t.diagnosed << " diagnosed, "
-                << t.collisions << " plans that collide");
+  MESSAGE(label << ": " << t.required << " parts required, " << t.solved << " solved alone, " << t.autoFused
+                << " more with the suggested fusions (" << t.steps << " steps, " << t.dualSteps << " dual, longest "
+                << t.maxSteps << "), " << t.diagnosed << " diagnosed, "
+                << t.diagnosed - t.autoFused << " still stuck, " << t.collisions << " plans that collide");
   for (const std::string& e : t.errors) MESSAGE(e);
   CHECK(t.collisions == 0);
   CHECK(t.solved + t.diagnosed == t.required);
+  CHECK(t.autoFused <= t.diagnosed);
 }
 
 }  // namespace
