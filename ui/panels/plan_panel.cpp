@@ -76,6 +76,8 @@ class PlanPanel final : public Panel {
     if (wb.focusPartition() != PartitionTree::kRoot) focusSummary(wb, *session, plan);
     if (!plan.problems.empty() && ImGui::CollapsingHeader("Diagnosis", ImGuiTreeNodeFlags_DefaultOpen))
       problems(wb, *session, plan);
+    if (!plan.suggestions.empty() && ImGui::CollapsingHeader("Suggestions", ImGuiTreeNodeFlags_DefaultOpen))
+      suggestions(wb, *session, plan);
     if (plan.solved && !plan.inseparable.empty()) inseparable(wb, *session, plan);
     if (ImGui::CollapsingHeader("Sequence", ImGuiTreeNodeFlags_DefaultOpen)) sequence(wb, *session, plan);
   }
@@ -125,6 +127,26 @@ class PlanPanel final : public Panel {
         ImGui::PopStyleColor();
         ImGui::TreePop();
       }
+      ImGui::PopID();
+    }
+  }
+
+  // Issue 12: the subassemblies that would leave as one; one click fuses one (undoable).
+  static void suggestions(Workbench& wb, PlanSession& s, const PlanResult& plan) {
+    if (ImGui::Button("Fuse all suggestions")) {
+      wb.fuseAllSuggestions();
+      return;  // the plan changed: draw the new one next frame
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Fuse the first suggestion of every stuck partition and plan again,\nuntil the plan is solved or nothing helps.");
+    for (std::size_t i = 0; i < plan.suggestions.size(); ++i) {
+      ImGui::PushID(int(i));
+      if (ImGui::SmallButton("Fuse")) {
+        wb.fuseSuggestion(i);
+        ImGui::PopID();
+        return;
+      }
+      ImGui::SameLine();
+      ImGui::TextWrapped("%s", suggestionSentence(plan.suggestions[i], s.planner().tree(), s.assembly()).c_str());
       ImGui::PopID();
     }
   }

@@ -1,6 +1,7 @@
 // The script commands that edit the plan (designate, fuse, focus, undo ...): each names parts
 // the way a click does, so NAME means the focus partition's child holding that part (§4.2.2).
 #include <cstdio>
+#include <cstdlib>
 
 #include "engine/core/error.h"
 #include "engine/plan/action_syntax.h"
@@ -12,7 +13,7 @@ namespace dismantle::ui {
 bool runPlanCommand(Workbench& wb, const ScriptCommand& c) {
   const auto& a = c.args;
   if (c.name == "designate" || c.name == "undesignate" || c.name == "collapse" || c.name == "flatten" ||
-      c.name == "fuse" || c.name == "select-partition" || c.name == "erase" || c.name == "extended" ||
+      c.name == "fuse" || c.name == "fuse-suggestion" || c.name == "select-partition" || c.name == "erase" || c.name == "extended" ||
       c.name == "focus") {
     PlanSession* s = wb.planSession();
     if (!s) throw Error(c.name + ": no static information yet (preprocess first)");
@@ -65,6 +66,14 @@ bool runPlanCommand(Workbench& wb, const ScriptCommand& c) {
       wb.collapsePartition(partition(a[0]));
     } else if (c.name == "flatten") {
       wb.flattenPartition(partition(a[0]));
+    } else if (c.name == "fuse-suggestion") {
+      if (a[0] == "all") {
+        wb.fuseAllSuggestions();
+      } else {
+        const int k = std::atoi(a[0].c_str());
+        if (k < 1) throw Error("fuse-suggestion K|all: K counts from 1, got '" + a[0] + "'");
+        wb.fuseSuggestion(std::size_t(k - 1));
+      }
     } else if (c.name == "select-partition") {
       wb.selectPartition(partition(a[0]), false);
       return true;

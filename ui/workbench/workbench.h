@@ -84,6 +84,11 @@ class Workbench {
   void designate(int partition, const Designation& d);
   void clearDesignation(int partition);
   bool fusePartitions(const std::vector<int>& partitions);
+  // Issue 12: fuse suggestion i of the current plan (its stuck partition with its set), or every
+  // suggestion round by round until the plan is solved or none is left; each fusion is one
+  // undoable edit. False (and a log line) when there was nothing to fuse.
+  bool fuseSuggestion(std::size_t i);
+  bool fuseAllSuggestions();
   void collapsePartition(int partition);
   void flattenPartition(int partition);
   void undo();

@@ -6,6 +6,7 @@
 
 #include "engine/core/error.h"
 #include "engine/plan/extended_motion.h"
+#include "engine/plan/suggestions.h"
 #include "ui/workbench/workbench.h"
 
 namespace dismantle::ui {
@@ -129,6 +130,29 @@ bool Workbench::fusePartitions(const std::vector<int>& ids) {
   selectPartition(fused, false);
   log(LogEntry::Level::Info, "fused into " + doc_.plan->label(fused));
   return true;
+}
+
+bool Workbench::fuseSuggestion(std::size_t i) {
+  if (!doc_.plan || i >= doc_.plan->plan().suggestions.size()) {
+    log(LogEntry::Level::Warning, "fuse suggestion: the plan has no suggestion " + std::to_string(i + 1));
+    return false;
+  }
+  const FusionSuggestion s = doc_.plan->plan().suggestions[i];
+  std::vector<int> ids{s.stuck};
+  ids.insert(ids.end(), s.partitions.begin(), s.partitions.end());
+  return fusePartitions(ids);
+}
+
+bool Workbench::fuseAllSuggestions() {
+  if (!doc_.plan || doc_.plan->plan().suggestions.empty()) {
+    log(LogEntry::Level::Warning, "fuse all suggestions: the plan has none");
+    return false;
+  }
+  std::size_t fused = 0;
+  if (!planEdit("fuse all suggestions", [&](Planner& p) { fused = fuseSuggestions(p).size(); })) return false;
+  log(LogEntry::Level::Info, "fused " + std::to_string(fused) + (fused == 1 ? " suggestion; the plan is " : " suggestions; the plan is ") +
+                                 (doc_.plan->plan().solved ? "solved" : "still not solved"));
+  return fused > 0;
 }
 
 void Workbench::collapsePartition(int x) {

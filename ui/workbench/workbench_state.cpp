@@ -68,6 +68,9 @@ std::string Workbench::stateJson() const {
     pj["inseparable"] = nlohmann::json::array();
     for (const InseparableSet& set : plan.inseparable)
       pj["inseparable"].push_back(inseparableSentence(set, s.planner().tree(), s.assembly()));
+    pj["suggestions"] = nlohmann::json::array();  // in the Plan panel's order (issue 12)
+    for (const FusionSuggestion& sg : plan.suggestions)
+      pj["suggestions"].push_back(suggestionSentence(sg, s.planner().tree(), s.assembly()));
     pj["sequence"] = nlohmann::json::array();
     for (const SequenceStep& st : plan.sequence) pj["sequence"].push_back(s.label(st.partition));
     nlohmann::json fused = nlohmann::json::array(), designated = nlohmann::json::array();
