@@ -33,7 +33,12 @@ if(CCACHE_PROGRAM)
 endif()
 
 if(DISMANTLE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # Every UndefinedBehaviorSanitizer check but two: `null` (a null dereference faults, and ASan
+  # reports the fault with its stack) and `alignment` (x86 loads tolerate it, and the readers copy
+  # bytes with memcpy, never through a cast pointer). Those two instrument every memory access and
+  # cost 60 % of the instrumented build's compile time (engine/plan/planner.cpp: 76 s → 31 s).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=alignment,null -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   # Line tables only (-g1 after the build type's -g): reports still name file and line, and the
   # instrumented build compiles in about half the time, which CI's 2 cores need.
   add_compile_options(-g1)

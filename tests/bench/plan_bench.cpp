@@ -153,7 +153,8 @@ void row(int nx, int ny, int nz, int edits, int verifyEvery) {
   const PlanResult first = planner.plan();
   const auto t4 = Clock::now();
   const std::size_t firstEvaluations = planner.lastPlanStats().evaluations;
-  std::vector<double> replan, freshTimes;
+  std::vector<double> replan, freshTimes, stuckReplan;  // stuckReplan: unsolved plans, suggestions included
+  std::size_t suggestions = 0;
   std::size_t peeled = 0, steps = 0, solved = 0, evaluations = 0, verified = 0, mismatches = 0;
   for (int e = 0; e < edits; ++e) {
     const int part = g.id(1 + rng() % (nx - 2), 1 + rng() % (ny - 2), 1 + rng() % (nz - 1));
@@ -178,6 +179,10 @@ void row(int nx, int ny, int nz, int edits, int verifyEvery) {
     const auto a = Clock::now();
     const PlanResult& r = planner.plan();
     replan.push_back(ms(Clock::now() - a));
+    if (!r.solved) {
+      stuckReplan.push_back(replan.back());
+      suggestions += r.suggestions.size();
+    }
     evaluations += planner.lastPlanStats().evaluations;
     if (std::getenv("PLAN_BENCH_TRACE")) std::fprintf(stderr, "edit %d kind %d: %.2f ms, %zu evaluations, %zu phases\n", e, e % 4, replan.back(), planner.lastPlanStats().evaluations, r.peeling.size());
     if (verifyEvery > 0 && e % verifyEvery == 0) {
@@ -217,9 +222,13 @@ void row(int nx, int ny, int nz, int edits, int verifyEvery) {
   if (verified) std::snprintf(freshText, sizeof freshText, " (fresh: median %.2f ms)", percentile(freshTimes, 0.5));
   const std::string verifiedText =
       verified ? std::to_string(verified - mismatches) + " of " + std::to_string(verified) + freshText : "-";
-  std::printf("| %d (%dx%dx%d) | %.1f M | %.0f | %.0f | %.2f (%zu peeled, %zu steps) | %d | %.2f | %.2f | %.2f | %.0f%% | %zu / %zu | %zu / %zu | %s | %.2f | %.0f / %.0f (%zu steps, %zu layers) |\n",
+  char stuckText[96] = "-";
+  if (!stuckReplan.empty())
+    std::snprintf(stuckText, sizeof stuckText, "%.2f / %.2f (%zu plans, %.1f suggestions each)", percentile(stuckReplan, 0.5),
+                  percentile(stuckReplan, 1.0), stuckReplan.size(), double(suggestions) / double(stuckReplan.size()));
+  std::printf("| %d (%dx%dx%d) | %.1f M | %.0f | %.0f | %.2f (%zu peeled, %zu steps) | %d | %.2f | %.2f | %.2f | %.0f%% | %s | %zu / %zu | %zu / %zu | %s | %.2f | %.0f / %.0f (%zu steps, %zu layers) |\n",
               n, nx, ny, nz, s.relations / 1e6, ms(t1 - t0), ms(t2 - t1), ms(t4 - t3), first.peeledCount(), first.sequence.size(),
-              edits, percentile(replan, 0.5), percentile(replan, 0.9), percentile(replan, 1.0), 100.0 * solved / edits,
+              edits, percentile(replan, 0.5), percentile(replan, 0.9), percentile(replan, 1.0), 100.0 * solved / edits, stuckText,
               peeled / edits, steps / edits, evaluations / edits, firstEvaluations,
               verifiedText.c_str(),
               percentile(expl, 0.5), ms(a1 - a0), ms(a2 - a1), full.sequence.size(), full.layers.size());
@@ -234,8 +243,8 @@ int main(int argc, char** argv) {
     verifyEvery = std::max(1, std::atoi(argv[2]));
     k = 3;
   }
-  std::printf("| parts | relations | build info ms | load planner ms | first plan ms | edits | replan median ms | p90 | max | solved | peeled / steps (mean) | evaluations: replan mean / first plan | equal to fresh plan (its time) | explosion ms | all required: plan / explosion ms |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| parts | relations | build info ms | load planner ms | first plan ms | edits | replan median ms | p90 | max | solved | unsolved: replan median / max ms (with suggestions) | peeled / steps (mean) | evaluations: replan mean / first plan | equal to fresh plan (its time) | explosion ms | all required: plan / explosion ms |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   if (argc - k >= 4) {
     for (; k + 3 < argc; k += 4)
       row(std::atoi(argv[k]), std::atoi(argv[k + 1]), std::atoi(argv[k + 2]), std::atoi(argv[k + 3]), verifyEvery);

@@ -20,7 +20,7 @@ nlohmann::json planState(Workbench& wb) { return nlohmann::json::parse(wb.stateJ
 
 }  // namespace
 
-TEST_CASE("workbench: the interlocked combs are suggested; fusing one solves, undo, fuse all") {
+TEST_CASE("workbench: the interlocked combs are suggested, fusing one solves, undo, fuse all") {
   freshCache("cache_suggestions");
   auto context = createHeadlessContext(900, 600);
   Workbench wb(*context, "");

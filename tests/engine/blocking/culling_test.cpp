@@ -16,6 +16,7 @@
 #include "engine/preprocess/cspace/culling_impl.h"
 #include "samples/builders/samples.h"
 #include "scene_util.h"
+#include "test_effort.h"
 
 using namespace dismantle;
 using namespace dismantle::cspace;
@@ -152,7 +153,7 @@ TEST_CASE("culled and unculled C-space objects give identical ray answers") {
   std::mt19937_64 rng(99);
   long rays = 0, hits = 0, bad = 0;
   CullStats stats;
-  for (int s = 0; s < 120; ++s) {
+  for (int s = 0; s < effort(120, 30); ++s) {
     const bool touching = s % 3 == 2;
     SceneSpec spec = touching ? touchingGrid(rng) : randomScene(rng, 4);
     if (spec.parts.size() < 2) continue;
@@ -221,7 +222,7 @@ TEST_CASE("rays that touch a C-space only at an edge or a vertex hit it (waterti
 TEST_CASE("culling with Gauss-map buckets keeps every contributing primitive on engine meshes") {
   // curved meshes with many convex vertices and edges (the bucketed path), against the unculled set
   samples::SyntheticEngineParams sp;
-  sp.parts = 12;
+  sp.parts = effort(12, 5);
   sp.segments = 24;
   const Assembly as = buildAssembly(samples::syntheticEngineParts(sp), "engine", "memory");
   std::vector<MeshTopology> topo;
@@ -236,7 +237,7 @@ TEST_CASE("culling with Gauss-map buckets keeps every contributing primitive on 
       const CSpaceObject culled = CSpaceObject::build(topo[ga], topo[gb], true, &stats);
       const CSpaceObject full = CSpaceObject::build(topo[ga], topo[gb], false);
       const double reach = (as.groups[ga].box.diagonal() + as.groups[gb].box.diagonal()) * 0.3;
-      for (int r = 0; r < 150; ++r) {
+      for (int r = 0; r < effort(150, 45); ++r) {
         const Vec3 org = Vec3(N(rng), N(rng), N(rng)) * reach;
         Vec3 d = Vec3(N(rng), N(rng), N(rng)).normalized();
         if (r % 3 == 0) d = Vec3::Unit(r % 9 / 3) * (r % 2 ? 1 : -1);
@@ -453,7 +454,7 @@ TEST_CASE("surface culling on open and non-manifold meshes keeps every ray answe
   long rays = 0, hits = 0, bad = 0;
   CullStats stats;
   int scenes = 0, surfaces = 0;
-  for (int s = 0; s < 90; ++s) {
+  for (int s = 0; s < effort(90, 24); ++s) {
     const bool touching = s % 3 == 2, cup = s % 3 == 1;
     SceneSpec spec = touching ? touchingGrid(rng) : cup ? cupScene(rng) : randomScene(rng, 4);
     if (spec.parts.size() < 2) continue;
@@ -476,7 +477,7 @@ TEST_CASE("surface culling on open and non-manifold meshes keeps every ray answe
   const double cullQ = 1.0 - static_cast<double>(stats.keptQuads) / static_cast<double>(stats.candidateQuads);
   MESSAGE(scenes << " scenes, " << surfaces << " open or non-manifold meshes; rays " << rays << ", hits " << hits
                  << ", disagreements " << bad << "; culled triangles " << cullT * 100 << "%, quads " << cullQ * 100 << "%");
-  CHECK(surfaces > 60);
+  CHECK(surfaces > effort(60, 15));
   CHECK(hits > rays / 10);
   CHECK(bad == 0);
   CHECK(cullT > 0.1);  // the surface rules do remove primitives
@@ -528,7 +529,8 @@ TEST_CASE("surface buckets keep exactly the unbucketed surface primitives on ope
       if (topo[ga].cullable) continue;
       ++open;
       // every open group against a spread of partners, the unbucketed reference kept affordable
-      for (std::size_t gb = ga % 3; gb < ng; gb += 3) {
+      const std::size_t stride = static_cast<std::size_t>(effort(3, 11));
+      for (std::size_t gb = ga % stride; gb < ng; gb += stride) {
         if (topo[ga].edges.size() * topo[gb].edges.size() > 4'000'000) continue;
         const CSpaceObject x = CSpaceObject::build(topo[ga], topo[gb], true, &bucketed);
         const CSpaceObject y = CSpaceObject::build(topo[ga], topo[gb], true, &plain, false);
@@ -542,7 +544,7 @@ TEST_CASE("surface buckets keep exactly the unbucketed surface primitives on ope
   MESSAGE(pairs << " group pairs; exact tests with buckets: triangles "
                 << 100 * share(bucketed.testedTriangles, bucketed.candidateTriangles) << "%, quads "
                 << 100 * share(bucketed.testedQuads, bucketed.candidateQuads) << "% of the candidates");
-  CHECK(pairs > 30);
+  CHECK(pairs > effort(30, 8));
   CHECK(plain.testedQuads == plain.candidateQuads);  // the reference does test everything
   // the buckets do rule candidates out (rim edges, 15 % of these groups' edges, test every partner)
   CHECK(share(bucketed.testedTriangles, bucketed.candidateTriangles) < 0.75);

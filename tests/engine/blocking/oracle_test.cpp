@@ -10,6 +10,7 @@
 #include "blocking_oracle.h"
 #include "engine/preprocess/cspace/blocking.h"
 #include "scene_util.h"
+#include "test_effort.h"
 
 using namespace dismantle;
 using namespace dismantle::test;
@@ -91,7 +92,8 @@ TEST_CASE("blocking equals the brute-force oracle on random gapped scenes") {
   Tally t;
   int scenes = 0;
   const double fovs[3] = {2.0, 12.0, 30.0};
-  for (int s = 0; s < 240; ++s) {
+  const int draws = effort(240, 60);
+  for (int s = 0; s < draws; ++s) {
     SceneSpec spec = randomScene(rng, 5);
     if (spec.parts.size() < 2) continue;
     Vec3 e(N(rng), N(rng), N(rng));
@@ -108,9 +110,9 @@ TEST_CASE("blocking equals the brute-force oracle on random gapped scenes") {
                     << t.centreBlocked << ", partial masks " << t.partialMasks << "), primaries " << t.primaries
                     << " (blockers " << t.primaryBlockers << "), stops " << t.stops << " (blocked " << t.stopsBlocked
                     << "), disagreements " << t.bad);
-  CHECK(scenes >= 200);
-  CHECK(t.centreBlocked > 100);
-  CHECK(t.partialMasks > 50);
-  CHECK(t.primaryBlockers > 100);
+  CHECK(scenes >= draws * 5 / 6);
+  CHECK(t.centreBlocked > 100 * draws / 240);
+  CHECK(t.partialMasks > 50 * draws / 240);
+  CHECK(t.primaryBlockers > 100 * draws / 240);
   CHECK(t.bad == 0);
 }

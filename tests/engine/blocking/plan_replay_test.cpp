@@ -21,6 +21,7 @@
 #include "relation_check_util.h"
 #include "samples/builders/samples.h"
 #include "start_sweep_oracle.h"
+#include "test_effort.h"
 
 using namespace dismantle;
 using namespace dismantle::test;
@@ -64,8 +65,10 @@ void replayEveryPart(const Assembly& as, const StaticInfo& info, const std::stri
   std::vector<bool> solid(as.groups.size());
   for (std::size_t g = 0; g < as.groups.size(); ++g) solid[g] = cspace::buildTopology(info.shrunkShapes[g]).cullable;
   for (const Part& p : as.parts) shapes.push_back(placeShape(info.shrunkShapes[p.group], p.offset, solid[p.group]));
+  // Short form: about eight required parts per model, spread over it.
+  const std::size_t every = shortTests() ? std::max<std::size_t>(1, as.parts.size() / 8) : 1;
   for (const Part& part : as.parts) {
-    if (info.fixed[part.index]) continue;
+    if (info.fixed[part.index] || part.index % every != 0) continue;
     Planner p(as, info);
     p.setRequired(p.tree().leafOf(part.index), true);
     ++t.required;

@@ -9,8 +9,10 @@
 #include "engine/geometry/triangle_distance.h"
 #include "engine/preprocess/stages.h"
 #include "tests/engine/geometry/test_shapes.h"
+#include "test_effort.h"
 
 using namespace dismantle;
+using dismantle::test::effort;
 
 namespace {
 
@@ -76,7 +78,8 @@ Assembly randomScene(std::mt19937& rng, double D) {
 TEST_CASE("contacts equal the brute-force oracle on random scenes") {
   std::mt19937 rng(99);
   int touching = 0, separate = 0;
-  for (int trial = 0; trial < 60; ++trial) {
+  const int trials = effort(60, 16);
+  for (int trial = 0; trial < trials; ++trial) {
     const double D = trial % 2 ? 1e-3 : 0.05;
     const Assembly as = randomScene(rng, D);
     NullTaskContext ctx;
@@ -89,8 +92,8 @@ TEST_CASE("contacts equal the brute-force oracle on random scenes") {
     for (std::size_t k = 1; k < got.size(); ++k) CHECK(got[k - 1] < got[k]);
     for (const auto& [i, j] : got) CHECK(i < j);
   }
-  CHECK(touching > 100);
-  CHECK(separate > 100);
+  CHECK(touching > 100 * trials / 60);
+  CHECK(separate > 100 * trials / 60);
 }
 
 TEST_CASE("contact threshold is strict and uses the original geometry") {

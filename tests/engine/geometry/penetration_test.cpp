@@ -8,6 +8,7 @@
 #include "engine/geometry/penetration.h"
 #include "engine/geometry/sweep.h"
 #include "test_shapes.h"
+#include "test_effort.h"
 
 using namespace dismantle;
 using namespace dismantle::test;
@@ -55,7 +56,8 @@ TEST_CASE("the walk equals the brute-force oracle on random small scenes, and a 
   std::mt19937 rng(20);
   std::uniform_real_distribution<double> u(-1.5, 1.5), unit(-1, 1);
   int positive = 0, clear = 0;
-  for (int trial = 0; trial < 40; ++trial) {
+  const int trials = effort(40, 14);
+  for (int trial = 0; trial < trials; ++trial) {
     CAPTURE(trial);
     const Mesh ma = trial % 3 == 0 ? boxMesh(Vec3(-0.5, -0.4, -0.3), Vec3(0.5, 0.4, 0.3)) : randomBlob(rng, 1, 0.3);
     const Mesh mb = trial % 2 == 0 ? icosphere(1, 0.8) : randomBlob(rng, 1, 0.4);
@@ -84,8 +86,8 @@ TEST_CASE("the walk equals the brute-force oracle on random small scenes, and a 
     positive += fast > 0;
   }
   MESSAGE(positive << " scenes interfere, " << clear << " are clear");
-  CHECK(positive >= 15);  // the scenes exercise real overlaps ...
-  CHECK(clear >= 3);      // ... and clear motions
+  CHECK(positive >= 15 * trials / 40);  // the scenes exercise real overlaps ...
+  CHECK(clear >= 3 * trials / 40);      // ... and clear motions
 }
 
 TEST_CASE("edge points find a crossing no vertex shows") {
