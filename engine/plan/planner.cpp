@@ -103,7 +103,8 @@ void Planner::rebase(const StaticInfo& info) {
     throw Error("internal error: rebase onto the information of another model");
   info_ = &info;
   index_ = BlockingIndex(*as_, info);
-  shapes_.reset();
+  // shapes_ stays: the shrunk shapes are the same, and a background sweep may be reading them
+  // (Workbench::setExtendedMotion) while the plan session rebases.
   cached_.reset();
   memo_.reset();
 }

@@ -67,7 +67,9 @@ class Planner {
   void setState(const ProblemState& s);
   // Plans from now on with `info`: the same model's information with blocking relations added
   // (planWithinTolerance, tolerant_plan.h). The state and the undo history stay; the next plan()
-  // is computed afresh (the previous peel cannot be replayed against other relations).
+  // is computed afresh (the previous peel cannot be replayed against other relations). The
+  // shrunk shapes already built stay in use (they are the same), so the information the planner
+  // was made with must outlive it too.
   void rebase(const StaticInfo& info);
 
   bool undo();
