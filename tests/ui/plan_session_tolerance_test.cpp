@@ -82,4 +82,11 @@ TEST_CASE("tolerance off: the plan session reports the interference and adds not
   double worst = 0;
   for (const StepInterference& x : s.interference()) worst = std::max(worst, x.depth);
   CHECK(worst > 4.0);  // the column through the crosshead, about 5 mm deep
+  // What the animation view says for a phase: the deepest step among its actors.
+  std::vector<int> all;
+  for (const SequenceStep& st : s.plan().sequence) all.push_back(st.partition);
+  CHECK(s.deepestInterference(all).depth == worst);
+  CHECK(s.deepestInterference({}).depth == 0.0);
+  const StepInterference column = s.deepestInterference(all);
+  CHECK(column.withPart >= 0);
 }

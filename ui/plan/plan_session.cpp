@@ -39,6 +39,16 @@ std::size_t PlanSession::stepsOverTolerance() {
   return tolerant_.overTolerance.size();
 }
 
+StepInterference PlanSession::deepestInterference(const std::vector<int>& partitions) {
+  const PlanResult& p = plan();
+  StepInterference worst;
+  for (std::size_t i = 0; i < p.sequence.size() && i < tolerant_.interference.size(); ++i)
+    if (std::find(partitions.begin(), partitions.end(), p.sequence[i].partition) != partitions.end() &&
+        tolerant_.interference[i].depth > worst.depth)
+      worst = tolerant_.interference[i];
+  return worst;
+}
+
 int PlanSession::topPartitionOf(int part) const {
   const PartitionTree& t = planner_->tree();
   return t.childOfAncestorContaining(PartitionTree::kRoot, t.leafOf(part));

@@ -72,6 +72,9 @@ class PlanSession {
   // Steps of the current plan still above the tolerance (extended motions, which are taken as
   // the user drew them, or the round limit): they pass only because of shrinking.
   std::size_t stepsOverTolerance();
+  // The deepest interference among the plan's steps that remove these partitions (an animation
+  // phase's actors), with its step; depth 0 and no parts when none interferes.
+  StepInterference deepestInterference(const std::vector<int>& partitions);
   // The relations interference added to the preprocessed information in this session.
   std::size_t toleranceRelations() const { return toleranceRelations_; }
 

@@ -1,9 +1,12 @@
 // The animation view's ImGui parts (thesis §4.2.5): the strip of phase snapshots under the 3D
 // view (click one to preview its phase), the line saying which phase is shown and which keys do
-// what, and the names on the close-up insets the renderer drew into the view.
+// what (and how deep the phase's motions pass into the original meshes, issue 20), and the names
+// on the close-up insets the renderer drew into the view.
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <string>
 
 #include "ui/workbench/workbench.h"
 
@@ -27,12 +30,27 @@ void Workbench::drawAnimationOverlay(const Rect& view) {
                 animating ? "animating" : "preview");
   const char* keys = animating ? "Space / Right: confirm, next preview     Esc: leave"
                                : "Space: next preview     Right: animate     Left: previous     Esc: leave";
-  const ImVec2 a = ImGui::CalcTextSize(line), b = ImGui::CalcTextSize(keys);
-  const float boxW = std::max(a.x, b.x) + 28, boxH = a.y + b.y + 18;
+  // Issue 20: how deep this phase's motions pass into the original meshes (shrinking hides it).
+  std::string depth;
+  bool over = false;
+  if (doc_.plan) {
+    std::vector<int> actors;
+    for (const PhaseActor& x : ph->actors) actors.push_back(x.partition);
+    const StepInterference w = doc_.plan->deepestInterference(actors);
+    over = w.depth > doc_.plan->meter().tolerance();
+    if (w.depth > 0)
+      depth = "interference with the original meshes: " + interferenceText(w, *doc_.assembly) +
+              (over ? " - over the tolerance: passes only because of shrinking" : " (within the tolerance)");
+  }
+  const ImVec2 a = ImGui::CalcTextSize(line), b = ImGui::CalcTextSize(keys), c = ImGui::CalcTextSize(depth.c_str());
+  const float boxW = std::max({a.x, b.x, c.x}) + 28, boxH = a.y + b.y + 18 + (depth.empty() ? 0 : c.y + 2);
   const ImVec2 p0(view.x + (view.w - boxW) / 2, view.y + view.h - boxH - 10);
   dl->AddRectFilled(p0, ImVec2(p0.x + boxW, p0.y + boxH), IM_COL32(18, 20, 24, 200), 4);
   dl->AddText(ImVec2(p0.x + (boxW - a.x) / 2, p0.y + 7), IM_COL32(240, 242, 245, 255), line);
-  dl->AddText(ImVec2(p0.x + (boxW - b.x) / 2, p0.y + 9 + a.y), IM_COL32(170, 176, 186, 255), keys);
+  if (!depth.empty())
+    dl->AddText(ImVec2(p0.x + (boxW - c.x) / 2, p0.y + 9 + a.y), over ? IM_COL32(255, 158, 64, 255) : IM_COL32(200, 204, 210, 255),
+                depth.c_str());
+  dl->AddText(ImVec2(p0.x + (boxW - b.x) / 2, p0.y + 9 + a.y + (depth.empty() ? 0 : c.y + 2)), IM_COL32(170, 176, 186, 255), keys);
   // Names on the close-ups, in the red of their frames.
   const auto& results = animation_.cues().results();
   int k = 0;
