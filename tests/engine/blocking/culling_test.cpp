@@ -222,7 +222,7 @@ TEST_CASE("rays that touch a C-space only at an edge or a vertex hit it (waterti
 TEST_CASE("culling with Gauss-map buckets keeps every contributing primitive on engine meshes") {
   // curved meshes with many convex vertices and edges (the bucketed path), against the unculled set
   samples::SyntheticEngineParams sp;
-  sp.parts = effort(12, 5);
+  sp.parts = effort(12, 10);  // the generator makes at least 10
   sp.segments = 24;
   const Assembly as = buildAssembly(samples::syntheticEngineParts(sp), "engine", "memory");
   std::vector<MeshTopology> topo;
