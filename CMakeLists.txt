@@ -37,8 +37,16 @@ if(DISMANTLE_SANITIZE)
   # reports the fault with its stack) and `alignment` (x86 loads tolerate it, and the readers copy
   # bytes with memcpy, never through a cast pointer). Those two instrument every memory access and
   # cost 60 % of the instrumented build's compile time (engine/plan/planner.cpp: 76 s → 31 s).
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize=alignment,null -fno-omit-frame-pointer
+  # `vptr` (dynamic type of every member access through a polymorphic class) goes too: the few
+  # polymorphic classes here are backends and panels owned by unique_ptr, and it costs a further
+  # 15-20 % of compile time.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=alignment,null,vptr -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
+  # -O1 for the workbench, the CLI and the tests (a fifth less compile time per file); the engine
+  # and the sample builder, where the tests spend their time, keep the build type's -O2
+  # (engine/CMakeLists.txt, samples/CMakeLists.txt: DISMANTLE_RUNTIME_OPT).
+  add_compile_options(-O1)
+  set(DISMANTLE_RUNTIME_OPT -O2)
   # Line tables only (-g1 after the build type's -g): reports still name file and line, and the
   # instrumented build compiles in about half the time, which CI's 2 cores need.
   add_compile_options(-g1)

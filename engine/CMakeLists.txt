@@ -7,3 +7,6 @@ target_link_libraries(dismantle_engine
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json TBB::tbb
   PRIVATE Coin::Coin tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF)
 dismantle_warnings(dismantle_engine)
+if(DISMANTLE_RUNTIME_OPT)  # the sanitizer build's -O1 elsewhere (top-level CMakeLists.txt)
+  target_compile_options(dismantle_engine PRIVATE ${DISMANTLE_RUNTIME_OPT})
+endif()

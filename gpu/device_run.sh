@@ -23,8 +23,13 @@ fi
 # bit-identical between backends), for the bundled samples and the 512-part engine.
 if [ -x "$here/bin/dismantle" ] && [ -x "$here/bin/dismantle_samples_gen" ]; then
   "$here/bin/dismantle_samples_gen" --engine 512 --triangles 537385 -o /tmp/engine512.obj 2>&1 | tail -1
-  for model in samples/press.obj samples/wheel.obj /tmp/engine512.obj tests/data/iv_vise/vise.iv \
-      tests/data/brep_mal_nut_rod_screw/derived/mal_assembly.obj tests/data/iv_simpleEngine/simpleEngine.iv; do
+  models="samples/press.obj samples/wheel.obj /tmp/engine512.obj tests/data/iv_vise/vise.iv
+      tests/data/brep_mal_nut_rod_screw/derived/mal_assembly.obj tests/data/iv_simpleEngine/simpleEngine.iv"
+  # DATA_ALL=1 adds the large real models (minutes on the dev VM's CPU backend).
+  [ -n "${DATA_ALL:-}" ] && models="$models tests/data/gltf_2CylinderEngine/2CylinderEngine.gltf
+      tests/data/obj_asap_beam_assembly/derived/beam_assembly_from_viz_data.glb
+      tests/data/step_as1-oc-214/derived/as1-oc-214.glb"
+  for model in $models; do
     [ -f "$model" ] || continue
     name=$(basename "${model%.*}")
     for backend in cpu cuda; do
