@@ -17,7 +17,11 @@ namespace dismantle {
 Planner::Planner(const Assembly& as, const StaticInfo& info) : as_(&as), info_(&info), index_(as, info) {
   const int n = static_cast<int>(as.parts.size());
   state_.tree = PartitionTree(n);
-  state_.tree.fuseUnities(info.unities);
+  sections_ = separatorSections(as, info.separator, info.contacts);
+  std::vector<std::pair<int, int>> unities;
+  for (const auto& [a, b] : info.unities)
+    if (sections_.same(a, b)) unities.push_back({a, b});
+  state_.tree.fuseUnities(unities);
   state_.plannerFixed.assign(n, false);
   for (const Part& p : as.parts) groupOfPart_.push_back(p.group);
 }
@@ -43,7 +47,8 @@ namespace {
 // partitions stuck inside a removed partition make it their target (inseparable.h); the plan is
 // solved when that accounts for every required partition peeling left.
 PlanResult planWith(const BlockingIndex& index, const ProblemState& state, const std::vector<int>& groupOfPart,
-                    const PeelReuse* reuse, PeelRecord* record, std::size_t* evaluations = nullptr) {
+                    const Sections& sections, const PeelReuse* reuse, PeelRecord* record,
+                    std::size_t* evaluations = nullptr) {
   PlanResult res;
   PeelingRun run(index, state);
   res.peeling = run.peel(reuse, record);
@@ -57,7 +62,7 @@ PlanResult planWith(const BlockingIndex& index, const ProblemState& state, const
     std::vector<int> settled;
     for (const InseparableSet& s : res.inseparable) settled.insert(settled.end(), s.stuck.begin(), s.stuck.end());
     res.problems = diagnose(run, settled);
-    res.suggestions = suggestFusions(run, res.problems, index.info());
+    res.suggestions = suggestFusions(run, res.problems, index.info(), sections);
     return res;
   }
   HierarchyInput in;
@@ -78,7 +83,7 @@ PlanResult planWith(const BlockingIndex& index, const ProblemState& state, const
 
 }  // namespace
 
-PlanResult Planner::planState(const ProblemState& state) const { return planWith(index_, state, groupOfPart_, nullptr, nullptr); }
+PlanResult Planner::planState(const ProblemState& state) const { return planWith(index_, state, groupOfPart_, sections_, nullptr, nullptr); }
 
 const PlanResult& Planner::plan() {
   if (cached_) return *cached_;
@@ -86,10 +91,10 @@ const PlanResult& Planner::plan() {
   if (memo_ && memo_->phases) {
     const std::vector<char> changed = changedPartitions(memo_->state, state_);
     const PeelReuse reuse{&*memo_->phases, &memo_->record, &changed};
-    cached_ = planWith(index_, state_, groupOfPart_, &reuse, &memo->record, &stats_.evaluations);
+    cached_ = planWith(index_, state_, groupOfPart_, sections_, &reuse, &memo->record, &stats_.evaluations);
     stats_.replayed = true;
   } else {
-    cached_ = planWith(index_, state_, groupOfPart_, nullptr, &memo->record, &stats_.evaluations);
+    cached_ = planWith(index_, state_, groupOfPart_, sections_, nullptr, &memo->record, &stats_.evaluations);
     stats_.replayed = false;
   }
   memo->state = state_;
@@ -232,6 +237,10 @@ void Planner::clearDesignation(int partition) {
 
 int Planner::fuse(const std::vector<int>& partitions) {
   for (int p : partitions) requireValid(p, "fuse");
+  std::vector<int> parts;
+  for (int p : partitions) parts.insert(parts.end(), state_.tree.node(p).parts.begin(), state_.tree.node(p).parts.end());
+  const auto crossing = crossingPair(sections_, parts);
+  if (crossing.first >= 0) throw Error("fuse: " + crossingSentence(*as_, info_->separator, crossing));
   std::vector<int> touched = partitions;
   if (!partitions.empty()) touched.push_back(state_.tree.node(partitions[0]).parent < 0 ? 0 : state_.tree.node(partitions[0]).parent);
   int id = -1;

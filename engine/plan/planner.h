@@ -13,6 +13,7 @@
 #include "engine/plan/explosion.h"
 #include "engine/plan/extended_motion.h"
 #include "engine/plan/problem_state.h"
+#include "engine/preprocess/sections.h"
 #include "engine/preprocess/static_info.h"
 
 namespace dismantle {
@@ -20,7 +21,8 @@ namespace dismantle {
 class Planner {
  public:
   // Initial partitioning (§4.2.1, SPEC §4.1): one partition per part under P0, then the unity
-  // clusters fused. The assembly and info must outlive the planner.
+  // clusters fused, except pairs of different separator sections (§3.3.1, sections.h). The
+  // assembly and info must outlive the planner.
   Planner(const Assembly& as, const StaticInfo& info);
   ~Planner();
   Planner(Planner&&) noexcept;
@@ -52,6 +54,7 @@ class Planner {
   void setPlannerFixed(int part, bool fixed);
   void designate(int partition, const Designation& d);
   void clearDesignation(int partition);
+  // Also refused for parts of different separator sections (§3.3.1).
   int fuse(const std::vector<int>& partitions);
   void collapse(int partition);
   void flatten(int partition);
@@ -85,6 +88,7 @@ class Planner {
   ExplosionLayout explosion(const ExplosionParams& params = {});
   const PartShapes& shapes() const;
   const BlockingIndex& index() const { return index_; }
+  const Sections& sections() const { return sections_; }  // of the separators (§3.3.1)
 
  private:
   struct EditRecord {
@@ -113,6 +117,7 @@ class Planner {
   PlanStats stats_;
   mutable std::unique_ptr<PartShapes> shapes_;
   std::vector<int> groupOfPart_;
+  Sections sections_;  // from the assembly, the info's separators and contacts (same after rebase)
 };
 
 }  // namespace dismantle

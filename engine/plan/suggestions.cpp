@@ -40,7 +40,8 @@ bool contactConnected(const PartitionTree& tree, const std::vector<int>& partiti
 }  // namespace
 
 std::vector<FusionSuggestion> suggestFusions(const PeelingRun& run, const std::vector<Problem>& problems,
-                                             const StaticInfo& info, std::size_t perStuck) {
+                                             const StaticInfo& info, const Sections& sections,
+                                             std::size_t perStuck) {
   const PartitionTree& tree = run.tree();
   std::vector<int> stuck;
   for (const Problem& p : problems)
@@ -63,6 +64,9 @@ std::vector<FusionSuggestion> suggestFusions(const PeelingRun& run, const std::v
           FusionSuggestion s{x, *set, key, k, true, {}};
           std::vector<int> all = *set;
           all.push_back(x);
+          std::vector<int> parts;
+          for (int y : all) parts.insert(parts.end(), tree.node(y).parts.begin(), tree.node(y).parts.end());
+          if (crossingPair(sections, parts).first >= 0) continue;
           s.connected = contactConnected(tree, all, info);
           for (int y : all)
             if (std::binary_search(stuck.begin(), stuck.end(), y) || tree.node(y).required) s.frees.push_back(y);

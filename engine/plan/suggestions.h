@@ -12,12 +12,15 @@
 
 #include "engine/plan/peeling.h"
 #include "engine/plan/planner.h"
+#include "engine/preprocess/sections.h"
 
 namespace dismantle {
 
 // Suggestions for the stuck partitions of a plan that was not solved, at most `perStuck` each.
+// Sets spanning two separator sections are not offered (§3.3.1).
 std::vector<FusionSuggestion> suggestFusions(const PeelingRun& stuck, const std::vector<Problem>& problems,
-                                             const StaticInfo& info, std::size_t perStuck = 3);
+                                             const StaticInfo& info, const Sections& sections,
+                                             std::size_t perStuck = 3);
 
 // Fuses suggestions into the planner until its plan is solved or none is left: per round, the
 // first suggestion of every stuck partition whose sets do not overlap one taken before in the

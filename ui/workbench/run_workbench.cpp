@@ -1,5 +1,6 @@
 #include "ui/workbench/run_workbench.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -45,14 +46,24 @@ int runWorkbench(const WorkbenchOptions& options) {
   int exitCode = 0;
   int settledFrames = 0;
   bool shotRequested = false;
-  // Frames are paced to 60 per second in a window and whenever background work runs: nothing
-  // else caps them where there is no vsync (Xvfb, EGL), and a loop redrawing flat out takes the
-  // CPU the preprocessing threads need (on 2 cores it left them ~5%). Idle headless runs
-  // (scripts, screenshots) go as fast as they can.
-  constexpr auto kFrameBudget = std::chrono::microseconds(16667);
+  // Frames are paced (frame_pacer.h): nothing else caps them where there is no vsync (Xvfb, EGL),
+  // and a loop redrawing flat out takes the CPU the preprocessing threads need (on 2 cores it
+  // left them ~5%); while a task runs and nothing but its progress changes, a few per second.
   auto frameStart = std::chrono::steady_clock::now();
   while (wb.frame()) {
-    if (!headless || wb.busy()) std::this_thread::sleep_until(frameStart + kFrameBudget);
+    const FramePace pace = framePace(wb.paceState());
+    const auto due = frameStart + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                      std::chrono::duration<double>(pace.seconds));
+    if (pace.untilEvent) {
+      wb.waitForEvents(std::chrono::duration<double>(due - std::chrono::steady_clock::now()).count());
+    } else {
+      // In slices: a task that ends (or a script command that falls due) ends a long wait early.
+      constexpr auto kSlice = std::chrono::milliseconds(10);
+      for (auto left = due - std::chrono::steady_clock::now(); left.count() > 0; left = due - std::chrono::steady_clock::now()) {
+        if (framePace(wb.paceState()).seconds < pace.seconds) break;
+        std::this_thread::sleep_for(std::min<std::chrono::steady_clock::duration>(left, kSlice));
+      }
+    }
     frameStart = std::chrono::steady_clock::now();
     if (wb.lastLoadFailed() && !wb.document().hasModel() && (headless || !screenshot.empty()) && !hadScript) {
       exitCode = 1;  // nothing to show; the error is in the log and on stderr

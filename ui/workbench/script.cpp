@@ -203,6 +203,15 @@ bool ScriptRunner::keyArrived(const Workbench& wb, const ScriptCommand& c) {
 ScriptRunner::ScriptRunner(std::string file, std::vector<ScriptCommand> commands)
     : file_(std::move(file)), commands_(std::move(commands)) {}
 
+bool ScriptRunner::waitingOnTasks(const Workbench& wb) const {
+  if (orbitPending_ || waitFrames_ > 0 || next_ >= commands_.size() || !wb.busy()) return false;
+  // Every command waits for background work, except those meant to act while it runs.
+  const std::string& name = commands_[next_].name;
+  const bool actsWhileBusy = name == "cancel" || name == "close" || name == "answer" || name == "wait-stage" ||
+                             name == "frame-stats";
+  return !actsWhileBusy;
+}
+
 void ScriptRunner::step(Workbench& wb) {
   if (orbitPending_) {
     if (wb.orbitBenchmark().running()) return;
@@ -228,11 +237,8 @@ void ScriptRunner::step(Workbench& wb) {
     return;
   }
   if (next_ >= commands_.size()) return;
-  // Every command waits for background work, except those meant to act while it runs.
+  if (waitingOnTasks(wb)) return;
   const std::string& name = commands_[next_].name;
-  const bool interrupts = name == "cancel" || name == "close" || name == "answer" || name == "wait-stage" ||
-                          name == "frame-stats";
-  if (wb.busy() && !interrupts) return;
   const ScriptCommand& c = commands_[next_];
   try {
     if (name == "wait-stage" && !stageReached(wb, c.args[0])) return;  // not yet: try next frame

@@ -33,6 +33,8 @@ class ScriptRunner {
   void step(Workbench& wb);
   bool finished() const { return next_ >= commands_.size() && waitFrames_ == 0 && !orbitPending_; }
   bool failed() const { return failed_; }
+  // The next command waits until the background tasks end (the frames meanwhile may be slow).
+  bool waitingOnTasks(const Workbench& wb) const;
 
  private:
   void run(Workbench& wb, const ScriptCommand& c);

@@ -32,6 +32,19 @@ void onDrop(GLFWwindow*, int count, const char** paths) {
   for (int i = 0; i < count; ++i) gDropped.emplace_back(paths[i]);
 }
 
+// Any input ImGui saw this frame (read after NewFrame): the pointer moved, a button or key is
+// down, the wheel turned or characters were typed.
+bool anyInput(const ImGuiIO& io) {
+  if (io.MouseDelta.x != 0 || io.MouseDelta.y != 0 || io.MouseWheel != 0 || io.MouseWheelH != 0 ||
+      !io.InputQueueCharacters.empty())
+    return true;
+  for (bool down : io.MouseDown)
+    if (down) return true;
+  for (bool down : io.KeysDown)
+    if (down) return true;
+  return false;
+}
+
 }  // namespace
 
 Workbench::Workbench(GlContext& context, std::string settingsFile)
@@ -110,6 +123,20 @@ bool Workbench::busy() const { return (loadTask_ && loadTask_->running()) || pre
 
 bool Workbench::settled() const { return doc_.hasModel() && !busy(); }
 
+PaceState Workbench::paceState() const {
+  PaceState s;
+  s.window = context_.window() != nullptr;
+  s.busy = busy();
+  s.moving = animationOn_ || orbit_.running();
+  s.scripted = (script_ && !script_->finished() && !script_->waitingOnTasks(*this)) || frameStats_.recording();
+  s.sinceInput = now() - lastInput_;
+  return s;
+}
+
+void Workbench::waitForEvents(double seconds) {
+  if (context_.window() && seconds > 0) glfwWaitEventsTimeout(seconds);
+}
+
 void Workbench::setScript(std::unique_ptr<ScriptRunner> script) { script_ = std::move(script); }
 
 bool Workbench::scriptFinished() const { return !script_ || script_->finished(); }
@@ -158,6 +185,7 @@ bool Workbench::frame() {
   const bool orbiting = orbit_.running();
   if (orbiting) orbit_.turn(camera_);
   beginFrame();
+  if (anyInput(ImGui::GetIO())) lastInput_ = now();
   if (script_ && !script_->finished()) script_->step(*this);
   handleShortcuts();
   if (animationOn_) updateAnimation(dt);

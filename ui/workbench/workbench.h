@@ -21,6 +21,7 @@
 #include "ui/workbench/appearance.h"
 #include "ui/workbench/background_task.h"
 #include "ui/workbench/document.h"
+#include "ui/workbench/frame_pacer.h"
 #include "ui/workbench/frame_stats.h"
 #include "ui/workbench/orbit_benchmark.h"
 #include "ui/workbench/settings.h"
@@ -172,6 +173,10 @@ class Workbench {
   OrbitBenchmark& orbitBenchmark() { return orbit_; }  // script `orbit N`
   // Model loaded and no task running: what `--screenshot` waits for.
   bool settled() const;
+  // What the main loop's frame pacing depends on (frame_pacer.h), as of the frame just drawn.
+  PaceState paceState() const;
+  // Waits up to `seconds` for a window event (returns at once without a window).
+  void waitForEvents(double seconds);
   void setScript(std::unique_ptr<ScriptRunner> script);
   bool scriptFinished() const;
   bool scriptFailed() const;
@@ -260,6 +265,7 @@ class Workbench {
   std::unique_ptr<RenderTarget> headlessFrame_;  // the whole UI when there is no window
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point lastFrame_ = start_;
+  double lastInput_ = -1e9;  // now() of the last frame that saw input (frame_pacer.h)
   double frameMs_ = 0;
   FrameStats frameStats_;
   OrbitBenchmark orbit_;

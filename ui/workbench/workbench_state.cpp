@@ -17,6 +17,8 @@ std::string Workbench::stateJson() const {
   j["style"] = styleName(style_);
   j["ground"] = showGround_;
   j["busy"] = busy();
+  j["frames"] = frameIndex_;  // drawn so far (frame pacing, frame_pacer.h)
+  j["preprocess_seconds"] = lastPreprocessSeconds_;
   j["preprocessed"] = doc_.info != nullptr;
   auto names = [&](auto pred) {
     nlohmann::json a = nlohmann::json::array();
