@@ -64,6 +64,19 @@ if [ -n "${ORACLE_ALL:-}" ] && [ -x "$here/bin/test_engine_blocking" ]; then
   echo "oracle exit code: ${PIPESTATUS[0]}"
 fi
 
+# Interference with the original meshes before and after τ (RESULTS.md, issue 20) on the large
+# data models, which take the dev VM's two cores too long: INTERFERENCE_ALL=1 (CPU, all cores).
+if [ -n "${INTERFERENCE_ALL:-}" ] && [ -x "$here/bin/interference_bench" ]; then
+  for model in tests/data/gltf_2CylinderEngine/2CylinderEngine.gltf \
+      tests/data/obj_asap_beam_assembly/derived/beam_assembly_from_viz_data.glb; do
+    for mode in "--tolerance off" ""; do
+      timeout "${INTERFERENCE_TIMEOUT_S:-300}" "$here/bin/interference_bench" $mode --model "$model" 2>&1 |
+        tee -a "$out/interference.md"
+      echo "interference $model $mode exit code: ${PIPESTATUS[0]}" | tee -a "$out/interference.md"
+    done
+  done
+fi
+
 # GPU render benchmark (issue 5: "smooth at 500K triangles on a real GPU"): the workbench runs
 # headless through NVIDIA's EGL device (no display there), orbiting the 512-part synthetic engine
 # at the default layout, the same script as RESULTS.md's llvmpipe rows. Needs the GL loaders

@@ -12,7 +12,8 @@ mkdir -p "$dest/bin" "$dest/lib"
 bins=()
 # The workbench and the sample generator travel too, for the GPU render benchmark (orbit).
 for b in "$build/tests/test_gpu" "$build/tests/gpu_blocking_bench" "$build/dismantle" \
-         "$build/samples/dismantle_samples_gen" "$build/tests/test_engine_blocking"; do
+         "$build/samples/dismantle_samples_gen" "$build/tests/test_engine_blocking" \
+         "$build/tests/interference_bench"; do
   [ -x "$b" ] && bins+=("$b")
 done
 cp "${bins[@]}" "$dest/bin/"
