@@ -24,6 +24,7 @@ int runBlocking(const std::vector<std::string>& args);
 int runExport(const std::vector<std::string>& args);
 int runPlan(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
+int runAndOr(const std::vector<std::string>& args);
 int runWorkbenchCommand(const std::vector<std::string>& args);
 
 const std::vector<Command>& commands() {
@@ -35,6 +36,7 @@ const std::vector<Command>& commands() {
        runPreprocess},
       {"blocking", "FILE [--part NAME] [--json]", runBlocking},
       {"export", "FILE --shrunk|--original -o OUT.obj [--model PATH]", runExport},
+      {"andor", "FILE [--root NAME,...] [--max-arcs N] [-o OUT.json] [--json]", runAndOr},
       {"plan", "FILE --require NAME... [--designate NAME=ACTION] [--workspace W] [--json] (plan --help)", runPlan},
       {"render", "FILE|WORKSPACE [--view planning|explosion] -o OUT.png [--blur N --persistence P] [--require NAME]... [--ground] [--contacts] [--style S] [--camera iso|front|...] [--width W --height H] (render --help)", runRender},
   };
