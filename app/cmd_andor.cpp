@@ -1,4 +1,4 @@
-// `dismantle andor FILE [--root NAME,...] [--max-arcs N] [-o OUT.json] [--json]`: counts the
+// `dismantle andor FILE [--root NAME,...] [--singular-only] [--max-arcs N] [-o OUT.json] [--json]`: counts the
 // two-handed, contact-coherent, geometrically feasible partitionings of the AND/OR graph (thesis
 // §3.1.4, Table 3.1; engine/plan/andor.h) from a static-information file; with -o, writes the
 // first N hyperarcs (default 10,000) as JSON with part names.
@@ -46,7 +46,7 @@ nlohmann::json names(const AndOrGraph& g, const StaticInfo& info, std::uint64_t 
 }  // namespace
 
 int runAndOr(const std::vector<std::string>& argv) {
-  Args args(expandShortOptions(argv), {"root", "max-arcs", "output"}, {"json", "quiet"});
+  Args args(expandShortOptions(argv), {"root", "max-arcs", "output"}, {"json", "quiet", "singular-only"});
   if (args.positionals().size() != 1) throw UsageError{"andor needs exactly one static-information FILE"};
   const std::string& file = args.positionals()[0];
   const StaticInfo info = readStaticInfo(file);
@@ -56,13 +56,17 @@ int runAndOr(const std::vector<std::string>& argv) {
   const auto out = args.value("output");
   CliTaskContext ctx(args.flag("quiet") || args.flag("json"));
   const auto t0 = std::chrono::steady_clock::now();
-  const AndOrGraph g = buildAndOrGraph(info, root, out ? static_cast<std::uint64_t>(maxArcs) : 0, ctx);
+  AndOrOptions options;
+  options.keepArcs = out ? static_cast<std::uint64_t>(maxArcs) : 0;
+  options.dual = !args.flag("singular-only");
+  const AndOrGraph g = buildAndOrGraph(info, root, options, ctx);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ctx.finish();
   nlohmann::json j{{"file", file},
                    {"root_parts", g.parts.size()},
                    {"partitionings", g.partitionings},
                    {"nodes", g.nodes},
+                   {"actions", options.dual ? "singular and dual" : "singular"},
                    {"seconds", seconds}};
   if (out) {
     nlohmann::json arcs = nlohmann::json::array();
@@ -76,9 +80,9 @@ int runAndOr(const std::vector<std::string>& argv) {
   if (args.flag("json")) {
     std::cout << j.dump() << "\n";
   } else {
-    std::printf("AND/OR graph of %zu parts: %llu partitionings (two-handed, contact-coherent, feasible), %llu "
-                "partitions, %.3f s\n",
-                g.parts.size(), static_cast<unsigned long long>(g.partitionings),
+    std::printf("AND/OR graph of %zu parts: %llu partitionings (two-handed, contact-coherent, feasible by %s "
+                "translations), %llu partitions, %.3f s\n",
+                g.parts.size(), static_cast<unsigned long long>(g.partitionings), options.dual ? "singular or dual" : "singular",
                 static_cast<unsigned long long>(g.nodes), seconds);
     if (out) std::printf("wrote %zu hyperarcs to %s\n", g.arcs.size(), out->c_str());
   }

@@ -36,7 +36,7 @@ const std::vector<Command>& commands() {
        runPreprocess},
       {"blocking", "FILE [--part NAME] [--json]", runBlocking},
       {"export", "FILE --shrunk|--original -o OUT.obj [--model PATH]", runExport},
-      {"andor", "FILE [--root NAME,...] [--max-arcs N] [-o OUT.json] [--json]", runAndOr},
+      {"andor", "FILE [--root NAME,...] [--singular-only] [--max-arcs N] [-o OUT.json] [--json]", runAndOr},
       {"plan", "FILE --require NAME... [--designate NAME=ACTION] [--workspace W] [--json] (plan --help)", runPlan},
       {"render", "FILE|WORKSPACE [--view planning|explosion] -o OUT.png [--blur N --persistence P] [--require NAME]... [--ground] [--contacts] [--style S] [--camera iso|front|...] [--width W --height H] (render --help)", runRender},
   };

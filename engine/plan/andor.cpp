@@ -29,6 +29,16 @@ struct Relations {
   std::vector<Mask> partsWith;           // per key: the parts evaluated with it
   std::vector<Mask> block;               // [key][sample][part]: blockers of part there
 
+  // Dual translations (SPEC §3.7) per key: who has it, and per part its primary blockers (bit,
+  // first blocked stop) and secondary blockers (bit, the stops they block as a bit set).
+  struct Dual {
+    Mask partsWith = 0;
+    std::vector<std::vector<std::pair<int, int>>> primary;
+    std::vector<std::vector<std::pair<int, std::vector<Mask>>>> secondary;
+  };
+  std::vector<Dual> duals;
+  int stops = 0, stopWords = 1;
+
   Mask blockers(std::size_t key, int sample, int part) const { return block[(key * samples + sample) * m + part]; }
 
   bool connected(Mask set) const {
@@ -53,11 +63,28 @@ struct Relations {
         if (!(hit & still)) return true;
       }
     }
+    std::vector<Mask> blocked(stopWords);
+    for (const Dual& d : duals) {
+      if ((moving & ~d.partsWith) != 0) continue;
+      // Stops k < the first stop any primary blocker makes unreachable, with no secondary
+      // blocker at k (SPEC §3.7: the set moves as one, every part along the same chain).
+      int reach = stops;
+      for (Mask a = moving; a; a &= a - 1)
+        for (const auto& [b, first] : d.primary[bitIndex(lowBit(a))])
+          if ((still >> b) & 1) reach = std::min(reach, first);
+      std::fill(blocked.begin(), blocked.end(), 0);
+      for (Mask a = moving; a; a &= a - 1)
+        for (const auto& [b, stopSet] : d.secondary[bitIndex(lowBit(a))])
+          if ((still >> b) & 1)
+            for (int w = 0; w < stopWords; ++w) blocked[w] |= stopSet[w];
+      for (int k = 0; k < reach; ++k)
+        if (!((blocked[k / 64] >> (k % 64)) & 1)) return true;
+    }
     return false;
   }
 };
 
-Relations relationsOf(const StaticInfo& info, const std::vector<int>& parts) {
+Relations relationsOf(const StaticInfo& info, const std::vector<int>& parts, bool withDual) {
   Relations r;
   r.m = static_cast<int>(parts.size());
   r.samples = std::max(1, info.params.res * info.params.res);
@@ -84,6 +111,29 @@ Relations relationsOf(const StaticInfo& info, const std::vector<int>& parts) {
         if (ib == bit.end()) continue;
         for (int k = 0; k < r.samples && k < 64; ++k)
           if ((b.mask >> k) & 1) r.block[(key * r.samples + k) * r.m + i] |= Mask{1} << ib->second;
+      }
+    }
+  if (!withDual) return r;
+  r.stops = info.params.stops;
+  r.stopWords = (r.stops + 63) / 64;
+  std::map<ActionKey, std::size_t> dualKeys;
+  for (int i = 0; i < r.m; ++i)
+    for (const DualAction& d : info.actions[parts[i]].dual) dualKeys.emplace(dualKey(d.primary, d.secondary), dualKeys.size());
+  r.duals.resize(dualKeys.size());
+  for (Relations::Dual& d : r.duals) d.primary.resize(r.m), d.secondary.resize(r.m);
+  for (int i = 0; i < r.m; ++i)
+    for (const DualAction& da : info.actions[parts[i]].dual) {
+      Relations::Dual& d = r.duals[dualKeys.at(dualKey(da.primary, da.secondary))];
+      d.partsWith |= Mask{1} << i;
+      for (const PrimaryBlocker& b : da.primaryBlockers)
+        if (const auto ib = bit.find(b.part); ib != bit.end()) d.primary[i].push_back({ib->second, b.firstBlockedStop});
+      for (const SecondaryBlocker& b : da.secondaryBlockers) {
+        const auto ib = bit.find(b.part);
+        if (ib == bit.end()) continue;
+        std::vector<Mask> set(r.stopWords, 0);
+        for (const StopRange& range : b.stops)
+          for (int k = std::max(0, range.first); k <= range.last && k < r.stops; ++k) set[k / 64] |= Mask{1} << (k % 64);
+        d.secondary[i].push_back({ib->second, std::move(set)});
       }
     }
   return r;
@@ -130,8 +180,9 @@ void connectedSplits(const Relations& r, Mask node, Mask a, Mask cand, Mask bann
 
 }  // namespace
 
-AndOrGraph buildAndOrGraph(const StaticInfo& info, const std::vector<int>& rootParts, std::uint64_t keepArcs,
+AndOrGraph buildAndOrGraph(const StaticInfo& info, const std::vector<int>& rootParts, const AndOrOptions& options,
                            TaskContext& ctx) {
+  const std::uint64_t keepArcs = options.keepArcs;
   AndOrGraph g;
   g.parts = rootParts;
   std::sort(g.parts.begin(), g.parts.end());
@@ -143,7 +194,7 @@ AndOrGraph buildAndOrGraph(const StaticInfo& info, const std::vector<int>& rootP
   for (int p : g.parts)
     if (p < 0 || p >= static_cast<int>(info.actions.size())) throw Error("AND/OR graph: no part " + std::to_string(p));
   if (m == 0) return g;
-  const Relations r = relationsOf(info, g.parts);
+  const Relations r = relationsOf(info, g.parts, options.dual);
   const Mask root = m == 64 ? ~Mask{0} : (Mask{1} << m) - 1;
 
   NodeSet seen(m);

@@ -33,9 +33,10 @@ bool connectedOracle(const Set& s, const std::vector<std::pair<int, int>>& conta
   return reach == s;
 }
 
-// `moving` leaves `still` along a singular action that every part of `moving` has, at a sample
-// where none of them is blocked by a part of `still`.
-bool leavesOracle(const StaticInfo& info, const Set& moving, const Set& still) {
+// `moving` leaves `still` along an action that every part of `moving` has: a singular one at a
+// sample where none of them is blocked by a part of `still`, or a dual one at a stop every part
+// reaches (k below each first blocked stop) with no secondary blocker there.
+bool leavesOracle(const StaticInfo& info, const Set& moving, const Set& still, bool withDual) {
   const int samples = info.params.res * info.params.res;
   for (const SingularAction& lead : info.actions[*moving.begin()].singular) {
     const ActionKey key = singularKey(lead.dir);
@@ -55,11 +56,33 @@ bool leavesOracle(const StaticInfo& info, const Set& moving, const Set& still) {
       if (ok) return true;
     }
   }
+  if (!withDual) return false;
+  for (const DualAction& lead : info.actions[*moving.begin()].dual) {
+    const ActionKey key = dualKey(lead.primary, lead.secondary);
+    for (int k = 0; k < info.params.stops; ++k) {
+      bool ok = true;
+      for (int a : moving) {
+        const DualAction* act = nullptr;
+        for (const DualAction& d : info.actions[a].dual)
+          if (dualKey(d.primary, d.secondary) == key) act = &d;
+        if (!act) {
+          ok = false;
+          break;
+        }
+        for (const PrimaryBlocker& b : act->primaryBlockers)
+          if (still.count(b.part) && k >= b.firstBlockedStop) ok = false;
+        for (const SecondaryBlocker& b : act->secondaryBlockers)
+          for (const StopRange& r : b.stops)
+            if (still.count(b.part) && r.first <= k && k <= r.last) ok = false;
+      }
+      if (ok) return true;
+    }
+  }
   return false;
 }
 
 // Every subset of every reached node, recursively from the root.
-std::pair<std::uint64_t, std::uint64_t> bruteForce(const StaticInfo& info, const Set& root) {
+std::pair<std::uint64_t, std::uint64_t> bruteForce(const StaticInfo& info, const Set& root, bool withDual) {
   std::set<Set> seen{root};
   std::uint64_t arcs = 0;
   std::function<void(const Set&)> visit = [&](const Set& node) {
@@ -69,7 +92,7 @@ std::pair<std::uint64_t, std::uint64_t> bruteForce(const StaticInfo& info, const
       Set a, b;
       for (int i = 0; i < m; ++i) ((bits >> i) & 1 ? a : b).insert(v[i]);
       if (!connectedOracle(a, info.contacts) || !connectedOracle(b, info.contacts)) continue;
-      if (!leavesOracle(info, a, b) && !leavesOracle(info, b, a)) continue;
+      if (!leavesOracle(info, a, b, withDual) && !leavesOracle(info, b, a, withDual)) continue;
       ++arcs;
       for (const Set* child : {&a, &b})
         if (seen.insert(*child).second) visit(*child);
@@ -99,13 +122,18 @@ TEST_CASE("AND/OR partitionings equal a brute force over every subset on random 
     std::vector<int> all;
     for (int p = 0; p < n; ++p) all.push_back(p);
     CAPTURE(scene);
-    const AndOrGraph g = buildAndOrGraph(s.info, all, 0, quiet);
-    const auto [arcs, nodes] = bruteForce(s.info, Set(all.begin(), all.end()));
-    CHECK(g.partitionings == arcs);
-    CHECK(g.nodes == nodes);
-    if (arcs > 3) ++nonTrivial;
+    for (bool dual : {false, true}) {
+      CAPTURE(dual);
+      AndOrOptions options;
+      options.dual = dual;
+      const AndOrGraph g = buildAndOrGraph(s.info, all, options, quiet);
+      const auto [arcs, nodes] = bruteForce(s.info, Set(all.begin(), all.end()), dual);
+      CHECK(g.partitionings == arcs);
+      CHECK(g.nodes == nodes);
+      if (arcs > 3) ++nonTrivial;
+    }
   }
-  CHECK(nonTrivial >= 20);  // the scenes do exercise the enumeration
+  CHECK(nonTrivial >= 40);  // the scenes do exercise the enumeration
 }
 
 TEST_CASE("AND/OR graph of Blocks 3x2x2 and 64x1x1: the thesis's Table 3.1 counts") {
@@ -116,7 +144,10 @@ TEST_CASE("AND/OR graph of Blocks 3x2x2 and 64x1x1: the thesis's Table 3.1 count
     const PreparedSample& s = preparedSample(name);
     std::vector<int> all;
     for (std::size_t p = 0; p < s.as.parts.size(); ++p) all.push_back(static_cast<int>(p));
-    const AndOrGraph g = buildAndOrGraph(s.info, all, 5, quiet);
+    AndOrOptions options;
+    options.keepArcs = 5;
+    options.dual = false;  // Table 3.1: singular translations
+    const AndOrGraph g = buildAndOrGraph(s.info, all, options, quiet);
     CHECK(g.partitionings == expected);
     REQUIRE(g.arcs.size() == 5);
     for (const AndOrArc& a : g.arcs) {
@@ -134,5 +165,5 @@ TEST_CASE("AND/OR graph refuses roots of more than 64 parts with the reason") {
   std::vector<int> all;
   for (int p = 0; p < 70; ++p) all.push_back(p);
   NullTaskContext quiet;
-  CHECK_THROWS_WITH_AS(buildAndOrGraph(s.info, all, 0, quiet), doctest::Contains("at most 64"), Error);
+  CHECK_THROWS_WITH_AS(buildAndOrGraph(s.info, all, {}, quiet), doctest::Contains("at most 64"), Error);
 }
