@@ -18,16 +18,6 @@ using namespace dismantle::ui;
 namespace {
 
 // Opens a sample with its fixed part marked and preprocessed.
-void openSample(Workbench& wb, const std::string& name, const std::string& fixed) {
-  wb.setAutoPreprocess(false);
-  wb.openFile(DISMANTLE_SOURCE_DIR "/samples/" + name + ".obj");
-  frameUntilIdle(wb);
-  wb.setFixed({part(wb, fixed)}, true);
-  wb.runPreprocess();
-  frameUntilIdle(wb, 300);
-  REQUIRE(wb.planSession() != nullptr);
-}
-
 Image view(Workbench& wb) {
   for (int i = 0; i < 3; ++i) wb.frame();
   return wb.scene().target().read();

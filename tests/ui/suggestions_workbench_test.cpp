@@ -24,13 +24,7 @@ TEST_CASE("workbench: the interlocked combs are suggested, fusing one solves, un
   freshCache("cache_suggestions");
   auto context = createHeadlessContext(900, 600);
   Workbench wb(*context, "");
-  wb.setAutoPreprocess(false);
-  wb.openFile(DISMANTLE_SOURCE_DIR "/samples/fused_pair.obj");
-  frameUntilIdle(wb);
-  wb.setFixed({part(wb, "A")}, true);
-  wb.runPreprocess();
-  frameUntilIdle(wb, 300);
-  REQUIRE(wb.planSession() != nullptr);
+  openSample(wb, "fused_pair", "A");
   wb.setRequired({part(wb, "B")}, true);
   for (int i = 0; i < 3; ++i) wb.frame();  // the Plan panel draws the suggestions
 
@@ -38,6 +32,20 @@ TEST_CASE("workbench: the interlocked combs are suggested, fusing one solves, un
   CHECK(p["solved"] == false);
   REQUIRE(p["suggestions"].size() >= 1);
   CHECK(p["suggestions"][0].get<std::string>().rfind("fuse B with C: together they leave along S(+x)", 0) == 0);
+
+  // The suggestion under the mouse is outlined in the view in place of the diagnosis (whose
+  // outline is off here, so only the preview outlines anything).
+  const auto outlined = [&] { return nlohmann::json::parse(wb.stateJson())["outlined_parts"]; };
+  wb.setShowProblems(false);
+  wb.frame();
+  CHECK(outlined().empty());
+  wb.previewSuggestion(0);
+  wb.frame();
+  CHECK(outlined() == nlohmann::json::array({"B", "C"}));
+  wb.previewSuggestion(-1);
+  wb.frame();
+  CHECK(outlined().empty());
+  wb.setShowProblems(true);
 
   REQUIRE(wb.fuseSuggestion(0));
   p = planState(wb);

@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include <doctest/doctest.h>
+
 #include "ui_test_util.h"
 
 void freshCache(const std::string& name) {
@@ -27,4 +29,14 @@ bool logged(const dismantle::ui::Workbench& wb, const std::string& text) {
 
 int part(const dismantle::ui::Workbench& wb, const std::string& name) {
   return *wb.document().assembly->findPart(name);
+}
+
+void openSample(dismantle::ui::Workbench& wb, const std::string& name, const std::string& fixed) {
+  wb.setAutoPreprocess(false);
+  wb.openFile(DISMANTLE_SOURCE_DIR "/samples/" + name + ".obj");
+  frameUntilIdle(wb);
+  wb.setFixed({part(wb, fixed)}, true);
+  wb.runPreprocess();
+  frameUntilIdle(wb, 300);
+  REQUIRE(wb.planSession() != nullptr);
 }

@@ -78,6 +78,8 @@ class PlanPanel final : public Panel {
       problems(wb, *session, plan);
     if (!plan.suggestions.empty() && ImGui::CollapsingHeader("Suggestions", ImGuiTreeNodeFlags_DefaultOpen))
       suggestions(wb, *session, plan);
+    else
+      wb.previewSuggestion(-1);  // no row under the mouse
     if (plan.solved && !plan.inseparable.empty()) inseparable(wb, *session, plan);
     if (ImGui::CollapsingHeader("Sequence", ImGuiTreeNodeFlags_DefaultOpen)) sequence(wb, *session, plan);
   }
@@ -138,17 +140,22 @@ class PlanPanel final : public Panel {
       return;  // the plan changed: draw the new one next frame
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Fuse the first suggestion of every stuck partition and plan again,\nuntil the plan is solved or nothing helps.");
+    int hovered = -1;  // its parts are outlined in the view while the mouse is over it
     for (std::size_t i = 0; i < plan.suggestions.size(); ++i) {
       ImGui::PushID(int(i));
       if (ImGui::SmallButton("Fuse")) {
+        wb.previewSuggestion(-1);
         wb.fuseSuggestion(i);
         ImGui::PopID();
         return;
       }
+      if (ImGui::IsItemHovered()) hovered = int(i);
       ImGui::SameLine();
       ImGui::TextWrapped("%s", suggestionSentence(plan.suggestions[i], s.planner().tree(), s.assembly()).c_str());
+      if (ImGui::IsItemHovered()) hovered = int(i);
       ImGui::PopID();
     }
+    wb.previewSuggestion(hovered);
   }
 
   // The steps that take required parts out with parts they cannot be separated from.

@@ -94,6 +94,18 @@ std::vector<char> PlanSession::problemParts() {
   return out;
 }
 
+std::vector<char> PlanSession::suggestionParts(std::size_t i) {
+  const std::vector<FusionSuggestion>& all = plan().suggestions;
+  if (i >= all.size()) return {};
+  std::vector<char> out(assembly_->parts.size(), 0);
+  std::vector<int> ids = all[i].partitions;
+  ids.push_back(all[i].stuck);
+  for (int x : ids)
+    if (planner_->tree().valid(x))
+      for (int q : planner_->tree().node(x).parts) out[std::size_t(q)] = 1;
+  return out;
+}
+
 const SequenceStep* PlanSession::stepOf(int partition) {
   for (const SequenceStep& s : plan().sequence)
     if (s.partition == partition) return &s;

@@ -43,6 +43,9 @@ class PlanSession {
   std::vector<char> involvedParts();
   // Per part: in a partition the diagnosis names (stuck, problem, futile, circular, no actions).
   std::vector<char> problemParts();
+  // Per part: in suggestion i of the plan (its stuck partition and the ones to fuse with it);
+  // empty when the plan has no suggestion i.
+  std::vector<char> suggestionParts(std::size_t i);
   // The plan's step for this partition, if the pruned plan removes it.
   const SequenceStep* stepOf(int partition);
 

@@ -90,6 +90,10 @@ class Workbench {
   // undoable edit. False (and a log line) when there was nothing to fuse.
   bool fuseSuggestion(std::size_t i);
   bool fuseAllSuggestions();
+  // Outlines suggestion i's parts in the view instead of the diagnosis (the Plan panel sets the
+  // one under the mouse each frame; −1: none). An index the current plan lacks outlines nothing.
+  void previewSuggestion(int i);
+  int previewedSuggestion() const { return previewedSuggestion_; }
   void collapsePartition(int partition);
   void flattenPartition(int partition);
   void undo();
@@ -280,6 +284,7 @@ class Workbench {
   std::string lastPlanLine_;
   std::uint64_t planEdits_ = 0;
   bool explosion_ = false, showProblems_ = true;
+  int previewedSuggestion_ = -1;
   UpAxis upAxis_ = UpAxis::Auto;
   bool animationOn_ = false;
   AnimationView animation_;

@@ -143,6 +143,12 @@ bool Workbench::fuseSuggestion(std::size_t i) {
   return fusePartitions(ids);
 }
 
+void Workbench::previewSuggestion(int i) {
+  if (i == previewedSuggestion_) return;
+  previewedSuggestion_ = i;
+  sceneDirty_ = true;
+}
+
 bool Workbench::fuseAllSuggestions() {
   if (!doc_.plan || doc_.plan->plan().suggestions.empty()) {
     log(LogEntry::Level::Warning, "fuse all suggestions: the plan has none");

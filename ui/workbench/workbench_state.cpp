@@ -104,6 +104,8 @@ std::string Workbench::stateJson() const {
   j["ghost_parts"] =
       names([&](int p) { return p < int(appearance_.size()) && appearance_[p].visible && !appearance_[p].pickable; });
   j["hidden_parts"] = names([&](int p) { return p < int(appearance_.size()) && !appearance_[p].visible; });
+  // The diagnosis, or the suggestion the Plan panel previews (Workbench::previewSuggestion).
+  j["outlined_parts"] = names([&](int p) { return p < int(appearance_.size()) && appearance_[p].problem; });
   j["selected_partitions"] = nlohmann::json::array();
   for (int x : selectedPartitions_)
     j["selected_partitions"].push_back(doc_.plan ? doc_.plan->label(x) : std::to_string(x));

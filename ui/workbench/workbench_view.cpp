@@ -77,7 +77,8 @@ std::vector<PartAppearance> Workbench::planningAppearance() const {
   in.selection = selection_;
   if (doc_.plan) {
     in.involved = doc_.plan->involvedParts();
-    if (showProblems_) in.problem = doc_.plan->problemParts();  // the diagnosis, outlined
+    if (previewedSuggestion_ >= 0) in.problem = doc_.plan->suggestionParts(std::size_t(previewedSuggestion_));
+    else if (showProblems_) in.problem = doc_.plan->problemParts();  // the diagnosis, outlined
     if (focus_ != PartitionTree::kRoot) {
       in.inFocus = partsInFocus(doc_.plan->planner().tree(), focus_);
       in.focusChild = childIndexInFocus(doc_.plan->planner().tree(), focus_);
