@@ -29,15 +29,16 @@ struct Relations {
   std::vector<Mask> partsWith;           // per key: the parts evaluated with it
   std::vector<Mask> block;               // [key][sample][part]: blockers of part there
 
-  // Dual translations (SPEC §3.7) per key: who has it, and per part its primary blockers (bit,
-  // first blocked stop) and secondary blockers (bit, the stops they block as a bit set).
+  // Dual translations (SPEC §3.7) per key: who has it, per part its primary blockers (bit, first
+  // blocked stop), and per part with the key and stop the parts blocking its secondary motion.
   struct Dual {
     Mask partsWith = 0;
-    std::vector<std::vector<std::pair<int, int>>> primary;
-    std::vector<std::vector<std::pair<int, std::vector<Mask>>>> secondary;
+    std::vector<std::vector<std::pair<int, int>>> primary;  // per part
+    std::vector<int> slot;                                   // per part: row in `secondary`, −1 without the key
+    std::vector<Mask> secondary;                             // [slot][stop]
   };
   std::vector<Dual> duals;
-  int stops = 0, stopWords = 1;
+  int stops = 0;
 
   Mask blockers(std::size_t key, int sample, int part) const { return block[(key * samples + sample) * m + part]; }
 
@@ -63,22 +64,20 @@ struct Relations {
         if (!(hit & still)) return true;
       }
     }
-    std::vector<Mask> blocked(stopWords);
     for (const Dual& d : duals) {
       if ((moving & ~d.partsWith) != 0) continue;
-      // Stops k < the first stop any primary blocker makes unreachable, with no secondary
-      // blocker at k (SPEC §3.7: the set moves as one, every part along the same chain).
+      // Stops k below the first stop any primary blocker makes unreachable, where no part of
+      // `still` blocks a secondary motion (the set moves as one, every part along the same chain).
       int reach = stops;
       for (Mask a = moving; a; a &= a - 1)
         for (const auto& [b, first] : d.primary[bitIndex(lowBit(a))])
           if ((still >> b) & 1) reach = std::min(reach, first);
-      std::fill(blocked.begin(), blocked.end(), 0);
-      for (Mask a = moving; a; a &= a - 1)
-        for (const auto& [b, stopSet] : d.secondary[bitIndex(lowBit(a))])
-          if ((still >> b) & 1)
-            for (int w = 0; w < stopWords; ++w) blocked[w] |= stopSet[w];
-      for (int k = 0; k < reach; ++k)
-        if (!((blocked[k / 64] >> (k % 64)) & 1)) return true;
+      for (int k = 0; k < reach; ++k) {
+        Mask hit = 0;
+        for (Mask a = moving; a && !(hit & still); a &= a - 1)
+          hit |= d.secondary[std::size_t(d.slot[bitIndex(lowBit(a))]) * stops + k];
+        if (!(hit & still)) return true;
+      }
     }
     return false;
   }
@@ -115,25 +114,26 @@ Relations relationsOf(const StaticInfo& info, const std::vector<int>& parts, boo
     }
   if (!withDual) return r;
   r.stops = info.params.stops;
-  r.stopWords = (r.stops + 63) / 64;
   std::map<ActionKey, std::size_t> dualKeys;
   for (int i = 0; i < r.m; ++i)
     for (const DualAction& d : info.actions[parts[i]].dual) dualKeys.emplace(dualKey(d.primary, d.secondary), dualKeys.size());
   r.duals.resize(dualKeys.size());
-  for (Relations::Dual& d : r.duals) d.primary.resize(r.m), d.secondary.resize(r.m);
+  for (Relations::Dual& d : r.duals) d.primary.resize(r.m), d.slot.assign(r.m, -1);
   for (int i = 0; i < r.m; ++i)
     for (const DualAction& da : info.actions[parts[i]].dual) {
       Relations::Dual& d = r.duals[dualKeys.at(dualKey(da.primary, da.secondary))];
+      if (d.slot[i] >= 0) continue;  // directions are unique per part (PartActions): never taken
       d.partsWith |= Mask{1} << i;
+      d.slot[i] = static_cast<int>(d.secondary.size() / std::size_t(r.stops));
+      d.secondary.resize(d.secondary.size() + std::size_t(r.stops), 0);
+      Mask* row = &d.secondary[std::size_t(d.slot[i]) * r.stops];
       for (const PrimaryBlocker& b : da.primaryBlockers)
         if (const auto ib = bit.find(b.part); ib != bit.end()) d.primary[i].push_back({ib->second, b.firstBlockedStop});
       for (const SecondaryBlocker& b : da.secondaryBlockers) {
         const auto ib = bit.find(b.part);
         if (ib == bit.end()) continue;
-        std::vector<Mask> set(r.stopWords, 0);
         for (const StopRange& range : b.stops)
-          for (int k = std::max(0, range.first); k <= range.last && k < r.stops; ++k) set[k / 64] |= Mask{1} << (k % 64);
-        d.secondary[i].push_back({ib->second, std::move(set)});
+          for (int k = std::max(0, range.first); k <= range.last && k < r.stops; ++k) row[k] |= Mask{1} << ib->second;
       }
     }
   return r;
