@@ -32,7 +32,9 @@ void contextMenu(Workbench& wb, PlanSession& s, int x) {
   if (ImGui::MenuItem("Step to parent", "Backspace", false, wb.focusPartition() != PartitionTree::kRoot))
     wb.focusParent();
   ImGui::Separator();
-  if (x != PartitionTree::kRoot && ImGui::MenuItem("Required", "R", n.required))
+  // The partition as a whole (a fused one); the selected parts' own flags follow below, where
+  // "Required" with its R shortcut is the part-level one (issue 21: the menu listed it twice).
+  if (x != PartitionTree::kRoot && ImGui::MenuItem("Partition required", nullptr, n.required))
     wb.setPartitionRequired(x, !n.required);
   const auto& sel = wb.selectedPartitions();
   if (ImGui::MenuItem("Fuse selected", nullptr, false, fusable(t, sel))) wb.fusePartitions(sel);
@@ -43,6 +45,7 @@ void contextMenu(Workbench& wb, PlanSession& s, int x) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Every part below becomes its direct child");
   if (ImGui::MenuItem("Clear designated action", nullptr, false, n.designated.has_value())) wb.clearDesignation(x);
   ImGui::Separator();
+  if (!wb.selection().empty()) ImGui::TextDisabled("Selected parts");
   partFlagMenu(wb);
 }
 

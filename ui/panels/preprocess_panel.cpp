@@ -111,18 +111,17 @@ class PreprocessPanel final : public Panel {
 
  private:
   static void stageBars(Workbench& wb) {
+    // Only while a run goes on: a cancelled or failed run's bars would say "shrinking 45 %"
+    // beside results that are the previous ones (or none); the result below says what is there.
     const BackgroundTask* task = wb.preprocessTask();
-    if (!task) return;
+    if (!task || !task->running()) return;
     const auto stages = task->progress().stages();
     for (int i = 0; i < kPipelineStageCount; ++i) {
       const std::string name = kPipelineStages[i];
-      double f = 0;
-      bool seen = false;
+      double f = 0;  // stages after the one running are at 0
       for (const auto& s : stages)
         if (s.name.size() >= name.size() && s.name.compare(s.name.size() - name.size(), name.size(), name) == 0)
-          f = s.fraction, seen = true;
-      // Stages after the one running are at 0; stages before it are complete.
-      if (!task->running() && seen) f = std::max(f, 0.0);
+          f = s.fraction;
       char label[64];
       std::snprintf(label, sizeof label, "%s  %3.0f%%", name.c_str(), 100 * f);
       ImGui::ProgressBar(float(f), ImVec2(-1, 0), label);

@@ -40,7 +40,7 @@ const std::map<std::string, Spec>& specs() {
       {"fit", {0, 1, "fit [selection]           frame the assembly (or the selection)"}},
       {"contacts", {1, 1, "contacts on|off           contact-graph overlay"}},
       {"ground", {1, 1, "ground on|off             the ground grid under the model"}},
-      {"panel", {1, 1, "panel ID                  show a docked panel's tab"}},
+      {"panel", {1, 1, "panel NAME                show a docked panel's tab (its title or id, e.g. Preprocessing)"}},
       {"key", {1, 1, "key KEY                   press a shortcut (T, O, I, F, Escape, Ctrl+S ...)"}},
       {"wait", {0, 0, "wait                      wait for background tasks"}},
       {"frames", {1, 1, "frames N                  render N frames"}},
@@ -301,7 +301,7 @@ void ScriptRunner::run(Workbench& wb, const ScriptCommand& c) {
     if (a[0] != "on" && a[0] != "off") throw Error("ground on|off, got '" + a[0] + "'");
     wb.setGround(a[0] == "on");
   } else if (c.name == "panel") {
-    wb.showPanel(a[0]);
+    wb.showPanel(wb.panelId(a[0]));
   } else if (c.name == "key") {
     if (!wb.runShortcut(a[0])) throw Error("unknown key '" + a[0] + "'");
   } else if (c.name == "wait") {

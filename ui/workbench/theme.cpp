@@ -6,13 +6,26 @@
 
 namespace dismantle::ui {
 
+namespace {
+
+// Latin-1 (ImGui's default) plus what the panels write: Greek (σ, λ, α, τ, Δ), punctuation
+// (—, –, ·), arrows and mathematical operators (−, ≥, ≤, ×, ⊆). Without them those glyphs show
+// as "?". The atlas keeps a pointer to the ranges, so they live as long as the program.
+const ImWchar* panelGlyphRanges() {
+  static const ImWchar ranges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2000, 0x206F,
+                                   0x2190, 0x21FF, 0x2200, 0x22FF, 0};
+  return ranges;
+}
+
+}  // namespace
+
 void applyTheme() {
   ImGuiIO& io = ImGui::GetIO();
   for (const char* font : {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
                            "/usr/share/fonts/TTF/DejaVuSans.ttf"}) {
     std::error_code ec;
     if (std::filesystem::exists(font, ec)) {
-      io.Fonts->AddFontFromFileTTF(font, 15.0f);
+      io.Fonts->AddFontFromFileTTF(font, 15.0f, nullptr, panelGlyphRanges());
       break;
     }
   }

@@ -151,6 +151,9 @@ class Workbench {
   std::uint64_t keyboardShortcutCount() const { return keyboardShortcuts_; }
   bool keyboardShortcutSince(const std::string& key, std::uint64_t count) const;
   void showPanel(const std::string& id) { settings_.layout.show(id); }
+  // A panel by its id ("preprocess") or its shown title ("Preprocessing"), any case; throws
+  // Error naming the panels when there is none (script `panel NAME`).
+  std::string panelId(const std::string& name) const;
   void log(LogEntry::Level level, const std::string& text);
 
   // ---- state panels read ----

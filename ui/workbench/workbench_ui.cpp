@@ -5,9 +5,11 @@
 #include <imgui.h>
 
 #include <Eigen/Geometry>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 
+#include "engine/core/error.h"
 #include "ui/workbench/file_dialog.h"
 #include "ui/workbench/key_queue.h"
 #include "ui/workbench/shortcuts.h"
@@ -307,6 +309,19 @@ void Workbench::drawViewport(const Rect& r) {
   }
   ImGui::End();
   ImGui::PopStyleVar();
+}
+
+std::string Workbench::panelId(const std::string& name) const {
+  const auto lower = [](std::string t) {
+    for (char& ch : t) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return t;
+  };
+  std::string known;
+  for (const auto& p : panels_) {
+    if (lower(name) == lower(p->id()) || lower(name) == lower(p->title())) return p->id();
+    known += (known.empty() ? "" : ", ") + p->title();
+  }
+  throw Error("no panel '" + name + "' (panels: " + known + ")");
 }
 
 }  // namespace dismantle::ui
