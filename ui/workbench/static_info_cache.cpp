@@ -86,6 +86,21 @@ std::shared_ptr<StaticInfo> loadCachedStaticInfo(const std::string& file, const 
   }
 }
 
+bool servesPlanning(const PreprocessParams& made, const PreprocessParams& wanted) {
+  PreprocessParams same = made;
+  same.fixed = wanted.fixed;
+  same.separators = wanted.separators;
+  if (paramsKey(same) != paramsKey(wanted)) return false;
+  const auto in = [](const std::vector<std::string>& names, const std::string& n) {
+    return std::find(names.begin(), names.end(), n) != names.end();
+  };
+  for (const std::string& n : made.fixed)
+    if (!in(wanted.fixed, n) && !in(wanted.separators, n)) return false;
+  for (const std::string& n : made.separators)
+    if (!in(wanted.separators, n)) return false;
+  return true;
+}
+
 FoundStaticInfo findStaticInfo(const Assembly& as, const std::string& modelHash,
                                const std::optional<PreprocessParams>& params, const std::string& namedInfo) {
   FoundStaticInfo out;
@@ -105,6 +120,22 @@ FoundStaticInfo findStaticInfo(const Assembly& as, const std::string& modelHash,
       out.note = namedInfo + " was made with other preprocessing parameters";
     }
     if (out.info) out.file = namedInfo;
+  }
+  if (!out.info && params) {
+    // Made before more parts were fixed: it serves planning, the planner fixes the others.
+    const PreprocessParams wanted = resolveParams(as, *params);
+    for (const std::string& file : {namedInfo, latestStaticInfoCachePath(modelHash)}) {
+      if (file.empty()) continue;
+      std::string why;
+      auto info = loadCachedStaticInfo(file, modelHash, as, why);
+      if (!info || !servesPlanning(info->params, wanted)) continue;
+      out.info = std::move(info);
+      out.file = file;
+      out.fewerFixed = true;
+      out.note = "made before some of the workspace's fixed parts or separators were marked: the planner holds them "
+                 "fixed; preprocess again for their effect on the relations";
+      break;
+    }
   }
   return out;
 }

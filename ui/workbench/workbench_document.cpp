@@ -52,14 +52,15 @@ void Workbench::openFile(const std::string& path) {
         FoundStaticInfo found = findStaticInfo(*result->assembly, result->hash, params, namedInfo);
         result->cached = std::move(found.info);
         result->cacheFile = std::move(found.file);
-        result->cacheNote = std::move(found.note);
+        if (found.fewerFixed) result->cacheNote = std::move(found.note);
         ctx.progress(1.0, "loading");
       },
       [this, model, params, result, direct = model == path](BackgroundTask::Outcome outcome,
                                                            const std::string& message) {
-        if (outcome == BackgroundTask::Outcome::Done)
+        if (outcome == BackgroundTask::Outcome::Done) {
           onModelLoaded(result->assembly, model, result->hash, result->cached, result->cacheFile, params);
-        else {
+          if (!result->cacheNote.empty()) log(LogEntry::Level::Info, "static information " + result->cacheNote);
+        } else {
           loadFailed_ = true;
           pendingWorkspace_.clear();
           // The previous document stays as it was. A .json that is no workspace was read as
