@@ -32,6 +32,8 @@ const char* kPlanHelp =
     "                       E(0,0,5,1,0,0)                 extended: legs (0,0,5), then (1,0,0) to infinity\n"
     "                       axes are +x -x +y -y +z -z; any direction is three numbers\n"
     "  --fuse A,B,...       fuse the partitions holding these parts (they must be siblings)\n"
+    "  --fuse-all-like A,B,...  the same, and every repeated copy of them (the same part groups\n"
+    "                       shifted by one vector; JSON \"fused_like\", the template first)\n"
     "  --workspace W        start from workspace W if it exists; write the resulting problem to W\n"
     "  --model PATH         the model, when it is not where the static information says\n"
     "  --explode            add the explosion layout (per-part offsets) to the JSON\n"
@@ -96,6 +98,32 @@ void addInterferenceJson(nlohmann::json& j, const TolerantPlan& t, const Interfe
   j["tolerance_rounds"] = t.rounds;
 }
 
+// The partitions under P0 holding the comma-separated parts of `list` (--fuse, --fuse-all-like).
+std::vector<int> topPartitions(const Planner& planner, const std::string& list) {
+  std::vector<int> ids;
+  std::size_t at = 0;
+  while (at <= list.size()) {
+    const auto comma = list.find(',', at);
+    const std::string name = list.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
+    int x = partitionOfName(planner, name);
+    while (planner.tree().node(x).parent != PartitionTree::kRoot) x = planner.tree().node(x).parent;
+    ids.push_back(x);
+    if (comma == std::string::npos) break;
+    at = comma + 1;
+  }
+  return ids;
+}
+
+nlohmann::json partitionsJson(const Planner& planner, const Assembly& as, const std::vector<int>& ids) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int x : ids) {
+    nlohmann::json names = nlohmann::json::array();
+    for (int q : planner.tree().node(x).parts) names.push_back(as.parts[q].name);
+    out.push_back({{"partition", x}, {"parts", names}});
+  }
+  return out;
+}
+
 }  // namespace
 
 int runPlan(const std::vector<std::string>& argv) {
@@ -103,7 +131,7 @@ int runPlan(const std::vector<std::string>& argv) {
     std::fputs(kPlanHelp, stdout);
     return 0;
   }
-  Args args(argv, {"require", "designate", "workspace", "model", "fuse", "tolerance"}, {"json", "explode", "help", "suggest", "auto-fuse"});
+  Args args(argv, {"require", "designate", "workspace", "model", "fuse", "fuse-all-like", "tolerance"}, {"json", "explode", "help", "suggest", "auto-fuse"});
   if (args.flag("help")) {
     std::fputs(kPlanHelp, stdout);
     return 0;
@@ -128,19 +156,11 @@ int runPlan(const std::vector<std::string>& argv) {
     const std::string from = args.positionals()[0] == file ? *wsPath : args.positionals()[0];
     planner.setState(loadWorkspace(from, planner).state);
   }
-  for (const std::string& f : args.values("fuse")) {
-    std::vector<int> ids;
-    std::size_t at = 0;
-    while (at <= f.size()) {
-      const auto comma = f.find(',', at);
-      const std::string name = f.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
-      int x = partitionOfName(planner, name);
-      while (planner.tree().node(x).parent != PartitionTree::kRoot) x = planner.tree().node(x).parent;
-      ids.push_back(x);
-      if (comma == std::string::npos) break;
-      at = comma + 1;
-    }
-    planner.fuse(ids);
+  for (const std::string& f : args.values("fuse")) planner.fuse(topPartitions(planner, f));
+  std::vector<int> fusedLike;
+  for (const std::string& f : args.values("fuse-all-like")) {
+    const std::vector<int> fused = planner.fuseLike(topPartitions(planner, f));
+    fusedLike.insert(fusedLike.end(), fused.begin(), fused.end());
   }
   const auto required = args.values("require");
   if (required.empty() && !startWs) throw UsageError{"plan needs at least one --require NAME"};
@@ -179,14 +199,8 @@ int runPlan(const std::vector<std::string>& argv) {
     j["file"] = file;
     addInterferenceJson(j, tolerant, meter, as);
     if (!args.flag("suggest") && !args.flag("auto-fuse")) j.erase("suggestions");
-    if (args.flag("auto-fuse")) {
-      j["auto_fused"] = nlohmann::json::array();
-      for (int x : autoFused) {
-        nlohmann::json names = nlohmann::json::array();
-        for (int q : planner.tree().node(x).parts) names.push_back(as.parts[q].name);
-        j["auto_fused"].push_back({{"partition", x}, {"parts", names}});
-      }
-    }
+    if (args.flag("auto-fuse")) j["auto_fused"] = partitionsJson(planner, as, autoFused);
+    if (!args.values("fuse-all-like").empty()) j["fused_like"] = partitionsJson(planner, as, fusedLike);
     if (args.flag("explode")) {
       const ExplosionLayout lay = planner.explosion();
       nlohmann::json offsets = nlohmann::json::object();
@@ -220,6 +234,7 @@ int runPlan(const std::vector<std::string>& argv) {
     for (const FusionSuggestion& sg : plan.suggestions)
       std::printf("  suggestion: %s\n", suggestionSentence(sg, planner.tree(), as).c_str());
     if (!autoFused.empty()) std::printf("  %zu subassemblies fused by --auto-fuse\n", autoFused.size());
+    if (!fusedLike.empty()) std::printf("  %zu partitions fused by --fuse-all-like (the template and its copies)\n", fusedLike.size());
   }
   return plan.solved ? 0 : 4;
 }

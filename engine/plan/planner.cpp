@@ -6,6 +6,7 @@
 #include <string>
 
 #include "engine/core/error.h"
+#include "engine/plan/constellations.h"
 #include "engine/plan/diagnosis.h"
 #include "engine/plan/hierarchy.h"
 #include "engine/plan/inseparable.h"
@@ -235,17 +236,58 @@ void Planner::clearDesignation(int partition) {
   edit({partition}, false, false, [&] { state_.tree.node(partition).designated.reset(); });
 }
 
-int Planner::fuse(const std::vector<int>& partitions) {
+std::vector<int> Planner::fusableParts(const std::vector<int>& partitions) const {
   for (int p : partitions) requireValid(p, "fuse");
   std::vector<int> parts;
   for (int p : partitions) parts.insert(parts.end(), state_.tree.node(p).parts.begin(), state_.tree.node(p).parts.end());
   const auto crossing = crossingPair(sections_, parts);
   if (crossing.first >= 0) throw Error("fuse: " + crossingSentence(*as_, info_->separator, crossing));
+  return parts;
+}
+
+int Planner::fuse(const std::vector<int>& partitions) {
+  fusableParts(partitions);
   std::vector<int> touched = partitions;
   if (!partitions.empty()) touched.push_back(state_.tree.node(partitions[0]).parent < 0 ? 0 : state_.tree.node(partitions[0]).parent);
   int id = -1;
   edit(touched, false, false, [&] { id = state_.tree.fuse(partitions); });
   return id;
+}
+
+std::vector<int> Planner::fuseLike(const std::vector<int>& partitions) {
+  const std::vector<int> parts = fusableParts(partitions);
+  const PartitionTree& t = state_.tree;
+  // The partition holding exactly `set` (sorted), or −1.
+  auto holding = [&](std::vector<int> set) {
+    std::sort(set.begin(), set.end());
+    for (int x = t.leafOf(set[0]); x > PartitionTree::kRoot; x = t.node(x).parent) {
+      if (t.node(x).parts.size() < set.size()) continue;
+      return t.node(x).parts == set ? x : -1;
+    }
+    return -1;
+  };
+  std::vector<std::vector<int>> groups{partitions};
+  for (const std::vector<int>& copy : constellationCopies(*as_, parts)) {
+    std::vector<int> ids;
+    std::size_t at = 0;
+    for (int x : partitions) {  // the copy's image of each template partition
+      const std::size_t n = t.node(x).parts.size();
+      ids.push_back(holding(std::vector<int>(copy.begin() + long(at), copy.begin() + long(at + n))));
+      at += n;
+    }
+    const bool siblings = std::all_of(ids.begin(), ids.end(), [&](int y) { return y > 0 && t.node(y).parent == t.node(ids[0]).parent; });
+    if (siblings && crossingPair(sections_, copy).first < 0) groups.push_back(std::move(ids));
+  }
+  std::vector<int> touched;
+  for (const auto& g : groups) {
+    touched.insert(touched.end(), g.begin(), g.end());
+    touched.push_back(std::max(0, t.node(g[0]).parent));
+  }
+  std::vector<int> fused;
+  edit(touched, false, false, [&] {
+    for (const auto& g : groups) fused.push_back(state_.tree.fuse(g));
+  });
+  return fused;
 }
 
 void Planner::collapse(int partition) {

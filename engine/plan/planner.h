@@ -56,6 +56,11 @@ class Planner {
   void clearDesignation(int partition);
   // Also refused for parts of different separator sections (§3.3.1).
   int fuse(const std::vector<int>& partitions);
+  // Fuses `partitions` and, in the same edit, every repeated copy of them (issue 12,
+  // constellations.h): per copy, the sibling partitions that hold exactly its image of each
+  // template partition's parts; copies partitioned otherwise are left alone. Returns the new
+  // partitions, the template's first.
+  std::vector<int> fuseLike(const std::vector<int>& partitions);
   void collapse(int partition);
   void flatten(int partition);
   // Sweeps the path now (exact, shrunk meshes); the UI may compute blockers in the background
@@ -102,6 +107,8 @@ class Planner {
   void edit(std::vector<int> touched, bool fixedFlags, bool erasedSet, F&& change);
   void restore(const EditRecord& r, bool forward);
   void requireValid(int partition, const char* what) const;
+  // The parts of `partitions`, which must be valid and lie in one separator section.
+  std::vector<int> fusableParts(const std::vector<int>& partitions) const;
   // Drops the plan after an edit, keeping its peel for the next plan() to replay.
   void invalidate();
 

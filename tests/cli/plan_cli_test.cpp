@@ -288,3 +288,25 @@ TEST_CASE("plan --suggest names the interlocked combs, --auto-fuse solves with t
   CHECK(names(f["sequence"][1]["parts"]) == std::vector<std::string>{"B"});
   CHECK(f["within_tolerance"] == true);
 }
+
+// Issue 12, repeated constellations: one --fuse-all-like on the first cylinder's piston and
+// valves fuses the same set in every cylinder of the synthetic engine.
+TEST_CASE("plan --fuse-all-like fuses the piston and valves of every cylinder") {
+  ScratchDir dir;
+  const std::string info = dir.file("engine.dsi");
+  const RunResult pre = runDismantle("preprocess " + quote(sample("synthetic_engine.obj")) + " -o " + quote(info));
+  REQUIRE_MESSAGE(pre.exitCode == 0, pre.err);
+  const RunResult r = runDismantle("plan " + quote(info) +
+                                   " --require piston_2 --fuse-all-like piston_1,intake_valve_1,exhaust_valve_1 --json");
+  REQUIRE_MESSAGE(r.exitCode == 0, r.err);
+  const json j = json::parse(r.out);
+  REQUIRE(j["fused_like"].size() >= 2);
+  CHECK(names(j["fused_like"][0]["parts"]) == std::vector<std::string>{"piston_1", "intake_valve_1", "exhaust_valve_1"});
+  for (const json& f : j["fused_like"]) {
+    const std::vector<std::string> parts = names(f["parts"]);
+    REQUIRE(parts.size() == 3);
+    const std::string k = parts[0].substr(parts[0].find('_') + 1);
+    CHECK(parts == std::vector<std::string>{"piston_" + k, "intake_valve_" + k, "exhaust_valve_" + k});
+  }
+  CHECK(j["solved"] == true);
+}

@@ -38,6 +38,8 @@ void contextMenu(Workbench& wb, PlanSession& s, int x) {
     wb.setPartitionRequired(x, !n.required);
   const auto& sel = wb.selectedPartitions();
   if (ImGui::MenuItem("Fuse selected", nullptr, false, fusable(t, sel))) wb.fusePartitions(sel);
+  if (ImGui::MenuItem("Fuse selected and every copy", nullptr, false, fusable(t, sel))) wb.fusePartitionsLike(sel);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Also every other set of the same parts shifted elsewhere (e.g. each bolt stack)");
   const bool inner = x != PartitionTree::kRoot && !t.isLeaf(x);
   if (ImGui::MenuItem("Collapse", nullptr, false, inner)) wb.collapsePartition(x);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Its children move up to its parent; the partition goes");

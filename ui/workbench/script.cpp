@@ -60,6 +60,7 @@ const std::map<std::string, Spec>& specs() {
       {"designate", {2, 2, "designate NAME ACTION     designate S(+z), S(+z)#k, D(+z,+y)@stop for NAME's partition"}},
       {"undesignate", {1, 1, "undesignate NAME          clear the designated action of NAME's partition"}},
       {"fuse", {2, -1, "fuse NAME NAME...         fuse the partitions holding these parts (siblings)"}},
+      {"fuse-like", {2, -1, "fuse-like NAME NAME...    the same, and every repeated copy of them (the same part groups shifted)"}},
       {"fuse-suggestion", {1, 1, "fuse-suggestion K|all     fuse the plan's suggestion K (1 = first), or all of them"}},
       {"collapse", {1, 1, "collapse NAME             collapse the fused partition holding NAME"}},
       {"flatten", {1, 1, "flatten NAME              flatten the fused partition holding NAME"}},

@@ -13,7 +13,7 @@ namespace dismantle::ui {
 bool runPlanCommand(Workbench& wb, const ScriptCommand& c) {
   const auto& a = c.args;
   if (c.name == "designate" || c.name == "undesignate" || c.name == "collapse" || c.name == "flatten" ||
-      c.name == "fuse" || c.name == "fuse-suggestion" || c.name == "select-partition" || c.name == "erase" || c.name == "extended" ||
+      c.name == "fuse" || c.name == "fuse-like" || c.name == "fuse-suggestion" || c.name == "select-partition" || c.name == "erase" || c.name == "extended" ||
       c.name == "focus") {
     PlanSession* s = wb.planSession();
     if (!s) throw Error(c.name + ": no static information yet (preprocess first)");
@@ -80,7 +80,7 @@ bool runPlanCommand(Workbench& wb, const ScriptCommand& c) {
     } else {
       std::vector<int> ids;
       for (const std::string& n : a) ids.push_back(partition(n));
-      wb.fusePartitions(ids);
+      c.name == "fuse-like" ? wb.fusePartitionsLike(ids) : wb.fusePartitions(ids);
     }
     if (wb.planEdits() == before) throw Error(c.name + " was refused (see the log)");
   } else if (c.name == "undo" || c.name == "redo") {

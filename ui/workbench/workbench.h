@@ -85,6 +85,8 @@ class Workbench {
   void designate(int partition, const Designation& d);
   void clearDesignation(int partition);
   bool fusePartitions(const std::vector<int>& partitions);
+  // The same, and every repeated copy of them in the same edit (Planner::fuseLike).
+  bool fusePartitionsLike(const std::vector<int>& partitions);
   // Issue 12: fuse suggestion i of the current plan (its stuck partition with its set), or every
   // suggestion round by round until the plan is solved or none is left; each fusion is one
   // undoable edit. False (and a log line) when there was nothing to fuse.

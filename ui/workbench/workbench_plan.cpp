@@ -132,6 +132,15 @@ bool Workbench::fusePartitions(const std::vector<int>& ids) {
   return true;
 }
 
+bool Workbench::fusePartitionsLike(const std::vector<int>& ids) {
+  std::vector<int> fused;
+  if (!planEdit("fuse like", [&](Planner& p) { fused = p.fuseLike(ids); })) return false;
+  selectPartition(fused.front(), false);
+  log(LogEntry::Level::Info, "fused into " + doc_.plan->label(fused.front()) + " and " + std::to_string(fused.size() - 1) +
+                                 (fused.size() == 2 ? " copy" : " copies"));
+  return true;
+}
+
 bool Workbench::fuseSuggestion(std::size_t i) {
   if (!doc_.plan || i >= doc_.plan->plan().suggestions.size()) {
     log(LogEntry::Level::Warning, "fuse suggestion: the plan has no suggestion " + std::to_string(i + 1));
