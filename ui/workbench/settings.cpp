@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "engine/core/error.h"
+#include "engine/store/atomic_file.h"
 
 namespace dismantle::ui {
 
@@ -64,23 +65,10 @@ Settings loadSettings(const std::string& path) {
 }
 
 void writeFileAtomically(const std::string& path, const std::string& text) {
-  namespace fs = std::filesystem;
   std::error_code ec;
-  const fs::path target(path);
-  if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
-  const std::string temp = path + ".tmp";
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(path + ": cannot write (folder missing or not writable)");
-    out << text;
-    out.flush();
-    if (!out) throw Error(path + ": write failed (disk full?)");
-  }
-  fs::rename(temp, target, ec);
-  if (ec) {
-    fs::remove(temp, ec);
-    throw Error(path + ": cannot replace file: " + ec.message());
-  }
+  const std::filesystem::path target(path);
+  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path(), ec);
+  store::writeFileAtomically(path, text);  // the one rule for replacing a file (SPEC §8)
 }
 
 void saveSettings(const Settings& s, const std::string& path) {

@@ -33,7 +33,8 @@ Settings loadSettings(const std::string& path);
 // Throws dismantle::Error when the file cannot be written.
 void saveSettings(const Settings& settings, const std::string& path);
 
-// Writes text to path through a temporary file in the same folder and a rename.
+// Writes text to path atomically (store::writeFileAtomically: temporary file, fsync, rename),
+// creating the folder first (settings go to a config folder that may not exist yet).
 void writeFileAtomically(const std::string& path, const std::string& text);
 
 }  // namespace dismantle::ui
