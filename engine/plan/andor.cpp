@@ -21,8 +21,8 @@ using Mask = std::uint64_t;
 Mask lowBit(Mask m) { return m & (~m + 1); }
 int bitIndex(Mask bit) { return __builtin_ctzll(bit); }
 
-// The root's relations as bit sets: contacts, and per singular action key and sample the parts
-// that block each part.
+// The root's relations as bit sets: contacts, per singular action key and sample the parts that
+// block each part, and the dual translations.
 struct Relations {
   int m = 0, samples = 1;
   std::vector<Mask> adj;                 // contact neighbours per part
@@ -54,7 +54,8 @@ struct Relations {
     return reach == set;
   }
 
-  // `moving` leaves `still` along one evaluated singular action of all its parts, at some sample.
+  // `moving` leaves `still` along an evaluated action of all its parts: a singular one at some
+  // sample, else (when the duals were loaded) a dual one at some stop.
   bool leaves(Mask moving, Mask still) const {
     for (std::size_t key = 0; key < partsWith.size(); ++key) {
       if ((moving & ~partsWith[key]) != 0) continue;
