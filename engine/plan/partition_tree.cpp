@@ -173,6 +173,12 @@ std::vector<int> PartitionTree::subtree(int id) const {
   return out;
 }
 
+std::vector<int> PartitionTree::partsOf(const std::vector<int>& ids) const {
+  std::vector<int> out;
+  for (int id : ids) out.insert(out.end(), node(id).parts.begin(), node(id).parts.end());
+  return out;
+}
+
 void PartitionTree::fuseUnities(const std::vector<std::pair<int, int>>& unities) {
   // Union–find over parts; every cluster of two or more becomes one partition under P0.
   std::vector<int> up(partCount_);

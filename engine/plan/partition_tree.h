@@ -62,6 +62,8 @@ class PartitionTree {
   void truncate(std::size_t count) { nodes_.resize(count); }
   // Every partition id in the subtree of `id`, `id` included.
   std::vector<int> subtree(int id) const;
+  // The parts of these partitions, in their order (each partition's parts ascending).
+  std::vector<int> partsOf(const std::vector<int>& ids) const;
 
   bool operator==(const PartitionTree&) const = default;
 

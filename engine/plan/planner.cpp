@@ -238,8 +238,7 @@ void Planner::clearDesignation(int partition) {
 
 std::vector<int> Planner::fusableParts(const std::vector<int>& partitions) const {
   for (int p : partitions) requireValid(p, "fuse");
-  std::vector<int> parts;
-  for (int p : partitions) parts.insert(parts.end(), state_.tree.node(p).parts.begin(), state_.tree.node(p).parts.end());
+  std::vector<int> parts = state_.tree.partsOf(partitions);
   const auto crossing = crossingPair(sections_, parts);
   if (crossing.first >= 0) throw Error("fuse: " + crossingSentence(*as_, info_->separator, crossing));
   return parts;

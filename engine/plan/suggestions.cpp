@@ -10,8 +10,7 @@ namespace {
 // Whether the parts of these partitions form one piece in the contact graph (union-find over
 // the contacts between them).
 bool contactConnected(const PartitionTree& tree, const std::vector<int>& partitions, const StaticInfo& info) {
-  std::vector<int> parts;
-  for (int x : partitions) parts.insert(parts.end(), tree.node(x).parts.begin(), tree.node(x).parts.end());
+  std::vector<int> parts = tree.partsOf(partitions);
   std::sort(parts.begin(), parts.end());
   if (parts.size() < 2) return true;
   std::vector<int> root(parts.size());
@@ -64,9 +63,7 @@ std::vector<FusionSuggestion> suggestFusions(const PeelingRun& run, const std::v
           FusionSuggestion s{x, *set, key, k, true, {}};
           std::vector<int> all = *set;
           all.push_back(x);
-          std::vector<int> parts;
-          for (int y : all) parts.insert(parts.end(), tree.node(y).parts.begin(), tree.node(y).parts.end());
-          if (crossingPair(sections, parts).first >= 0) continue;
+          if (crossingPair(sections, tree.partsOf(all)).first >= 0) continue;
           s.connected = contactConnected(tree, all, info);
           for (int y : all)
             if (std::binary_search(stuck.begin(), stuck.end(), y) || tree.node(y).required) s.frees.push_back(y);

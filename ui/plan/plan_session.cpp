@@ -100,9 +100,7 @@ std::vector<char> PlanSession::suggestionParts(std::size_t i) {
   std::vector<char> out(assembly_->parts.size(), 0);
   std::vector<int> ids = all[i].partitions;
   ids.push_back(all[i].stuck);
-  for (int x : ids)
-    if (planner_->tree().valid(x))
-      for (int q : planner_->tree().node(x).parts) out[std::size_t(q)] = 1;
+  for (int q : planner_->tree().partsOf(ids)) out[std::size_t(q)] = 1;  // the plan's own partitions: valid
   return out;
 }
 
