@@ -1,7 +1,7 @@
 #include "gpu/cuda_backend.h"
 
 #include "engine/preprocess/backend.h"
-#include "gpu/blocking_batch.h"
+#include "engine/preprocess/cspace/blocking.h"
 #include "gpu/cuda_ray_caster.h"
 #include "gpu/device_query.h"
 
@@ -9,7 +9,7 @@ namespace dismantle::gpu {
 
 void computeBlockingCuda(const Assembly& as, StaticInfo& info, TaskContext& ctx) {
   CudaRayCaster caster;
-  computeBlockingBatched(as, info, ctx, caster);
+  cspace::computeBlocking(as, info, ctx, cspace::BlockingOptions{}, caster);
 }
 
 void registerCudaBackend() {

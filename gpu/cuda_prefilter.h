@@ -4,9 +4,12 @@
 // DISMANTLE_HD functions the host runs, built with --fmad=false, so the candidates are identical).
 #include <vector>
 
-#include "gpu/ray_caster.h"
+#include "engine/preprocess/cspace/ray_caster.h"
 
 namespace dismantle::gpu {
+
+using cspace::PairTask;
+using cspace::PrefilterInput;
 
 // Fills `out` with the pairs that have any candidate, sorted by (a, b), exactly as the host
 // prefilter would. Polls ctx between chunks of moving parts.

@@ -82,7 +82,7 @@ CudaRayCaster::CudaRayCaster() : impl_(std::make_unique<Impl>()) {
   impl_->device = dev.device;
   DISMANTLE_CUDA_CHECK(cudaSetDevice(dev.device));
   // The casting thread waits for the kernels asleep instead of spinning: the host's cores build
-  // the next chunk's C-space obstacles meanwhile (blocking_batch.cpp). Only a scheduling hint:
+  // the next chunk's C-space obstacles meanwhile (engine/preprocess/cspace/blocking.cpp). Only a scheduling hint:
   // older runtimes refuse it once the context exists (cudaErrorSetOnActiveProcess), and then the
   // default (spinning) is kept and the error cleared.
   if (cudaSetDeviceFlags(cudaDeviceScheduleBlockingSync) != cudaSuccess) (void)cudaGetLastError();
@@ -121,7 +121,7 @@ std::vector<std::uint32_t> undecidedOf(const std::vector<T>& answers, T undecide
 
 }  // namespace
 
-void CudaRayCaster::cast(std::vector<CastJob>& jobs, double delta) {
+void CudaRayCaster::cast(std::vector<CastJob>& jobs, double delta, TaskContext&) {
   Impl& m = *impl_;
   if (!m.topology) throw Error("internal error: CudaRayCaster::cast before prepare");
   DISMANTLE_CUDA_CHECK(cudaSetDevice(m.device));  // the current device is per host thread

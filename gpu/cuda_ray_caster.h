@@ -7,11 +7,17 @@
 // the few queries they leave undecided.
 #include <memory>
 
-#include "gpu/ray_caster.h"
+#include "engine/preprocess/cspace/ray_caster.h"
 
 namespace dismantle::gpu {
 
-class CudaRayCaster : public RayCaster {
+using cspace::AnyHitQuery;
+using cspace::CastJob;
+using cspace::FirstStopQuery;
+using cspace::PairTask;
+using cspace::PrefilterInput;
+
+class CudaRayCaster : public cspace::RayCaster {
  public:
   CudaRayCaster();  // throws Error when no usable device
   ~CudaRayCaster() override;
@@ -20,7 +26,12 @@ class CudaRayCaster : public RayCaster {
 
   std::string name() const override { return "cuda"; }
   void prepare(const std::vector<cspace::MeshTopology>& topology) override;
-  void cast(std::vector<CastJob>& jobs, double delta) override;
+  // The device answers a batch in well under a second, so cancellation is left to the
+  // orchestration's polls between batches.
+  void cast(std::vector<CastJob>& jobs, double delta, TaskContext& ctx) override;
+  // Large batches: fewer launches and transfers; two batches of this size stay well within the
+  // host's memory (a kept primitive costs ~28 bytes plus its BVH share, about 1 in 5 is kept).
+  std::uint64_t candidateBudget() const override { return 64ull << 20; }
   // The box prefilter on the device too (cuda_prefilter.h), unless disabled for a comparison.
   bool prefilter(const PrefilterInput& in, std::vector<PairTask>& out, TaskContext& ctx) override;
   void setDevicePrefilter(bool on) { devicePrefilter_ = on; }

@@ -4,9 +4,9 @@
 // blocking stage is measured; the other stages are the CPU reference in both backends.
 //
 //   gpu_blocking_bench [--parts 128,512,2048] [--triangles-per-part 1000] [--runs 3]
-//                      [--cpu-max-parts 512] [--res 5] [--stops 255] [--batched-cpu 1]
-// --batched-cpu 1 also times the batched orchestration with the CPU ray caster and prints where
-// its time goes (prefilter / C-space build / ray casting): the profile that says what to port.
+//                      [--cpu-max-parts 512] [--res 5] [--stops 255]
+// Both backends run the one orchestration (engine/preprocess/cspace/blocking.h); a comment line
+// per size says where the CPU run's time goes (prefilter / C-space build / ray casting).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -19,7 +19,7 @@
 
 #include "engine/preprocess/pipeline.h"
 #include "engine/preprocess/stages.h"
-#include "gpu/blocking_batch.h"
+#include "engine/preprocess/cspace/blocking.h"
 #include "gpu/cuda_ray_caster.h"
 #include "gpu/device_query.h"
 #include "samples/builders/samples.h"
@@ -112,7 +112,7 @@ std::size_t relationCount(const StaticInfo& info) {
 
 int main(int argc, char** argv) {
   std::vector<int> sizes = {128, 512, 2048};
-  int trianglesPerPart = 1000, runs = 3, cpuMaxParts = 512, batchedCpu = 0;
+  int trianglesPerPart = 1000, runs = 3, cpuMaxParts = 512;
   PreprocessParams params;
   params.sigma = 0;
   params.backend = "cpu";
@@ -124,7 +124,6 @@ int main(int argc, char** argv) {
     else if (k == "--cpu-max-parts") cpuMaxParts = std::stoi(v);
     else if (k == "--res") params.res = std::stoi(v);
     else if (k == "--stops") params.stops = std::stoi(v);
-    else if (k == "--batched-cpu") batchedCpu = std::stoi(v);
     else {
       std::fprintf(stderr, "unknown option %s\n", k.c_str());
       return 2;
@@ -151,34 +150,28 @@ int main(int argc, char** argv) {
 
     std::vector<double> cpuT, gpuT;
     StaticInfo cpuInfo, gpuInfo;
-    gpu::BatchStats st{};
+    cspace::BlockingStats st{}, cs{};
     gpu::CudaRayCaster::Timing ct{};
     NullTaskContext ctx;
     if (parts <= cpuMaxParts)
       for (int r = 0; r < runs; ++r) {
         cpuInfo = base;
         const auto t0 = Clock::now();
-        computeBlockingCpu(as, cpuInfo, ctx);
+        cspace::computeBlocking(as, cpuInfo, ctx, cspace::BlockingOptions{}, &cs);
         cpuT.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
       }
-    if (batchedCpu && parts <= cpuMaxParts) {
-      StaticInfo b = base;
-      gpu::CpuRayCaster caster;
-      gpu::BatchStats bs{};
-      gpu::computeBlockingBatched(as, b, ctx, caster, {}, &bs);
-      std::printf("<!-- %d parts, batched with CPU caster: total %.2f s = prefilter %.2f + C-space build %.2f + "
-                  "casting %.2f; %llu pairs, %llu group pairs, identical to reference: %s -->\n",
-                  parts, bs.totalSeconds, bs.prefilterSeconds, bs.buildSeconds, bs.castSeconds,
-                  static_cast<unsigned long long>(bs.partPairs), static_cast<unsigned long long>(bs.groupPairsBuilt),
-                  cpuT.empty() ? "not run" : (sameRelations(cpuInfo, b) ? "yes" : "NO"));
-    }
+    if (!cpuT.empty())
+      std::printf("<!-- %d parts, CPU caster, last run: total %.2f s = prefilter %.2f + C-space build %.2f + "
+                  "casting %.2f (overlapping the next build); %llu pairs, %llu group pairs -->\n",
+                  parts, cs.totalSeconds, cs.prefilterSeconds, cs.buildSeconds, cs.castSeconds,
+                  static_cast<unsigned long long>(cs.partPairs), static_cast<unsigned long long>(cs.groupPairsBuilt));
     if (haveGpu) {
       gpu::CudaRayCaster caster;  // context creation stays out of the timed runs
       for (int r = 0; r < runs; ++r) {
         gpuInfo = base;
         caster.resetTiming();
         const auto t0 = Clock::now();
-        gpu::computeBlockingBatched(as, gpuInfo, ctx, caster, {}, &st);
+        cspace::computeBlocking(as, gpuInfo, ctx, cspace::BlockingOptions{}, caster, &st);
         gpuT.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
         ct = caster.timing();
       }

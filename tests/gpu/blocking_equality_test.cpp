@@ -1,7 +1,7 @@
-// SPEC §3: blocking relations are bit-identical between backends. The batched orchestration
-// (gpu/blocking_batch.h) runs with the CPU caster on every build, GPU or not, so the
-// orchestration itself is checked against computeBlockingCpu everywhere; with the CUDA caster
-// it is checked on machines with a device and skipped (loudly) elsewhere.
+// SPEC §3: blocking relations are bit-identical between backends. Both run the one orchestration
+// (engine/preprocess/cspace/blocking.h; its batching is checked in tests/engine/blocking/
+// batching_test.cpp); here the CUDA caster is checked against the CPU caster on machines with a
+// device and skipped (loudly) elsewhere.
 #include <doctest/doctest.h>
 
 #ifdef DISMANTLE_HAS_CUDA
@@ -10,7 +10,7 @@
 
 #include "engine/core/error.h"
 #include "engine/preprocess/stages.h"
-#include "gpu/blocking_batch.h"
+#include "engine/preprocess/cspace/blocking.h"
 #include "gpu/cuda_backend.h"
 #include "gpu/cuda_ray_caster.h"
 #include "gpu_available.h"
@@ -54,27 +54,6 @@ void compareOnRandomScenes(std::uint64_t seed, int scenes, int maxParts,
 
 }  // namespace
 
-TEST_CASE("batched blocking with the CPU caster equals computeBlockingCpu") {
-  compareOnRandomScenes(11, 40, 7, [](const Assembly& as, StaticInfo& info, TaskContext& ctx) {
-    gpu::CpuRayCaster caster;
-    gpu::BatchOptions opt;
-    opt.candidateBudget = 2000;  // many small chunks: chunking must not change anything
-    gpu::computeBlockingBatched(as, info, ctx, caster, opt);
-  });
-}
-
-TEST_CASE("batched blocking: cancellation throws Cancelled") {
-  std::mt19937_64 rng(5);
-  const Assembly as = gputest::randomAssembly(rng, 6);
-  PreprocessParams params;
-  params.sigma = 0;
-  StaticInfo info = gputest::runBlockingOnly(as, params, [](const Assembly&, StaticInfo&, TaskContext&) {});
-  RecordingTaskContext ctx;
-  ctx.cancel();
-  gpu::CpuRayCaster caster;
-  CHECK_THROWS_AS(gpu::computeBlockingBatched(as, info, ctx, caster), Cancelled);
-}
-
 TEST_CASE("CUDA blocking equals computeBlockingCpu on random scenes" * doctest::skip(!gputest::cudaUsable())) {
   compareOnRandomScenes(23, 120, 9, gpu::computeBlockingCuda);
 }
@@ -84,9 +63,9 @@ TEST_CASE("CUDA blocking: small chunks and the host prefilter give the same rela
   compareOnRandomScenes(31, 20, 9, [](const Assembly& as, StaticInfo& info, TaskContext& ctx) {
     gpu::CudaRayCaster caster;
     caster.setDevicePrefilter(false);
-    gpu::BatchOptions opt;
+    cspace::BlockingOptions opt;
     opt.candidateBudget = 500;
-    gpu::computeBlockingBatched(as, info, ctx, caster, opt);
+    cspace::computeBlocking(as, info, ctx, opt, caster);
   });
 }
 

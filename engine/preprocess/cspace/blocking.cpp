@@ -1,15 +1,18 @@
 // Blocking relations with the polyhedral C-space (§3.3.5, §4.1.5): box prefilter per part pair and
 // action (§3.3.5.4), exact fixed-part relations first, then the others on live samples/stops only
-// (fixed-part occlusion, SPEC §3.8). One C-space object per group pair, built in a TBB task,
-// evaluated for all its part pairs and dropped; each pair's prefilter and result live only while
-// it is evaluated, so memory is the C-spaces of the running jobs plus the relations themselves.
+// (fixed-part occlusion, SPEC §3.8). Work goes to the RayCaster in batches of group pairs; the
+// host builds batch k + 1 while batch k is answered (blocking.h).
 #include "engine/preprocess/cspace/blocking.h"
 
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
+#include <future>
+#include <map>
+#include <memory>
 #include <mutex>
 
 #include "engine/core/error.h"
@@ -21,85 +24,101 @@
 namespace dismantle::cspace {
 namespace {
 
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-class Evaluator {
- public:
-  Evaluator(const Assembly& as, const StaticInfo& info, const std::vector<SampleRays>& rays, const OverlapShapes& overlap)
-      : as_(as), info_(info), rays_(rays), overlap_(overlap), n_(info.params.stops) {}
+std::uint64_t popcount(SampleMask m) { return static_cast<std::uint64_t>(__builtin_popcountll(m)); }
 
-  // Exact where live, conservative (box candidate) where dead.
-  PairResult evaluate(const CSpaceObject& cs, const PairTask& t, const DeadInfo* dead, BlockingStats& st) const {
-    const PartActions& acts = info_.actions[t.a];
-    const Vec3 ov = as_.parts[t.a].offset - as_.parts[t.b].offset;  // o = t_A − t_B (§3.3.5.1)
-    const double o[3] = {ov.x(), ov.y(), ov.z()};
+// How a pair's queries are written down and its answers read back.
+struct Queries {
+  const Assembly& as;
+  const StaticInfo& info;
+  const std::vector<SampleRays>& rays;
+  const OverlapShapes& overlap;  // the start check of the primaries (start_overlap.h)
+  int n, res2;
+
+  void origin(const PairTask& t, double* o) const {
+    const Vec3 ov = as.parts[t.a].offset - as.parts[t.b].offset;  // o = t_A − t_B (§3.3.5.1)
+    o[0] = ov.x(), o[1] = ov.y(), o[2] = ov.z();
+  }
+
+  // The exact queries of one task, in a fixed order that decode() replays; returns how many
+  // samples and stops are dead (filled conservatively instead of cast).
+  std::uint64_t plan(const PairTask& t, const DeadInfo* dead, CastJob& job) const {
+    const PartActions& acts = info.actions[t.a];
+    double o[3];
+    origin(t, o);
+    std::uint64_t deadCount = 0;
+    for (std::size_t k = 0; k < acts.singular.size(); ++k) {
+      const SampleMask d = dead ? dead->sing[k] : 0;
+      deadCount += popcount(t.sing[k] & d);
+      const SampleMask live = t.sing[k] & ~d;
+      for (int j = 0; j < res2; ++j) {
+        if (!((live >> j) & 1)) continue;
+        AnyHitQuery q;
+        for (int c = 0; c < 3; ++c) q.r.o[c] = o[c], q.r.p[c] = 0, q.d[c] = rays[t.a][k][3 * j + c];
+        q.r.T = 0;
+        job.anyHit.push_back(q);
+      }
+    }
+    for (std::size_t k = 0; k < acts.dual.size(); ++k) {
+      const DualAction& da = acts.dual[k];
+      const int last = primaryLastStop(dead, k, n);
+      if (t.prim[k] && last >= 1) {
+        FirstStopQuery q;
+        for (int c = 0; c < 3; ++c) q.o[c] = o[c], q.p[c] = da.primary[c];
+        q.lastStop = last;
+        job.firstStop.push_back(q);
+      }
+      for (int s = t.sec[k].first; s <= t.sec[k].second; ++s) {
+        if (dead && dead->deadStop(static_cast<int>(k), s)) {
+          ++deadCount;
+          continue;
+        }
+        AnyHitQuery q;
+        for (int c = 0; c < 3; ++c) q.r.o[c] = o[c], q.r.p[c] = da.primary[c], q.d[c] = da.secondary[c];
+        q.r.T = stopDistance(s, info.delta);
+        job.anyHit.push_back(q);
+      }
+    }
+    return deadCount;
+  }
+
+  // Consumes this task's answers (from positions ai / fi) in plan() order. Exact where live,
+  // conservative (box candidate) where dead.
+  PairResult decode(const PairTask& t, const DeadInfo* dead, const CastJob& job, std::size_t& ai,
+                    std::size_t& fi) const {
+    const PartActions& acts = info.actions[t.a];
     PairResult r;
     r.masks.assign(acts.singular.size(), 0);
     for (std::size_t k = 0; k < acts.singular.size(); ++k) {
-      const SampleMask cand = t.sing[k];
-      if (!cand) continue;
       const SampleMask d = dead ? dead->sing[k] : 0;
-      SampleMask m = cand & d;
-      st.deadSkipped += static_cast<std::uint64_t>(__builtin_popcountll(cand & d));
-      const SampleMask live = cand & ~d;
-      st.raysCast += static_cast<std::uint64_t>(__builtin_popcountll(live));
-      m |= cs.sampleHits(o, rays_[t.a][k].data(), live);
+      const SampleMask live = t.sing[k] & ~d;
+      SampleMask m = t.sing[k] & d;
+      for (int j = 0; j < res2; ++j)
+        if ((live >> j) & 1)
+          if (job.hit[ai++]) m |= SampleMask{1} << j;
       r.masks[k] = m;
     }
     r.first.assign(acts.dual.size(), -1);
     r.stops.assign(acts.dual.size(), {});
-    PrimaryStartCheck start(overlap_, as_.parts[t.a].group, as_.parts[t.b].group, o, info_.delta);
+    double o[3];
+    origin(t, o);
+    PrimaryStartCheck start(overlap, as.parts[t.a].group, as.parts[t.b].group, o, info.delta);
     for (std::size_t k = 0; k < acts.dual.size(); ++k) {
-      const DualAction& da = acts.dual[k];
-      const double p[3] = {da.primary.x(), da.primary.y(), da.primary.z()};
-      const double s[3] = {da.secondary.x(), da.secondary.y(), da.secondary.z()};
-      if (t.prim[k]) {
-        const int last = primaryLastStop(dead, k, n_);
-        if (last >= 1) {
-          ++st.raysCast;
-          r.first[k] = start.firstBlockedStop(cs.firstBlockedStop(o, p, info_.delta, last), p);
-        }
-      }
-      const auto [k0, k1] = t.sec[k];
-      for (int q = k0; q <= k1; ++q) {
-        bool hit;
-        if (dead && dead->deadStop(static_cast<int>(k), q)) {
-          hit = true;  // conservative: q is a box candidate
-          ++st.deadSkipped;
-        } else {
-          ++st.raysCast;
-          RayOrigin ro;
-          for (int c = 0; c < 3; ++c) ro.o[c] = o[c], ro.p[c] = p[c];
-          ro.T = stopDistance(q, info_.delta);
-          hit = cs.anyHit(ro, s);
-        }
-        if (hit) appendStop(r.stops[k], q);
+      if (t.prim[k] && primaryLastStop(dead, k, n) >= 1)
+        r.first[k] = start.firstBlockedStop(job.first[fi++], acts.dual[k].primary.data());
+      for (int s = t.sec[k].first; s <= t.sec[k].second; ++s) {
+        const bool hit = (dead && dead->deadStop(static_cast<int>(k), s)) ? true : job.hit[ai++] != 0;
+        if (hit) appendStop(r.stops[k], s);
       }
     }
     return r;
   }
-
-  // Only the conservative part (when a pair has no live work, no C-space is built).
-  PairResult deadOnly(const PairTask& t, const DeadInfo& dead, BlockingStats& st) const {
-    PairResult r = cspace::deadOnly(info_, t, dead);
-    for (std::size_t k = 0; k < r.masks.size(); ++k)
-      st.deadSkipped += static_cast<std::uint64_t>(__builtin_popcountll(r.masks[k]));
-    for (const auto& stops : r.stops)
-      for (const StopRange& sr : stops) st.deadSkipped += static_cast<std::uint64_t>(sr.last - sr.first + 1);
-    return r;
-  }
-
-  bool hasLiveWork(const PairTask& t, const DeadInfo* dead) const { return cspace::hasLiveWork(t, dead, n_); }
-
- private:
-  const Assembly& as_;
-  const StaticInfo& info_;
-  const std::vector<SampleRays>& rays_;
-  const OverlapShapes& overlap_;
-  int n_;
 };
 
 // The relations found so far, per moving part, in the order they arrive; sorted by blocker at the
-// end. A pair's result goes in as soon as it is known, so no pair's task or result is kept.
+// end. A pair's result goes in as soon as it is known, so no pair's result is kept.
 class Collector {
  public:
   explicit Collector(const StaticInfo& info) : locks_(info.actions.size()), acts_(info.actions.size()) {
@@ -143,124 +162,187 @@ class Collector {
   std::vector<PartActions> acts_;
 };
 
-struct PassInput {
-  const Assembly& as;
-  const StaticInfo& info;
-  const std::vector<MeshTopology>& topo;
-  const std::vector<SampleRays>& rays;
-  const PartBoxes& boxes;
-  const Evaluator& ev;
-  const BlockingOptions& opt;
-};
-
-// One pass over the ordered pairs (A, B) with A movable and wantB(B): per group pair, the box
-// prefilter of each part pair, then — only if some pair has live work — one C-space shared by
-// all of them (built in the job, dropped at its end; at most one per running job). onResult gets
-// every pair's result (in parallel, any order).
-template <class WantB, class OnResult>
-void runPass(const PassInput& in, WantB&& wantB, const std::vector<DeadInfo>* dead, BlockingStats& stats,
-             TaskContext& ctx, double progressBase, double progressSpan, OnResult&& onResult) {
-  const int ng = static_cast<int>(in.as.groups.size());
-  std::vector<std::vector<int>> movers(ng), blockers(ng);
-  for (int p = 0; p < static_cast<int>(in.as.parts.size()); ++p) {
-    if (!in.info.fixed[p]) movers[in.as.parts[p].group].push_back(p);
-    if (wantB(p)) blockers[in.as.parts[p].group].push_back(p);
-  }
-  std::vector<std::pair<int, int>> jobs;
-  for (int ga = 0; ga < ng; ++ga)
-    for (int gb = 0; gb < ng; ++gb)
-      if (!movers[ga].empty() && !blockers[gb].empty()) jobs.emplace_back(ga, gb);
+// Box prefilter for every ordered pair (§3.3.5.4); tasks sorted by (A, B).
+std::vector<PairTask> prefilter(const StaticInfo& info, const std::vector<SampleRays>& rays, const PartBoxes& boxes,
+                                TaskContext& ctx) {
+  const int np = static_cast<int>(info.actions.size());
+  std::vector<std::vector<PairTask>> perA(np);
   std::atomic<bool> cancelled{false};
-  std::atomic<std::size_t> done{0};
-  std::mutex statsMutex, progressMutex;
-  tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
-    // Polled before each group pair: its C-space build is the stage's longest uninterrupted work.
-    if (cancelled.load() || ctx.cancelled()) {
+  tbb::parallel_for(0, np, [&](int a) {
+    if (info.fixed[a] || cancelled.load()) return;
+    if (ctx.cancelled()) {
       cancelled = true;
       return;
     }
-    const auto [ga, gb] = jobs[j];
-    const std::vector<int>& movA = movers[ga];
-    const std::vector<int>& blkB = blockers[gb];
-    // Does any pair need the exact C-space? (stops at the first that does)
-    bool need = false;
-    {
+    for (int b = 0; b < np; ++b) {
       PairTask t;
-      for (std::size_t i = 0; i < movA.size() && !need; ++i)
-        for (int b : blkB)
-          if (b != movA[i] && prefilterPair(in.info, in.rays, in.boxes, movA[i], b, t) &&
-              in.ev.hasLiveWork(t, dead ? &(*dead)[movA[i]] : nullptr)) {
-            need = true;
-            break;
-          }
+      if (b != a && prefilterPair(info, rays, boxes, a, b, t)) perA[a].push_back(std::move(t));
     }
-    BlockingStats local;
-    CSpaceObject cs;
-    if (need) {
-      cs = CSpaceObject::build(in.topo[ga], in.topo[gb], in.opt.cull, &local.cull);
-      ++local.groupPairsBuilt;
+  });
+  if (cancelled) throw Cancelled();
+  std::vector<PairTask> all;
+  for (auto& v : perA)
+    for (auto& t : v) all.push_back(std::move(t));
+  return all;
+}
+
+// Upper bound of the candidate primitives of C(A, B) (face–vertex both ways, two per edge pair).
+std::uint64_t candidateEstimate(const MeshTopology& a, const MeshTopology& b) {
+  return std::uint64_t(b.triangles.size()) * a.vertexCount() + std::uint64_t(a.triangles.size()) * b.vertexCount() +
+         2 * std::uint64_t(a.edges.size()) * b.edges.size();
+}
+
+struct Stage {
+  const Queries& q;
+  const std::vector<MeshTopology>& topo;
+  const std::vector<PairTask>& tasks;
+  RayCaster& caster;
+  const BlockingOptions& opt;
+  TaskContext& ctx;
+  BlockingStats& st;
+};
+
+// Evaluates the selected tasks; onResult(task, result) gets each pair's result, from any thread,
+// in any order, as soon as it is known. Progress runs from base to base + span.
+template <class OnResult>
+void evaluate(const Stage& sg, const std::vector<int>& selected, const std::vector<DeadInfo>* dead, double base,
+              double span, OnResult&& onResult) {
+  const Queries& q = sg.q;
+  std::map<std::pair<int, int>, std::vector<int>> byGroups;
+  for (int i : selected) {
+    const PairTask& t = sg.tasks[i];
+    const DeadInfo* d = dead ? &(*dead)[t.a] : nullptr;
+    if (hasLiveWork(t, d, q.n)) {
+      byGroups[{q.as.parts[t.a].group, q.as.parts[t.b].group}].push_back(i);
+      continue;
     }
-    std::mutex localMutex;
-    tbb::parallel_for(std::size_t{0}, movA.size(), [&](std::size_t i) {
-      if (cancelled.load()) return;
-      if (ctx.cancelled()) {
+    const PairResult r = deadOnly(q.info, t, *d);  // no live query: no C-space needed
+    for (const SampleMask m : r.masks) sg.st.deadSkipped += popcount(m);
+    for (const auto& stops : r.stops)
+      for (const StopRange& sr : stops) sg.st.deadSkipped += static_cast<std::uint64_t>(sr.last - sr.first + 1);
+    onResult(t, r);
+  }
+  const std::vector<std::pair<std::pair<int, int>, std::vector<int>>> groupJobs(byGroups.begin(), byGroups.end());
+  const std::uint64_t budget = sg.opt.candidateBudget ? sg.opt.candidateBudget : sg.caster.candidateBudget();
+  // Progress: half a unit when a group pair's obstacle is built, half when its answers are in.
+  std::atomic<std::size_t> units{0};
+  std::mutex progressMutex;
+  auto advance = [&](std::size_t u) {
+    const std::size_t done = units += u;
+    std::lock_guard lock(progressMutex);
+    sg.ctx.progress(base + span * static_cast<double>(done) / static_cast<double>(2 * groupJobs.size()), "blocking");
+  };
+  // Batch k's rays are cast (and decoded) on a second thread while batch k + 1's obstacles are
+  // built here: a GPU answers one batch while the CPU cores build the next. One cast at a time
+  // (casters are not reentrant); each decodes only its own tasks. A std::async future joins in
+  // its destructor, so a throw while building (cancel, errors) still waits for the cast that
+  // reads this frame.
+  std::future<double> inFlight;
+  auto finishInFlight = [&] {
+    if (!inFlight.valid()) return;
+    sg.st.castSeconds += inFlight.get();  // rethrows the cast's error
+    ++sg.st.castCalls;
+  };
+  std::size_t next = 0;
+  while (next < groupJobs.size()) {
+    sg.ctx.throwIfCancelled();
+    // One batch: consecutive group pairs within the candidate budget (at least one).
+    std::size_t end = next;
+    std::uint64_t used = 0;
+    while (end < groupJobs.size()) {
+      const auto [ga, gb] = groupJobs[end].first;
+      const std::uint64_t est = candidateEstimate(sg.topo[ga], sg.topo[gb]);
+      if (end > next && used + est > budget) break;
+      used += est;
+      ++end;
+    }
+    auto jobs = std::make_shared<std::vector<CastJob>>(end - next);
+    std::vector<CullStats> cull(jobs->size());
+    std::vector<std::uint64_t> deadCount(jobs->size(), 0);
+    const auto t0 = Clock::now();
+    std::atomic<bool> cancelled{false};
+    // Polled before each group pair: its C-space build is the stage's longest uninterrupted work.
+    tbb::parallel_for(std::size_t{0}, jobs->size(), [&](std::size_t j) {
+      if (cancelled.load() || sg.ctx.cancelled()) {
         cancelled = true;
         return;
       }
-      const int a = movA[i];
-      const DeadInfo* d = dead ? &(*dead)[a] : nullptr;
-      BlockingStats mine;
-      PairTask t;
-      for (int b : blkB) {
-        if (cancelled.load()) return;
-        if (b == a || !prefilterPair(in.info, in.rays, in.boxes, a, b, t)) continue;
-        ++mine.partPairs;
-        const PairResult r = in.ev.hasLiveWork(t, d) ? in.ev.evaluate(cs, t, d, mine) : in.ev.deadOnly(t, *d, mine);
-        onResult(t, r);
-      }
-      std::lock_guard lock(localMutex);
-      local.partPairs += mine.partPairs;
-      local.raysCast += mine.raysCast;
-      local.deadSkipped += mine.deadSkipped;
+      const auto& [groups, idx] = groupJobs[next + j];
+      CastJob& job = (*jobs)[j];
+      job.groupA = groups.first;
+      job.groupB = groups.second;
+      job.cs = CSpaceObject::build(sg.topo[groups.first], sg.topo[groups.second], sg.opt.cull, &cull[j]);
+      for (int i : idx) deadCount[j] += q.plan(sg.tasks[i], dead ? &(*dead)[sg.tasks[i].a] : nullptr, job);
+      advance(1);
     });
-    {
-      std::lock_guard lock(statsMutex);
-      stats.cull += local.cull;
-      stats.groupPairsBuilt += local.groupPairsBuilt;
-      stats.partPairs += local.partPairs;
-      stats.raysCast += local.raysCast;
-      stats.deadSkipped += local.deadSkipped;
+    if (cancelled) throw Cancelled();
+    sg.st.buildSeconds += secondsSince(t0);
+    for (std::size_t j = 0; j < jobs->size(); ++j) {
+      const CastJob& job = (*jobs)[j];
+      sg.st.cull += cull[j];
+      sg.st.primitives += job.cs.primitiveCount();
+      sg.st.anyHitQueries += job.anyHit.size();
+      sg.st.firstStopQueries += job.firstStop.size();
+      sg.st.deadSkipped += deadCount[j];
     }
-    const std::size_t nd = ++done;
-    std::lock_guard lock(progressMutex);
-    ctx.progress(progressBase + progressSpan * static_cast<double>(nd) / static_cast<double>(jobs.size()), "blocking");
-  });
-  if (cancelled) throw Cancelled();
+    sg.st.groupPairsBuilt += jobs->size();
+    finishInFlight();  // the previous batch, before the caster takes this one
+    inFlight = std::async(std::launch::async, [&sg, &q, &groupJobs, &onResult, &advance, dead, jobs, first = next] {
+      const auto t1 = Clock::now();
+      sg.caster.cast(*jobs, q.info.delta, sg.ctx);
+      const double seconds = secondsSince(t1);
+      tbb::parallel_for(std::size_t{0}, jobs->size(), [&](std::size_t j) {
+        const CastJob& job = (*jobs)[j];
+        if (job.hit.size() != job.anyHit.size() || job.first.size() != job.firstStop.size())
+          throw Error("internal error: ray caster " + sg.caster.name() + " left queries unanswered");
+        std::size_t ai = 0, fi = 0;
+        for (int i : groupJobs[first + j].second) {
+          const PairTask& t = sg.tasks[i];
+          onResult(t, q.decode(t, dead ? &(*dead)[t.a] : nullptr, job, ai, fi));
+        }
+      });
+      advance(jobs->size());
+      return seconds;
+    });
+    next = end;
+  }
+  finishInFlight();
 }
 
 }  // namespace
 
 void computeBlocking(const Assembly& as, StaticInfo& info, TaskContext& ctx, const BlockingOptions& opt,
-                     BlockingStats* statsOut) {
+                     RayCaster& caster, BlockingStats* statsOut) {
+  const auto tStart = Clock::now();
   const int np = static_cast<int>(as.parts.size());
   if (static_cast<int>(info.actions.size()) != np || static_cast<int>(info.fixed.size()) != np ||
       info.shrunkShapes.size() != as.groups.size())
     throw Error("internal error: blocking stage called before shrinking and prepareActions");
   const int res = info.params.res, n = info.params.stops;
   if (res < 1 || res > 7 || n < 1 || !(info.delta > 0)) throw Error("internal error: bad blocking parameters");
-  BlockingStats stats;
+  BlockingStats st;
 
   // Per group: topology of the shrunk representative (rules 1–3 need it once per group).
   const std::vector<MeshTopology> topo = groupTopologies(as, info, ctx);
-
+  caster.prepare(topo);
   const std::vector<SampleRays> rays = prepareSampleRays(info);  // SPEC §3.6
   const PartBoxes boxes = shrunkPartBoxes(as, info);
-
-  ctx.progress(0.0, "blocking");
   const OverlapShapes overlap(topo);
-  const Evaluator ev(as, info, rays, overlap);
-  const PassInput in{as, info, topo, rays, boxes, ev, opt};
+  const Queries q{as, info, rays, overlap, n, res * res};
+
+  ctx.progress(0.0, "blocking: prefilter");
+  const auto tPre = Clock::now();
+  std::vector<PairTask> tasks;
+  const PrefilterInput pin{&as, &info, &rays, &boxes.boxes, boxes.pad};
+  if (!caster.prefilter(pin, tasks, ctx)) tasks = prefilter(info, rays, boxes, ctx);
+  st.prefilterSeconds = secondsSince(tPre);
+  st.partPairs = tasks.size();
+
+  const Stage sg{q, topo, tasks, caster, opt, ctx, st};
   Collector out(info);
+  std::vector<int> fixedSel, otherSel;
+  for (int i = 0; i < static_cast<int>(tasks.size()); ++i)
+    (opt.occlusion && info.fixed[tasks[i].b] ? fixedSel : otherSel).push_back(i);
   std::vector<DeadInfo> dead;
   if (opt.occlusion) {
     // Fixed blockers first, exactly: what they block is dead for the others (SPEC §3.8).
@@ -268,22 +350,27 @@ void computeBlocking(const Assembly& as, StaticInfo& info, TaskContext& ctx, con
     for (int a = 0; a < np; ++a)
       if (!info.fixed[a]) dead[a] = deadFromFixed(info.actions[a], n);
     std::vector<std::mutex> deadLocks(np);
-    runPass(
-        in, [&](int b) { return static_cast<bool>(info.fixed[b]); }, nullptr, stats, ctx, 0.0, 0.2,
-        [&](const PairTask& t, const PairResult& r) {
-          {
-            std::lock_guard lock(deadLocks[t.a]);
-            addFixedResult(dead[t.a], r);
-          }
-          out.add(t.a, t.b, r);
-        });
+    evaluate(sg, fixedSel, nullptr, 0.05, 0.15, [&](const PairTask& t, const PairResult& r) {
+      {
+        std::lock_guard lock(deadLocks[t.a]);
+        addFixedResult(dead[t.a], r);
+      }
+      out.add(t.a, t.b, r);
+    });
   }
-  runPass(
-      in, [&](int b) { return !(opt.occlusion && info.fixed[b]); }, opt.occlusion ? &dead : nullptr, stats, ctx, 0.2,
-      0.8, [&](const PairTask& t, const PairResult& r) { out.add(t.a, t.b, r); });
+  evaluate(sg, otherSel, opt.occlusion ? &dead : nullptr, 0.2, 0.8,
+           [&](const PairTask& t, const PairResult& r) { out.add(t.a, t.b, r); });
   out.finish(info);
+  st.raysCast = st.anyHitQueries + st.firstStopQueries;
+  st.totalSeconds = secondsSince(tStart);
   ctx.progress(1.0, "blocking");
-  if (statsOut) *statsOut = stats;
+  if (statsOut) *statsOut = st;
+}
+
+void computeBlocking(const Assembly& as, StaticInfo& info, TaskContext& ctx, const BlockingOptions& opt,
+                     BlockingStats* stats) {
+  CpuRayCaster caster;
+  computeBlocking(as, info, ctx, opt, caster, stats);
 }
 
 }  // namespace dismantle::cspace

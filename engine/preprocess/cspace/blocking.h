@@ -22,9 +22,21 @@
 //    (and f_B <= n − 1); a B with f_B >= fFix could never lower the minimum and is omitted.
 //    Any part (fixed or not) whose first contact lies beyond the last stop n − 1 is not listed.
 //  * With options.occlusion = false everything is exact (used by the tests as the reference).
+//
+// One orchestration for every backend (issue 11): box prefilter → exact relations against fixed
+// parts → dead samples/stops → the remaining relations on live work only. Each phase runs in
+// batches of group pairs: the host builds a batch's C-space obstacles (CSpaceObject::build) and
+// the exact queries on them, a RayCaster (ray_caster.h) answers them while the host builds the
+// next batch, and every answer is decoded and stored at once. Memory: the tasks of the box
+// prefilter, two batches of obstacles (each within the caster's candidate budget, at least one
+// group pair) and the relations themselves. The CPU backend is computeBlocking with CpuRayCaster;
+// the CUDA backend the same call with gpu::CudaRayCaster.
+#include <cstdint>
+
 #include "engine/assembly/assembly.h"
 #include "engine/core/task.h"
 #include "engine/preprocess/cspace/cspace_object.h"
+#include "engine/preprocess/cspace/ray_caster.h"
 #include "engine/preprocess/static_info.h"
 
 namespace dismantle::cspace {
@@ -32,16 +44,29 @@ namespace dismantle::cspace {
 struct BlockingOptions {
   bool cull = true;       // Li & McMains rules (false keeps every candidate primitive)
   bool occlusion = true;  // fixed-part occlusion (false: all relations exact)
+  // Candidate primitives (before culling) per batch handed to the caster; 0: the caster's own
+  // (RayCaster::candidateBudget). Tests set tiny budgets: batching must not change any answer.
+  std::uint64_t candidateBudget = 0;
 };
 
 struct BlockingStats {
   CullStats cull;
   std::uint64_t partPairs = 0;        // ordered (A, B) pairs with any box-prefilter candidate
   std::uint64_t groupPairsBuilt = 0;  // polyhedral C-spaces built
-  std::uint64_t raysCast = 0;         // exact BVH ray queries (samples, stops, primaries)
+  std::uint64_t primitives = 0;       // kept C-space primitives, summed over obstacles
+  std::uint64_t anyHitQueries = 0;    // exact ray queries: samples and secondary stops
+  std::uint64_t firstStopQueries = 0; // exact primary walks
+  std::uint64_t raysCast = 0;         // anyHitQueries + firstStopQueries
   std::uint64_t deadSkipped = 0;      // samples/stops filled conservatively instead of cast
+  std::uint64_t castCalls = 0;        // batches handed to the caster
+  // Wall seconds: the prefilter, building obstacles and queries, the caster's answers (which
+  // overlap the next batch's building), the whole stage.
+  double prefilterSeconds = 0, buildSeconds = 0, castSeconds = 0, totalSeconds = 0;
 };
 
+void computeBlocking(const Assembly& as, StaticInfo& info, TaskContext& ctx, const BlockingOptions& options,
+                     RayCaster& caster, BlockingStats* stats = nullptr);
+// With CpuRayCaster.
 void computeBlocking(const Assembly& as, StaticInfo& info, TaskContext& ctx, const BlockingOptions& options,
                      BlockingStats* stats = nullptr);
 

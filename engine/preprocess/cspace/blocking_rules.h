@@ -1,10 +1,8 @@
 #pragma once
-// The rules of the blocking stage that both orchestrations share — the CPU reference
-// (blocking.cpp: one C-space per TBB task) and the batched one the CUDA backend drives
-// (gpu/blocking_batch.cpp: chunks of queries per cast). blocking.h documents the contract:
-// the box prefilter (§3.3.5.4), fixed-part occlusion with its dead samples and stops filled
-// conservatively (SPEC §3.8), and what a pair's result holds. One copy of each rule, so the
-// backends cannot drift apart; only the order of evaluation is theirs.
+// The rules of the blocking stage (blocking.cpp runs them for every backend; blocking.h documents
+// the contract): the box prefilter (§3.3.5.4), fixed-part occlusion with its dead samples and
+// stops filled conservatively (SPEC §3.8), and what a pair's result holds. Kept apart from the
+// orchestration so the device prefilter (gpu/cuda_prefilter.cu) shares the pair types.
 #include <algorithm>
 #include <cstdint>
 #include <utility>

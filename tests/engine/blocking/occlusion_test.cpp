@@ -94,34 +94,6 @@ void checkContract(const StaticInfo& exact, const StaticInfo& occ, Counts& c) {
   }
 }
 
-bool identical(const StaticInfo& x, const StaticInfo& y) {
-  for (std::size_t a = 0; a < x.actions.size(); ++a) {
-    const PartActions &X = x.actions[a], &Y = y.actions[a];
-    for (std::size_t k = 0; k < X.singular.size(); ++k) {
-      if (X.singular[k].blockers.size() != Y.singular[k].blockers.size()) return false;
-      for (std::size_t i = 0; i < X.singular[k].blockers.size(); ++i)
-        if (X.singular[k].blockers[i].part != Y.singular[k].blockers[i].part ||
-            X.singular[k].blockers[i].mask != Y.singular[k].blockers[i].mask)
-          return false;
-    }
-    for (std::size_t k = 0; k < X.dual.size(); ++k) {
-      const auto &dx = X.dual[k], &dy = Y.dual[k];
-      if (dx.primaryBlockers.size() != dy.primaryBlockers.size() || dx.secondaryBlockers.size() != dy.secondaryBlockers.size())
-        return false;
-      for (std::size_t i = 0; i < dx.primaryBlockers.size(); ++i)
-        if (dx.primaryBlockers[i].part != dy.primaryBlockers[i].part ||
-            dx.primaryBlockers[i].firstBlockedStop != dy.primaryBlockers[i].firstBlockedStop)
-          return false;
-      for (std::size_t i = 0; i < dx.secondaryBlockers.size(); ++i) {
-        const auto &a1 = dx.secondaryBlockers[i], &a2 = dy.secondaryBlockers[i];
-        if (a1.part != a2.part || a1.stops.size() != a2.stops.size()) return false;
-        for (std::size_t j = 0; j < a1.stops.size(); ++j)
-          if (a1.stops[j].first != a2.stops[j].first || a1.stops[j].last != a2.stops[j].last) return false;
-      }
-    }
-  }
-  return true;
-}
 
 }  // namespace
 
@@ -192,6 +164,6 @@ TEST_CASE("results do not depend on the number of threads") {
       cspace::computeBlocking(one.as, one.info, ctx, {true, true});
     }
     cspace::computeBlocking(many.as, many.info, ctx, {true, true});
-    CHECK(identical(one.info, many.info));
+    CHECK(identicalRelations(one.info, many.info));
   }
 }
