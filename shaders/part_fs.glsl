@@ -11,6 +11,7 @@ uniform vec3 uKeyDir;
 uniform vec3 uFillDir;
 uniform vec3 uHighlight;  // selection colour (sRGB)
 uniform bool uXray;       // the x-ray pass: fragments hidden behind other parts (scene_renderer.h)
+uniform vec4 uSection;    // section plane: parts keep dot(vec4(x, 1), uSection) >= 0 (zero: off)
 
 out vec4 fragColour;
 
@@ -21,6 +22,7 @@ const uint kOverlay = 4u;
 vec3 toLinear(vec3 c) { return pow(c, vec3(2.2)); }
 
 void main() {
+  if ((vFlags & kOverlay) == 0u && dot(vec4(vWorld, 1.0), uSection) < 0.0) discard;
   vec3 n = normalize(vNormal);
   vec3 v = normalize(uEye - vWorld);
   if (dot(n, v) < 0.0) n = -n;

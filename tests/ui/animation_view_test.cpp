@@ -22,11 +22,6 @@ namespace {
 
 const std::string kPress = DISMANTLE_SOURCE_DIR "/samples/press.obj";
 
-Image view(Workbench& wb) {
-  for (int i = 0; i < 3; ++i) wb.frame();
-  return wb.scene().target().read();
-}
-
 // The actors' bright red (kActorRed), not the muted group colours nor the ring's dark edge.
 bool actorRed(const std::uint8_t* p) { return p[0] > 170 && p[1] < 90 && p[2] < 90; }
 
@@ -90,10 +85,10 @@ TEST_CASE("animation view: snapshots, Space, previews and animation move the act
   const std::size_t phases = plan.phases.size();
   REQUIRE(phases >= 3);
 
-  const Image planning = view(wb);
+  const Image planning = settledView(wb);
   wb.setAnimation(true);
   REQUIRE(wb.animationShown());
-  view(wb);
+  settledView(wb);
   json a = state(wb);
   CHECK(a["on"] == true);
   CHECK(a["phase"] == 0);
@@ -136,10 +131,10 @@ TEST_CASE("animation view: snapshots, Space, previews and animation move the act
     CHECK(a["strip"][1].get<float>() >= a["view"][1].get<float>() + a["view"][3].get<float>() - 1);
     CHECK(a["strip"][1].get<float>() + a["strip"][3].get<float>() <= vp[1].get<float>() + vp[3].get<float>() + 1);
     wb.setStyle(RenderStyle::Transparent);  // not a plan change: the pictures stay
-    view(wb);
+    settledView(wb);
     CHECK(state(wb)["snapshot_renders"] == 1);
     wb.setRequired({part(wb, "handle_knob")}, true);  // a plan edit: the pictures are made again
-    view(wb);
+    settledView(wb);
     CHECK(state(wb)["snapshot_renders"] == 2);
     wb.setRequired({part(wb, "handle_knob")}, false);
     wb.setStyle(RenderStyle::Opaque);
@@ -147,21 +142,21 @@ TEST_CASE("animation view: snapshots, Space, previews and animation move the act
 
   {  // Space steps to the next preview, Right animates, Space confirms and moves on
     CHECK(wb.runShortcut("Space"));
-    view(wb);
+    settledView(wb);
     CHECK(state(wb)["phase"] == 1);
     CHECK(wb.runShortcut("Right"));
-    view(wb);
+    settledView(wb);
     CHECK(state(wb)["stage"] == "animating");
     CHECK(state(wb)["phase"] == 1);
     CHECK(wb.runShortcut("Space"));
-    view(wb);
+    settledView(wb);
     CHECK(state(wb)["phase"] == 2);
     CHECK(state(wb)["stage"] == "preview");
     CHECK(wb.runShortcut("Left"));
     CHECK(wb.runShortcut("Escape"));
-    view(wb);
+    settledView(wb);
     CHECK_FALSE(wb.animationShown());
-    CHECK(fractionDifferent(view(wb), planning, 12) < 0.01);  // the planning view and its camera are back
+    CHECK(fractionDifferent(settledView(wb), planning, 12) < 0.01);  // the planning view and its camera are back
   }
 
   {  // the preview and the animation move the actor; a large one gets no cue
@@ -169,11 +164,11 @@ TEST_CASE("animation view: snapshots, Space, previews and animation move the act
     const int last = int(phases) - 1;  // the platen's phase
     wb.selectPhase(last);
     wb.holdAnimation(0);
-    const Image start = view(wb);
+    const Image start = settledView(wb);
     wb.holdAnimation(0.5 * wb.animation().period());
-    const Image mid = view(wb);
+    const Image mid = settledView(wb);
     wb.selectPhase(last);
-    const Image preview = view(wb);
+    const Image preview = settledView(wb);
     const RedBlob b0 = redBlob(start), b1 = redBlob(mid), b2 = redBlob(preview);
     MESSAGE("platen's red centroid: start " << b0.x << "," << b0.y << "  mid " << b1.x << "," << b1.y << "  preview "
                                             << b2.x << "," << b2.y);
@@ -198,13 +193,13 @@ TEST_CASE("animation view: snapshots, Space, previews and animation move the act
     int small = -1;
     for (std::size_t k = 0; k < phases && small < 0; ++k) {
       wb.selectPhase(int(k));
-      view(wb);
+      settledView(wb);
       const json actors = state(wb)["actors"];  // a named copy: a loop over a temporary's member dangles
       for (const auto& e : actors)
         if (e["cue"] == "ring+closeup") small = int(k);
     }
     REQUIRE(small >= 0);
-    const Image im = view(wb);
+    const Image im = settledView(wb);
     a = state(wb);
     const float vx = a["view"][0], vy = a["view"][1];
     int insets = 0;

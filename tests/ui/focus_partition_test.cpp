@@ -29,10 +29,6 @@ const std::string kBlocks = DISMANTLE_SOURCE_DIR "/samples/blocks_3x2x2.obj";
 std::set<std::string> names(const nlohmann::json& a) { return {a.begin(), a.end()}; }
 
 // The 3D view as the last frame drew it (a few frames, so the scene and the layout settle).
-Image view(Workbench& wb) {
-  for (int i = 0; i < 3; ++i) wb.frame();
-  return wb.scene().target().read();
-}
 }  // namespace
 
 TEST_CASE("focus: enter a partition, its children are the working set, step to the parent") {
@@ -60,7 +56,7 @@ TEST_CASE("focus: enter a partition, its children are the working set, step to t
   REQUIRE(t.node(g).parent == f);
   wb.setRequired({part(wb, "block_0_1_0")}, true);
   wb.clearSelection();
-  const Image whole = view(wb);
+  const Image whole = settledView(wb);
 
   // A part cannot be focused (no children); the focus stays.
   CHECK_FALSE(wb.setFocus(t.leafOf(part(wb, "block_2_0_0"))));
@@ -72,7 +68,7 @@ TEST_CASE("focus: enter a partition, its children are the working set, step to t
   CHECK(wb.focusPartition() == f);
   CHECK(wb.focusPath() == std::vector<int>{PartitionTree::kRoot, f});
   CHECK(wb.selection().empty());  // the selection belonged to the previous working set
-  const Image focused = view(wb);
+  const Image focused = settledView(wb);
   writePng(testOutput("focus_blocks_in.png"), focused);
   auto state = nlohmann::json::parse(wb.stateJson());
   std::set<std::string> children;
@@ -94,7 +90,7 @@ TEST_CASE("focus: enter a partition, its children are the working set, step to t
 
   // Context parts are not picked: a click on a ghost goes through to the background.
   {
-    const Image img = view(wb);
+    const Image img = settledView(wb);
     int pickedContext = 0, pickedFocus = 0;
     for (int y = 4; y < img.height; y += 20)
       for (int x = 4; x < img.width; x += 20) {
@@ -148,7 +144,7 @@ TEST_CASE("focus: enter a partition, its children are the working set, step to t
   CHECK(wb.focusPartition() == PartitionTree::kRoot);
   CHECK(wb.selectedPartitions() == std::vector<int>{f});
   wb.clearSelection();
-  const Image back = view(wb);
+  const Image back = settledView(wb);
   MESSAGE("pixels that differ after stepping back to P0: " << fractionDifferent(whole, back, 8));
   CHECK(fractionDifferent(whole, back, 8) < 0.002);  // the same picture as before entering
 

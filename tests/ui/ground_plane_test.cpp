@@ -21,11 +21,6 @@ namespace {
 const std::string kVise = DISMANTLE_TEST_DATA "/iv_vise/derived/vise.obj";  // +Y up
 const std::string kPress = DISMANTLE_SOURCE_DIR "/samples/press.obj";       // +Z up
 
-Image view(Workbench& wb) {
-  for (int i = 0; i < 3; ++i) wb.frame();
-  return wb.scene().target().read();
-}
-
 int maxDifference(const std::uint8_t* a, const std::uint8_t* b) {
   int d = 0;
   for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(a[c]) - int(b[c])));
@@ -66,7 +61,7 @@ TEST_CASE("the ground shows below the model, never over it, and clicks go throug
   REQUIRE(wb.document().hasModel());
   CHECK(wb.groundShown());  // on by default
   CHECK(nlohmann::json::parse(wb.stateJson())["ground"] == true);
-  const Image on = view(wb);
+  const Image on = settledView(wb);
   writePng(testOutput("ground_on.png"), on);
   const int w = on.width, h = on.height;
   // The ID buffer with the ground on; the model's extent on screen from it.
@@ -84,7 +79,7 @@ TEST_CASE("the ground shows below the model, never over it, and clicks go throug
 
   REQUIRE(wb.runShortcut("G"));
   CHECK_FALSE(wb.groundShown());
-  const Image off = view(wb);
+  const Image off = settledView(wb);
   CHECK_FALSE(wb.scene().ground().shown);
   writePng(testOutput("ground_off.png"), off);
 
@@ -113,7 +108,7 @@ TEST_CASE("the ground shows below the model, never over it, and clicks go throug
 
   // G again brings it back, the same picture as before.
   REQUIRE(wb.runShortcut("G"));
-  CHECK(fractionDifferent(on, view(wb), 2) < 0.001);
+  CHECK(fractionDifferent(on, settledView(wb), 2) < 0.001);
   CHECK(wb.scene().ground().shown);
   // With the model closed there is nothing to stand on: no ground, though the setting stays on.
   wb.closeDocument();

@@ -18,11 +18,6 @@ using namespace dismantle::ui;
 namespace {
 
 // Opens a sample with its fixed part marked and preprocessed.
-Image view(Workbench& wb) {
-  for (int i = 0; i < 3; ++i) wb.frame();
-  return wb.scene().target().read();
-}
-
 }  // namespace
 
 TEST_CASE("workbench: the required rocker arm shows through the cover and comes out with its set") {
@@ -31,10 +26,10 @@ TEST_CASE("workbench: the required rocker arm shows through the cover and comes 
   Workbench wb(*context, "");
   openSample(wb, "rocker_cover", "head");
   wb.setStyle(RenderStyle::Opaque);
-  const Image before = view(wb);
+  const Image before = settledView(wb);
   CHECK(fractionRed(before, 0, 0, before.width, before.height) < 0.0005);
   wb.setRequired({part(wb, "rocker_arm")}, true);
-  const Image after = view(wb);
+  const Image after = settledView(wb);
   const double red = fractionRed(after, 0, 0, after.width, after.height);
   MESSAGE("red share with the hidden arm required: " << red);
   CHECK(red > 0.003);
@@ -59,7 +54,7 @@ TEST_CASE("workbench: a stuck plan's diagnosis starts with its sentence") {
   wb.designate(lid, Designation{*down, std::nullopt, std::nullopt});  // into the fixed crate: futile
   wb.setStyle(RenderStyle::Opaque);
   // The stuck cargo, diagnosed and shut in the crate, is on screen (red, with the orange rim).
-  const Image shot = view(wb);
+  const Image shot = settledView(wb);
   CHECK(fractionRed(shot, 0, 0, shot.width, shot.height) > 0.003);
   const nlohmann::json state = nlohmann::json::parse(wb.stateJson());
   CHECK(state["plan"]["solved"] == false);

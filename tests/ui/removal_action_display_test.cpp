@@ -25,11 +25,6 @@ namespace {
 const std::string kDualBolts = DISMANTLE_SOURCE_DIR "/samples/dual_bolts.obj";
 
 
-Image view(Workbench& wb) {
-  for (int i = 0; i < 3; ++i) wb.frame();
-  return wb.scene().target().read();
-}
-
 // Saturated green: the free-stop sleeves (kFreeStop), not the muted group colours.
 int greenPixels(const Image& img) {
   int n = 0;
@@ -134,12 +129,12 @@ TEST_CASE("dual actions: free stops in the editor strip and the 3D arrows, exten
   wb.setStyle(RenderStyle::Transparent);  // the roof hides the bolt's arrows in the opaque style
   wb.designate(bolt, Designation{*freeDual, std::nullopt, 50});
   wb.clearSelection();
-  const Image plain = view(wb);
+  const Image plain = settledView(wb);
   const auto unselected = wb.scene().overlay().counts();
   CHECK(unselected.cones == 2);
   wb.selectPartition(bolt, false);
   wb.showPanel("properties");
-  const Image marks = view(wb);
+  const Image marks = settledView(wb);
   const auto selected = wb.scene().overlay().counts();
   CHECK(selected.cones == 2);
   CHECK(selected.tubes == unselected.tubes + std::size_t(marked));
@@ -168,14 +163,14 @@ TEST_CASE("dual actions: free stops in the editor strip and the 3D arrows, exten
   // An extended motion of A (not selected): its polyline, a ball at the start and each bend,
   // tubes along the legs, an arrow for the last leg.
   wb.clearSelection();
-  const Image before = view(wb);
+  const Image before = settledView(wb);
   const auto countsBefore = wb.scene().overlay().counts();
   const double L = wb.document().assembly->diameter;
   const int a = wb.partitionInFocus(part(wb, "A"));
   wb.setExtendedMotion(a, {Vec3(-0.3 * L, 0, 0), Vec3(0, 0, 0.4 * L), Vec3(-1, 0, 0)});
   frameUntilIdle(wb, 300);
   REQUIRE(planner.tree().node(a).extendedLegs.has_value());
-  const Image polyline = view(wb);
+  const Image polyline = settledView(wb);
   const auto countsAfter = wb.scene().overlay().counts();
   CHECK(countsAfter.spheres == countsBefore.spheres + 3);
   CHECK(countsAfter.tubes == countsBefore.tubes + 3);

@@ -21,6 +21,11 @@ void frameUntilIdle(dismantle::ui::Workbench& wb, int seconds) {
   wb.frame();
 }
 
+dismantle::ui::Image settledView(dismantle::ui::Workbench& wb) {
+  for (int i = 0; i < 3; ++i) wb.frame();
+  return wb.scene().target().read();
+}
+
 bool logged(const dismantle::ui::Workbench& wb, const std::string& text) {
   for (const auto& e : wb.logEntries())
     if (e.text.find(text) != std::string::npos) return true;

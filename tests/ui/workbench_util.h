@@ -12,5 +12,7 @@ void frameUntilIdle(dismantle::ui::Workbench& wb, int seconds = 120);
 // Index of the part called `name` in the open assembly (the test knows it exists).
 int part(const dismantle::ui::Workbench& wb, const std::string& name);
 bool logged(const dismantle::ui::Workbench& wb, const std::string& text);
+// The 3D view after a few frames (ImGui lays out lazily; the scene is rebuilt on the next frame).
+dismantle::ui::Image settledView(dismantle::ui::Workbench& wb);
 // Opens samples/NAME.obj, marks `fixed` fixed, preprocesses and waits; the plan session is there.
 void openSample(dismantle::ui::Workbench& wb, const std::string& name, const std::string& fixed);

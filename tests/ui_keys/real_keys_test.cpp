@@ -12,6 +12,15 @@
 
 namespace fs = std::filesystem;
 
+namespace {
+// Runs DIR/drive.sh inside a fresh X server (its $1: the workbench), settings and cache in DIR.
+RunResult runDriver(const std::string& dir) {
+  return runShell("XDG_CONFIG_HOME=" + dir + " XDG_CACHE_HOME=" + dir +
+                  "/cache timeout 240 xvfb-run -a -s '-screen 0 1280x720x24' sh " + dir + "/drive.sh " +
+                  dismantleBinary());
+}
+}  // namespace
+
 TEST_CASE("pressing T on the keyboard switches the view to the transparent style") {
   REQUIRE_MESSAGE(runShell("command -v xvfb-run").exitCode == 0, "xvfb-run is missing: run ./setup.sh");
   const std::string dir = testOutput("real_keys");
@@ -36,9 +45,7 @@ TEST_CASE("pressing T on the keyboard switches the view to the transparent style
                                    << "xdotool mousemove --window \"$wid\" 500 300\n"
                                    << "xdotool key t\n"
                                    << "wait $pid\n";
-  const RunResult r = runShell("XDG_CONFIG_HOME=" + dir + " XDG_CACHE_HOME=" + dir +
-                               "/cache timeout 240 xvfb-run -a -s '-screen 0 1280x720x24' sh " + dir + "/drive.sh " +
-                               dismantleBinary());
+  const RunResult r = runDriver(dir);
   INFO(r.err);
   REQUIRE(r.exitCode == 0);
   CHECK(r.err.find("running the workbench headless") == std::string::npos);  // a real window
@@ -50,4 +57,42 @@ TEST_CASE("pressing T on the keyboard switches the view to the transparent style
   const double changed = fractionDifferent(a, b, 20);
   MESSAGE("pixels changed by the key press: " << changed);
   CHECK(changed > 0.02);
+}
+
+TEST_CASE("a plain click in the view selects the part under the pointer, as in CAD tools") {
+  // Issue 21, point 1: no modifier key. The driver clicks at the middle of the 3D view, which the
+  // first dump-state reports (window pixels), and the script waits until a part is selected.
+  REQUIRE_MESSAGE(runShell("command -v xvfb-run").exitCode == 0, "xvfb-run is missing: run ./setup.sh");
+  const std::string dir = testOutput("real_click");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string ready = dir + "/ready.json", state = dir + "/after.json", shot = dir + "/selected.png";
+  std::ofstream(dir + "/session.txt") << "autopreprocess off\n"
+                                      << "open " DISMANTLE_TEST_DATA "/iv_vise/derived/vise.obj\n"
+                                      << "frames 5\n"
+                                      << "dump-state " << ready << "\n"  // tells the driver to click
+                                      << "wait-selection 60\n"
+                                      << "screenshot " << shot << "\n"
+                                      << "dump-state " << state << "\n"
+                                      << "quit\n";
+  // "viewport":[x,y,w,h] in the JSON (spaces and line breaks removed first): click at its centre.
+  std::ofstream(dir + "/drive.sh")
+      << "\"$1\" --width 1000 --height 600 --script " << dir << "/session.txt &\n"
+      << "pid=$!\n"
+      << "for i in $(seq 1 600); do [ -f " << ready << " ] && break; sleep 0.1; done\n"
+      << "vp=$(tr -d ' \\n' < " << ready << " | grep -o '\"viewport\":\\[[^]]*\\]' | sed 's/.*\\[//; s/\\]//')\n"
+      << "x=$(echo \"$vp\" | awk -F, '{printf \"%d\", $1 + $3 / 2}')\n"
+      << "y=$(echo \"$vp\" | awk -F, '{printf \"%d\", $2 + $4 / 2}')\n"
+      << "wid=$(xdotool search --sync --name '^Dismantle' | head -1)\n"
+      << "xdotool mousemove --window \"$wid\" \"$x\" \"$y\"\n"
+      << "sleep 0.3\n"
+      << "xdotool click 1\n"
+      << "wait $pid\n";
+  const RunResult r = runDriver(dir);
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  CHECK(nlohmann::json::parse(readText(ready))["selection"].empty());
+  const auto after = nlohmann::json::parse(readText(state));
+  REQUIRE(after["selection"].size() == 1);
+  MESSAGE("selected by the click: " << after["selection"][0].get<std::string>());
 }

@@ -59,6 +59,15 @@ Eigen::Matrix4f OrbitCamera::projection(float aspect) const {
   const float near = std::max(far * 1e-4f, distance - 4.0f * sceneRadius);
   const float t = 1.0f / std::tan(fovYDeg * kPi / 360.0f);
   Eigen::Matrix4f p = Eigen::Matrix4f::Zero();
+  if (orthographic) {
+    const float s = t / std::max(distance, 1e-9f);  // 1 / half-height at the target
+    p(0, 0) = s / std::max(aspect, 1e-6f);
+    p(1, 1) = s;
+    p(2, 2) = -2.0f / (far - near);
+    p(2, 3) = -(far + near) / (far - near);
+    p(3, 3) = 1.0f;
+    return p;
+  }
   p(0, 0) = t / std::max(aspect, 1e-6f);
   p(1, 1) = t;
   p(2, 2) = -(far + near) / (far - near);

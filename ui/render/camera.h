@@ -26,6 +26,9 @@ class OrbitCamera {
   float distance = 5.0f;
   float fovYDeg = 35.0f;
   float sceneRadius = 1.0f;  // for near/far planes
+  // Parallel projection (CAD front/top views): the view volume is as tall as the perspective
+  // frustum at the target, so switching keeps what is at the target the same size on screen.
+  bool orthographic = false;
 
   Eigen::Vector3f eye() const;
   Eigen::Vector3f forward() const;  // unit, from eye to target

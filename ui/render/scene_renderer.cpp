@@ -26,6 +26,7 @@ void SceneRenderer::setCommonUniforms(const ShaderProgram& program, const OrbitC
   program.set("uFillDir", Eigen::Vector3f((0.50f * back + 0.70f * right - 0.30f * up).normalized()));
   program.set("uHighlight", look_.highlight);
   program.set("uTravel", 1.0f);  // displacements shown whole (the blur's frames scale them)
+  program.set("uSection", section_);
 }
 
 void SceneRenderer::clearWithBackground() {
@@ -217,6 +218,7 @@ std::optional<int> SceneRenderer::pick(const OrbitCamera& camera, int width, int
   idProgram_.use();
   idProgram_.set("uViewProj", Eigen::Matrix4f(camera.projection(float(width) / float(std::max(height, 1))) * camera.view()));
   idProgram_.set("uTravel", 1.0f);  // picks what is drawn where it ends, as the sharp preview
+  idProgram_.set("uSection", section_);  // a click goes through what the section cut away
   parts_->drawAll();
   glDisable(GL_SCISSOR_TEST);
   glBindVertexArray(0);

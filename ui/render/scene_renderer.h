@@ -46,6 +46,12 @@ class SceneRenderer {
   const GroundPlane& ground() const { return ground_; }
   // Static motion blur of the displaced parts (thesis §4.2.4.2); off (frames 0) by default. The
   // workbench turns it on for the explosion preview only.
+  // The section plane (issue 21): parts keep what lies where dot((x, 1), plane) >= 0; the zero
+  // vector shows everything. Overlays (arrows, guidelines) are never cut.
+  void setSectionPlane(const Eigen::Vector4f& plane) {
+    if (plane != section_) section_ = plane, ++revision_;
+  }
+  const Eigen::Vector4f& sectionPlane() const { return section_; }
   void setMotionBlur(const MotionBlurParams& blur) {
     if (!(blur == blur_)) blur_ = blur, ++revision_;
   }
@@ -105,6 +111,7 @@ class SceneRenderer {
   MotionBlurParams blur_;
   PickTarget pickTarget_;
   ViewLook look_;
+  Eigen::Vector4f section_ = Eigen::Vector4f::Zero();
   FrameExtra extra_;
   GlQuery occlusionQuery_;
   // What the frame in target_ was drawn from.

@@ -96,6 +96,12 @@ std::vector<PartAppearance> computeAppearance(const Document& doc, const Appeara
     } else if (seeThrough) {
       a.colour.w() = in.transparentAlpha;
     }
+    if (!in.hidden.empty() && in.hidden[std::size_t(p)]) {
+      a.visible = false;
+      a.pickable = false;
+      a.selected = false;
+      a.xray = false;
+    }
   }
   return out;
 }

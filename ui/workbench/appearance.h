@@ -22,6 +22,7 @@ struct AppearanceInput {
   std::vector<char> problem;       // per part: diagnosis highlight (empty: none)
   std::vector<char> inFocus;       // per part: inside the focus partition (empty: all)
   std::vector<int> focusChild;     // per part: index of the focus's child holding it, −1 outside (empty: P0)
+  std::vector<char> hidden;        // per part: hidden by the user, not drawn or picked (empty: none)
   float transparentAlpha = 0.22f;
   // Required parts in red (the planning view). The animation view keeps red for the partitions
   // that move, so there a required part that stays is coloured like its group.

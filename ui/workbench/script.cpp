@@ -39,6 +39,12 @@ const std::map<std::string, Spec>& specs() {
       {"view", {1, 1, "view iso|front|back|left|right|top|bottom"}},
       {"fit", {0, 1, "fit [selection]           frame the assembly (or the selection)"}},
       {"contacts", {1, 1, "contacts on|off           contact-graph overlay"}},
+      {"hide", {0, -1, "hide [NAME...]            hide parts (default: the selection)"}},
+      {"isolate", {0, -1, "isolate [NAME...]         show only these parts (default: the selection)"}},
+      {"show-all", {0, 0, "show-all                  show every hidden part again"}},
+      {"projection", {1, 1, "projection perspective|orthographic"}},
+      {"section", {1, 3, "section off|x|y|z [POSITION] [flip]  section plane across the model's box at POSITION (0..1, default 0.5), keeping the side above it (flip: below)"}},
+      {"wait-selection", {0, 1, "wait-selection [SECONDS]  wait until a part is selected (by a real click), default 30 s, then fail"}},
       {"ground", {1, 1, "ground on|off             the ground grid under the model"}},
       {"panel", {1, 1, "panel NAME                show a docked panel's tab (its title or id, e.g. Preprocessing)"}},
       {"key", {1, 1, "key KEY                   press a shortcut (T, O, I, F, Escape, Ctrl+S ...)"}},
@@ -201,6 +207,26 @@ bool ScriptRunner::keyArrived(const Workbench& wb, const ScriptCommand& c) {
   return false;
 }
 
+bool ScriptRunner::selectionArrived(const Workbench& wb, const ScriptCommand& c) {
+  const auto now = std::chrono::steady_clock::now();
+  if (!waitingSelection_) {
+    const double seconds = c.args.empty() ? 30.0 : std::atof(c.args[0].c_str());
+    if (!(seconds > 0)) throw Error("wait-selection: SECONDS must be a positive number, got '" + c.args[0] + "'");
+    waitingSelection_ = true;
+    selectionDeadline_ = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                   std::chrono::duration<double>(seconds));
+  }
+  if (!wb.selection().empty()) {
+    waitingSelection_ = false;
+    return true;
+  }
+  if (now > selectionDeadline_) {
+    waitingSelection_ = false;
+    throw Error("wait-selection: no part was selected in time");
+  }
+  return false;
+}
+
 ScriptRunner::ScriptRunner(std::string file, std::vector<ScriptCommand> commands)
     : file_(std::move(file)), commands_(std::move(commands)) {}
 
@@ -244,6 +270,7 @@ void ScriptRunner::step(Workbench& wb) {
   try {
     if (name == "wait-stage" && !stageReached(wb, c.args[0])) return;  // not yet: try next frame
     if (name == "wait-key" && !keyArrived(wb, c)) return;
+    if (name == "wait-selection" && !selectionArrived(wb, c)) return;
     // A key pressed after the previous command ran counts for a wait-key after it: whoever sends
     // the key may react to that command's output (a file, a screenshot) before wait-key begins.
     if (name != "wait-key") keysSeen_ = wb.keyboardShortcutCount();
@@ -257,19 +284,21 @@ void ScriptRunner::step(Workbench& wb) {
   }
 }
 
+std::vector<int> scriptParts(const Workbench& wb, const std::vector<std::string>& names) {
+  if (names.empty()) return wb.selection();
+  std::vector<int> out;
+  for (const std::string& n : names) {
+    if (!wb.document().hasModel()) throw Error("no model is open");
+    const auto p = wb.document().assembly->findPart(n);
+    if (!p) throw Error("no part named '" + n + "'");
+    out.push_back(*p);
+  }
+  return out;
+}
+
 void ScriptRunner::run(Workbench& wb, const ScriptCommand& c) {
   const auto& a = c.args;
-  auto parts = [&]() {
-    std::vector<int> out;
-    if (a.empty()) return wb.selection();
-    for (const std::string& n : a) {
-      if (!wb.document().hasModel()) throw Error("no model is open");
-      const auto p = wb.document().assembly->findPart(n);
-      if (!p) throw Error("no part named '" + n + "'");
-      out.push_back(*p);
-    }
-    return out;
-  };
+  auto parts = [&]() { return scriptParts(wb, a); };
   if (c.name == "open") {
     wb.openFile(a[0]);
   } else if (c.name == "select" || c.name == "select+") {
@@ -323,7 +352,7 @@ void ScriptRunner::run(Workbench& wb, const ScriptCommand& c) {
     wb.cancelPreprocess();
   } else if (c.name == "wait-key") {
     // pressed (step checked it)
-  } else if (c.name == "wait-stage") {
+  } else if (c.name == "wait-stage" || c.name == "wait-selection") {
     // reached (step checked it)
   } else if (c.name == "close") {
     wb.requestQuitChecked();
@@ -381,6 +410,8 @@ void ScriptRunner::run(Workbench& wb, const ScriptCommand& c) {
   } else if (c.name == "autopreprocess") {
     if (a[0] != "on" && a[0] != "off") throw Error("autopreprocess on|off, got '" + a[0] + "'");
     wb.setAutoPreprocess(a[0] == "on");
+  } else if (runVisibilityCommand(wb, c)) {
+    // what the view shows (script_visibility.cpp)
   } else if (runAnimationCommand(wb, c)) {
     // the animation view (script_animation.cpp)
   } else if (runPlanCommand(wb, c)) {

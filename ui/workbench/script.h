@@ -44,6 +44,8 @@ class ScriptRunner {
   // wait-key: true once the shortcut was pressed on the keyboard since the previous command ran;
   // throws after its time is up.
   bool keyArrived(const Workbench& wb, const ScriptCommand& c);
+  // wait-selection: true once some part is selected; throws after its time is up.
+  bool selectionArrived(const Workbench& wb, const ScriptCommand& c);
   std::string file_;
   std::vector<ScriptCommand> commands_;
   std::size_t next_ = 0;
@@ -56,6 +58,8 @@ class ScriptRunner {
   std::string orbitReport_;
   std::uint64_t keysSeen_ = 0;
   std::chrono::steady_clock::time_point keyDeadline_;
+  bool waitingSelection_ = false;
+  std::chrono::steady_clock::time_point selectionDeadline_;
 };
 
 }  // namespace dismantle::ui

@@ -30,6 +30,12 @@ const std::vector<Shortcut>& shortcuts() {
        [](Workbench& wb) { wb.fitView(false); }},
       {"Shift+F", GLFW_KEY_F, false, true, "Fit the selection", [](Workbench& wb) { wb.fitView(true); }},
       {"C", GLFW_KEY_C, false, false, "Contact graph on/off", [](Workbench& wb) { wb.toggleContactGraph(); }},
+      {"H", GLFW_KEY_H, false, false, "Hide the selection", [](Workbench& wb) { wb.hideParts(wb.selection()); }},
+      {"Shift+H", GLFW_KEY_H, false, true, "Isolate the selection (hide the rest)",
+       [](Workbench& wb) { wb.isolateParts(wb.selection()); }},
+      {"Alt+H", GLFW_KEY_H, false, false, "Show all parts", [](Workbench& wb) { wb.showAllParts(); }, true},
+      {"P", GLFW_KEY_P, false, false, "Perspective / orthographic projection",
+       [](Workbench& wb) { wb.setOrthographic(!wb.orthographic()); }},
       {"G", GLFW_KEY_G, false, false, "Ground grid on/off", [](Workbench& wb) { wb.setGround(!wb.groundShown()); }},
       {"R", GLFW_KEY_R, false, false, "Required on/off for the selection",
        [](Workbench& wb) {

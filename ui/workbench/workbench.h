@@ -72,6 +72,25 @@ class Workbench {
   void toggleContactGraph() { showContacts_ = !showContacts_, sceneDirty_ = true; }
   bool groundShown() const { return showGround_; }
   void setGround(bool on) { showGround_ = on, sceneDirty_ = true; }  // the grid under the model
+  // ---- what the view shows (issue 21; view state, not part of the problem or the workspace) ----
+  // Hide parts, show only these, show everything again. Hidden parts are not drawn or picked and
+  // leave the selection; planning ignores visibility.
+  void hideParts(const std::vector<int>& parts);
+  void isolateParts(const std::vector<int>& parts);
+  void showAllParts();
+  bool partHidden(int part) const;
+  int hiddenCount() const;
+  // The section plane across the model's box: off, or along an axis at `position` (0..1 of the
+  // box), keeping the side above it (flip: below).
+  struct Section {
+    int axis = -1;  // 0, 1, 2 = x, y, z; −1 off
+    double position = 0.5;
+    bool flip = false;
+  };
+  void setSection(const Section& s);
+  const Section& section() const { return section_; }
+  void setOrthographic(bool on);
+  bool orthographic() const { return camera_.orthographic; }
   void requestScreenshot(const std::string& path);
   void requestQuit() { quit_ = true; }  // no questions (scripts)
   void requestQuitChecked();            // asks first when there are unsaved edits
@@ -205,6 +224,8 @@ class Workbench {
   void drawMenuBar();
   void drawStatusBar(float y, float height);
   void drawViewport(const Rect& r);
+  void handleViewClick(int x, int y, int w, int h);  // a click (no drag) in the 3D view
+  void applySection();  // section_ as a plane for the renderer
   void handleShortcuts();
   void handleDrops();
   void rebuildScene();
@@ -251,6 +272,8 @@ class Workbench {
   OrbitCamera camera_;
   Document doc_;
   std::vector<int> selection_;
+  std::vector<char> hidden_;  // per part: hidden by the user (empty: none)
+  Section section_;
   RenderStyle style_ = RenderStyle::Opaque;
   bool showContacts_ = false;
   bool showGround_ = true;

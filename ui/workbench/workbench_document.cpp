@@ -145,8 +145,12 @@ void Workbench::onModelLoaded(std::shared_ptr<Assembly> assembly, const std::str
   doc_.required.assign(doc_.assembly->parts.size(), 0);
   if (params) doc_.params = *params;  // the workspace's, whether or not their results are cached
   selection_.clear();
+  hidden_.clear();
+  section_ = Section{};
   scene_->setAssembly(doc_.assembly.get());
+  const bool ortho = camera_.orthographic;  // a preference of the user, not of the model
   camera_ = OrbitCamera{};
+  camera_.orthographic = ortho;
   upAxis_ = UpAxis::Auto;  // unless the user chose one for this model before
   if (const auto it = settings_.upAxisByModel.find(hash); it != settings_.upAxisByModel.end())
     parseUpAxis(it->second, upAxis_);
@@ -182,6 +186,8 @@ void Workbench::closeDocument() {
   doc_.plan.reset();
   doc_ = Document{};
   selection_.clear();
+  hidden_.clear();
+  section_ = Section{};
   selectedPartitions_.clear();
   keepFocusValid();
   pendingWorkspace_.clear();

@@ -34,6 +34,11 @@ std::string Workbench::stateJson() const {
   j["modified"] = doc_.modified;
   j["workspace"] = doc_.workspacePath;
   j["up"] = camera_.zUp ? "z" : "y";
+  j["projection"] = camera_.orthographic ? "orthographic" : "perspective";
+  j["section"] = section_.axis < 0 ? nlohmann::json(nullptr)
+                                   : nlohmann::json{{"axis", std::string(1, char('x' + section_.axis))},
+                                                    {"position", section_.position},
+                                                    {"flip", section_.flip}};
   j["explosion"] = explosion_;
   // As set (remembered); "drawn" is what the view uses now (only the explosion preview blurs).
   j["blur"] = {{"frames", settings_.explosionBlur.frames},

@@ -123,6 +123,24 @@ void Workbench::drawMenuBar() {
     if (ImGui::MenuItem("Contact Graph", "C", showContacts_, doc_.info != nullptr)) toggleContactGraph();
     if (ImGui::MenuItem("Ground", "G", showGround_)) setGround(!showGround_);
     if (ImGui::MenuItem("Animation View", "A", animationOn_, doc_.plan != nullptr)) setAnimation(!animationOn_);
+    if (ImGui::MenuItem("Orthographic", "P", camera_.orthographic)) setOrthographic(!camera_.orthographic);
+    if (ImGui::MenuItem("Hide Selected", "H", false, !selection_.empty())) hideParts(selection_);
+    if (ImGui::MenuItem("Isolate Selected", "Shift+H", false, !selection_.empty())) isolateParts(selection_);
+    if (ImGui::MenuItem("Show All", "Alt+H", false, hiddenCount() > 0)) showAllParts();
+    if (ImGui::BeginMenu("Section Plane", doc_.hasModel())) {
+      Section s = section_;
+      if (ImGui::MenuItem("Off", nullptr, s.axis < 0)) s.axis = -1;
+      for (int a = 0; a < 3; ++a) {
+        const char* names[3] = {"Across X", "Across Y", "Across Z"};
+        if (ImGui::MenuItem(names[a], nullptr, s.axis == a)) s.axis = a;
+      }
+      float pos = float(s.position);
+      ImGui::SetNextItemWidth(160);
+      if (ImGui::SliderFloat("##section_position", &pos, 0.0f, 1.0f, "at %.2f of the box")) s.position = pos;
+      ImGui::Checkbox("Keep the other side", &s.flip);
+      if (s.axis != section_.axis || s.position != section_.position || s.flip != section_.flip) setSection(s);
+      ImGui::EndMenu();
+    }
     if (ImGui::MenuItem("Fit All", "F")) fitView(false);
     if (ImGui::MenuItem("Fit Selection", "Shift+F", false, !selection_.empty())) fitView(true);
     if (ImGui::BeginMenu("Camera")) {
@@ -155,7 +173,7 @@ void Workbench::drawMenuBar() {
     ImGui::Separator();
     for (const Shortcut& s : shortcuts()) ImGui::MenuItem(s.description.c_str(), s.name.c_str(), false, false);
     ImGui::Separator();
-    ImGui::MenuItem("Ctrl+click: select a part  (Ctrl+Shift: add)", nullptr, false, false);
+    ImGui::MenuItem("Click: select a part   Ctrl+click: add or remove it", nullptr, false, false);
     ImGui::MenuItem("Left drag: orbit   Right/middle drag: pan   Wheel: zoom", nullptr, false, false);
     ImGui::EndMenu();
   }
@@ -177,6 +195,17 @@ void Workbench::drawStatusBar(float y, float height) {
   ImGui::Begin("##status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
                    ImGuiWindowFlags_NoBringToFrontOnFocus);
+  char right[200];
+  if (doc_.hasModel())
+    std::snprintf(right, sizeof right, "%d parts%s   %zu triangles   %d selected   %.1f ms", doc_.partCount(),
+                  hiddenCount() > 0 ? (" (" + std::to_string(hiddenCount()) + " hidden)").c_str() : "",
+                  doc_.assembly->triangleCount(), int(selection_.size()), frameMs_);
+  else
+    std::snprintf(right, sizeof right, "%.1f ms", frameMs_);
+  const float rightWidth = ImGui::CalcTextSize(right).x;
+  // The last log line on the left, cut off before the counters on the right (full text: Log panel).
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  ImGui::PushClipRect(at, ImVec2(display.x - rightWidth - 28, y + height), true);
   if (busy()) {
     ImGui::Text("%s", taskLine().c_str());
   } else if (!log_.empty()) {
@@ -186,13 +215,8 @@ void Workbench::drawStatusBar(float y, float height) {
                                                                 : ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled);
     ImGui::TextColored(colour, "%s", e.text.c_str());
   }
-  char right[160];
-  if (doc_.hasModel())
-    std::snprintf(right, sizeof right, "%d parts   %zu triangles   %d selected   %.1f ms", doc_.partCount(),
-                  doc_.assembly->triangleCount(), int(selection_.size()), frameMs_);
-  else
-    std::snprintf(right, sizeof right, "%.1f ms", frameMs_);
-  ImGui::SameLine(display.x - ImGui::CalcTextSize(right).x - 12);
+  ImGui::PopClipRect();
+  ImGui::SameLine(display.x - rightWidth - 12);
   ImGui::TextDisabled("%s", right);
   ImGui::End();
   ImGui::PopStyleColor();
@@ -251,18 +275,16 @@ void Workbench::drawViewport(const Rect& r) {
     if (ImGui::IsMouseDown(ImGuiMouseButton_Right) || ImGui::IsMouseDown(ImGuiMouseButton_Middle) ||
         (ImGui::IsMouseDown(ImGuiMouseButton_Left) && io.KeyShift))
       camera_.pan(d.x, d.y, float(h));
-    else if (ImGui::IsMouseDown(ImGuiMouseButton_Left) && !io.KeyCtrl)
+    else if (ImGui::IsMouseDown(ImGuiMouseButton_Left))
       camera_.orbit(d.x, d.y);
   }
   if (ImGui::IsItemHovered() && io.MouseWheel != 0) camera_.zoom(io.MouseWheel);
-  if (ImGui::IsItemHovered() && io.KeyCtrl && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && doc_.hasModel()) {
-    // §4.2.2: Ctrl+click selects through the ID buffer; Ctrl+Shift adds or removes.
-    const auto hit = scene_->pick(camera_, w, h, int(io.MousePos.x - origin.x), int(io.MousePos.y - origin.y));
-    if (hit)
-      selectPart(*hit, io.KeyShift);
-    else if (!io.KeyShift)
-      clearSelection();
-  }
+  // A click is a press and release of the left button that did not drag (a drag orbits): CAD
+  // tools select on click. It is judged at the release, when the drag distance is known.
+  const float threshold = io.MouseDragThreshold;
+  if (ImGui::IsItemDeactivated() && ImGui::IsMouseReleased(ImGuiMouseButton_Left) &&
+      io.MouseDragMaxDistanceSqr[ImGuiMouseButton_Left] <= threshold * threshold && doc_.hasModel())
+    handleViewClick(int(io.MousePos.x - origin.x), int(io.MousePos.y - origin.y), w, h);
   // The blur waits for the camera to rest (fluid orbiting on llvmpipe), except in screenshots.
   scene_->setBlurOnlyAtRest(screenshotRequests_.empty());
   scene_->render(camera_, w, h);
@@ -309,6 +331,18 @@ void Workbench::drawViewport(const Rect& r) {
   }
   ImGui::End();
   ImGui::PopStyleVar();
+}
+
+void Workbench::handleViewClick(int x, int y, int w, int h) {
+  // §4.2.2: selection through the ID buffer. Ctrl (or, as before, Ctrl+Shift) adds or removes the
+  // part; a click on the background clears the selection unless Ctrl is held.
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool additive = io.KeyCtrl;
+  const auto hit = scene_->pick(camera_, w, h, x, y);
+  if (hit)
+    selectPart(*hit, additive);
+  else if (!additive)
+    clearSelection();
 }
 
 std::string Workbench::panelId(const std::string& name) const {

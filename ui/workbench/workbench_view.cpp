@@ -75,6 +75,7 @@ std::vector<PartAppearance> Workbench::planningAppearance() const {
   in.style = style_;
   in.requiredRed = !animationOn_;
   in.selection = selection_;
+  in.hidden = hidden_;
   if (doc_.plan) {
     in.involved = doc_.plan->involvedParts();
     if (previewedSuggestion_ >= 0) in.problem = doc_.plan->suggestionParts(std::size_t(previewedSuggestion_));
@@ -88,6 +89,7 @@ std::vector<PartAppearance> Workbench::planningAppearance() const {
 }
 
 void Workbench::rebuildScene() {
+  applySection();
   if (!doc_.hasModel()) return scene_->setGround(GroundPlane{});  // closed: no floor under nothing
   if (animationOn_ && animation_.current()) return rebuildAnimationScene();
   std::vector<Vec3> offsets;  // explosion preview (§3.4.4.1), per part

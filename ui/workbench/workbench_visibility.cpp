@@ -1,0 +1,69 @@
+// What the view shows of the assembly (issue 21): hide / isolate / show all, the section plane
+// and the parallel projection, as CAD users expect them. Only the view changes: the problem, the
+// plan and the workspace do not depend on what is hidden or cut away.
+#include <algorithm>
+
+#include "ui/workbench/workbench.h"
+
+namespace dismantle::ui {
+
+void Workbench::hideParts(const std::vector<int>& parts) {
+  if (!doc_.hasModel()) return;
+  hidden_.resize(std::size_t(doc_.partCount()), 0);
+  for (int p : parts)
+    if (p >= 0 && p < doc_.partCount()) hidden_[std::size_t(p)] = 1;
+  // A hidden part cannot stay selected: nothing on screen would show what an edit applies to.
+  std::erase_if(selection_, [&](int p) { return partHidden(p); });
+  syncPartitionSelection();
+  sceneDirty_ = true;
+}
+
+void Workbench::isolateParts(const std::vector<int>& parts) {
+  if (!doc_.hasModel() || parts.empty()) return;
+  hidden_.assign(std::size_t(doc_.partCount()), 1);
+  for (int p : parts)
+    if (p >= 0 && p < doc_.partCount()) hidden_[std::size_t(p)] = 0;
+  std::erase_if(selection_, [&](int p) { return partHidden(p); });
+  syncPartitionSelection();
+  sceneDirty_ = true;
+}
+
+void Workbench::showAllParts() {
+  hidden_.clear();
+  sceneDirty_ = true;
+}
+
+bool Workbench::partHidden(int part) const {
+  return part >= 0 && std::size_t(part) < hidden_.size() && hidden_[std::size_t(part)] != 0;
+}
+
+int Workbench::hiddenCount() const { return int(std::count(hidden_.begin(), hidden_.end(), char(1))); }
+
+void Workbench::setSection(const Section& s) {
+  section_ = s;
+  section_.axis = std::clamp(s.axis, -1, 2);
+  section_.position = std::clamp(s.position, 0.0, 1.0);
+  sceneDirty_ = true;
+}
+
+void Workbench::applySection() {
+  Eigen::Vector4f plane = Eigen::Vector4f::Zero();
+  if (doc_.hasModel() && section_.axis >= 0) {
+    const Aabb& box = doc_.assembly->bbox;
+    const int a = section_.axis;
+    const double cut = box.lo[a] + section_.position * (box.hi[a] - box.lo[a]);
+    // Keeps x_a >= cut (flip: x_a <= cut); the zero vector would show everything.
+    const float sign = section_.flip ? -1.0f : 1.0f;
+    plane[a] = sign;
+    plane[3] = -sign * float(cut);
+  }
+  scene_->setSectionPlane(plane);
+}
+
+void Workbench::setOrthographic(bool on) {
+  camera_.orthographic = on;
+  planningCamera_.orthographic = on;  // the planning view gets it back after the animation view
+  sceneDirty_ = true;
+}
+
+}  // namespace dismantle::ui
