@@ -25,6 +25,7 @@ int runExport(const std::vector<std::string>& args);
 int runPlan(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
 int runAndOr(const std::vector<std::string>& args);
+int runInstructions(const std::vector<std::string>& args);
 int runWorkbenchCommand(const std::vector<std::string>& args);
 
 const std::vector<Command>& commands() {
@@ -39,6 +40,8 @@ const std::vector<Command>& commands() {
       {"andor", "FILE [--root NAME,...] [--singular-only] [--max-arcs N] [-o OUT.json] [--json]", runAndOr},
       {"plan", "FILE --require NAME... [--designate NAME=ACTION] [--workspace W] [--json] (plan --help)", runPlan},
       {"render", "FILE|WORKSPACE [--view planning|explosion] -o OUT.png [--blur N --persistence P] [--require NAME]... [--ground] [--contacts] [--style S] [--camera iso|front|...] [--width W --height H] (render --help)", runRender},
+      {"instructions", "FILE|WORKSPACE -o DIR [--require NAME]... [--fixed NAME]... [--width W --height H] (instructions --help)",
+       runInstructions},
   };
   return table;
 }

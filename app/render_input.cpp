@@ -24,8 +24,8 @@ std::shared_ptr<StaticInfo> staticInfoFor(const Assembly& as, const std::string&
   if (found.info) return found.info;
   const PreprocessParams p = params.value_or(PreprocessParams{});
   if (const std::string problem = p.validate(); !problem.empty()) throw InputError(model, problem);
-  std::fprintf(stderr, "dismantle: %s has no cached static information (%s); preprocessing it now\n", model.c_str(),
-               found.note.c_str());
+  // The note says why none serves ("no cached static information", "made with other parameters ...").
+  std::fprintf(stderr, "dismantle: %s: %s; preprocessing it now\n", model.c_str(), found.note.c_str());
   InterruptGuard interrupts;
   CliTaskContext ctx(false);
   auto info = std::make_shared<StaticInfo>(preprocess(as, p, ctx, hash));
@@ -83,11 +83,13 @@ RenderInput loadRenderInput(const std::string& file, bool needPlan, const std::v
     in.viewJson = full.viewJson;
     doc.workspacePath = file;
   }
-  // Parts fixed on the command line that preprocessing did not fix (a static-information file or
-  // a workspace made without them) are fixed in the planner, as the workbench does.
+  // Parts fixed on the command line that preprocessing did not fix (a static-information file, a
+  // workspace or cached information made without them) are fixed in the planner, as the workbench
+  // does. Asked of the information itself: doc.isFixed already counts doc.params.fixed, which
+  // names them whether or not the information was made with them.
   for (const std::string& n : fixed) {
     const int p = *doc.assembly->findPart(n);
-    if (!doc.isFixed(p)) planner.setPlannerFixed(p, true);
+    if (!doc.info->fixed[std::size_t(p)]) planner.setPlannerFixed(p, true);
   }
   doc.required = doc.plan->requiredParts();
   return in;

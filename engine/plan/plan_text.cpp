@@ -1,6 +1,8 @@
 #include "engine/plan/plan_text.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 #include "engine/plan/action_syntax.h"
 
@@ -11,6 +13,26 @@ std::vector<std::string> namesOf(const PartitionTree& tree, const Assembly& as, 
   std::vector<std::string> out;
   for (int x : partitions) out.push_back(partitionName(tree, as, x));
   return out;
+}
+
+// "up (+z)", "down (-y)", "along +x", "along (0.71, 0.00, 0.71)".
+std::string directionWords(const Vec3& v, int upAxis) {
+  const Vec3 d = v.normalized();
+  for (int a = 0; a < 3; ++a) {
+    if (std::abs(d[a]) < 0.99985) continue;  // cos 1°
+    const std::string axis = std::string(d[a] > 0 ? "+" : "-") + char('x' + a);
+    if (a == upAxis) return (d[a] > 0 ? "up (" : "down (") + axis + ")";
+    return "along " + axis;
+  }
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "along (%.2f, %.2f, %.2f)", d.x(), d.y(), d.z());
+  return buf;
+}
+
+std::string lengthText(double length) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.3g", length);
+  return buf;
 }
 
 std::string actionsPhrase(std::size_t n) {
@@ -37,6 +59,27 @@ std::string listText(const std::vector<std::string>& items) {
     s += items[k];
   }
   return s;
+}
+
+std::string motionSentence(const std::string& subject, const std::vector<Vec3>& legs, int upAxis) {
+  std::vector<Vec3> moves;
+  for (const Vec3& l : legs)
+    if (l.norm() > 0) moves.push_back(l);
+  if (moves.empty()) return "Take " + subject + " out";
+  std::string s;
+  for (std::size_t k = 0; k + 1 < moves.size(); ++k) {
+    const std::string dir = directionWords(moves[k], upAxis);
+    const bool lift = dir.rfind("up", 0) == 0;
+    s += k == 0 ? (lift ? "Lift " : "Move ") + subject + " " + dir : ", then " + dir;
+    s += " by " + lengthText(moves[k].norm()) + " model units";
+  }
+  const std::string last = directionWords(moves.back(), upAxis);
+  if (moves.size() == 1) {
+    if (last.rfind("up (", 0) == 0) return "Lift " + subject + " out upwards " + last.substr(3);
+    if (last.rfind("down (", 0) == 0) return "Lower " + subject + " out downwards " + last.substr(5);
+    return "Take " + subject + " out " + last;
+  }
+  return s + ", then take it out " + last;
 }
 
 std::string inseparableSentence(const InseparableSet& set, const PartitionTree& tree, const Assembly& as) {

@@ -27,6 +27,12 @@ std::string problemSentence(const Problem& problem, const PartitionTree& tree, c
 // (issue 12), with "(they do not touch: two pieces moved at once)" when not contact-connected.
 std::string suggestionSentence(const FusionSuggestion& s, const PartitionTree& tree, const Assembly& as);
 
+// A removal motion in words for printed instructions (issue 13): `legs` as ChosenAction::path gives
+// them (translations; the last goes on to infinity), `upAxis` the view's up axis (1 = +y, 2 = +z,
+// −1 none), e.g. "Lift cover up (+z) by 12.5 model units, then take it out along +x" or "Lift lid
+// out upwards (+z)". Directions within 1° of an axis are named by it, others by their components.
+std::string motionSentence(const std::string& subject, const std::vector<Vec3>& legs, int upAxis);
+
 // The per-action table folded under a problem's sentence, grouped by blocker set in the order the
 // sets first appear: thirty actions blocked by the same few parts read as a few lines.
 struct BlockerGroup {

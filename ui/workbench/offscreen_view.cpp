@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/core/error.h"
+#include "engine/plan/plan_text.h"
 #include "ui/plan/action_arrows.h"
 #include "ui/plan/contact_graph.h"
 #include "ui/plan/explosion_guidelines.h"
@@ -163,6 +164,22 @@ RenderReport renderViewToPng(const ViewRequest& r, Document& doc, const std::str
   scene.render(camera, r.width, r.height);
   writePng(r.output, scene.target().read());
   for (const CueResult& c : cues.results()) report.cues.push_back(cueName(c.cue));
+  // Labels at the centre of each moving partition's box where it is drawn.
+  auto label = [&](std::string text, const std::vector<int>& parts) {
+    Aabb b;
+    for (int p : parts) b.extend(doc.assembly->partBox(p).translated(look[std::size_t(p)].displacement.cast<double>()));
+    Eigen::Vector2f px;
+    if (!b.empty() && camera.project(b.center().cast<float>(), float(r.width), float(r.height), px))
+      report.labels.push_back({std::move(text), px.x(), px.y()});
+  };
+  if (phase >= 0)
+    for (const PhaseActor& a : phases[std::size_t(phase)].actors)
+      label(partitionName(doc.plan->planner().tree(), *doc.assembly, a.partition), a.parts);
+  if (explosion) {
+    const PlanResult& plan = doc.plan->plan();
+    for (std::size_t k = 0; k < plan.sequence.size(); ++k)
+      label(std::to_string(k + 1), doc.plan->planner().tree().node(plan.sequence[k].partition).parts);
+  }
   return report;
 }
 

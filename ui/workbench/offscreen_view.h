@@ -29,6 +29,14 @@ struct RenderReport {
   bool solved = false;
   std::size_t steps = 0, problems = 0;
   std::vector<std::string> cues;  // phase:K: per actor its visual cue (none, ring, ring+closeup)
+  // Where the moving partitions are drawn, in image pixels (x right, y down), for labels laid over
+  // the picture (instructions.h): phase:K, each actor at the end of its path, named; explosion,
+  // each step's partition where it is exploded to, numbered by its step (1 = first removed).
+  struct Label {
+    std::string text;
+    float x = 0, y = 0;
+  };
+  std::vector<Label> labels;
 };
 
 // Checks the request, applies it to `doc` (required parts go into its planner when it has one),
