@@ -14,6 +14,17 @@ std::vector<int> unionOf(const std::vector<Problem::ActionBlockers>& per) {
   return {s.begin(), s.end()};
 }
 
+// The partitions of `blockers` that hold a fixed part.
+std::vector<int> holdingFixed(const PeelingRun& run, const std::vector<int>& blockers) {
+  std::vector<int> out;
+  for (int b : blockers) {
+    bool anyFixed = false;
+    for (int q : run.tree().node(b).parts) anyFixed = anyFixed || run.partFixed(q);
+    if (anyFixed) out.push_back(b);
+  }
+  return out;
+}
+
 bool hasDesignation(const PartitionNode& n) { return n.designated.has_value() || n.extendedLegs.has_value(); }
 
 // The blocker named by most actions (lowest id on ties), and the fewest partitions to remove.
@@ -27,6 +38,7 @@ void explain(const PeelingRun& run, Problem& p) {
   p.freedByRemoving = std::move(f.partitions);
   p.freedAction = f.key;
   p.freedByFusing = f.fusionFrees;
+  p.fixedBlockers = holdingFixed(run, unionOf(p.perAction));
 }
 
 }  // namespace
@@ -65,15 +77,7 @@ std::vector<Problem> diagnose(const PeelingRun& run, const std::vector<int>& set
       report(p);
     }
     if (hasDesignation(nd)) {
-      if (run.blockedByFixedAlone(x)) {
-        std::vector<int> fixedBlockers;
-        for (int b : blockers) {
-          bool anyFixed = false;
-          for (int q : tree.node(b).parts) anyFixed = anyFixed || run.partFixed(q);
-          if (anyFixed) fixedBlockers.push_back(b);
-        }
-        report({x, "futile", fixedBlockers, per});
-      }
+      if (run.blockedByFixedAlone(x)) report({x, "futile", holdingFixed(run, blockers), per});
       designatedEdges[x] = blockers;
       for (int b : blockers)
         if (!run.removed(b)) queue.push_back(b);

@@ -133,6 +133,7 @@ nlohmann::json planJson(const PlanResult& plan, const PartitionTree& tree, const
                       {"reason", p.reason},
                       {"sentence", problemSentence(p, tree, as)},
                       {"blockers", p.blockers},
+                      {"fixed_blockers", p.fixedBlockers},
                       {"per_action", per}};
     if (p.mostBlocking >= 0) pj["most_blocking"] = {{"partition", p.mostBlocking}, {"actions", p.mostBlockingCount}};
     if (p.freedAction)

@@ -121,8 +121,10 @@ std::string problemSentence(const Problem& p, const PartitionTree& tree, const A
     s += "; removing " + listText(set) + (p.freedByFusing ? fusing : "") + " would free it along " +
          actionKeyText(*p.freedAction);
   } else {
-    s += "; only fixed parts hold it in every action (check what is fixed, erase a wrong blocking relation, or give it "
-         "an extended motion)";
+    const std::vector<std::string> fixed = namesOf(tree, as, p.fixedBlockers);
+    s += "; only fixed parts hold it in every action";
+    if (!fixed.empty()) s += " (" + listText(fixed) + (fixed.size() == 1 ? " is" : " are") + " fixed)";
+    s += ": unfix what should move, erase a wrong blocking relation, or give it an extended motion";
   }
   return s;
 }

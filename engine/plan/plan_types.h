@@ -88,6 +88,9 @@ struct Problem {
   std::vector<int> freedByRemoving;
   std::optional<ActionKey> freedAction;
   bool freedByFusing = false;  // fusing it with freedByRemoving frees the fused partition too
+  // The blockers that hold a fixed part (ascending), for "stuck" and "problem": the sentence names
+  // them when nothing removable would free the partition (issue 21: "lid is fixed").
+  std::vector<int> fixedBlockers;
   bool operator==(const Problem&) const = default;
 };
 

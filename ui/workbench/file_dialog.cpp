@@ -10,8 +10,10 @@ namespace dismantle::ui {
 namespace fs = std::filesystem;
 
 void FileDialog::open(Mode mode, std::string title, std::vector<std::string> extensions,
-                      std::function<void(const std::string&)> onChosen, const std::vector<std::string>& recent) {
+                      std::function<void(const std::string&)> onChosen, const std::vector<std::string>& recent,
+                      Accept accept) {
   mode_ = mode;
+  accept_ = std::move(accept);
   title_ = std::move(title);
   extensions_ = std::move(extensions);
   onChosen_ = std::move(onChosen);
@@ -21,6 +23,11 @@ void FileDialog::open(Mode mode, std::string title, std::vector<std::string> ext
   pathField_.clear();
   error_.clear();
   open_ = justOpened_ = true;
+  refresh();
+}
+
+void FileDialog::showFolder(const fs::path& folder) {
+  folder_ = folder;
   refresh();
 }
 
@@ -39,7 +46,8 @@ void FileDialog::refresh() {
     }
     std::string ext = e.path().extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    if (extensions_.empty() || std::find(extensions_.begin(), extensions_.end(), ext) != extensions_.end())
+    if ((extensions_.empty() || std::find(extensions_.begin(), extensions_.end(), ext) != extensions_.end()) &&
+        (!accept_ || accept_(e.path())))
       entries_.push_back(e);
   }
   if (ec) error_ = folder_.string() + ": " + ec.message();

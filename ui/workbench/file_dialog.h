@@ -11,9 +11,17 @@ namespace dismantle::ui {
 class FileDialog {
  public:
   enum class Mode { Open, Save };
-  // Opens the dialog; onChosen runs with the chosen path when the user confirms.
+  // Files a dialog lists beyond their extension (issue 21: not every .json is a workspace).
+  using Accept = std::function<bool(const std::filesystem::path&)>;
+  // Opens the dialog; onChosen runs with the chosen path when the user confirms. Files are listed
+  // when their extension is one of `extensions` (empty: any) and `accept` (empty: any) takes them.
   void open(Mode mode, std::string title, std::vector<std::string> extensions,
-            std::function<void(const std::string&)> onChosen, const std::vector<std::string>& recent = {});
+            std::function<void(const std::string&)> onChosen, const std::vector<std::string>& recent = {},
+            Accept accept = {});
+  // Shows `folder` (the dialog starts in the working directory, then where the user went).
+  void showFolder(const std::filesystem::path& folder);
+  // What is listed now: folders first, then files, by name.
+  const std::vector<std::filesystem::directory_entry>& entries() const { return entries_; }
   // Draws the dialog when open; call once per frame.
   void draw();
   bool isOpen() const { return open_; }
@@ -25,6 +33,7 @@ class FileDialog {
   std::string title_;
   std::vector<std::string> extensions_, recent_;
   std::function<void(const std::string&)> onChosen_;
+  Accept accept_;
   std::filesystem::path folder_;
   std::string pathField_;
   std::vector<std::filesystem::directory_entry> entries_;

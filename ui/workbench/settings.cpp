@@ -12,11 +12,21 @@
 
 namespace dismantle::ui {
 
-void Settings::addRecent(const std::string& path) {
-  std::string absolute = path;
+namespace {
+std::string absoluteNormal(const std::string& path) {
   std::error_code ec;
   const auto abs = std::filesystem::absolute(path, ec);
-  if (!ec) absolute = abs.lexically_normal().string();
+  return ec ? path : abs.lexically_normal().string();
+}
+}  // namespace
+
+void Settings::removeRecent(const std::string& path) {
+  const std::string absolute = absoluteNormal(path);
+  recentFiles.erase(std::remove(recentFiles.begin(), recentFiles.end(), absolute), recentFiles.end());
+}
+
+void Settings::addRecent(const std::string& path) {
+  const std::string absolute = absoluteNormal(path);
   recentFiles.erase(std::remove(recentFiles.begin(), recentFiles.end(), absolute), recentFiles.end());
   recentFiles.insert(recentFiles.begin(), absolute);
   if (recentFiles.size() > 10) recentFiles.resize(10);

@@ -26,6 +26,8 @@ struct Settings {
   std::map<std::string, std::string> upAxisByModel;
 
   void addRecent(const std::string& path);
+  // A file that failed to open leaves the list (issue 21: Recent kept them).
+  void removeRecent(const std::string& path);
 };
 
 std::string settingsPath();

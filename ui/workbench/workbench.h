@@ -33,6 +33,8 @@ class ScriptRunner;
 
 // A workspace (.json tagged dismantle-workspace) rather than a model (placed-OBJ .json included).
 bool isWorkspacePath(const std::string& path);
+// What the Open dialog lists of .json files: workspaces and placed-OBJ assemblies.
+bool isOpenableJson(const std::string& path);
 enum class UnsavedChoice { Save, Discard, Cancel };
 
 struct LogEntry {

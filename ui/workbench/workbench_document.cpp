@@ -31,6 +31,8 @@ void Workbench::openFile(const std::string& path) {
     } catch (const std::exception& e) {
       loadFailed_ = true;
       log(LogEntry::Level::Error, e.what());
+      settings_.removeRecent(path);
+      saveSettingsQuietly();
       return;
     }
     pendingWorkspace_ = path;
@@ -55,7 +57,7 @@ void Workbench::openFile(const std::string& path) {
         if (found.fewerFixed) result->cacheNote = std::move(found.note);
         ctx.progress(1.0, "loading");
       },
-      [this, model, params, result, direct = model == path](BackgroundTask::Outcome outcome,
+      [this, path, model, params, result, direct = model == path](BackgroundTask::Outcome outcome,
                                                            const std::string& message) {
         if (outcome == BackgroundTask::Outcome::Done) {
           onModelLoaded(result->assembly, model, result->hash, result->cached, result->cacheFile, params);
@@ -63,6 +65,10 @@ void Workbench::openFile(const std::string& path) {
         } else {
           loadFailed_ = true;
           pendingWorkspace_.clear();
+          if (outcome == BackgroundTask::Outcome::Failed) {
+            settings_.removeRecent(path);
+            saveSettingsQuietly();
+          }
           // The previous document stays as it was. A .json that is no workspace was read as
           // placed OBJ parts: say so, since the user may have meant a workspace.
           const bool json = direct && std::filesystem::path(model).extension() == ".json";

@@ -25,6 +25,17 @@ bool isWorkspacePath(const std::string& path) {
   return head.find("\"dismantle-workspace\"") != std::string::npos || head.empty();
 }
 
+bool isOpenableJson(const std::string& path) {
+  // A workspace (our format tag) or a placed-OBJ assembly (engine/io/placed_obj.h: poses under
+  // "final_state" or "pose"); other JSON (settings, instructions.json, dump-state) is not a model.
+  if (isWorkspacePath(path)) return true;
+  std::ifstream in(path, std::ios::binary);
+  std::string head(1u << 16, '\0');
+  in.read(head.data(), std::streamsize(head.size()));
+  head.resize(std::size_t(in.gcount()));
+  return head.find("\"final_state\"") != std::string::npos || head.find("\"pose\"") != std::string::npos;
+}
+
 std::string Workbench::viewJson() const {
   nlohmann::json j;
   j["style"] = styleName(style_);

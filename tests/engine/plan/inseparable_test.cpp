@@ -146,8 +146,9 @@ TEST_CASE("a unity that cannot leave is stuck, and the diagnosis leads with its 
   CHECK(lead.mostBlockingCount == 2);
   CHECK_FALSE(lead.freedAction);  // only the fixed lid blocks it
   CHECK(problemSentence(lead, p.tree(), h.as) ==
-        "{p0, p1, p2} is stuck: p3 blocks both its actions; only fixed parts hold it in every action (check what "
-        "is fixed, erase a wrong blocking relation, or give it an extended motion)");
+        "{p0, p1, p2} is stuck: p3 blocks both its actions; only fixed parts hold it in every action (p3 is fixed): "
+        "unfix what should move, erase a wrong blocking relation, or give it an extended motion");
+  CHECK(lead.fixedBlockers == std::vector<int>{p.tree().leafOf(3)});
   // The table under it: both actions have the same blocker, one line.
   const auto groups = groupByBlockers(lead);
   REQUIRE(groups.size() == 1);
