@@ -120,10 +120,12 @@ void ActionEditor::draw(Workbench& wb, int x) {
                          ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_ScrollY,
                          ImVec2(0, std::min(320.0f, 26.0f * float(states_.size() + 1)))))
     return;
-  ImGui::TableSetupColumn("action", ImGuiTableColumnFlags_WidthFixed, 120);
-  ImGui::TableSetupColumn("now", ImGuiTableColumnFlags_WidthFixed, 56);
+  // The button before the blockers (issue 21: at the end it cut the names off in a narrow panel);
+  // the names take the rest of the row, in full in their tooltip.
+  ImGui::TableSetupColumn("action", ImGuiTableColumnFlags_WidthFixed, 104);
+  ImGui::TableSetupColumn("state", ImGuiTableColumnFlags_WidthFixed, 52);  // with every sibling in place
+  ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthFixed, 40);
   ImGui::TableSetupColumn("blockers");
-  ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthFixed, 74);
   ImGui::TableSetupScrollFreeze(0, 1);
   ImGui::TableHeadersRow();
   for (std::size_t i = 0; i < states_.size(); ++i) {
@@ -140,8 +142,22 @@ void ActionEditor::draw(Workbench& wb, int x) {
     if (!st.stops.empty() && ImGui::IsItemHovered())
       ImGui::SetTooltip("free stops: %s", freeStopsText(st.stops).c_str());
     ImGui::TableNextColumn();
-    const std::string names = blockerNames(s, st.blockers);
+    if (!st.designated) {
+      if (ImGui::SmallButton("Use")) wb.designate(x, Designation{st.key, std::nullopt, std::nullopt});
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("Designate %s: the plan removes the partition with it", actionKeyText(st.key).c_str());
+    } else if (ImGui::SmallButton("Clear")) {
+      wb.clearDesignation(x);
+    }
+    ImGui::TableNextColumn();
+    // A free action is free at some sample or stop; its blockers hold only the others: say so
+    // rather than list them as if they blocked it.
+    const std::string names = st.blockers.empty() ? std::string()
+                              : st.free ? (st.key.type == ActionType::Dual ? "other stops: " : "other samples: ") +
+                                              blockerNames(s, st.blockers)
+                                        : blockerNames(s, st.blockers);
+    if (st.free) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
     ImGui::Selectable(names.c_str(), false);
+    if (st.free) ImGui::PopStyleColor();
     if (ImGui::IsItemHovered() && !st.blockers.empty())
       ImGui::SetTooltip("%s\nRight-click to erase a blocking relation (§3.4.3)", names.c_str());
     if (!st.blockers.empty() && ImGui::BeginPopupContextItem("erase")) {
@@ -149,12 +165,6 @@ void ActionEditor::draw(Workbench& wb, int x) {
       for (int b : st.blockers)
         if (ImGui::MenuItem(s.label(b).c_str())) wb.eraseRelation(x, st.key, b);
       ImGui::EndPopup();
-    }
-    ImGui::TableNextColumn();
-    if (!st.designated) {
-      if (ImGui::SmallButton("Designate")) wb.designate(x, Designation{st.key, std::nullopt, std::nullopt});
-    } else if (ImGui::SmallButton("Clear")) {
-      wb.clearDesignation(x);
     }
     ImGui::PopID();
   }
