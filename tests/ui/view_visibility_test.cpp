@@ -179,3 +179,42 @@ TEST_CASE("the orthographic projection draws parallel lines parallel and keeps t
   REQUIRE(wb.runShortcut("P"));
   CHECK_FALSE(wb.orthographic());
 }
+
+TEST_CASE("step labels number and name the plan's partitions where they are drawn, exploded or not") {
+  freshCache("cache_labels");
+  auto context = createHeadlessContext(1000, 700);
+  Workbench wb(*context, "");
+  openSample(wb, "press", "base");
+  wb.setRequired({part(wb, "platen")}, true);
+  frameUntilIdle(wb);
+  REQUIRE(wb.planSession());
+  const std::size_t steps = wb.planSession()->plan().sequence.size();
+  REQUIRE(steps > 3);
+  CHECK(nlohmann::json::parse(wb.stateJson())["labels"].empty());  // off by default
+  REQUIRE(wb.runShortcut("L"));
+  const Image plain = settledView(wb);
+  const auto here = nlohmann::json::parse(wb.stateJson())["labels"];
+  REQUIRE(here.size() == steps);
+  CHECK(here[0]["text"].get<std::string>().rfind("1  ", 0) == 0);
+  const auto view = nlohmann::json::parse(wb.stateJson())["viewport"];
+  for (const auto& l : here) {
+    CHECK(l["x"].get<double>() >= 0);
+    CHECK(l["x"].get<double>() <= view[2].get<double>());
+  }
+  bool named = false;
+  for (const auto& l : here) named |= l["text"].get<std::string>().find("platen") != std::string::npos;
+  CHECK(named);
+  wb.setExplosion(true);
+  const Image exploded = settledView(wb);
+  writePng(testOutput("labels_exploded.png"), exploded);
+  const auto there = nlohmann::json::parse(wb.stateJson())["labels"];
+  REQUIRE(there.size() == steps);
+  int moved = 0;  // the exploded partitions' labels follow them
+  for (std::size_t k = 0; k < steps; ++k)
+    moved += std::abs(there[k]["y"].get<double>() - here[k]["y"].get<double>()) > 5 ||
+             std::abs(there[k]["x"].get<double>() - here[k]["x"].get<double>()) > 5;
+  CHECK(moved > 0);
+  REQUIRE(wb.runShortcut("L"));
+  settledView(wb);
+  CHECK(nlohmann::json::parse(wb.stateJson())["labels"].empty());
+}

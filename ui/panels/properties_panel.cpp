@@ -44,7 +44,7 @@ class PropertiesPanel final : public Panel {
     if (sel.empty()) {
       assemblySummary(doc);
       ImGui::Spacing();
-      ImGui::TextDisabled("Ctrl+click a part in the view, or pick one in Partitions.");
+      ImGui::TextDisabled("Click a part in the view, or pick one in Partitions.");
       return;
     }
     if (sel.size() > 1) {

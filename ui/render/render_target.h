@@ -1,7 +1,7 @@
 #pragma once
 // Offscreen framebuffers. The 3D view always renders into a RenderTarget (multisampled colour +
 // depth, resolved into a texture) so the windowed and headless paths are the same and the view
-// can be saved or shown as an ImGui image. PickTarget is the ID buffer for Ctrl+click (§4.2.2).
+// can be saved or shown as an ImGui image. PickTarget is the ID buffer for picking by click (§4.2.2).
 #include <cstdint>
 #include <optional>
 #include <vector>

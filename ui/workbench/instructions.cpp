@@ -29,7 +29,7 @@ std::string htmlEscape(const std::string& s) {
 
 nlohmann::json labelsJson(const RenderReport& r) {
   nlohmann::json out = nlohmann::json::array();
-  for (const RenderReport::Label& l : r.labels) out.push_back({{"text", l.text}, {"x", l.x}, {"y", l.y}});
+  for (const ScreenLabel& l : r.labels) out.push_back({{"text", l.text}, {"x", l.x}, {"y", l.y}});
   return out;
 }
 

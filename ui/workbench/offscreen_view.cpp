@@ -165,21 +165,16 @@ RenderReport renderViewToPng(const ViewRequest& r, Document& doc, const std::str
   writePng(r.output, scene.target().read());
   for (const CueResult& c : cues.results()) report.cues.push_back(cueName(c.cue));
   // Labels at the centre of each moving partition's box where it is drawn.
-  auto label = [&](std::string text, const std::vector<int>& parts) {
-    Aabb b;
-    for (int p : parts) b.extend(doc.assembly->partBox(p).translated(look[std::size_t(p)].displacement.cast<double>()));
-    Eigen::Vector2f px;
-    if (!b.empty() && camera.project(b.center().cast<float>(), float(r.width), float(r.height), px))
-      report.labels.push_back({std::move(text), px.x(), px.y()});
-  };
+  std::vector<Vec3> shownOffsets;
+  for (const PartAppearance& a : look) shownOffsets.push_back(a.displacement.cast<double>());
+  const float w = float(r.width), h = float(r.height);
   if (phase >= 0)
     for (const PhaseActor& a : phases[std::size_t(phase)].actors)
-      label(partitionName(doc.plan->planner().tree(), *doc.assembly, a.partition), a.parts);
-  if (explosion) {
-    const PlanResult& plan = doc.plan->plan();
-    for (std::size_t k = 0; k < plan.sequence.size(); ++k)
-      label(std::to_string(k + 1), doc.plan->planner().tree().node(plan.sequence[k].partition).parts);
-  }
+      placeLabel(*doc.assembly, a.parts, shownOffsets, camera, w, h,
+                 partitionName(doc.plan->planner().tree(), *doc.assembly, a.partition), report.labels);
+  if (explosion)
+    report.labels = stepLabels(doc.plan->plan(), doc.plan->planner().tree(), *doc.assembly, shownOffsets, camera, w, h,
+                               /*withNames=*/false);
   return report;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "ui/plan/screen_labels.h"
 #include "ui/render/motion_blur_params.h"
 #include "ui/workbench/document.h"
 
@@ -32,11 +33,7 @@ struct RenderReport {
   // Where the moving partitions are drawn, in image pixels (x right, y down), for labels laid over
   // the picture (instructions.h): phase:K, each actor at the end of its path, named; explosion,
   // each step's partition where it is exploded to, numbered by its step (1 = first removed).
-  struct Label {
-    std::string text;
-    float x = 0, y = 0;
-  };
-  std::vector<Label> labels;
+  std::vector<ScreenLabel> labels;
 };
 
 // Checks the request, applies it to `doc` (required parts go into its planner when it has one),

@@ -43,6 +43,7 @@ const std::map<std::string, Spec>& specs() {
       {"isolate", {0, -1, "isolate [NAME...]         show only these parts (default: the selection)"}},
       {"show-all", {0, 0, "show-all                  show every hidden part again"}},
       {"projection", {1, 1, "projection perspective|orthographic"}},
+      {"labels", {1, 1, "labels on|off             number and name each plan step's partition in the view"}},
       {"section", {1, 3, "section off|x|y|z [POSITION] [flip]  section plane across the model's box at POSITION (0..1, default 0.5), keeping the side above it (flip: below)"}},
       {"wait-selection", {0, 1, "wait-selection [SECONDS]  wait until a part is selected (by a real click), default 30 s, then fail"}},
       {"ground", {1, 1, "ground on|off             the ground grid under the model"}},

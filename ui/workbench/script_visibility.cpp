@@ -22,6 +22,9 @@ bool runVisibilityCommand(Workbench& wb, const ScriptCommand& c) {
     if (a[0] != "perspective" && a[0] != "orthographic")
       throw Error("projection perspective|orthographic, got '" + a[0] + "'");
     wb.setOrthographic(a[0] == "orthographic");
+  } else if (c.name == "labels") {
+    if (a[0] != "on" && a[0] != "off") throw Error("labels on|off, got '" + a[0] + "'");
+    wb.setLabels(a[0] == "on");
   } else if (c.name == "section") {
     Workbench::Section s;
     if (a[0] == "off") {

@@ -34,6 +34,8 @@ const std::vector<Shortcut>& shortcuts() {
       {"Shift+H", GLFW_KEY_H, false, true, "Isolate the selection (hide the rest)",
        [](Workbench& wb) { wb.isolateParts(wb.selection()); }},
       {"Alt+H", GLFW_KEY_H, false, false, "Show all parts", [](Workbench& wb) { wb.showAllParts(); }, true},
+      {"L", GLFW_KEY_L, false, false, "Step labels on/off (numbers and names of the plan's steps)",
+       [](Workbench& wb) { wb.setLabels(!wb.labelsShown()); }},
       {"P", GLFW_KEY_P, false, false, "Perspective / orthographic projection",
        [](Workbench& wb) { wb.setOrthographic(!wb.orthographic()); }},
       {"G", GLFW_KEY_G, false, false, "Ground grid on/off", [](Workbench& wb) { wb.setGround(!wb.groundShown()); }},

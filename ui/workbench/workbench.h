@@ -14,6 +14,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "ui/panels/panel.h"
+#include "ui/plan/screen_labels.h"
 #include "ui/render/camera.h"
 #include "ui/render/gl_context.h"
 #include "ui/render/scene_renderer.h"
@@ -93,6 +94,10 @@ class Workbench {
   const Section& section() const { return section_; }
   void setOrthographic(bool on);
   bool orthographic() const { return camera_.orthographic; }
+  // Labels over the view (issue 21 point 9): each plan step's partition numbered and named where
+  // it is drawn (exploded in the explosion preview), as balloons in an exploded view.
+  void setLabels(bool on) { showLabels_ = on, sceneDirty_ = true; }
+  bool labelsShown() const { return showLabels_; }
   void requestScreenshot(const std::string& path);
   void requestQuit() { quit_ = true; }  // no questions (scripts)
   void requestQuitChecked();            // asks first when there are unsaved edits
@@ -228,6 +233,7 @@ class Workbench {
   void drawViewport(const Rect& r);
   void handleViewClick(int x, int y, int w, int h);  // a click (no drag) in the 3D view
   void applySection();  // section_ as a plane for the renderer
+  void drawLabels(const Rect& view);  // labels_ for this frame, over the 3D view
   void handleShortcuts();
   void handleDrops();
   void rebuildScene();
@@ -275,6 +281,8 @@ class Workbench {
   Document doc_;
   std::vector<int> selection_;
   std::vector<char> hidden_;  // per part: hidden by the user (empty: none)
+  bool showLabels_ = false;
+  std::vector<ScreenLabel> labels_;  // as drawn in the last frame (stateJson reports them)
   Section section_;
   RenderStyle style_ = RenderStyle::Opaque;
   bool showContacts_ = false;

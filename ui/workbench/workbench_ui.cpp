@@ -124,6 +124,7 @@ void Workbench::drawMenuBar() {
     if (ImGui::MenuItem("Ground", "G", showGround_)) setGround(!showGround_);
     if (ImGui::MenuItem("Animation View", "A", animationOn_, doc_.plan != nullptr)) setAnimation(!animationOn_);
     if (ImGui::MenuItem("Orthographic", "P", camera_.orthographic)) setOrthographic(!camera_.orthographic);
+    if (ImGui::MenuItem("Step Labels", "L", showLabels_, doc_.plan != nullptr)) setLabels(!showLabels_);
     if (ImGui::MenuItem("Hide Selected", "H", false, !selection_.empty())) hideParts(selection_);
     if (ImGui::MenuItem("Isolate Selected", "Shift+H", false, !selection_.empty())) isolateParts(selection_);
     if (ImGui::MenuItem("Show All", "Alt+H", false, hiddenCount() > 0)) showAllParts();
@@ -317,6 +318,7 @@ void Workbench::drawViewport(const Rect& r) {
     const ImVec2 size = ImGui::CalcTextSize(hint);
     dl->AddText(ImVec2(origin.x + (w - size.x) / 2, origin.y + (h - size.y) / 2), dim, hint);
   }
+  drawLabels(Rect{origin.x, origin.y, float(w), float(h)});
   if (animationOn_) {
     drawAnimationOverlay(Rect{origin.x, origin.y, float(w), float(h)});
     drawAnimationStrip(Rect{origin.x, origin.y + float(h), float(w), strip});

@@ -1,6 +1,8 @@
 // What the view shows of the assembly (issue 21): hide / isolate / show all, the section plane
 // and the parallel projection, as CAD users expect them. Only the view changes: the problem, the
 // plan and the workspace do not depend on what is hidden or cut away.
+#include <imgui.h>
+
 #include <algorithm>
 
 #include "ui/workbench/workbench.h"
@@ -58,6 +60,27 @@ void Workbench::applySection() {
     plane[3] = -sign * float(cut);
   }
   scene_->setSectionPlane(plane);
+}
+
+void Workbench::drawLabels(const Rect& view) {
+  labels_.clear();
+  if (!showLabels_ || !doc_.plan || animationOn_) return;
+  std::vector<Vec3> offsets;  // the explosion preview's, else every part where it is
+  if (explosion_) offsets = doc_.plan->planner().explosion().partOffset;
+  labels_ = stepLabels(doc_.plan->plan(), doc_.plan->planner().tree(), *doc_.assembly, offsets, camera_, view.w, view.h,
+                       /*withNames=*/true);
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->PushClipRect(ImVec2(view.x, view.y), ImVec2(view.x + view.w, view.y + view.h), true);
+  for (const ScreenLabel& l : labels_) {
+    const ImVec2 size = ImGui::CalcTextSize(l.text.c_str());
+    const ImVec2 at(view.x + l.x - 0.5f * size.x, view.y + l.y - 0.5f * size.y);
+    dl->AddRectFilled(ImVec2(at.x - 6, at.y - 2), ImVec2(at.x + size.x + 6, at.y + size.y + 2),
+                      IM_COL32(250, 250, 250, 225), 8.0f);
+    dl->AddRect(ImVec2(at.x - 6, at.y - 2), ImVec2(at.x + size.x + 6, at.y + size.y + 2), IM_COL32(170, 40, 40, 255),
+                8.0f);
+    dl->AddText(at, IM_COL32(120, 20, 20, 255), l.text.c_str());
+  }
+  dl->PopClipRect();
 }
 
 void Workbench::setOrthographic(bool on) {

@@ -1,0 +1,30 @@
+#pragma once
+// Names and step numbers laid over a view (issue 21 point 9, issue 13): where a partition is drawn
+// on screen — the centre of its parts' boxes, each moved by its displacement — for the
+// workbench's labels (ImGui text over the 3D view) and the instructions' labels (HTML over the PNG).
+#include <string>
+#include <vector>
+
+#include "engine/assembly/assembly.h"
+#include "engine/plan/plan_types.h"
+#include "engine/plan/partition_tree.h"
+#include "ui/render/camera.h"
+
+namespace dismantle::ui {
+
+struct ScreenLabel {
+  std::string text;
+  float x = 0, y = 0;  // pixels of a width × height view, x right, y down
+};
+
+// The label at the centre of `parts` displaced by `offsets` (per part; shorter or empty: none);
+// false when it is behind the eye or the parts have no box.
+bool placeLabel(const Assembly& as, const std::vector<int>& parts, const std::vector<Vec3>& offsets,
+                const OrbitCamera& camera, float width, float height, std::string text, std::vector<ScreenLabel>& out);
+
+// One label per step of the plan's sequence, "k" (1 = removed first) or "k  name" with names.
+std::vector<ScreenLabel> stepLabels(const PlanResult& plan, const PartitionTree& tree, const Assembly& as,
+                                    const std::vector<Vec3>& offsets, const OrbitCamera& camera, float width,
+                                    float height, bool withNames);
+
+}  // namespace dismantle::ui
