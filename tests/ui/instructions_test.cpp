@@ -8,7 +8,10 @@
 #include <set>
 
 #include "run_util.h"
+#include "ui/render/gl_context.h"
+#include "ui/workbench/workbench.h"
 #include "ui_test_util.h"
+#include "workbench_util.h"
 
 namespace fs = std::filesystem;
 
@@ -148,4 +151,25 @@ TEST_CASE("the instructions page shows every picture in headless Chromium") {
   const int bands = darkBands(im, 625, 300);  // right of the close-up insets, left of the image edge
   MESSAGE("pictures on the page: " << bands << " of " << pictures);
   CHECK(bands == pictures);
+}
+
+TEST_CASE("File > Export Instructions writes the pages of the problem as it stands in the workbench") {
+  freshCache("cache_export_instructions");
+  setenv("DISMANTLE_BINARY", dismantleBinary().c_str(), 1);  // this test process is no dismantle
+  auto context = dismantle::ui::createHeadlessContext(640, 480);
+  dismantle::ui::Workbench wb(*context, "");
+  openSample(wb, "press", "base");
+  wb.setRequired({part(wb, "platen")}, true);
+  frameUntilIdle(wb);
+  const std::string dir = testOutput("export_instructions");
+  fs::remove_all(dir);
+  wb.exportInstructions(dir);
+  CHECK(wb.busy());  // in the background
+  frameUntilIdle(wb, 240);
+  CHECK(logged(wb, "instructions: dismantle: wrote"));
+  const auto j = nlohmann::json::parse(readText(dir + "/instructions.json"));
+  CHECK(j["solved"] == true);
+  CHECK(j["required"] == nlohmann::json::array({"platen"}));
+  CHECK(fs::exists(dir + "/index.html"));
+  CHECK(fs::exists(dir + "/workspace.json"));  // the problem the pages show, reopenable
 }

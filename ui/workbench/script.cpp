@@ -87,6 +87,7 @@ const std::map<std::string, Spec>& specs() {
       {"animate-step", {1, 1, "animate-step T|P%         hold the phase's animation at T seconds (or P% of its loop)"}},
       {"up", {1, 1, "up auto|y|z               the view's up axis"}},
       {"save", {1, 1, "save PATH                 save the workspace (atomically)"}},
+      {"export-instructions", {1, 1, "export-instructions DIR   the plan as pages (index.html, pictures, JSON) in DIR, as File > Export Instructions"}},
       {"quit", {0, 0, "quit                      close the workbench"}},
   };
   return table;
@@ -435,6 +436,8 @@ void ScriptRunner::run(Workbench& wb, const ScriptCommand& c) {
     UpAxis up;
     if (!parseUpAxis(a[0], up)) throw Error("up auto|y|z, got '" + a[0] + "'");
     wb.setUpAxis(up);
+  } else if (c.name == "export-instructions") {
+    wb.exportInstructions(a[0]);
   } else if (c.name == "save") {
     if (!wb.saveWorkspaceAs(a[0])) throw Error("save " + a[0] + " failed (see the log)");
   } else if (c.name == "quit") {

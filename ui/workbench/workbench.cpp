@@ -119,7 +119,9 @@ void Workbench::saveSettingsQuietly() {
   }
 }
 
-bool Workbench::busy() const { return (loadTask_ && loadTask_->running()) || preprocessing() || sweeping(); }
+bool Workbench::busy() const {
+  return (loadTask_ && loadTask_->running()) || preprocessing() || sweeping() || (exportTask_ && exportTask_->running());
+}
 
 bool Workbench::settled() const { return doc_.hasModel() && !busy(); }
 

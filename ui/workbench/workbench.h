@@ -13,6 +13,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "engine/plan/workspace.h"
 #include "ui/panels/panel.h"
 #include "ui/plan/screen_labels.h"
 #include "ui/render/camera.h"
@@ -167,6 +168,10 @@ class Workbench {
 
   // ---- workspace (SPEC §1.6) ----
   bool saveWorkspaceAs(const std::string& path);  // atomic; false (and a log entry) on failure
+  // File > Export Instructions (issue 13): the problem as it stands goes to DIR/workspace.json and
+  // `dismantle instructions` runs on it in the background (a process of its own: it renders with
+  // its own headless GL context), writing DIR/index.html and the pictures. Logged when done.
+  void exportInstructions(const std::string& dir);
   bool hasUnsavedEdits() const;
   // Runs `proceed` now, or after the user chose Save or Discard in the unsaved-changes prompt.
   void guardUnsaved(const std::string& what, std::function<void()> proceed);
@@ -266,6 +271,7 @@ class Workbench {
   void syncPartitionSelection();
   void applyPendingWorkspace();
   std::string viewJson() const;
+  Workspace currentWorkspace() const;  // needs doc_.plan
   void applyViewJson(const std::string& text);
   void drawUnsavedPrompt();
   void applyUpAxis();
@@ -297,7 +303,8 @@ class Workbench {
   MainThreadQueue queue_;  // declared before the tasks: tasks post into it until joined
   std::unique_ptr<BackgroundTask> loadTask_;
   std::unique_ptr<BackgroundTask> preprocessTask_;
-  std::unique_ptr<BackgroundTask> sweepTask_;  // reads the planner's shapes: reset before the planner goes
+  std::unique_ptr<BackgroundTask> sweepTask_;
+  std::unique_ptr<BackgroundTask> exportTask_;  // reads the planner's shapes: reset before the planner goes
   bool autoPreprocess_ = true;
   double lastPreprocessSeconds_ = 0;
   std::string staticInfoFile_;

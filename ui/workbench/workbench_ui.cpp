@@ -89,6 +89,10 @@ void Workbench::drawMenuBar() {
     if (ImGui::MenuItem("Save Screenshot...", nullptr, false, doc_.hasModel()))
       fileDialog_->open(FileDialog::Mode::Save, "Save screenshot", {".png"},
                         [this](const std::string& p) { requestScreenshot(p); });
+    // A folder name typed in the path field: index.html, the pictures and the JSON go there.
+    if (ImGui::MenuItem("Export Instructions...", nullptr, false, doc_.plan != nullptr))
+      fileDialog_->open(FileDialog::Mode::Save, "Export instructions to a folder", {},
+                        [this](const std::string& p) { exportInstructions(p); });
     if (ImGui::MenuItem("Close", nullptr, false, doc_.hasModel())) guardUnsaved("closing", [this] { closeDocument(); });
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuitChecked();

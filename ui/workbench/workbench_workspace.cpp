@@ -77,11 +77,7 @@ void Workbench::applyViewJson(const std::string& text) {
   }
 }
 
-bool Workbench::saveWorkspaceAs(const std::string& path) {
-  if (!doc_.plan) {
-    log(LogEntry::Level::Error, "save: nothing to save before preprocessing has produced static information");
-    return false;
-  }
+Workspace Workbench::currentWorkspace() const {
   Workspace ws;
   ws.modelFile = std::filesystem::absolute(doc_.path).lexically_normal().string();
   ws.staticInfoFile = staticInfoFile_;
@@ -89,6 +85,15 @@ bool Workbench::saveWorkspaceAs(const std::string& path) {
   ws.params = doc_.params;  // as set in the Preprocessing panel (and fixed/separator marks)
   ws.state = doc_.plan->planner().state();
   ws.viewJson = viewJson();
+  return ws;
+}
+
+bool Workbench::saveWorkspaceAs(const std::string& path) {
+  if (!doc_.plan) {
+    log(LogEntry::Level::Error, "save: nothing to save before preprocessing has produced static information");
+    return false;
+  }
+  const Workspace ws = currentWorkspace();
   try {
     saveWorkspace(path, ws);
   } catch (const std::exception& e) {
