@@ -158,8 +158,8 @@ TEST_CASE("File > Export Instructions writes the pages of the problem as it stan
   setenv("DISMANTLE_BINARY", dismantleBinary().c_str(), 1);  // this test process is no dismantle
   auto context = dismantle::ui::createHeadlessContext(640, 480);
   dismantle::ui::Workbench wb(*context, "");
-  openSample(wb, "press", "base");
-  wb.setRequired({part(wb, "platen")}, true);
+  openSample(wb, "crate", "crate");  // small: the sanitizer pass of CI runs this too
+  wb.setRequired({part(wb, "cargo_large")}, true);
   frameUntilIdle(wb);
   const std::string dir = testOutput("export_instructions");
   fs::remove_all(dir);
@@ -169,7 +169,7 @@ TEST_CASE("File > Export Instructions writes the pages of the problem as it stan
   CHECK(logged(wb, "instructions: dismantle: wrote"));
   const auto j = nlohmann::json::parse(readText(dir + "/instructions.json"));
   CHECK(j["solved"] == true);
-  CHECK(j["required"] == nlohmann::json::array({"platen"}));
+  CHECK(j["required"] == nlohmann::json::array({"cargo_large"}));
   CHECK(fs::exists(dir + "/index.html"));
   CHECK(fs::exists(dir + "/workspace.json"));  // the problem the pages show, reopenable
 }

@@ -184,12 +184,12 @@ TEST_CASE("step labels number and name the plan's partitions where they are draw
   freshCache("cache_labels");
   auto context = createHeadlessContext(1000, 700);
   Workbench wb(*context, "");
-  openSample(wb, "press", "base");
-  wb.setRequired({part(wb, "platen")}, true);
+  openSample(wb, "crate", "crate");  // small: the sanitizer pass of CI runs this too
+  wb.setRequired({part(wb, "cargo_large")}, true);
   frameUntilIdle(wb);
   REQUIRE(wb.planSession());
   const std::size_t steps = wb.planSession()->plan().sequence.size();
-  REQUIRE(steps > 3);
+  REQUIRE(steps >= 3);
   CHECK(nlohmann::json::parse(wb.stateJson())["labels"].empty());  // off by default
   REQUIRE(wb.runShortcut("L"));
   const Image plain = settledView(wb);
@@ -202,7 +202,7 @@ TEST_CASE("step labels number and name the plan's partitions where they are draw
     CHECK(l["x"].get<double>() <= view[2].get<double>());
   }
   bool named = false;
-  for (const auto& l : here) named |= l["text"].get<std::string>().find("platen") != std::string::npos;
+  for (const auto& l : here) named |= l["text"].get<std::string>().find("cargo_large") != std::string::npos;
   CHECK(named);
   wb.setExplosion(true);
   const Image exploded = settledView(wb);
