@@ -218,3 +218,22 @@ TEST_CASE("step labels number and name the plan's partitions where they are draw
   settledView(wb);
   CHECK(nlohmann::json::parse(wb.stateJson())["labels"].empty());
 }
+
+TEST_CASE("labels are spread so that none overlaps another, each keeping what it names") {
+  std::vector<ScreenLabel> labels;
+  for (int k = 0; k < 12; ++k)  // twelve labels piled on three spots
+    labels.push_back({"label " + std::to_string(k), 100.0f + 5.0f * float(k % 3), 200.0f, 100.0f + 5.0f * float(k % 3),
+                      200.0f});
+  spreadLabels(labels, 7.0f, 14.0f);
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    CHECK(labels[i].anchorY == 200.0f);
+    for (std::size_t j = 0; j < i; ++j) {
+      const float wi = 0.5f * (7.0f * float(labels[i].text.size()) + 14.0f);
+      const float wj = 0.5f * (7.0f * float(labels[j].text.size()) + 14.0f);
+      const bool apartX = std::abs(labels[i].x - labels[j].x) >= wi + wj;
+      const bool apartY = std::abs(labels[i].y - labels[j].y) >= 14.0f + 4.0f - 1e-3f;
+      CHECK((apartX || apartY));
+    }
+  }
+  CHECK(labels[0].y == 200.0f);  // the first keeps its place
+}

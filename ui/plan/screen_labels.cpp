@@ -13,8 +13,36 @@ bool placeLabel(const Assembly& as, const std::vector<int>& parts, const std::ve
   }
   Eigen::Vector2f px;
   if (b.empty() || !camera.project(b.center().cast<float>(), width, height, px)) return false;
-  out.push_back({std::move(text), px.x(), px.y()});
+  out.push_back({std::move(text), px.x(), px.y(), px.x(), px.y()});
   return true;
+}
+
+void spreadLabels(std::vector<ScreenLabel>& labels, float charWidth, float lineHeight) {
+  struct Box {
+    float x0, y0, x1, y1;
+  };
+  std::vector<Box> placed;
+  auto boxAt = [&](const ScreenLabel& l, float y) {
+    const float half = 0.5f * (float(l.text.size()) * charWidth + 14.0f);
+    return Box{l.x - half, y - 0.5f * lineHeight - 2, l.x + half, y + 0.5f * lineHeight + 2};
+  };
+  auto overlaps = [&](const Box& b) {
+    for (const Box& p : placed)
+      if (b.x0 < p.x1 && p.x0 < b.x1 && b.y0 < p.y1 && p.y0 < b.y1) return true;
+    return false;
+  };
+  for (ScreenLabel& l : labels) {
+    // Try the place itself, then one line down, one up, two down, ... (at most 40 lines away).
+    for (int k = 0; k <= 80; ++k) {
+      const float dy = float((k + 1) / 2) * (lineHeight + 4) * (k % 2 ? 1.0f : -1.0f);
+      const Box b = boxAt(l, l.anchorY + dy);
+      if (!overlaps(b) || k == 80) {
+        l.y = l.anchorY + dy;
+        placed.push_back(b);
+        break;
+      }
+    }
+  }
 }
 
 std::vector<ScreenLabel> stepLabels(const PlanResult& plan, const PartitionTree& tree, const Assembly& as,

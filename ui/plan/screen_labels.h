@@ -14,13 +14,19 @@ namespace dismantle::ui {
 
 struct ScreenLabel {
   std::string text;
-  float x = 0, y = 0;  // pixels of a width × height view, x right, y down
+  float x = 0, y = 0;              // the label's centre: pixels of a width × height view, x right, y down
+  float anchorX = 0, anchorY = 0;  // what it names (where it was placed; a leader line when moved)
 };
 
 // The label at the centre of `parts` displaced by `offsets` (per part; shorter or empty: none);
 // false when it is behind the eye or the parts have no box.
 bool placeLabel(const Assembly& as, const std::vector<int>& parts, const std::vector<Vec3>& offsets,
                 const OrbitCamera& camera, float width, float height, std::string text, std::vector<ScreenLabel>& out);
+
+// Moves labels apart so that no two overlap (issue 21 point 9: exploded parts' names piled up):
+// in order, each label that would overlap one already placed goes down (then up) by whole
+// lines until it is free; `charWidth` and `lineHeight` size a label's box in pixels.
+void spreadLabels(std::vector<ScreenLabel>& labels, float charWidth, float lineHeight);
 
 // One label per step of the plan's sequence, "k" (1 = removed first) or "k  name" with names.
 std::vector<ScreenLabel> stepLabels(const PlanResult& plan, const PartitionTree& tree, const Assembly& as,

@@ -29,7 +29,8 @@ std::string htmlEscape(const std::string& s) {
 
 nlohmann::json labelsJson(const RenderReport& r) {
   nlohmann::json out = nlohmann::json::array();
-  for (const ScreenLabel& l : r.labels) out.push_back({{"text", l.text}, {"x", l.x}, {"y", l.y}});
+  for (const ScreenLabel& l : r.labels)
+    out.push_back({{"text", l.text}, {"x", l.x}, {"y", l.y}, {"anchor", {l.anchorX, l.anchorY}}});
   return out;
 }
 

@@ -175,6 +175,7 @@ RenderReport renderViewToPng(const ViewRequest& r, Document& doc, const std::str
   if (explosion)
     report.labels = stepLabels(doc.plan->plan(), doc.plan->planner().tree(), *doc.assembly, shownOffsets, camera, w, h,
                                /*withNames=*/false);
+  spreadLabels(report.labels, 7.5f, 15.0f);  // the instructions page's 13 px labels
   return report;
 }
 

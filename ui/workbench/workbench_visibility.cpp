@@ -69,8 +69,13 @@ void Workbench::drawLabels(const Rect& view) {
   if (explosion_) offsets = doc_.plan->planner().explosion().partOffset;
   labels_ = stepLabels(doc_.plan->plan(), doc_.plan->planner().tree(), *doc_.assembly, offsets, camera_, view.w, view.h,
                        /*withNames=*/true);
+  spreadLabels(labels_, ImGui::CalcTextSize("m").x, ImGui::GetTextLineHeight());
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->PushClipRect(ImVec2(view.x, view.y), ImVec2(view.x + view.w, view.y + view.h), true);
+  for (const ScreenLabel& l : labels_)  // leader lines from what a moved label names, under the labels
+    if (l.y != l.anchorY)
+      dl->AddLine(ImVec2(view.x + l.anchorX, view.y + l.anchorY), ImVec2(view.x + l.x, view.y + l.y),
+                  IM_COL32(170, 40, 40, 200), 1.0f);
   for (const ScreenLabel& l : labels_) {
     const ImVec2 size = ImGui::CalcTextSize(l.text.c_str());
     const ImVec2 at(view.x + l.x - 0.5f * size.x, view.y + l.y - 0.5f * size.y);
