@@ -140,7 +140,7 @@ TEST_CASE("the instructions page shows every picture in headless Chromium") {
   // Tall enough for every picture; the virtual time budget lets the images load first.
   const int height = pictures * 700 + 400;
   const RunResult b = runShell("HOME='" + dir + "' timeout 120 '" + browser +
-                               "' --headless --no-sandbox --disable-gpu --hide-scrollbars --virtual-time-budget=5000 "
+                               "' --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --hide-scrollbars --virtual-time-budget=5000 "
                                "--window-size=900," + std::to_string(height) + " --screenshot='" + shot + "' 'file://" +
                                dir + "/index.html'");
   INFO(b.err);
