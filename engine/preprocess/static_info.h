@@ -65,6 +65,11 @@ struct PartActions {
   std::vector<DualAction> dual;
 };
 
+// Same directions and every blocking relation the same, in the same order: what bit-identical
+// backends (SPEC §3) and batchings of the blocking stage must give.
+bool sameRelations(const PartActions& x, const PartActions& y);
+bool sameRelations(const std::vector<PartActions>& x, const std::vector<PartActions>& y);
+
 struct StaticInfo {
   static constexpr int kFormatVersion = 3;  // 2: crack tolerance in the parameters; 3: tolerance τ
 

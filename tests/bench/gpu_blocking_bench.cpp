@@ -65,40 +65,6 @@ StaticInfo prepared(const Assembly& as, const PreprocessParams& params) {
   return runPipeline(as, params, ctx, "bench", s, "bench");
 }
 
-bool sameRelations(const StaticInfo& x, const StaticInfo& y) {
-  if (x.actions.size() != y.actions.size()) return false;
-  for (std::size_t p = 0; p < x.actions.size(); ++p) {
-    const PartActions& a = x.actions[p];
-    const PartActions& b = y.actions[p];
-    if (a.singular.size() != b.singular.size() || a.dual.size() != b.dual.size()) return false;
-    for (std::size_t k = 0; k < a.singular.size(); ++k) {
-      if (a.singular[k].blockers.size() != b.singular[k].blockers.size()) return false;
-      for (std::size_t i = 0; i < a.singular[k].blockers.size(); ++i)
-        if (a.singular[k].blockers[i].part != b.singular[k].blockers[i].part ||
-            a.singular[k].blockers[i].mask != b.singular[k].blockers[i].mask)
-          return false;
-    }
-    for (std::size_t k = 0; k < a.dual.size(); ++k) {
-      const DualAction& u = a.dual[k];
-      const DualAction& v = b.dual[k];
-      if (u.primaryBlockers.size() != v.primaryBlockers.size() || u.secondaryBlockers.size() != v.secondaryBlockers.size())
-        return false;
-      for (std::size_t i = 0; i < u.primaryBlockers.size(); ++i)
-        if (u.primaryBlockers[i].part != v.primaryBlockers[i].part ||
-            u.primaryBlockers[i].firstBlockedStop != v.primaryBlockers[i].firstBlockedStop)
-          return false;
-      for (std::size_t i = 0; i < u.secondaryBlockers.size(); ++i) {
-        const auto& r = u.secondaryBlockers[i];
-        const auto& s = v.secondaryBlockers[i];
-        if (r.part != s.part || r.stops.size() != s.stops.size()) return false;
-        for (std::size_t q = 0; q < r.stops.size(); ++q)
-          if (r.stops[q].first != s.stops[q].first || r.stops[q].last != s.stops[q].last) return false;
-      }
-    }
-  }
-  return true;
-}
-
 std::size_t relationCount(const StaticInfo& info) {
   std::size_t n = 0;
   for (const PartActions& a : info.actions) {
@@ -184,7 +150,7 @@ int main(int argc, char** argv) {
                     ct.kernelSeconds, ct.exactSeconds);
     if (!cpuT.empty() && !gpuT.empty()) {
       std::snprintf(speed, sizeof speed, "%.1f×", median(cpuT) / median(gpuT));
-      std::snprintf(same, sizeof same, "%s", sameRelations(cpuInfo, gpuInfo) ? "yes" : "NO");
+      std::snprintf(same, sizeof same, "%s", sameRelations(cpuInfo.actions, gpuInfo.actions) ? "yes" : "NO");
     }
     std::printf("| %d | %zu | %zu | %llu | %llu | %llu | %llu | %s | %s | %s | %s |\n", parts, as.triangleCount(),
                 as.groups.size(), static_cast<unsigned long long>(st.groupPairsBuilt),
@@ -196,7 +162,7 @@ int main(int argc, char** argv) {
                   parts, relationCount(gpuInfo), ct.anyHitExact, ct.anyHitQueries, ct.firstStopExact,
                   ct.firstStopQueries);
     std::fflush(stdout);
-    if (!cpuT.empty() && !gpuT.empty() && !sameRelations(cpuInfo, gpuInfo)) return 1;
+    if (!cpuT.empty() && !gpuT.empty() && !sameRelations(cpuInfo.actions, gpuInfo.actions)) return 1;
   }
   return 0;
 }

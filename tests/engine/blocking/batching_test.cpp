@@ -74,8 +74,15 @@ TEST_CASE("batching does not change the relations") {
     few.budget = 3000;
     cspace::computeBlocking(small.as, small.info, ctx, {true, occlusion}, few);
     INFO("scene " << s << ", " << ref.as.parts.size() << " parts, occlusion " << occlusion);
-    CHECK(identicalRelations(ref.info, one.info));
-    CHECK(identicalRelations(ref.info, small.info));
+    CHECK(sameRelations(ref.info.actions, one.info.actions));
+    CHECK(sameRelations(ref.info.actions, small.info.actions));
+    // The comparison itself sees a single changed bit.
+    for (PartActions& pa : small.info.actions)
+      if (!pa.singular.empty() && !pa.singular[0].blockers.empty()) {
+        pa.singular[0].blockers[0].mask ^= 1;
+        CHECK_FALSE(sameRelations(ref.info.actions, small.info.actions));
+        break;
+      }
     CHECK(perGroupPair.largestBatch <= 1);
     CHECK(st.castCalls == static_cast<std::uint64_t>(perGroupPair.calls));
     CHECK(st.groupPairsBuilt == perGroupPair.obstacles);

@@ -164,6 +164,6 @@ TEST_CASE("results do not depend on the number of threads") {
       cspace::computeBlocking(one.as, one.info, ctx, {true, true});
     }
     cspace::computeBlocking(many.as, many.info, ctx, {true, true});
-    CHECK(identicalRelations(one.info, many.info));
+    CHECK(sameRelations(one.info.actions, many.info.actions));
   }
 }

@@ -300,35 +300,5 @@ SceneSpec randomScene(std::mt19937_64& rng, int maxParts) {
   return s;
 }
 
-bool identicalRelations(const StaticInfo& x, const StaticInfo& y) {
-  if (x.actions.size() != y.actions.size()) return false;
-  for (std::size_t a = 0; a < x.actions.size(); ++a) {
-    const PartActions &X = x.actions[a], &Y = y.actions[a];
-    if (X.singular.size() != Y.singular.size() || X.dual.size() != Y.dual.size()) return false;
-    for (std::size_t k = 0; k < X.singular.size(); ++k) {
-      if (X.singular[k].blockers.size() != Y.singular[k].blockers.size()) return false;
-      for (std::size_t i = 0; i < X.singular[k].blockers.size(); ++i)
-        if (X.singular[k].blockers[i].part != Y.singular[k].blockers[i].part ||
-            X.singular[k].blockers[i].mask != Y.singular[k].blockers[i].mask)
-          return false;
-    }
-    for (std::size_t k = 0; k < X.dual.size(); ++k) {
-      const auto &dx = X.dual[k], &dy = Y.dual[k];
-      if (dx.primaryBlockers.size() != dy.primaryBlockers.size() || dx.secondaryBlockers.size() != dy.secondaryBlockers.size())
-        return false;
-      for (std::size_t i = 0; i < dx.primaryBlockers.size(); ++i)
-        if (dx.primaryBlockers[i].part != dy.primaryBlockers[i].part ||
-            dx.primaryBlockers[i].firstBlockedStop != dy.primaryBlockers[i].firstBlockedStop)
-          return false;
-      for (std::size_t i = 0; i < dx.secondaryBlockers.size(); ++i) {
-        const auto &a1 = dx.secondaryBlockers[i], &a2 = dy.secondaryBlockers[i];
-        if (a1.part != a2.part || a1.stops.size() != a2.stops.size()) return false;
-        for (std::size_t j = 0; j < a1.stops.size(); ++j)
-          if (a1.stops[j].first != a2.stops[j].first || a1.stops[j].last != a2.stops[j].last) return false;
-      }
-    }
-  }
-  return true;
-}
 
 }  // namespace dismantle::test

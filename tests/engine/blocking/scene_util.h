@@ -44,7 +44,4 @@ PreparedScene prepareScene(const SceneSpec& spec, int res, double fovDeg, int st
 // spheres are apart. Part 0 is sometimes fixed.
 SceneSpec randomScene(std::mt19937_64& rng, int maxParts);
 
-// Every blocking relation of x equals y's (same blockers, masks, stops, in the same order).
-bool identicalRelations(const StaticInfo& x, const StaticInfo& y);
-
 }  // namespace dismantle::test
