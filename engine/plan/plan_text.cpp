@@ -15,18 +15,27 @@ std::vector<std::string> namesOf(const PartitionTree& tree, const Assembly& as, 
   return out;
 }
 
-// "up (+z)", "down (-y)", "along +x", "along (0.71, 0.00, 0.71)".
-std::string directionWords(const Vec3& v, int upAxis) {
+// A direction in words: its axis ("+z") or components ("(0.71, 0.00, 0.71)"), and whether that is
+// straight up (+1) or down (−1) along the view's up axis (0 otherwise).
+struct DirectionWords {
+  std::string name;
+  int vertical = 0;
+  // "up (+z)", "down (-y)", "along +x"
+  std::string phrase() const {
+    return vertical > 0 ? "up (" + name + ")" : vertical < 0 ? "down (" + name + ")" : "along " + name;
+  }
+};
+
+DirectionWords directionWords(const Vec3& v, int upAxis) {
   const Vec3 d = v.normalized();
   for (int a = 0; a < 3; ++a) {
     if (std::abs(d[a]) < 0.99985) continue;  // cos 1°
-    const std::string axis = std::string(d[a] > 0 ? "+" : "-") + char('x' + a);
-    if (a == upAxis) return (d[a] > 0 ? "up (" : "down (") + axis + ")";
-    return "along " + axis;
+    const int sign = d[a] > 0 ? 1 : -1;
+    return {std::string(sign > 0 ? "+" : "-") + char('x' + a), a == upAxis ? sign : 0};
   }
   char buf[96];
-  std::snprintf(buf, sizeof buf, "along (%.2f, %.2f, %.2f)", d.x(), d.y(), d.z());
-  return buf;
+  std::snprintf(buf, sizeof buf, "(%.2f, %.2f, %.2f)", d.x(), d.y(), d.z());
+  return {buf, 0};
 }
 
 std::string lengthText(double length) {
@@ -68,18 +77,17 @@ std::string motionSentence(const std::string& subject, const std::vector<Vec3>& 
   if (moves.empty()) return "Take " + subject + " out";
   std::string s;
   for (std::size_t k = 0; k + 1 < moves.size(); ++k) {
-    const std::string dir = directionWords(moves[k], upAxis);
-    const bool lift = dir.rfind("up", 0) == 0;
-    s += k == 0 ? (lift ? "Lift " : "Move ") + subject + " " + dir : ", then " + dir;
+    const DirectionWords dir = directionWords(moves[k], upAxis);
+    s += k == 0 ? (dir.vertical > 0 ? "Lift " : "Move ") + subject + " " + dir.phrase() : ", then " + dir.phrase();
     s += " by " + lengthText(moves[k].norm()) + " model units";
   }
-  const std::string last = directionWords(moves.back(), upAxis);
+  const DirectionWords last = directionWords(moves.back(), upAxis);
   if (moves.size() == 1) {
-    if (last.rfind("up (", 0) == 0) return "Lift " + subject + " out upwards " + last.substr(3);
-    if (last.rfind("down (", 0) == 0) return "Lower " + subject + " out downwards " + last.substr(5);
-    return "Take " + subject + " out " + last;
+    if (last.vertical > 0) return "Lift " + subject + " out upwards (" + last.name + ")";
+    if (last.vertical < 0) return "Lower " + subject + " out downwards (" + last.name + ")";
+    return "Take " + subject + " out " + last.phrase();
   }
-  return s + ", then take it out " + last;
+  return s + ", then take it out " + last.phrase();
 }
 
 std::string inseparableSentence(const InseparableSet& set, const PartitionTree& tree, const Assembly& as) {

@@ -4,11 +4,11 @@
 
 namespace dismantle::ui {
 
-bool placeLabel(const Assembly& as, const std::vector<int>& parts, const std::vector<Vec3>& offsets,
+bool placeLabel(const Assembly& as, const std::vector<int>& parts, const std::vector<PartAppearance>& look,
                 const OrbitCamera& camera, float width, float height, std::string text, std::vector<ScreenLabel>& out) {
   Aabb b;
   for (int p : parts) {
-    const Vec3 d = std::size_t(p) < offsets.size() ? offsets[std::size_t(p)] : Vec3::Zero();
+    const Vec3 d = std::size_t(p) < look.size() ? Vec3(look[std::size_t(p)].displacement.cast<double>()) : Vec3::Zero();
     b.extend(as.partBox(p).translated(d));
   }
   Eigen::Vector2f px;
@@ -46,14 +46,14 @@ void spreadLabels(std::vector<ScreenLabel>& labels, float charWidth, float lineH
 }
 
 std::vector<ScreenLabel> stepLabels(const PlanResult& plan, const PartitionTree& tree, const Assembly& as,
-                                    const std::vector<Vec3>& offsets, const OrbitCamera& camera, float width,
+                                    const std::vector<PartAppearance>& look, const OrbitCamera& camera, float width,
                                     float height, bool withNames) {
   std::vector<ScreenLabel> out;
   for (std::size_t k = 0; k < plan.sequence.size(); ++k) {
     const int x = plan.sequence[k].partition;
     std::string text = std::to_string(k + 1);
     if (withNames) text += "  " + partitionName(tree, as, x, 2);
-    placeLabel(as, tree.node(x).parts, offsets, camera, width, height, std::move(text), out);
+    placeLabel(as, tree.node(x).parts, look, camera, width, height, std::move(text), out);
   }
   return out;
 }

@@ -9,6 +9,7 @@
 #include "engine/plan/plan_types.h"
 #include "engine/plan/partition_tree.h"
 #include "ui/render/camera.h"
+#include "ui/render/part_appearance.h"
 
 namespace dismantle::ui {
 
@@ -18,9 +19,9 @@ struct ScreenLabel {
   float anchorX = 0, anchorY = 0;  // what it names (where it was placed; a leader line when moved)
 };
 
-// The label at the centre of `parts` displaced by `offsets` (per part; shorter or empty: none);
-// false when it is behind the eye or the parts have no box.
-bool placeLabel(const Assembly& as, const std::vector<int>& parts, const std::vector<Vec3>& offsets,
+// The label at the centre of `parts` where `look` draws them (each part moved by its displacement;
+// a part `look` lacks stays); false when it is behind the eye or the parts have no box.
+bool placeLabel(const Assembly& as, const std::vector<int>& parts, const std::vector<PartAppearance>& look,
                 const OrbitCamera& camera, float width, float height, std::string text, std::vector<ScreenLabel>& out);
 
 // Moves labels apart so that no two overlap (issue 21 point 9: exploded parts' names piled up):
@@ -30,7 +31,7 @@ void spreadLabels(std::vector<ScreenLabel>& labels, float charWidth, float lineH
 
 // One label per step of the plan's sequence, "k" (1 = removed first) or "k  name" with names.
 std::vector<ScreenLabel> stepLabels(const PlanResult& plan, const PartitionTree& tree, const Assembly& as,
-                                    const std::vector<Vec3>& offsets, const OrbitCamera& camera, float width,
+                                    const std::vector<PartAppearance>& look, const OrbitCamera& camera, float width,
                                     float height, bool withNames);
 
 }  // namespace dismantle::ui

@@ -34,13 +34,9 @@ nlohmann::json labelsJson(const RenderReport& r) {
   return out;
 }
 
-// The view's up axis as motionSentence wants it: a workspace's choice, else the model's.
+// The view's up axis as motionSentence wants it (2 = z, 1 = y): as the pictures show it.
 int upAxisIndex(const Assembly& as, const std::string& viewJson) {
-  const nlohmann::json view = nlohmann::json::parse(viewJson, nullptr, false);
-  UpAxis up = UpAxis::Auto;
-  if (view.is_object() && view.contains("up") && view["up"].is_string()) parseUpAxis(view["up"].get<std::string>(), up);
-  if (up == UpAxis::Auto) up = upAxisFor(as);
-  return up == UpAxis::Z ? 2 : 1;
+  return upAxisOfView(as, viewJson) == UpAxis::Z ? 2 : 1;
 }
 
 // A picture with its labels laid over it, placed in percent so they follow the image's size.

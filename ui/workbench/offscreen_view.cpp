@@ -145,9 +145,7 @@ RenderReport renderViewToPng(const ViewRequest& r, Document& doc, const std::str
   if (r.contacts) addContactGraph(overlay, *doc.assembly, *doc.info);
 
   OrbitCamera camera;
-  UpAxis up = UpAxis::Auto;
-  parseUpAxis(savedView(saved, "up"), up);
-  camera.zUp = up == UpAxis::Auto ? upAxisFor(*doc.assembly) == UpAxis::Z : up == UpAxis::Z;  // upright, as the workbench shows it
+  camera.zUp = upAxisOfView(*doc.assembly, viewJson) == UpAxis::Z;  // upright, as the workbench shows it
   camera.setPreset(preset);
   std::vector<Eigen::Vector3f> shown = shownCorners(*doc.assembly, look);
   if (phase >= 0)  // every path of the phase in view, as the animation view frames it (§4.2.5.4)
@@ -165,15 +163,13 @@ RenderReport renderViewToPng(const ViewRequest& r, Document& doc, const std::str
   writePng(r.output, scene.target().read());
   for (const CueResult& c : cues.results()) report.cues.push_back(cueName(c.cue));
   // Labels at the centre of each moving partition's box where it is drawn.
-  std::vector<Vec3> shownOffsets;
-  for (const PartAppearance& a : look) shownOffsets.push_back(a.displacement.cast<double>());
   const float w = float(r.width), h = float(r.height);
   if (phase >= 0)
     for (const PhaseActor& a : phases[std::size_t(phase)].actors)
-      placeLabel(*doc.assembly, a.parts, shownOffsets, camera, w, h,
+      placeLabel(*doc.assembly, a.parts, look, camera, w, h,
                  partitionName(doc.plan->planner().tree(), *doc.assembly, a.partition), report.labels);
   if (explosion)
-    report.labels = stepLabels(doc.plan->plan(), doc.plan->planner().tree(), *doc.assembly, shownOffsets, camera, w, h,
+    report.labels = stepLabels(doc.plan->plan(), doc.plan->planner().tree(), *doc.assembly, look, camera, w, h,
                                /*withNames=*/false);
   spreadLabels(report.labels, 7.5f, 15.0f);  // the instructions page's 13 px labels
   return report;

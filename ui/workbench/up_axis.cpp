@@ -1,5 +1,7 @@
 #include "ui/workbench/up_axis.h"
 
+#include <nlohmann/json.hpp>
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <fstream>
@@ -66,6 +68,13 @@ UpAxis upAxisFor(const Assembly& as) {
   if (as.format == "gltf" || as.format == "glb")  // the spec's +Y is a weak hint (see the header)
     return clearBase(as, kZ, kY, 0.2) ? UpAxis::Z : UpAxis::Y;
   return clearBase(as, kY, kZ, 0.5) ? UpAxis::Y : UpAxis::Z;
+}
+
+UpAxis upAxisOfView(const Assembly& assembly, const std::string& viewJson) {
+  const nlohmann::json view = nlohmann::json::parse(viewJson, nullptr, false);
+  UpAxis up = UpAxis::Auto;
+  if (view.is_object() && view.contains("up") && view["up"].is_string()) parseUpAxis(view["up"].get<std::string>(), up);
+  return up == UpAxis::Auto ? upAxisFor(assembly) : up;
 }
 
 }  // namespace dismantle::ui

@@ -17,6 +17,9 @@
 namespace dismantle::ui {
 
 UpAxis upAxisFor(const Assembly& assembly);
+// The up axis a workspace's view settings name ("up": "y"|"z"), else the model's (upAxisFor):
+// what `render` and `instructions` show, as the workbench would. Never Auto.
+UpAxis upAxisOfView(const Assembly& assembly, const std::string& viewJson);
 
 // Area facing −axis within the lowest 5% of the box along that axis (0 = x, 1 = y, 2 = z).
 double restingArea(const Assembly& assembly, int axis);

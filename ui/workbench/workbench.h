@@ -238,6 +238,7 @@ class Workbench {
   void drawViewport(const Rect& r);
   void handleViewClick(int x, int y, int w, int h);  // a click (no drag) in the 3D view
   void applySection();  // section_ as a plane for the renderer
+  void setHidden(const std::vector<int>& parts, bool othersHidden);  // hide (false) or isolate (true)
   void drawLabels(const Rect& view);  // labels_ for this frame, over the 3D view
   void handleShortcuts();
   void handleDrops();

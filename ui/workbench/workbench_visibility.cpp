@@ -9,25 +9,23 @@
 
 namespace dismantle::ui {
 
-void Workbench::hideParts(const std::vector<int>& parts) {
+void Workbench::setHidden(const std::vector<int>& parts, bool othersHidden) {
   if (!doc_.hasModel()) return;
-  hidden_.resize(std::size_t(doc_.partCount()), 0);
+  // Hide: the others keep their state. Isolate: every other part is hidden, these are shown.
+  if (othersHidden) hidden_.assign(std::size_t(doc_.partCount()), 1);
+  else hidden_.resize(std::size_t(doc_.partCount()), 0);
   for (int p : parts)
-    if (p >= 0 && p < doc_.partCount()) hidden_[std::size_t(p)] = 1;
+    if (p >= 0 && p < doc_.partCount()) hidden_[std::size_t(p)] = othersHidden ? 0 : 1;
   // A hidden part cannot stay selected: nothing on screen would show what an edit applies to.
   std::erase_if(selection_, [&](int p) { return partHidden(p); });
   syncPartitionSelection();
   sceneDirty_ = true;
 }
 
+void Workbench::hideParts(const std::vector<int>& parts) { setHidden(parts, false); }
+
 void Workbench::isolateParts(const std::vector<int>& parts) {
-  if (!doc_.hasModel() || parts.empty()) return;
-  hidden_.assign(std::size_t(doc_.partCount()), 1);
-  for (int p : parts)
-    if (p >= 0 && p < doc_.partCount()) hidden_[std::size_t(p)] = 0;
-  std::erase_if(selection_, [&](int p) { return partHidden(p); });
-  syncPartitionSelection();
-  sceneDirty_ = true;
+  if (!parts.empty()) setHidden(parts, true);
 }
 
 void Workbench::showAllParts() {
@@ -65,9 +63,9 @@ void Workbench::applySection() {
 void Workbench::drawLabels(const Rect& view) {
   labels_.clear();
   if (!showLabels_ || !doc_.plan || animationOn_) return;
-  std::vector<Vec3> offsets;  // the explosion preview's, else every part where it is
-  if (explosion_) offsets = doc_.plan->planner().explosion().partOffset;
-  labels_ = stepLabels(doc_.plan->plan(), doc_.plan->planner().tree(), *doc_.assembly, offsets, camera_, view.w, view.h,
+  // Where the parts are drawn (appearance_: the explosion preview's offsets as rebuildScene set
+  // them), so the layout is not computed again each frame.
+  labels_ = stepLabels(doc_.plan->plan(), doc_.plan->planner().tree(), *doc_.assembly, appearance_, camera_, view.w, view.h,
                        /*withNames=*/true);
   spreadLabels(labels_, ImGui::CalcTextSize("m").x, ImGui::GetTextLineHeight());
   ImDrawList* dl = ImGui::GetWindowDrawList();
