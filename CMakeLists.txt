@@ -17,6 +17,7 @@ option(DISMANTLE_WITH_CUDA "Build the CUDA preprocessing backend (gpu/)" ${_cuda
 option(DISMANTLE_BUILD_TESTS "Build the doctest suites under tests/" ON)
 option(DISMANTLE_BENCHMARKS "Build the benchmark programs under tests/bench/" ON)
 option(DISMANTLE_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(DISMANTLE_WITH_OCCT "STEP and IGES import through Open CASCADE, when it is found (engine/io/step_reader.h)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -73,6 +74,23 @@ find_package(glfw3 3.3 REQUIRED CONFIG)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# Open CASCADE (Debian 12: libocct-*-dev 7.6.3, installed by setup.sh) is optional: without it STEP
+# and IGES files are refused with "not built in". Its config accepts only an exact version request
+# (so none is given) and insists on every component whose targets the data-exchange libraries
+# reference, though only the TK* libraries below are linked.
+set(DISMANTLE_HAVE_OCCT OFF)
+if(DISMANTLE_WITH_OCCT)
+  find_package(OpenCASCADE CONFIG QUIET COMPONENTS FoundationClasses ModelingData ModelingAlgorithms
+               Visualization ApplicationFramework DataExchange)
+  if(OpenCASCADE_FOUND)
+    set(DISMANTLE_HAVE_OCCT ON)
+    set(DISMANTLE_OCCT_LIBRARIES TKXDESTEP TKXDEIGES TKSTEP TKIGES TKXSBase TKXCAF TKCAF TKLCAF TKMesh TKTopAlgo
+        TKBRep TKG3d TKMath TKernel)
+    message(STATUS "Open CASCADE ${OpenCASCADE_VERSION}: STEP and IGES import built in")
+  else()
+    message(STATUS "Open CASCADE not found: STEP and IGES import not built in (setup.sh installs libocct-*-dev)")
+  endif()
+endif()
 
 add_subdirectory(third_party)
 add_subdirectory(engine)

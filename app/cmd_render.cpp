@@ -15,7 +15,7 @@ namespace {
 
 const char* kRenderHelp =
     "usage: dismantle render FILE -o OUT.png [options]\n"
-    "  FILE                 a model (.iv .wrl .obj .gltf .glb), a static-information file or a workspace (.json);\n"
+    "  FILE                 a model (.iv .wrl .obj .gltf .glb .stp .igs), a static-information file or a workspace (.json);\n"
     "                       a model without cached static information is preprocessed first when the view\n"
     "                       needs a plan (explosion, phase:K, --require, --contacts, --style involved)\n"
     "  --view planning      the planning view (default): a workspace's required parts red, its style\n"

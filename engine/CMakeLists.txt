@@ -1,4 +1,4 @@
-# dismantle_engine: pure C++20 + Eigen; Coin3D / tinyobjloader / tinygltf only inside engine/io.
+# dismantle_engine: pure C++20 + Eigen; Coin3D / tinyobjloader / tinygltf / Open CASCADE only inside engine/io.
 # Sources are globbed per folder so that new files in a folder need no edit here.
 file(GLOB_RECURSE ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(dismantle_engine STATIC ${ENGINE_SOURCES})
@@ -7,6 +7,14 @@ target_link_libraries(dismantle_engine
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json TBB::tbb
   PRIVATE Coin::Coin tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF)
 dismantle_warnings(dismantle_engine)
+if(DISMANTLE_HAVE_OCCT)
+  # SYSTEM: OCCT's own warnings do not fail -Werror (its imported targets carry no include path).
+  target_include_directories(dismantle_engine SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+  target_link_libraries(dismantle_engine PRIVATE ${DISMANTLE_OCCT_LIBRARIES})
+  set_source_files_properties(io/step_reader.cpp PROPERTIES COMPILE_DEFINITIONS DISMANTLE_WITH_OCCT=1)
+else()
+  set_source_files_properties(io/step_reader.cpp PROPERTIES COMPILE_DEFINITIONS DISMANTLE_WITH_OCCT=0)
+endif()
 if(DISMANTLE_RUNTIME_OPT)  # the sanitizer build's -O1 elsewhere (top-level CMakeLists.txt)
   target_compile_options(dismantle_engine PRIVATE ${DISMANTLE_RUNTIME_OPT})
 endif()

@@ -54,6 +54,13 @@ foreach(n cli ui gpu samples)
   endif()
 endforeach()
 
+# The STEP/IGES tests write an IGES file through OCCT (tests/engine/io/step_reader_test.cpp).
+if(TARGET test_engine_io AND DISMANTLE_HAVE_OCCT)
+  target_include_directories(test_engine_io SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+  target_link_libraries(test_engine_io PRIVATE TKPrim ${DISMANTLE_OCCT_LIBRARIES})
+  target_compile_definitions(test_engine_io PRIVATE DISMANTLE_WITH_OCCT=1)
+endif()
+
 # ctest splits a test's name at ';' (a CMake list separator), so a doctest case named with one
 # runs no case at all and passes: this test fails while any *_test.cpp names a case so.
 add_test(NAME test_case_names_have_no_semicolon

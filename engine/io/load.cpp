@@ -13,11 +13,12 @@
 #include "engine/io/inventor_reader.h"
 #include "engine/io/obj_reader.h"
 #include "engine/io/placed_obj.h"
+#include "engine/io/step_reader.h"
 
 namespace dismantle {
 namespace {
 
-enum class Content { Glb, Json, Inventor, Vrml, Text, Binary };
+enum class Content { Glb, Json, Inventor, Vrml, Step, Iges, Text, Binary };
 
 const char* describe(Content c) {
   switch (c) {
@@ -25,6 +26,8 @@ const char* describe(Content c) {
     case Content::Json: return "JSON (glTF)";
     case Content::Inventor: return "Open Inventor";
     case Content::Vrml: return "VRML";
+    case Content::Step: return "STEP (ISO 10303-21)";
+    case Content::Iges: return "IGES";
     case Content::Text: return "plain text (OBJ?)";
     case Content::Binary: return "binary data";
   }
@@ -40,6 +43,8 @@ Content sniff(const std::string& path) {
   if (head.compare(0, 9, "#Inventor") == 0) return Content::Inventor;
   if (head.compare(0, 5, "#VRML") == 0) return Content::Vrml;
   if (!looksLikeText(head)) return Content::Binary;
+  if (looksLikeStep(head)) return Content::Step;
+  if (looksLikeIges(head)) return Content::Iges;
   std::size_t i = head.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
   while (i < head.size() && std::isspace(static_cast<unsigned char>(head[i]))) ++i;
   if (i < head.size() && head[i] == '{') return Content::Json;
@@ -83,8 +88,18 @@ Assembly loadAssembly(const std::string& path, const LoadOptions& options) {
     if (content != Content::Json) wrongContent(path, ext, content, "JSON");
     raw = readPlacedObjParts(path, options, &warnings);
     format = "obj+json";
+  } else if (ext == ".stp" || ext == ".step") {
+    if (content != Content::Step) wrongContent(path, ext, content, "STEP (a text file starting with 'ISO-10303-21;')");
+    raw = readStepParts(path, options, &warnings);
+    format = "step";
+  } else if (ext == ".igs" || ext == ".iges") {
+    if (content != Content::Iges) wrongContent(path, ext, content, "IGES (80-column records)");
+    raw = readIgesParts(path, options, &warnings);
+    format = "iges";
   } else {
-    throw InputError(path, "unsupported file type '" + ext + "' (expected .iv, .wrl, .obj, .gltf, .glb or a .json of placed OBJ parts)");
+    throw InputError(
+        path, "unsupported file type '" + ext +
+                  "' (expected .iv, .wrl, .obj, .gltf, .glb, .stp, .step, .igs, .iges or a .json of placed OBJ parts)");
   }
   if (raw.size() > options.maxParts)
     throw InputError(path, std::to_string(raw.size()) + " parts exceed the limit of " + std::to_string(options.maxParts));

@@ -76,7 +76,8 @@ namespace {
 void openDialog(Workbench& wb) {
   wb.guardUnsaved("opening another file", [&wb] {
     wb.fileDialog().open(
-        FileDialog::Mode::Open, "Open model or workspace", {".obj", ".iv", ".wrl", ".gltf", ".glb", ".json"},
+        FileDialog::Mode::Open, "Open model or workspace",
+        {".obj", ".iv", ".wrl", ".gltf", ".glb", ".stp", ".step", ".igs", ".iges", ".json"},
         [&wb](const std::string& path) { wb.openFile(path); }, wb.settings().recentFiles,
         [](const std::filesystem::path& p) { return p.extension() != ".json" || isOpenableJson(p.string()); });
   });
