@@ -45,6 +45,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <string_view>
 
 #include "engine/geometry/mesh_topology.h"
 #include "engine/io/scene_parts.h"
@@ -221,6 +222,20 @@ std::string labelName(const TDF_Label& label) {
   return s.substr(b, s.find_last_not_of(" \t\r\n") + 1 - b);
 }
 
+// An instance's name, "" when it has none worth showing, so that the product's name (the caller's
+// fallback) is used: many CAD systems leave the NEXT_ASSEMBLY_USAGE_OCCURRENCE unnamed, and OCCT
+// then names the instance by its id ("NAUO12", "3"); OCCT's own writer names unnamed components
+// by their XCAF label ("=>[0:1:1:2]").
+std::string instanceName(const TDF_Label& component) {
+  const std::string name = labelName(component);
+  auto digits = [](std::string_view s) {
+    return std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  const bool nauoId = name.compare(0, 4, "NAUO") == 0 && digits(std::string_view(name).substr(4));
+  const bool labelEntryName = name.compare(0, 3, "=>[") == 0 && name.back() == ']';
+  return nauoId || digits(name) || labelEntryName ? "" : name;
+}
+
 std::string labelEntry(const TDF_Label& label) {
   TCollection_AsciiString entry;
   TDF_Tool::Entry(label, entry);
@@ -340,7 +355,7 @@ class XcafParts {
         const TDF_Label& component = components.Value(i);
         TDF_Label referred;
         if (!XCAFDoc_ShapeTool::GetReferredShape(component, referred)) continue;
-        walk(referred, i - 1, labelName(component), loc * XCAFDoc_ShapeTool::GetLocation(component), path);
+        walk(referred, i - 1, instanceName(component), loc * XCAFDoc_ShapeTool::GetLocation(component), path);
       }
     } else {
       const TopoDS_Shape shape = XCAFDoc_ShapeTool::GetShape(label);

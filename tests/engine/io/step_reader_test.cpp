@@ -7,6 +7,7 @@
 #include <doctest/doctest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -19,6 +20,9 @@
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <IGESCAFControl_Writer.hxx>
 #include <Interface_Static.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <STEPCAFControl_Writer.hxx>
 #include <TDataStd_Name.hxx>
 #include <TDocStd_Document.hxx>
 #include <XCAFApp_Application.hxx>
@@ -212,29 +216,102 @@ TEST_CASE("hostile STEP files get a clear error naming the file") {
 #if DISMANTLE_WITH_OCCT
 namespace {
 
+// An XCAF document to write test files from; OCCT's writers report to the default messenger's
+// printers (stdout): none while it lives.
+struct TestDocument {
+  Message_SequenceOfPrinters savedPrinters = Message::DefaultMessenger()->Printers();
+  Handle(TDocStd_Document) doc;
+  Handle(XCAFDoc_ShapeTool) tool;
+  TestDocument() {
+    Message::DefaultMessenger()->ChangePrinters().Clear();
+    XCAFApp_Application::GetApplication()->NewDocument("MDTV-XCAF", doc);
+    tool = XCAFDoc_DocumentTool::ShapeTool(doc->Main());
+  }
+  ~TestDocument() {
+    XCAFApp_Application::GetApplication()->Close(doc);
+    Message::DefaultMessenger()->ChangePrinters() = savedPrinters;
+  }
+  TDF_Label add(const TopoDS_Shape& shape, const char* name) {
+    const TDF_Label label = tool->AddShape(shape, false);
+    TDataStd_Name::Set(label, name);
+    return label;
+  }
+};
+
 // A two-part IGES file written by OCCT: a 10×20×30 block and a pin (radius 4, height 25) standing
 // on it, in BRep mode (MSBO entities), with names. OCCT 7.6 writes the block as a solid but the
 // pin as three loose faces, so the reader must sew them.
 std::string writeIges(const std::string& path) {
-  Handle(TDocStd_Document) doc;
-  XCAFApp_Application::GetApplication()->NewDocument("MDTV-XCAF", doc);
-  const Handle(XCAFDoc_ShapeTool) tool = XCAFDoc_DocumentTool::ShapeTool(doc->Main());
-  const TDF_Label block = tool->AddShape(BRepPrimAPI_MakeBox(10, 20, 30).Shape(), false);
-  TDataStd_Name::Set(block, "block");
+  TestDocument d;
+  d.add(BRepPrimAPI_MakeBox(10, 20, 30).Shape(), "block");
   gp_Trsf up;
   up.SetTranslation(gp_Vec(5, 10, 30));
-  const TDF_Label pin = tool->AddShape(BRepPrimAPI_MakeCylinder(4, 25).Shape().Moved(TopLoc_Location(up)), false);
-  TDataStd_Name::Set(pin, "pin");
+  d.add(BRepPrimAPI_MakeCylinder(4, 25).Shape().Moved(TopLoc_Location(up)), "pin");
   IGESCAFControl_Writer writer;
   writer.SetNameMode(true);
   Interface_Static::SetIVal("write.iges.brep.mode", 1);
-  REQUIRE(writer.Transfer(doc));
+  REQUIRE(writer.Transfer(d.doc));
   REQUIRE(writer.Write(path.c_str()));
-  XCAFApp_Application::GetApplication()->Close(doc);
+  return path;
+}
+
+// A STEP assembly written by OCCT: a 40×40×5 plate ("base") and three instances of one pin
+// (radius 2, height 10): "pin_a" standing at (10, 10, 5), an unnamed one at (30, 30, 5), and
+// "pin_side" lying along -y at (20, 0, 20) (turned 90° about x).
+std::string writeStepAssembly(const std::string& path) {
+  TestDocument d;
+  const TDF_Label plate = d.add(BRepPrimAPI_MakeBox(40, 40, 5).Shape(), "plate");
+  const TDF_Label pin = d.add(BRepPrimAPI_MakeCylinder(2, 10).Shape(), "pin");
+  const TDF_Label fixture = d.tool->NewShape();
+  TDataStd_Name::Set(fixture, "fixture");
+  auto place = [&](const TDF_Label& shape, const gp_Trsf& t, const char* name) {
+    const TDF_Label c = d.tool->AddComponent(fixture, shape, TopLoc_Location(t));
+    if (name) TDataStd_Name::Set(c, name);
+  };
+  gp_Trsf a, b, side;
+  a.SetTranslation(gp_Vec(10, 10, 5));
+  b.SetTranslation(gp_Vec(30, 30, 5));
+  side.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(1, 0, 0)), M_PI / 2);
+  side.SetTranslationPart(gp_Vec(20, 0, 20));
+  place(plate, gp_Trsf(), "base");
+  place(pin, a, "pin_a");
+  place(pin, b, nullptr);
+  place(pin, side, "pin_side");
+  d.tool->UpdateAssemblies();
+  STEPCAFControl_Writer writer;
+  REQUIRE(writer.Transfer(d.doc, STEPControl_AsIs));
+  REQUIRE(writer.Write(path.c_str()) == IFSelect_RetDone);
   return path;
 }
 
 }  // namespace
+
+TEST_CASE("STEP: an assembly OCCT wrote reads back with its instances, names and placements") {
+  Scratch s;
+  const Assembly as = loadAssembly(writeStepAssembly((s.dir / "fixture.step").string()));
+  CHECK(as.warnings.empty());
+  REQUIRE(as.parts.size() == 4);
+  // OCCT 7.6 writes the identity-placed instance without its name (NAUO id '1', which OCCT reads
+  // back as the name) and the unnamed one as its label entry "=>[0:1:1:2]": both take the product's.
+  CHECK(as.parts[0].name == "plate");
+  CHECK(as.parts[1].name == "pin_a");
+  CHECK(as.parts[2].name == "pin");  // the product's name for an unnamed instance
+  CHECK(as.parts[3].name == "pin_side");
+  CHECK(as.meshes.size() == 2);
+  CHECK(as.groups.size() == 3);  // the plate, the upright pins, the lying pin
+  CHECK(as.parts[1].group == as.parts[2].group);
+  CHECK(as.parts[1].group != as.parts[3].group);
+  CHECK((centre(as.partBox(0)) - Vec3(20, 20, 2.5)).norm() < 1e-9);
+  CHECK((centre(as.partBox(1)) - Vec3(10, 10, 10)).norm() < 0.01);
+  CHECK((centre(as.partBox(2)) - Vec3(30, 30, 10)).norm() < 0.01);
+  CHECK((centre(as.partBox(3)) - Vec3(20, -5, 20)).norm() < 0.01);
+  CHECK((as.parts[3].fileTranslation - Vec3(20, 0, 20)).norm() < 1e-9);
+  CHECK(std::abs(as.parts[3].fileRotation(2, 1) - 1.0) < 1e-9);  // y -> z
+  for (const Mesh& m : as.meshes) {
+    CHECK(buildTopology(m).closedManifold());
+    CHECK(signedVolume6(m) > 0);
+  }
+}
 
 TEST_CASE("IGES: a file OCCT wrote reads back as its two parts, closed and outward") {
   Scratch s;
