@@ -11,7 +11,9 @@ if(DISMANTLE_HAVE_OCCT)
   # SYSTEM: OCCT's own warnings do not fail -Werror (its imported targets carry no include path).
   target_include_directories(dismantle_engine SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
   target_link_libraries(dismantle_engine PRIVATE ${DISMANTLE_OCCT_LIBRARIES})
-  set_source_files_properties(io/step_reader.cpp PROPERTIES COMPILE_DEFINITIONS DISMANTLE_WITH_OCCT=1)
+  # OCC_CONVERT_SIGNALS: as Debian built OCCT (its config's compile definitions), so that
+  # OCC_CATCH_SIGNALS turns a fault inside OCCT into an exception (step_reader.cpp).
+  set_source_files_properties(io/step_reader.cpp PROPERTIES COMPILE_DEFINITIONS "DISMANTLE_WITH_OCCT=1;OCC_CONVERT_SIGNALS")
 else()
   set_source_files_properties(io/step_reader.cpp PROPERTIES COMPILE_DEFINITIONS DISMANTLE_WITH_OCCT=0)
 endif()

@@ -20,12 +20,17 @@
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
 #include <IGESCAFControl_Reader.hxx>
+#include <Interface_Check.hxx>
+#include <Interface_CheckIterator.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <Message_Printer.hxx>
+#include <OSD.hxx>
+#include <OSD_Signal.hxx>
 #include <Poly_Triangulation.hxx>
 #include <STEPCAFControl_Reader.hxx>
 #include <STEPControl_Reader.hxx>
+#include <Standard_ErrorHandler.hxx>
 #include <Standard_Failure.hxx>
 #include <TCollection_AsciiString.hxx>
 #include <TDF_Label.hxx>
@@ -38,9 +43,12 @@
 #include <TopoDS.hxx>
 #include <TopoDS_Compound.hxx>
 #include <TopoDS_Face.hxx>
+#include <Transfer_TransientProcess.hxx>
 #include <XCAFApp_Application.hxx>
 #include <XCAFDoc_DocumentTool.hxx>
 #include <XCAFDoc_ShapeTool.hxx>
+#include <XSControl_WorkSession.hxx>
+#include <csignal>
 #include <gp_Trsf.hxx>
 #include <map>
 #include <memory>
@@ -169,6 +177,32 @@ class CollectingPrinter : public Message_Printer {
   mutable std::vector<std::string> failures_;
 };
 
+// OCCT's translators guard each entity with OCC_CATCH_SIGNALS, which turns a crash inside them
+// (a damaged file's mistyped or dangling reference makes them dereference a null handle) into a
+// Standard_Failure, but only while OCCT's signal handlers are installed. Installed for the read
+// alone, and only for the signals of a fault: the process's own handlers (the CLI's Ctrl-C, a
+// sanitizer's SEGV report) are back afterwards.
+class OcctFaultHandlers {
+ public:
+  OcctFaultHandlers() {
+    for (int s = 1; s < NSIG; ++s) saved_[s] = sigaction(s, nullptr, &old_[s]) == 0;
+    OSD::SetSignal(false);  // false: no floating-point traps
+    for (int s = 1; s < NSIG; ++s)
+      if (saved_[s] && !isFault(s)) sigaction(s, &old_[s], nullptr);
+  }
+  ~OcctFaultHandlers() {
+    for (int s = 1; s < NSIG; ++s)
+      if (saved_[s] && isFault(s)) sigaction(s, &old_[s], nullptr);
+  }
+  OcctFaultHandlers(const OcctFaultHandlers&) = delete;
+  OcctFaultHandlers& operator=(const OcctFaultHandlers&) = delete;
+
+ private:
+  static bool isFault(int s) { return s == SIGSEGV || s == SIGBUS || s == SIGILL || s == SIGFPE; }
+  struct sigaction old_[NSIG] = {};
+  bool saved_[NSIG] = {};
+};
+
 // Replaces the default messenger's printers for the lifetime of this object.
 class QuietMessenger {
  public:
@@ -213,13 +247,16 @@ class XcafDocument {
   Handle(TDocStd_Document) doc_;
 };
 
-std::string labelName(const TDF_Label& label) {
-  Handle(TDataStd_Name) name;
-  if (!label.FindAttribute(TDataStd_Name::GetID(), name)) return "";
-  std::string s = TCollection_AsciiString(name->Get()).ToCString();  // UTF-8
+std::string trimmed(const std::string& s) {
   const std::size_t b = s.find_first_not_of(" \t\r\n");
   if (b == std::string::npos) return "";
   return s.substr(b, s.find_last_not_of(" \t\r\n") + 1 - b);
+}
+
+std::string labelName(const TDF_Label& label) {
+  Handle(TDataStd_Name) name;
+  if (!label.FindAttribute(TDataStd_Name::GetID(), name)) return "";
+  return trimmed(TCollection_AsciiString(name->Get()).ToCString());  // UTF-8
 }
 
 // An instance's name, "" when it has none worth showing, so that the product's name (the caller's
@@ -264,6 +301,28 @@ const char* statusText(IFSelect_ReturnStatus s) {
       break;
   }
   return "unknown reader status";
+}
+
+// What OCCT could not read or translate: "" when nothing, else how many entities failed and the
+// first complaint.
+std::string damage(const Handle(XSControl_WorkSession) & session) {
+  std::size_t failed = 0;
+  std::string first;
+  auto count = [&](const Interface_CheckIterator& checks) {
+    for (checks.Start(); checks.More(); checks.Next()) {
+      const Handle(Interface_Check)& check = checks.Value();
+      if (check.IsNull() || !check->HasFailed()) continue;
+      ++failed;
+      if (first.empty() && check->NbFails() > 0 && check->CFail(1)) first = trimmed(check->CFail(1));
+    }
+  };
+  if (session.IsNull()) return "";
+  count(session->ModelCheckList(false));  // false: what loading found, no extra semantic pass
+  if (const Handle(Transfer_TransientProcess) process = session->MapReader(); !process.IsNull())
+    count(process->CheckList(false));
+  if (failed == 0) return "";
+  return std::to_string(failed) + " entit" + (failed == 1 ? "y" : "ies") + " could not be read or translated" +
+         (first.empty() ? "" : " (first: " + first + ")");
 }
 
 // One distinct shape of the product structure (an XCAF shape label that is not an assembly).
@@ -487,10 +546,14 @@ std::vector<RawPart> readWithXcaf(const std::string& path, const LoadOptions& op
   checkMeshOptions(path, options);
   std::lock_guard<std::mutex> lock(occtMutex());
   QuietMessenger quiet;
+  OcctFaultHandlers faults;
+  // Outside the guarded block, so that they are destroyed (the document closed) even when a fault
+  // jumps back to it.
+  XcafDocument document;
+  Reader reader;
   try {
-    XcafDocument document;
-    Reader reader;
-    reader.SetNameMode(true);
+    OCC_CATCH_SIGNALS  // a fault outside OCCT's own guards: a Standard_Failure here
+        reader.SetNameMode(true);
     reader.SetColorMode(true);
     reader.SetLayerMode(false);
     const IFSelect_ReturnStatus status = reader.ReadFile(path.c_str());
@@ -504,15 +567,29 @@ std::vector<RawPart> readWithXcaf(const std::string& path, const LoadOptions& op
       roots = reader.NbRootsForTransfer();
     if (roots == 0)
       throw InputError(path, std::string("the ") + format + " file has no shapes to transfer" + quiet.failures());
-    if (!reader.Transfer(document.doc()))
-      throw InputError(path,
-                       std::string("Open CASCADE could not translate the ") + format + " shapes" + quiet.failures());
+    Handle(XSControl_WorkSession) session;
+    if constexpr (std::is_same_v<Reader, STEPCAFControl_Reader>)
+      session = reader.ChangeReader().WS();
+    else
+      session = reader.WS();
+    if (!reader.Transfer(document.doc())) {
+      const std::string problems = damage(session);
+      throw InputError(path, std::string("Open CASCADE could not translate the ") + format + " shapes" +
+                                 (problems.empty() ? quiet.failures() : ": " + problems));
+    }
+    if (const std::string problems = damage(session); !problems.empty() && warnings)
+      warnings->push_back(std::string("the ") + format + " file is damaged: " + problems +
+                          "; parts may be missing or incomplete");
     XcafParts parts(path, options, warnings);
     return parts.read(document.doc());
   } catch (const Standard_Failure& e) {
     const char* what = e.GetMessageString();
-    throw InputError(path, std::string("Open CASCADE failed reading the ") + format +
-                               " file: " + (what && *what ? what : e.DynamicType()->Name()) + quiet.failures());
+    const std::string detail = what && *what ? what : e.DynamicType()->Name();
+    if (e.IsKind(STANDARD_TYPE(OSD_Signal)))  // a fault caught by OCC_CATCH_SIGNALS
+      throw InputError(path, std::string("the ") + format + " file seems damaged: Open CASCADE faulted reading it (" +
+                                 detail + ")" + quiet.failures());
+    throw InputError(path,
+                     std::string("Open CASCADE failed reading the ") + format + " file: " + detail + quiet.failures());
   }
 }
 

@@ -22,6 +22,11 @@ bool stepImportBuiltIn();
 // angular deflection LoadOptions::meshAngle. Vertices shared by faces are welded, so each closed
 // shell gives a closed mesh; a shell that is not closed after tessellation is reported in
 // `warnings` with the part's name. Coordinates are in the file's length unit converted to mm.
+// Damaged data: what OCCT could not read or translate is a warning ("parts may be missing"); a
+// fault inside OCCT (it dereferences null handles on mistyped references) becomes an InputError,
+// through OCCT's own signal conversion, installed for SIGSEGV/SIGBUS/SIGILL/SIGFPE during the read
+// only. That conversion long-jumps past destructors: a process that survived many such faults may
+// be left in a bad state (seen once: a hang in the 12th damaged file read by one ASan process).
 std::vector<RawPart> readStepParts(const std::string& path, const LoadOptions& options,
                                    std::vector<std::string>* warnings = nullptr);
 std::vector<RawPart> readIgesParts(const std::string& path, const LoadOptions& options,

@@ -1,9 +1,10 @@
-// `dismantle info` on STEP files (issue 13): the AS1 assembly opens from the command line, and a
-// cut copy gives one line naming the file and the problem, exit status 1.
+// `dismantle info` on STEP files (issue 13): the AS1 assembly opens from the command line; a cut
+// copy gives one line naming the file and the problem, exit status 1; damaged data never crashes.
 #include <doctest/doctest.h>
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "engine/io/step_reader.h"
 #include "preprocess_cli_util.h"
@@ -46,4 +47,42 @@ TEST_CASE("info on a truncated STEP file: one clear line") {
   CHECK(r.err.find("dismantle: " + cut + ": the STEP file is truncated") == 0);
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   CHECK(r.out.empty());
+}
+
+TEST_CASE("info on damaged STEP data: loads with a warning or one clear line, never a crash") {
+  if (!dismantle::stepImportBuiltIn()) return;
+  // Characters of the DATA section replaced at random, header and terminator kept: OCCT meets
+  // mistyped and dangling references, and its translators dereference null handles on most such
+  // files (29 of 40 crashed the process before step_reader installed OCCT's fault handlers). One
+  // process per file: OCCT recovers from a fault by a long jump that skips destructors, and a
+  // process that has done so many times is not to be trusted (step_reader.h).
+  ScratchDir dir;
+  const std::string text = readFile(kStep);
+  const std::size_t begin = text.find("DATA;") + 6, end = text.rfind("ENDSEC;");
+  const std::string alphabet = "0123456789#(),;'.=EAZ ";
+  int loaded = 0, refused = 0, faulted = 0;
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    std::mt19937 rng(seed);
+    std::string mutated = text;
+    const int changes = seed % 3 == 0 ? 200 : 8;
+    for (int k = 0; k < changes; ++k) mutated[begin + rng() % (end - begin)] = alphabet[rng() % alphabet.size()];
+    const std::string path = dir.file("mutated" + std::to_string(seed) + ".stp");
+    writeFile(path, mutated);
+    const RunResult r = runDismantle("info " + quote(path) + " --json");
+    CAPTURE(path);
+    CAPTURE(r.err);
+    REQUIRE((r.exitCode == 0 || r.exitCode == 1));
+    if (r.exitCode == 0) {
+      ++loaded;
+      const nlohmann::json j = nlohmann::json::parse(r.out);
+      CHECK(j["parts"].size() <= 18);
+      CHECK(!j["warnings"].empty());  // what OCCT could not translate is said
+    } else {
+      ++refused;
+      faulted += r.err.find("faulted") != std::string::npos;
+      CHECK(r.err.find("dismantle: " + path + ": ") == 0);
+      CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    }
+  }
+  MESSAGE(loaded << " loaded with warnings, " << refused << " refused (" << faulted << " after a fault in OCCT)");
 }
