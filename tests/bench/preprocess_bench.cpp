@@ -6,7 +6,9 @@
 //
 //   preprocess_bench [--samples] [--data] [--engine 128,512,2048] [--triangles-per-part T]
 //                    [--segments N] [--stops N] [--lambda N] [--keep DIR] [--cull] [--runs N]
-//                    [--model PATH]...
+//                    [--whole-obstacles] [--model PATH]...
+// --whole-obstacles builds every C-space obstacle whole instead of only where its queries reach
+// (BlockingOptions::pruneFromCandidates; the relations are the same, the second table says the cost).
 // --runs N prints the median of N pipeline runs per stage (peak RSS: the largest); --model adds any
 // loadable model file.
 // --cull adds a culling report like the thesis's Table 4.1: Li & McMains candidates and kept
@@ -31,6 +33,7 @@
 
 #include "engine/core/error.h"
 #include "engine/io/load.h"
+#include "engine/preprocess/cspace/blocking.h"
 #include "engine/preprocess/cspace/cspace_object.h"
 #include "engine/preprocess/pipeline.h"
 #include "engine/store/static_info_file.h"
@@ -109,11 +112,13 @@ struct Options {
   PreprocessParams params;
   std::string keep;
   bool cull = false;
+  bool wholeObstacles = false;      // --whole-obstacles: no query regions (the reference)
   int runs = 1;                     // stage times are the median of this many pipeline runs
   std::vector<std::string> models;  // --model PATH: any loadable file, in addition to the sets
 };
 
 std::vector<std::string> cullRows;
+std::vector<std::string> blockingRows;  // the blocking stage's own split, one row per case
 
 // Table 4.1: candidates (#V_A·#T_B + #V_B·#T_A triangles, #E_A·#E_B quads) and what culling keeps.
 void cullReport(const std::string& name, const StaticInfo& info) {
@@ -183,8 +188,30 @@ void runCase(const std::string& name, const Assembly& as, const Options& opt) {
     TimingContext ctx;
     const auto t0 = std::chrono::steady_clock::now();
     const double cpu0 = cpuSeconds();
+    cspace::BlockingStats bst;
+    PreprocessStages stages = cpuStages();
+    stages.blocking = [&](const Assembly& a, StaticInfo& inf, TaskContext& c) {
+      cspace::BlockingOptions bopt;
+      if (opt.wholeObstacles) bopt.pruneFromCandidates = ~std::uint64_t{0};
+      cspace::computeBlocking(a, inf, c, bopt, &bst);
+    };
     try {
-      info = runPipeline(as, params, ctx, "bench", cpuStages(), "cpu");
+      info = runPipeline(as, params, ctx, "bench", stages, "cpu");
+      if (run == 0) {
+        char buf[512];
+        std::snprintf(buf, sizeof buf,
+                      "| %s | %s | %.2f | %.2f | %.2f | %llu | %llu | %llu (%.0f %% reached) | %llu / %llu | %llu / %llu | %llu |",
+                      name.c_str(), opt.wholeObstacles ? "whole" : "query regions", bst.prefilterSeconds, bst.buildSeconds,
+                      bst.castSeconds, static_cast<unsigned long long>(bst.groupPairsBuilt),
+                      static_cast<unsigned long long>(bst.partPairs), static_cast<unsigned long long>(bst.regions),
+                      bst.regions ? 100.0 * bst.regionReachedSum / double(bst.regions) : 0.0,
+                      static_cast<unsigned long long>(bst.cull.prunedTriangles),
+                      static_cast<unsigned long long>(bst.cull.testedTriangles),
+                      static_cast<unsigned long long>(bst.cull.prunedQuads),
+                      static_cast<unsigned long long>(bst.cull.testedQuads),
+                      static_cast<unsigned long long>(bst.primitives));
+        blockingRows.push_back(buf);
+      }
     } catch (const Error& e) {
       std::printf("| %s | %zu | %zu | %zu | failed: %s |\n", name.c_str(), as.parts.size(), as.groups.size(),
                   as.triangleCount(), e.what());
@@ -254,10 +281,11 @@ int main(int argc, char** argv) {
     else if (a == "--lambda") opt.params.lambda = std::stoi(next());
     else if (a == "--keep") opt.keep = next();
     else if (a == "--cull") opt.cull = true;
+    else if (a == "--whole-obstacles") opt.wholeObstacles = true;
     else if (a == "--runs") opt.runs = std::max(1, std::stoi(next()));
     else if (a == "--model") opt.models.push_back(next());
     else {
-      std::fprintf(stderr, "usage: %s [--samples] [--data] [--engine N,...] [--triangles-per-part T] [--segments N] [--stops N] [--lambda N] [--keep DIR] [--cull] [--runs N] [--model PATH]...\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--samples] [--data] [--engine N,...] [--triangles-per-part T] [--segments N] [--stops N] [--lambda N] [--keep DIR] [--cull] [--runs N] [--whole-obstacles] [--model PATH]...\n", argv[0]);
       return 2;
     }
   }
@@ -301,5 +329,8 @@ int main(int argc, char** argv) {
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const std::string& r : cullRows) std::printf("%s\n", r.c_str());
   }
+  std::printf("\n| model | obstacles | prefilter s | build s | cast s (overlaps build) | group pairs built | part pairs | built from query regions | listed triangle candidates left out / tested | quads left out / tested | C-space primitives kept |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const std::string& r : blockingRows) std::printf("%s\n", r.c_str());
   return 0;
 }

@@ -14,10 +14,12 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 
 #include "engine/core/error.h"
 #include "engine/preprocess/cspace/blocking_rules.h"
 #include "engine/preprocess/cspace/group_meaning.h"
+#include "engine/preprocess/cspace/query_region.h"
 #include "engine/preprocess/cspace/start_overlap.h"
 #include "engine/preprocess/stages.h"
 
@@ -192,6 +194,27 @@ std::uint64_t candidateEstimate(const MeshTopology& a, const MeshTopology& b) {
          2 * std::uint64_t(a.edges.size()) * b.edges.size();
 }
 
+// The part of C(A, B) the job's queries can reach, when the obstacle is large enough for the
+// region to pay (BlockingOptions::pruneFromCandidates) and the region leaves enough out.
+std::optional<QueryRegion> regionOf(const CastJob& job, const MeshTopology& a, const MeshTopology& b, double delta,
+                                    const BlockingOptions& opt) {
+  const std::uint64_t candidates = candidateEstimate(a, b);
+  if (candidates < opt.pruneFromCandidates || a.vertexCount() == 0 || b.vertexCount() == 0) return std::nullopt;
+  double lo[3], hi[3];  // the obstacle's box: b − a over both vertex sets
+  for (int c = 0; c < 3; ++c) {
+    double aLo = a.vertex(0)[c], aHi = aLo, bLo = b.vertex(0)[c], bHi = bLo;
+    for (std::uint32_t v = 1; v < a.vertexCount(); ++v) aLo = std::min(aLo, a.vertex(v)[c]), aHi = std::max(aHi, a.vertex(v)[c]);
+    for (std::uint32_t v = 1; v < b.vertexCount(); ++v) bLo = std::min(bLo, b.vertex(v)[c]), bHi = std::max(bHi, b.vertex(v)[c]);
+    lo[c] = bLo - aHi;
+    hi[c] = bHi - aLo;
+  }
+  // Finer grids for larger obstacles: 16³ cells from 64K candidates, 32³ from 1M, 64³ from 16M.
+  const int cells = candidates >= (16u << 20) ? 64 : candidates >= (1u << 20) ? 32 : 16;
+  std::optional<QueryRegion> r = QueryRegion::of(job.anyHit, job.firstStop, delta, lo, hi, cells);
+  if (r && r->reachedFraction() > 0.6) return std::nullopt;  // the checks would cost more than they save
+  return r;
+}
+
 struct Stage {
   const Queries& q;
   const std::vector<MeshTopology>& topo;
@@ -258,7 +281,8 @@ void evaluate(const Stage& sg, const std::vector<int>& selected, const std::vect
     }
     auto jobs = std::make_shared<std::vector<CastJob>>(end - next);
     std::vector<CullStats> cull(jobs->size());
-    std::vector<std::uint64_t> deadCount(jobs->size(), 0);
+    std::vector<std::uint64_t> deadCount(jobs->size(), 0), regions(jobs->size(), 0);
+    std::vector<double> reachedSum(jobs->size(), 0);
     const auto t0 = Clock::now();
     std::atomic<bool> cancelled{false};
     // Polled before each group pair: its C-space build is the stage's longest uninterrupted work.
@@ -271,8 +295,15 @@ void evaluate(const Stage& sg, const std::vector<int>& selected, const std::vect
       CastJob& job = (*jobs)[j];
       job.groupA = groups.first;
       job.groupB = groups.second;
-      job.cs = CSpaceObject::build(sg.topo[groups.first], sg.topo[groups.second], sg.opt.cull, &cull[j]);
       for (int i : idx) deadCount[j] += q.plan(sg.tasks[i], dead ? &(*dead)[sg.tasks[i].a] : nullptr, job);
+      const MeshTopology& ta = sg.topo[groups.first];
+      const MeshTopology& tb = sg.topo[groups.second];
+      const std::optional<QueryRegion> region = regionOf(job, ta, tb, q.info.delta, sg.opt);
+      job.cs = CSpaceObject::build(ta, tb, sg.opt.cull, &cull[j], true, region ? &*region : nullptr);
+      if (region) {
+        ++regions[j];
+        reachedSum[j] = region->reachedFraction();
+      }
       advance(1);
     });
     if (cancelled) throw Cancelled();
@@ -284,6 +315,8 @@ void evaluate(const Stage& sg, const std::vector<int>& selected, const std::vect
       sg.st.anyHitQueries += job.anyHit.size();
       sg.st.firstStopQueries += job.firstStop.size();
       sg.st.deadSkipped += deadCount[j];
+      sg.st.regions += regions[j];
+      sg.st.regionReachedSum += reachedSum[j];
     }
     sg.st.groupPairsBuilt += jobs->size();
     finishInFlight();  // the previous batch, before the caster takes this one

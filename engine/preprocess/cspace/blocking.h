@@ -47,6 +47,10 @@ struct BlockingOptions {
   // Candidate primitives (before culling) per batch handed to the caster; 0: the caster's own
   // (RayCaster::candidateBudget). Tests set tiny budgets: batching must not change any answer.
   std::uint64_t candidateBudget = 0;
+  // Build only the C-space primitives some query of the pair can reach (query_region.h; the
+  // answers are the same), for obstacles of at least this many candidates (below it the region
+  // costs more than it saves). ~0 builds every obstacle whole (the reference of the tests).
+  std::uint64_t pruneFromCandidates = 1u << 16;
 };
 
 struct BlockingStats {
@@ -59,6 +63,8 @@ struct BlockingStats {
   std::uint64_t raysCast = 0;         // anyHitQueries + firstStopQueries
   std::uint64_t deadSkipped = 0;      // samples/stops filled conservatively instead of cast
   std::uint64_t castCalls = 0;        // batches handed to the caster
+  std::uint64_t regions = 0;          // obstacles built only where their queries reach
+  double regionReachedSum = 0;        // sum of those regions' reached grid fractions
   // Wall seconds: the prefilter, building obstacles and queries, the caster's answers (which
   // overlap the next batch's building), the whole stage.
   double prefilterSeconds = 0, buildSeconds = 0, castSeconds = 0, totalSeconds = 0;

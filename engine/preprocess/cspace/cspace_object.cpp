@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 
 #include <tbb/parallel_for.h>
 
 #include "engine/preprocess/cspace/culling_impl.h"
+#include "engine/preprocess/cspace/query_region.h"
 
 namespace dismantle::cspace {
 namespace {
@@ -153,7 +155,7 @@ bool surfaceRule1Keeps(const MeshTopology& X, const Tri& f, const FaceData& fd, 
 TriPoints CSpaceObject::points(const CPrim& p) const { return pointsOf(view(), p); }
 
 CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, bool cull, CullStats* stats,
-                                 bool buckets) {
+                                 bool buckets, const QueryRegion* region) {
   CSpaceObject cs;
   cs.a_ = &A;
   cs.b_ = &B;
@@ -171,8 +173,10 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
   // i.e. −n_f in the vertex's normal cone) and the non-convex ones whose unoriented cone cap
   // contains ±n_f. The surface rule keeps face f only if ±n_f lies in the vertex's unoriented cone
   // (surface_gauss.h).
+  // With a query region, whole chunks of a bucket (spatially close vertices, gauss_map.h) whose
+  // primitives no query reaches are left out unlisted: chunkReached(box of the chunk).
   auto vertexCandidates = [&](const MeshTopology& X, std::size_t f, const MeshTopology& Y,
-                              std::vector<std::uint32_t>& cand) {
+                              std::vector<std::uint32_t>& cand, auto&& chunkReached, std::uint64_t& pruned) {
     cand.clear();
     const double* n = &X.faceNormal[3 * f];
     if (!cull || !buckets || (n[0] == 0 && n[1] == 0 && n[2] == 0)) {
@@ -180,9 +184,11 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
       return;
     }
     auto add = [&](const GaussBuckets& g, const double* dir) {
-      const int cell = GaussBuckets::cellOf(dir);
-      cand.insert(cand.end(), g.cellBegin(cell), g.cellEnd(cell));
-      cand.insert(cand.end(), g.always().begin(), g.always().end());
+      for (const int list : {GaussBuckets::cellOf(dir), GaussBuckets::kAlways})
+        g.forChunks(list, [&](const std::uint32_t* b, const std::uint32_t* e, const double* box) {
+          if (chunkReached(box)) cand.insert(cand.end(), b, e);
+          else pruned += static_cast<std::uint64_t>(e - b);
+        });
     };
     // symmetric caps: the cell of n is enough (their buckets hold the antipodes)
     if (surfaceCull) return add(Y.surfaceVertexBuckets, n);
@@ -200,15 +206,52 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
   };
   // face(X) ⊕ vertex(−Y) for X's faces [begin, end): X = B gives face(B) + vertex(−A), X = A gives
   // vertex(B) + face(−A) (the primitive's b/a roles swap).
+  // Boxes of C-space primitives for the query region: b − a over both point sets.
+  auto reachable = [&](const double* bLo, const double* bHi, const double* aLo, const double* aHi) {
+    const double lo[3] = {bLo[0] - aHi[0], bLo[1] - aHi[1], bLo[2] - aHi[2]};
+    const double hi[3] = {bHi[0] - aLo[0], bHi[1] - aLo[1], bHi[2] - aLo[2]};
+    return region->mayMeet(lo, hi);
+  };
+  auto boxOf = [](const MeshTopology& m, std::initializer_list<std::uint32_t> vs, double* lo, double* hi) {
+    for (int c = 0; c < 3; ++c) lo[c] = std::numeric_limits<double>::infinity(), hi[c] = -lo[c];
+    for (std::uint32_t v : vs)
+      for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], m.vertex(v)[c]), hi[c] = std::max(hi[c], m.vertex(v)[c]);
+  };
+  double boxA[6], boxB[6];  // lo, hi of each representative
+  if (region) {
+    for (const auto& [m, box] : {std::pair{&A, boxA}, std::pair{&B, boxB}}) {
+      for (int c = 0; c < 3; ++c) box[c] = std::numeric_limits<double>::infinity(), box[3 + c] = -box[c];
+      for (std::uint32_t v = 0; v < m->vertexCount(); ++v)
+        for (int c = 0; c < 3; ++c)
+          box[c] = std::min(box[c], m->vertex(v)[c]), box[3 + c] = std::max(box[3 + c], m->vertex(v)[c]);
+    }
+  }
   auto faceVertex = [&](const MeshTopology& X, const MeshTopology& Y, bool xIsB) {
+    const double* boxY = xIsB ? boxA : boxB;
     return scanInChunks(X.triangles.size(), [&](std::size_t begin, std::size_t end, ScanChunk& out) {
       std::vector<std::uint32_t> cand;
+      double fLo[3], fHi[3];
       for (std::size_t fi = begin; fi < end; ++fi) {
         const Tri& f = X.triangles[fi];
+        if (region) {  // no primitive of this face can be reached: skip its candidates unlisted
+          boxOf(X, {f[0], f[1], f[2]}, fLo, fHi);
+          if (xIsB ? !reachable(fLo, fHi, boxY, boxY + 3) : !reachable(boxY, boxY + 3, fLo, fHi)) continue;
+        }
         const FaceData fd = faceData(X, f);
-        vertexCandidates(X, fi, Y, cand);
+        auto chunkReached = [&](const double* box) {
+          if (!region) return true;
+          return xIsB ? reachable(fLo, fHi, box, box + 3) : reachable(box, box + 3, fLo, fHi);
+        };
+        vertexCandidates(X, fi, Y, cand, chunkReached, out.stats.prunedTriangles);
         out.stats.testedTriangles += cand.size();
         for (std::uint32_t v : cand) {
+          if (region) {
+            const double* y = Y.vertex(v);
+            if (xIsB ? !reachable(fLo, fHi, y, y) : !reachable(y, y, fLo, fHi)) {
+              ++out.stats.prunedTriangles;
+              continue;
+            }
+          }
           if (doCull && !rule1Keeps(X, f, fd, Y, v)) continue;
           if (surfaceCull && !surfaceRule1Keeps(X, f, fd, Y, v)) continue;
           if (xIsB)
@@ -226,7 +269,7 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
   // surfaces: where the unoriented wedges meet).
   // Edges of B whose (solid or surface) arc can meet edge ia's: through its cells' buckets.
   auto edgeCandidates = [&](std::size_t ia, std::vector<std::uint32_t>& cand, std::vector<std::uint32_t>& stamp,
-                            std::uint32_t& epoch) {
+                            std::uint32_t& epoch, auto&& chunkReached, std::uint64_t& pruned) {
     cand.clear();
     const Cap& ca = doCull ? A.edgeCap[ia] : A.surfaceEdgeCap[ia];
     if (!cull || !buckets || ca.radius >= kWholeSphere) {
@@ -241,12 +284,19 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
     const GaussBuckets& mine = doCull ? A.edgeBuckets : A.surfaceEdgeBuckets;
     const GaussBuckets& theirs = doCull ? B.edgeBuckets : B.surfaceEdgeBuckets;
     const auto id = static_cast<std::uint32_t>(ia);
-    for (const std::uint32_t* c = mine.cellsOfBegin(id); c != mine.cellsOfEnd(id); ++c) {
+    auto takeList = [&](int list) {
+      theirs.forChunks(list, [&](const std::uint32_t* b, const std::uint32_t* e, const double* box) {
+        if (!chunkReached(box)) {
+          pruned += static_cast<std::uint64_t>(e - b);
+          return;
+        }
+        for (const std::uint32_t* it = b; it != e; ++it) take(*it);
+      });
+    };
+    for (const std::uint32_t* c = mine.cellsOfBegin(id); c != mine.cellsOfEnd(id); ++c)
       // −A's arc is A's negated; the surface caps hold their antipodes already
-      const int cell = doCull ? GaussBuckets::antipode(static_cast<int>(*c)) : static_cast<int>(*c);
-      for (const std::uint32_t* b = theirs.cellBegin(cell); b != theirs.cellEnd(cell); ++b) take(*b);
-    }
-    for (std::uint32_t ib : theirs.always()) take(ib);
+      takeList(doCull ? GaussBuckets::antipode(static_cast<int>(*c)) : static_cast<int>(*c));
+    takeList(GaussBuckets::kAlways);
   };
   // The caps of two arcs (solid: −A's against B's) are apart by more than their radii.
   auto capsApart = [&](const Cap& ca, const Cap& cb) {
@@ -260,13 +310,26 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
       scanInChunks(A.edges.size(), [&](std::size_t begin, std::size_t end, ScanChunk& out) {
         std::vector<std::uint32_t> cand, stamp;
         std::uint32_t epoch = 0;
+        double aLo[3], aHi[3], bLo[3], bHi[3];
         for (std::size_t ia = begin; ia < end; ++ia) {
           const TopoEdge& ea = A.edges[ia];
           if (doCull && ea.reflex) continue;  // rule 3
-          edgeCandidates(ia, cand, stamp, epoch);
+          if (region) {
+            boxOf(A, {ea.v0, ea.v1}, aLo, aHi);
+            if (!reachable(boxB, boxB + 3, aLo, aHi)) continue;
+          }
+          auto chunkReached = [&](const double* box) { return !region || reachable(box, box + 3, aLo, aHi); };
+          edgeCandidates(ia, cand, stamp, epoch, chunkReached, out.stats.prunedQuads);
           out.stats.testedQuads += cand.size();
           for (std::uint32_t ib : cand) {
             const TopoEdge& eb = B.edges[ib];
+            if (region) {
+              boxOf(B, {eb.v0, eb.v1}, bLo, bHi);
+              if (!reachable(bLo, bHi, aLo, aHi)) {
+                ++out.stats.prunedQuads;
+                continue;
+              }
+            }
             if (doCull) {
               if (eb.reflex) continue;  // rule 3
               if (buckets && capsApart(A.edgeCap[ia], B.edgeCap[ib])) continue;  // arcs cannot meet
@@ -296,6 +359,8 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
       cs.prims_.insert(cs.prims_.end(), c.prims.begin(), c.prims.end());
       st.testedTriangles += c.stats.testedTriangles;
       st.testedQuads += c.stats.testedQuads;
+      st.prunedTriangles += c.stats.prunedTriangles;
+      st.prunedQuads += c.stats.prunedQuads;
       if (part != &edges) keptTriangles += c.kept;
       keptQuads += c.quads;
     }

@@ -12,6 +12,8 @@
 
 namespace dismantle::cspace {
 
+class QueryRegion;
+
 struct CullStats {
   std::uint64_t candidateTriangles = 0;  // face–vertex candidates, both kinds
   std::uint64_t keptTriangles = 0;
@@ -20,6 +22,9 @@ struct CullStats {
   // Candidates the exact rules were evaluated on (what the Gauss-map buckets did not rule out).
   std::uint64_t testedTriangles = 0;
   std::uint64_t testedQuads = 0;
+  // Of those, the ones no query can reach (QueryRegion), never tested.
+  std::uint64_t prunedTriangles = 0;
+  std::uint64_t prunedQuads = 0;
 
   CullStats& operator+=(const CullStats& o) {
     candidateTriangles += o.candidateTriangles;
@@ -28,6 +33,8 @@ struct CullStats {
     keptQuads += o.keptQuads;
     testedTriangles += o.testedTriangles;
     testedQuads += o.testedQuads;
+    prunedTriangles += o.prunedTriangles;
+    prunedQuads += o.prunedQuads;
     return *this;
   }
 };
@@ -36,9 +43,10 @@ class CSpaceObject {
  public:
   // cull = false keeps every non-degenerate candidate (the reference for the culling test).
   // buckets = false applies the same rules to every candidate (the reference for the Gauss-map
-  // prefilter: both must keep exactly the same primitives).
+  // prefilter: both must keep exactly the same primitives). With a region, only the primitives
+  // whose box it may meet are built (query_region.h): the same answers to the region's queries.
   static CSpaceObject build(const MeshTopology& a, const MeshTopology& b, bool cull, CullStats* stats = nullptr,
-                            bool buckets = true);
+                            bool buckets = true, const QueryRegion* region = nullptr);
 
   std::size_t primitiveCount() const { return prims_.size(); }
   // In BVH leaf order: leaf nodes() name ranges of this array.

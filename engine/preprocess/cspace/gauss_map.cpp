@@ -116,7 +116,19 @@ int GaussBuckets::antipode(int c) {
   return ((f ^ 1) * kG + (kG - 1 - i)) * kG + (kG - 1 - j);
 }
 
-void GaussBuckets::build(const std::vector<Cap>& caps, const std::vector<bool>& active) {
+namespace {
+// Spreads the low 10 bits of x to every third bit (a 30-bit Morton code).
+std::uint32_t spread10(std::uint32_t x) {
+  x &= 0x3ff;
+  x = (x | x << 16) & 0x30000ff;
+  x = (x | x << 8) & 0x300f00f;
+  x = (x | x << 4) & 0x30c30c3;
+  x = (x | x << 2) & 0x9249249;
+  return x;
+}
+}  // namespace
+
+void GaussBuckets::build(const std::vector<Cap>& caps, const std::vector<bool>& active, const std::vector<double>& boxes) {
   const CellGeometry& g = geometry();
   const std::size_t n = caps.size();
   std::vector<std::vector<std::uint32_t>> perCell(kCells);
@@ -150,6 +162,41 @@ void GaussBuckets::build(const std::vector<Cap>& caps, const std::vector<bool>& 
     items_.insert(items_.end(), perCell[c].begin(), perCell[c].end());
   }
   start_[kCells] = static_cast<std::uint32_t>(items_.size());
+
+  // Morton order of the item box centres within every list, then the chunk boxes.
+  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) {
+      lo[c] = std::min(lo[c], boxes[6 * i + c]);
+      hi[c] = std::max(hi[c], boxes[6 * i + 3 + c]);
+    }
+  std::vector<std::uint32_t> code(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) {
+      const double span = hi[c] - lo[c];
+      const double t = span > 0 ? (0.5 * (boxes[6 * i + c] + boxes[6 * i + 3 + c]) - lo[c]) / span : 0.0;
+      code[i] |= spread10(static_cast<std::uint32_t>(std::clamp(t, 0.0, 1.0) * 1023.0)) << c;
+    }
+  auto byCode = [&](std::uint32_t x, std::uint32_t y) { return code[x] != code[y] ? code[x] < code[y] : x < y; };
+  for (int c = 0; c < kCells; ++c) std::sort(items_.begin() + start_[c], items_.begin() + start_[c + 1], byCode);
+  std::sort(always_.begin(), always_.end(), byCode);
+  chunkStart_.assign(kCells + 2, 0);
+  chunkBox_.clear();
+  for (int l = 0; l <= kAlways; ++l) {
+    chunkStart_[l] = static_cast<std::uint32_t>(chunkBox_.size() / 6);
+    const std::uint32_t* items = listBegin(l);
+    const std::size_t len = listSize(l);
+    for (std::size_t first = 0; first < len; first += kChunk) {
+      double box[6] = {HUGE_VAL, HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+      for (std::size_t k = first; k < std::min(len, first + kChunk); ++k)
+        for (int c = 0; c < 3; ++c) {
+          box[c] = std::min(box[c], boxes[6 * items[k] + c]);
+          box[3 + c] = std::max(box[3 + c], boxes[6 * items[k] + 3 + c]);
+        }
+      chunkBox_.insert(chunkBox_.end(), box, box + 6);
+    }
+  }
+  chunkStart_[kCells + 1] = static_cast<std::uint32_t>(chunkBox_.size() / 6);
 }
 
 }  // namespace dismantle::cspace

@@ -5,6 +5,7 @@
 // Gauss map). Cones and arcs are enclosed in spherical caps, caps are bucketed on a cube map, and
 // only candidates whose caps can meet are handed to the exact rule. The buckets are a
 // conservative prefilter: every decision is still the exact rule, with margins on the caps.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -24,17 +25,28 @@ class GaussBuckets {
   static constexpr int kG = 8;
   static constexpr int kCells = 6 * kG * kG;
 
-  // items[i] with caps[i]; items with active[i] == false are not added at all.
-  void build(const std::vector<Cap>& caps, const std::vector<bool>& active);
+  static constexpr int kChunk = 16;     // items per chunk of a list (query_region.h prunes chunks)
+  static constexpr int kAlways = kCells;  // forChunks: the list of items too wide to bucket
 
-  // Items whose cap overlaps cell c (each once).
-  const std::uint32_t* cellBegin(int c) const { return items_.data() + start_[c]; }
-  const std::uint32_t* cellEnd(int c) const { return items_.data() + start_[c + 1]; }
+  // items[i] with caps[i]; items with active[i] == false are not added at all. boxes holds each
+  // item's box in space (lo[3], hi[3]): every list is ordered along a Morton curve of the box
+  // centres, so consecutive items lie close together and a chunk's box is small.
+  void build(const std::vector<Cap>& caps, const std::vector<bool>& active, const std::vector<double>& boxes);
+
+  // Visits list l in chunks of up to kChunk items: a cell's list holds the items whose cap
+  // overlaps cell l (each once), kAlways's the active items too wide to bucket (candidates for
+  // every query). Calls f(begin, end, box) with box = lo[3], hi[3] enclosing the chunk's items.
+  template <class F>
+  void forChunks(int l, F&& f) const {
+    const std::uint32_t* items = listBegin(l);
+    const std::size_t n = listSize(l);
+    const double* box = chunkBox_.data() + 6 * static_cast<std::size_t>(chunkStart_[l]);
+    for (std::size_t i = 0; i < n; i += kChunk, box += 6) f(items + i, items + std::min(n, i + kChunk), box);
+  }
+
   // Cells overlapped by item i's cap (empty for "always" items).
   const std::uint32_t* cellsOfBegin(std::uint32_t i) const { return cells_.data() + cellStart_[i]; }
   const std::uint32_t* cellsOfEnd(std::uint32_t i) const { return cells_.data() + cellStart_[i + 1]; }
-  // Active items too wide to bucket: candidates for every query.
-  const std::vector<std::uint32_t>& always() const { return always_; }
 
   static int cellOf(const double* dir);  // dir need not be unit; must be non-zero
   static int antipode(int cell);         // the point-reflected cell
@@ -43,6 +55,10 @@ class GaussBuckets {
   std::vector<std::uint32_t> start_, items_;
   std::vector<std::uint32_t> cellStart_, cells_;
   std::vector<std::uint32_t> always_;
+  const std::uint32_t* listBegin(int l) const { return l == kAlways ? always_.data() : items_.data() + start_[l]; }
+  std::size_t listSize(int l) const { return l == kAlways ? always_.size() : start_[l + 1] - start_[l]; }
+  std::vector<std::uint32_t> chunkStart_;  // per list (cells, then always): its first chunk
+  std::vector<double> chunkBox_;           // 6 per chunk
 };
 
 // Angle between unit vectors (clamped acos).

@@ -54,12 +54,12 @@ void buildGaussData(MeshTopology& t, const std::vector<std::vector<std::uint32_t
     }
     t.convexVertex[v] = convex;
   }
-  t.vertexBuckets.build(vcap, t.convexVertex);
+  t.vertexBuckets.build(vcap, t.convexVertex, t.vertexBoxes());
   // A non-convex vertex passes rule 1 only for orientation·n_f in its cone K (a concave vertex's
   // is bounded, a saddle's is not shown to be): its unoriented surface cap bounds that.
   std::vector<bool> nonConvex(nv);
   for (std::uint32_t v = 0; v < nv; ++v) nonConvex[v] = !t.convexVertex[v];
-  t.nonConvexVertexBuckets.build(surfaceCaps, nonConvex);
+  t.nonConvexVertexBuckets.build(surfaceCaps, nonConvex, t.vertexBoxes());
   t.edgeCap.assign(t.edges.size(), Cap{});
   std::vector<bool> active(t.edges.size(), false);
   // face 0 of an edge is the triangle containing v0 -> v1 with third vertex w0; find both faces'
@@ -88,10 +88,28 @@ void buildGaussData(MeshTopology& t, const std::vector<std::vector<std::uint32_t
     }
     active[i] = true;
   }
-  t.edgeBuckets.build(t.edgeCap, active);
+  t.edgeBuckets.build(t.edgeCap, active, t.edgeBoxes());
 }
 
 }  // namespace
+
+std::vector<double> MeshTopology::vertexBoxes() const {
+  std::vector<double> out(2 * xyz.size());
+  for (std::size_t v = 0; v < vertexCount(); ++v)
+    for (int c = 0; c < 3; ++c) out[6 * v + c] = out[6 * v + 3 + c] = xyz[3 * v + c];
+  return out;
+}
+
+std::vector<double> MeshTopology::edgeBoxes() const {
+  std::vector<double> out(6 * edges.size());
+  for (std::size_t i = 0; i < edges.size(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      const double a = vertex(edges[i].v0)[c], b = vertex(edges[i].v1)[c];
+      out[6 * i + c] = std::min(a, b);
+      out[6 * i + 3 + c] = std::max(a, b);
+    }
+  return out;
+}
 
 MeshTopology buildTopology(const Mesh& input) {
   // Loaders and CAD exports give each face patch its own copies of the shared vertices (glTF and

@@ -174,10 +174,10 @@ std::vector<Cap> surfaceVertexCaps(const MeshTopology& t, const std::vector<std:
 }
 
 void buildSurfaceGaussData(MeshTopology& t, const std::vector<Cap>& vertexCaps) {
-  t.surfaceVertexBuckets.build(vertexCaps, std::vector<bool>(vertexCaps.size(), true));
+  t.surfaceVertexBuckets.build(vertexCaps, std::vector<bool>(vertexCaps.size(), true), t.vertexBoxes());
   t.surfaceEdgeCap.resize(t.edges.size());
   for (std::size_t i = 0; i < t.edges.size(); ++i) t.surfaceEdgeCap[i] = edgeWedge(t, t.edges[i]);
-  t.surfaceEdgeBuckets.build(t.surfaceEdgeCap, std::vector<bool>(t.edges.size(), true));
+  t.surfaceEdgeBuckets.build(t.surfaceEdgeCap, std::vector<bool>(t.edges.size(), true), t.edgeBoxes());
 }
 
 }  // namespace dismantle::cspace
