@@ -80,8 +80,12 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 # reference, though only the TK* libraries below are linked.
 set(DISMANTLE_HAVE_OCCT OFF)
 if(DISMANTLE_WITH_OCCT)
+  # Its config also appends its own build's definitions (HAVE_TBB, OCC_CONVERT_SIGNALS, ...) to
+  # this directory, i.e. to every target: undone here; step_reader.cpp gets the one it needs.
+  get_property(_dismantle_defs DIRECTORY PROPERTY COMPILE_DEFINITIONS)
   find_package(OpenCASCADE CONFIG QUIET COMPONENTS FoundationClasses ModelingData ModelingAlgorithms
                Visualization ApplicationFramework DataExchange)
+  set_property(DIRECTORY PROPERTY COMPILE_DEFINITIONS "${_dismantle_defs}")
   if(OpenCASCADE_FOUND)
     set(DISMANTLE_HAVE_OCCT ON)
     set(DISMANTLE_OCCT_LIBRARIES TKXDESTEP TKXDEIGES TKSTEP TKIGES TKXSBase TKXCAF TKCAF TKLCAF TKMesh TKTopAlgo

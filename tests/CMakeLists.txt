@@ -58,7 +58,7 @@ endforeach()
 if(TARGET test_engine_io AND DISMANTLE_HAVE_OCCT)
   target_include_directories(test_engine_io SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
   target_link_libraries(test_engine_io PRIVATE TKPrim ${DISMANTLE_OCCT_LIBRARIES})
-  target_compile_definitions(test_engine_io PRIVATE DISMANTLE_WITH_OCCT=1)
+  target_compile_definitions(test_engine_io PRIVATE DISMANTLE_WITH_OCCT=1 OCC_CONVERT_SIGNALS)  # as OCCT was built
 endif()
 
 # ctest splits a test's name at ';' (a CMake list separator), so a doctest case named with one
