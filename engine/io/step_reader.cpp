@@ -32,6 +32,9 @@
 #include <STEPControl_Reader.hxx>
 #include <Standard_ErrorHandler.hxx>
 #include <Standard_Failure.hxx>
+#include <StepBasic_ProductDefinition.hxx>
+#include <StepData_StepModel.hxx>
+#include <StepRepr_NextAssemblyUsageOccurrence.hxx>
 #include <TCollection_AsciiString.hxx>
 #include <TDF_Label.hxx>
 #include <TDF_LabelSequence.hxx>
@@ -325,6 +328,47 @@ std::string damage(const Handle(XSControl_WorkSession) & session) {
          (first.empty() ? "" : " (first: " + first + ")");
 }
 
+// A NEXT_ASSEMBLY_USAGE_OCCURRENCE chain that leads back to where it started (an assembly that
+// contains itself) sends OCCT's translator into unbounded recursion, a stack overflow no signal
+// handler survives: found here first. Returns the name of an instance on the cycle, or "".
+std::string assemblyCycle(const Handle(StepData_StepModel) & model) {
+  if (model.IsNull()) return "";
+  std::map<const Standard_Transient*, std::vector<std::pair<const Standard_Transient*, std::string> > > children;
+  for (int i = 1; i <= model->NbEntities(); ++i) {
+    const auto nauo = Handle(StepRepr_NextAssemblyUsageOccurrence)::DownCast(model->Value(i));
+    if (nauo.IsNull()) continue;
+    const Handle(StepBasic_ProductDefinition) parent = nauo->RelatingProductDefinition();
+    const Handle(StepBasic_ProductDefinition) child = nauo->RelatedProductDefinition();
+    if (parent.IsNull() || child.IsNull()) continue;
+    const Handle(TCollection_HAsciiString) name = nauo->Name();
+    children[parent.get()].emplace_back(child.get(), name.IsNull() ? "" : trimmed(name->ToCString()));
+  }
+  // Iterative depth-first search: 1 = on the current path, 2 = done.
+  std::map<const Standard_Transient*, int> state;
+  for (const auto& [root, unused] : children) {
+    if (state[root]) continue;
+    std::vector<std::pair<const Standard_Transient*, std::size_t> > stack{{root, 0}};
+    state[root] = 1;
+    while (!stack.empty()) {
+      auto& [node, next] = stack.back();
+      const auto it = children.find(node);
+      if (it == children.end() || next == it->second.size()) {
+        state[node] = 2;
+        stack.pop_back();
+        continue;
+      }
+      const auto& [child, name] = it->second[next++];
+      int& s = state[child];
+      if (s == 1) return name.empty() ? "(unnamed)" : name;
+      if (s == 0) {
+        s = 1;
+        stack.emplace_back(child, 0);
+      }
+    }
+  }
+  return "";
+}
+
 // One distinct shape of the product structure (an XCAF shape label that is not an assembly).
 struct Prototype {
   TopoDS_Shape shape;  // without its own location (that goes into each occurrence's placement)
@@ -561,10 +605,14 @@ std::vector<RawPart> readWithXcaf(const std::string& path, const LoadOptions& op
       throw InputError(path,
                        std::string("not a readable ") + format + " file: " + statusText(status) + quiet.failures());
     int roots = 0;
-    if constexpr (std::is_same_v<Reader, STEPCAFControl_Reader>)
+    if constexpr (std::is_same_v<Reader, STEPCAFControl_Reader>) {
+      if (const std::string instance = assemblyCycle(reader.ChangeReader().StepModel()); !instance.empty())
+        throw InputError(
+            path, "the product structure is cyclic: an assembly contains itself (through instance '" + instance + "')");
       roots = reader.ChangeReader().NbRootsForTransfer();
-    else
+    } else {
       roots = reader.NbRootsForTransfer();
+    }
     if (roots == 0)
       throw InputError(path, std::string("the ") + format + " file has no shapes to transfer" + quiet.failures());
     Handle(XSControl_WorkSession) session;

@@ -209,6 +209,18 @@ TEST_CASE("hostile STEP files get a clear error naming the file") {
   } catch (const InputError& e) {
     CHECK(e.file() == dangling);
   }
+  // An assembly that contains itself, directly or through its parent: OCCT would recurse until the
+  // stack overflows.
+  const std::string nut = "NEXT_ASSEMBLY_USAGE_OCCURRENCE('1','nut_1','',#39,#742,";
+  const std::size_t at = text.find(nut);
+  REQUIRE(at != std::string::npos);
+  for (const char* target : {"#39,", "#5,"}) {
+    std::string cyclic = text;
+    cyclic.replace(at + nut.size() - 5, 5, target);
+    CHECK(errorOf(s.write("cyclic.stp", cyclic))
+              .find("the product structure is cyclic: an assembly contains itself "
+                    "(through instance 'nut_1')") != std::string::npos);
+  }
   // Upper case and .step are the same format.
   CHECK(loadAssembly(s.write("AS1.STEP", text)).parts.size() == 18);
 }
