@@ -330,10 +330,16 @@ std::string damage(const Handle(XSControl_WorkSession) & session) {
 
 // A NEXT_ASSEMBLY_USAGE_OCCURRENCE chain that leads back to where it started (an assembly that
 // contains itself) sends OCCT's translator into unbounded recursion, a stack overflow no signal
-// handler survives: found here first. Returns the name of an instance on the cycle, or "".
+// handler survives: found here first. Returns the instance names along the first cycle (in file
+// order), quoted and separated by commas, or "" when there is none.
 std::string assemblyCycle(const Handle(StepData_StepModel) & model) {
   if (model.IsNull()) return "";
-  std::map<const Standard_Transient*, std::vector<std::pair<const Standard_Transient*, std::string> > > children;
+  struct Use {
+    const Standard_Transient* child;
+    std::string name;
+  };
+  std::map<const Standard_Transient*, std::vector<Use> > children;
+  std::vector<const Standard_Transient*> parents;  // in file order
   for (int i = 1; i <= model->NbEntities(); ++i) {
     const auto nauo = Handle(StepRepr_NextAssemblyUsageOccurrence)::DownCast(model->Value(i));
     if (nauo.IsNull()) continue;
@@ -341,28 +347,41 @@ std::string assemblyCycle(const Handle(StepData_StepModel) & model) {
     const Handle(StepBasic_ProductDefinition) child = nauo->RelatedProductDefinition();
     if (parent.IsNull() || child.IsNull()) continue;
     const Handle(TCollection_HAsciiString) name = nauo->Name();
-    children[parent.get()].emplace_back(child.get(), name.IsNull() ? "" : trimmed(name->ToCString()));
+    auto& uses = children[parent.get()];
+    if (uses.empty()) parents.push_back(parent.get());
+    uses.push_back({child.get(), name.IsNull() ? "" : trimmed(name->ToCString())});
   }
   // Iterative depth-first search: 1 = on the current path, 2 = done.
   std::map<const Standard_Transient*, int> state;
-  for (const auto& [root, unused] : children) {
+  struct Frame {
+    const Standard_Transient* node;
+    std::size_t next;
+    std::string via;  // the instance that led here
+  };
+  for (const Standard_Transient* root : parents) {
     if (state[root]) continue;
-    std::vector<std::pair<const Standard_Transient*, std::size_t> > stack{{root, 0}};
+    std::vector<Frame> stack{{root, 0, ""}};
     state[root] = 1;
     while (!stack.empty()) {
-      auto& [node, next] = stack.back();
-      const auto it = children.find(node);
-      if (it == children.end() || next == it->second.size()) {
-        state[node] = 2;
+      Frame& top = stack.back();
+      const std::vector<Use>& uses = children[top.node];
+      if (top.next == uses.size()) {
+        state[top.node] = 2;
         stack.pop_back();
         continue;
       }
-      const auto& [child, name] = it->second[next++];
-      int& s = state[child];
-      if (s == 1) return name.empty() ? "(unnamed)" : name;
-      if (s == 0) {
-        s = 1;
-        stack.emplace_back(child, 0);
+      const Use& use = uses[top.next++];
+      int& seen = state[use.child];
+      if (seen == 1) {
+        std::string names;
+        std::size_t k = stack.size();
+        while (k > 0 && stack[k - 1].node != use.child) --k;
+        for (std::size_t j = k; j < stack.size(); ++j) names += "'" + stack[j].via + "', ";
+        return names + "'" + use.name + "'";
+      }
+      if (seen == 0) {
+        seen = 1;
+        stack.push_back({use.child, 0, use.name});
       }
     }
   }
@@ -606,9 +625,9 @@ std::vector<RawPart> readWithXcaf(const std::string& path, const LoadOptions& op
                        std::string("not a readable ") + format + " file: " + statusText(status) + quiet.failures());
     int roots = 0;
     if constexpr (std::is_same_v<Reader, STEPCAFControl_Reader>) {
-      if (const std::string instance = assemblyCycle(reader.ChangeReader().StepModel()); !instance.empty())
-        throw InputError(
-            path, "the product structure is cyclic: an assembly contains itself (through instance '" + instance + "')");
+      if (const std::string instances = assemblyCycle(reader.ChangeReader().StepModel()); !instances.empty())
+        throw InputError(path,
+                         "the product structure is cyclic: an assembly contains itself (through " + instances + ")");
       roots = reader.ChangeReader().NbRootsForTransfer();
     } else {
       roots = reader.NbRootsForTransfer();

@@ -214,12 +214,13 @@ TEST_CASE("hostile STEP files get a clear error naming the file") {
   const std::string nut = "NEXT_ASSEMBLY_USAGE_OCCURRENCE('1','nut_1','',#39,#742,";
   const std::size_t at = text.find(nut);
   REQUIRE(at != std::string::npos);
-  for (const char* target : {"#39,", "#5,"}) {
+  const std::pair<const char*, const char*> cycles[] = {{"#39,", "'nut_1'"}, {"#5,", "'nut_1', 'rod-assembly_1'"}};
+  for (const auto& [target, through] : cycles) {
     std::string cyclic = text;
     cyclic.replace(at + nut.size() - 5, 5, target);
-    CHECK(errorOf(s.write("cyclic.stp", cyclic))
-              .find("the product structure is cyclic: an assembly contains itself "
-                    "(through instance 'nut_1')") != std::string::npos);
+    CHECK(errorOf(s.write("cyclic.stp", cyclic)) ==
+          s.dir.string() + "/cyclic.stp: the product structure is cyclic: an assembly contains itself (through " +
+              through + ")");
   }
   // Upper case and .step are the same format.
   CHECK(loadAssembly(s.write("AS1.STEP", text)).parts.size() == 18);
