@@ -88,8 +88,8 @@ if(DISMANTLE_WITH_OCCT)
   set_property(DIRECTORY PROPERTY COMPILE_DEFINITIONS "${_dismantle_defs}")
   if(OpenCASCADE_FOUND)
     set(DISMANTLE_HAVE_OCCT ON)
-    set(DISMANTLE_OCCT_LIBRARIES TKXDESTEP TKXDEIGES TKSTEP TKIGES TKXSBase TKXCAF TKCAF TKLCAF TKMesh TKTopAlgo
-        TKBRep TKG3d TKMath TKernel)
+    set(DISMANTLE_OCCT_LIBRARIES TKXDESTEP TKXDEIGES TKSTEP TKSTEPBase TKIGES TKXSBase TKXCAF TKCAF TKLCAF TKCDF
+        TKMesh TKTopAlgo TKBRep TKG3d TKMath TKernel)
     message(STATUS "Open CASCADE ${OpenCASCADE_VERSION}: STEP and IGES import built in")
   else()
     message(STATUS "Open CASCADE not found: STEP and IGES import not built in (setup.sh installs libocct-*-dev)")
