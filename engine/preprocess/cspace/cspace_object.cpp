@@ -173,8 +173,8 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
   // i.e. −n_f in the vertex's normal cone) and the non-convex ones whose unoriented cone cap
   // contains ±n_f. The surface rule keeps face f only if ±n_f lies in the vertex's unoriented cone
   // (surface_gauss.h).
-  // With a query region, whole chunks of a bucket (spatially close vertices, gauss_map.h) whose
-  // primitives no query reaches are left out unlisted: chunkReached(box of the chunk).
+  // With a query region, whole groups and chunks of a bucket (spatially close vertices,
+  // gauss_map.h) whose primitives no query reaches are left out unlisted: chunkReached(box).
   auto vertexCandidates = [&](const MeshTopology& X, std::size_t f, const MeshTopology& Y,
                               std::vector<std::uint32_t>& cand, auto&& chunkReached, std::uint64_t& pruned) {
     cand.clear();
@@ -185,8 +185,8 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
     }
     auto add = [&](const GaussBuckets& g, const double* dir) {
       for (const int list : {GaussBuckets::cellOf(dir), GaussBuckets::kAlways})
-        g.forChunks(list, [&](const std::uint32_t* b, const std::uint32_t* e, const double* box) {
-          if (chunkReached(box)) cand.insert(cand.end(), b, e);
+        g.forChunks(list, chunkReached, [&](const std::uint32_t* b, const std::uint32_t* e, bool kept) {
+          if (kept) cand.insert(cand.end(), b, e);
           else pruned += static_cast<std::uint64_t>(e - b);
         });
     };
@@ -285,8 +285,8 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
     const GaussBuckets& theirs = doCull ? B.edgeBuckets : B.surfaceEdgeBuckets;
     const auto id = static_cast<std::uint32_t>(ia);
     auto takeList = [&](int list) {
-      theirs.forChunks(list, [&](const std::uint32_t* b, const std::uint32_t* e, const double* box) {
-        if (!chunkReached(box)) {
+      theirs.forChunks(list, chunkReached, [&](const std::uint32_t* b, const std::uint32_t* e, bool kept) {
+        if (!kept) {
           pruned += static_cast<std::uint64_t>(e - b);
           return;
         }

@@ -197,6 +197,21 @@ void GaussBuckets::build(const std::vector<Cap>& caps, const std::vector<bool>& 
     }
   }
   chunkStart_[kCells + 1] = static_cast<std::uint32_t>(chunkBox_.size() / 6);
+  groupStart_.assign(kCells + 2, 0);
+  groupBox_.clear();
+  for (int l = 0; l <= kAlways; ++l) {
+    groupStart_[l] = static_cast<std::uint32_t>(groupBox_.size() / 6);
+    for (std::uint32_t k = chunkStart_[l]; k < chunkStart_[l + 1]; k += kGroup) {
+      double box[6] = {HUGE_VAL, HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+      for (std::uint32_t q = k; q < std::min(chunkStart_[l + 1], k + kGroup); ++q)
+        for (int c = 0; c < 3; ++c) {
+          box[c] = std::min(box[c], chunkBox_[6 * q + c]);
+          box[3 + c] = std::max(box[3 + c], chunkBox_[6 * q + 3 + c]);
+        }
+      groupBox_.insert(groupBox_.end(), box, box + 6);
+    }
+  }
+  groupStart_[kCells + 1] = static_cast<std::uint32_t>(groupBox_.size() / 6);
 }
 
 }  // namespace dismantle::cspace

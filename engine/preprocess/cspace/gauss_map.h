@@ -25,23 +25,37 @@ class GaussBuckets {
   static constexpr int kG = 8;
   static constexpr int kCells = 6 * kG * kG;
 
-  static constexpr int kChunk = 16;     // items per chunk of a list (query_region.h prunes chunks)
+  static constexpr int kChunk = 16;       // items per chunk of a list (query_region.h prunes chunks)
+  static constexpr int kGroup = 16;       // chunks per group: a second level of boxes
   static constexpr int kAlways = kCells;  // forChunks: the list of items too wide to bucket
 
   // items[i] with caps[i]; items with active[i] == false are not added at all. boxes holds each
   // item's box in space (lo[3], hi[3]): every list is ordered along a Morton curve of the box
-  // centres, so consecutive items lie close together and a chunk's box is small.
+  // centres, so consecutive items lie close together and chunk and group boxes are small.
   void build(const std::vector<Cap>& caps, const std::vector<bool>& active, const std::vector<double>& boxes);
 
-  // Visits list l in chunks of up to kChunk items: a cell's list holds the items whose cap
-  // overlaps cell l (each once), kAlways's the active items too wide to bucket (candidates for
-  // every query). Calls f(begin, end, box) with box = lo[3], hi[3] enclosing the chunk's items.
-  template <class F>
-  void forChunks(int l, F&& f) const {
+  // Visits list l: a cell's list holds the items whose cap overlaps cell l (each once), kAlways's
+  // the active items too wide to bucket (candidates for every query). A group of kGroup chunks,
+  // then a chunk of kChunk items, whose box (lo[3], hi[3]) reached(box) rejects is skipped whole:
+  // f(begin, end, kept) sees every item once, in chunks (kept) or skipped ranges (!kept).
+  template <class R, class F>
+  void forChunks(int l, R&& reached, F&& f) const {
     const std::uint32_t* items = listBegin(l);
     const std::size_t n = listSize(l);
-    const double* box = chunkBox_.data() + 6 * static_cast<std::size_t>(chunkStart_[l]);
-    for (std::size_t i = 0; i < n; i += kChunk, box += 6) f(items + i, items + std::min(n, i + kChunk), box);
+    const double* chunkBox = chunkBox_.data() + 6 * static_cast<std::size_t>(chunkStart_[l]);
+    const double* groupBox = groupBox_.data() + 6 * static_cast<std::size_t>(groupStart_[l]);
+    constexpr std::size_t kGroupItems = std::size_t{kChunk} * kGroup;
+    for (std::size_t g = 0; g < n; g += kGroupItems, groupBox += 6) {
+      const std::size_t ge = std::min(n, g + kGroupItems);
+      if (ge - g > kChunk && !reached(groupBox)) {
+        f(items + g, items + ge, false);
+        continue;
+      }
+      for (std::size_t i = g; i < ge; i += kChunk) {
+        const std::size_t e = std::min(ge, i + kChunk);
+        f(items + i, items + e, reached(chunkBox + 6 * (i / kChunk)));
+      }
+    }
   }
 
   // Cells overlapped by item i's cap (empty for "always" items).
@@ -59,6 +73,8 @@ class GaussBuckets {
   std::size_t listSize(int l) const { return l == kAlways ? always_.size() : start_[l + 1] - start_[l]; }
   std::vector<std::uint32_t> chunkStart_;  // per list (cells, then always): its first chunk
   std::vector<double> chunkBox_;           // 6 per chunk
+  std::vector<std::uint32_t> groupStart_;  // per list: its first group
+  std::vector<double> groupBox_;           // 6 per group of kGroup chunks
 };
 
 // Angle between unit vectors (clamped acos).
