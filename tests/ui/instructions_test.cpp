@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <vector>
 
 #include "run_util.h"
 #include "ui/render/gl_context.h"
@@ -54,6 +55,8 @@ TEST_CASE("instructions for the press: one page, one picture per phase, every st
   CHECK(overview.width == 640);
   std::set<int> steps;
   std::set<std::string> moved;
+  std::vector<std::string> notes;
+  CHECK(j["tolerance"].get<double>() > 0);
   for (const auto& ph : j["phases"]) {
     const PngInfo png = pngInfo(dir + "/" + ph["image"].get<std::string>());
     CHECK(png.ok);
@@ -73,6 +76,12 @@ TEST_CASE("instructions for the press: one page, one picture per phase, every st
       CHECK((text.find("out upwards (+z)") != std::string::npos || text.find("then take it out along") != std::string::npos ||
              text.find("out along") != std::string::npos));
       CHECK(st["action"].contains("type"));
+      // Interference with the original meshes (SPEC §3.2): every step of the planned path is
+      // within the tolerance; one that touches deeper than 0 says so in words.
+      CHECK(st["interference"].get<double>() >= 0);
+      CHECK(st["within_tolerance"] == true);
+      CHECK(st.contains("note") == (st["interference"].get<double>() > 0));
+      if (st.contains("note")) notes.push_back(st["note"]);
       for (const auto& p : st["parts"]) moved.insert(p.get<std::string>());
     }
   }
@@ -90,6 +99,7 @@ TEST_CASE("instructions for the press: one page, one picture per phase, every st
   CHECK(html.find("<img src=\"overview.png\"") != std::string::npos);
   CHECK(html.find("platen") != std::string::npos);
   for (const auto& ph : j["phases"]) CHECK(html.find(ph["image"].get<std::string>()) != std::string::npos);
+  for (const std::string& n : notes) CHECK(html.find(n) != std::string::npos);
 }
 
 TEST_CASE("instructions refuse an unknown part and a missing folder, and say an unsolved plan on the page") {

@@ -1,5 +1,6 @@
 #include "ui/workbench/instructions.h"
 
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -102,6 +103,10 @@ InstructionsReport writeInstructions(const InstructionsRequest& req, Document& d
   j["overview_labels"] = labelsJson(over);
   j["problems"] = nlohmann::json::array();
   for (const Problem& pr : plan.problems) j["problems"].push_back(problemSentence(pr, tree, as));
+  // SPEC §3.2: each step's interference with the original meshes, as the Plan panel shows it.
+  const std::vector<StepInterference>& interference = doc.plan->interference();
+  const double tolerance = doc.plan->meter().tolerance();
+  j["tolerance"] = std::isfinite(tolerance) ? nlohmann::json(tolerance) : nlohmann::json("off");
   j["phases"] = nlohmann::json::array();
   for (std::size_t k = 0; k < plan.phases.size(); ++k) {
     ViewRequest v;
@@ -126,6 +131,13 @@ InstructionsReport writeInstructions(const InstructionsRequest& req, Document& d
       for (int p : tree.node(st.partition).parts) step["parts"].push_back(as.parts[std::size_t(p)].name);
       step["action"] = chosenActionJson(st.action, delta, true);
       step["text"] = motionSentence(partitionName(tree, as, st.partition), st.action.path(delta), up);
+      const StepInterference x = s < interference.size() ? interference[s] : StepInterference{};
+      step["interference"] = x.depth;
+      step["interference_with"] = x.withPart >= 0 ? nlohmann::json(as.parts[std::size_t(x.withPart)].name) : nlohmann::json(nullptr);
+      step["within_tolerance"] = !(x.depth > tolerance);
+      // What a technician is told: a step that only the shrunk meshes allow says so.
+      if (x.depth > tolerance) step["note"] = "passes only because of shrinking: " + interferenceText(x, as);
+      else if (x.depth > 0) step["note"] = "tight: " + interferenceText(x, as) + ", within the tolerance";
       ph["steps"].push_back(step);
       ++report.steps;
     }
@@ -153,9 +165,13 @@ InstructionsReport writeInstructions(const InstructionsRequest& req, Document& d
     html += "<h2>Phase " + std::to_string(n) + "</h2>\n";
     html += figureHtml(ph["image"].get<std::string>(), ph["labels"], req.width, req.height, "phase " + std::to_string(n));
     html += "<ol class=\"steps\">\n";
-    for (const auto& st : ph["steps"])
-      html += "<li value=\"" + std::to_string(st["step"].get<int>()) + "\">" + htmlEscape(st["text"].get<std::string>()) +
-              ".</li>\n";
+    for (const auto& st : ph["steps"]) {
+      html += "<li value=\"" + std::to_string(st["step"].get<int>()) + "\">" + htmlEscape(st["text"].get<std::string>()) + ".";
+      if (st.contains("note"))
+        html += std::string(" <span class=\"") + (st["within_tolerance"].get<bool>() ? "note" : "problem") + "\">(" +
+                htmlEscape(st["note"].get<std::string>()) + ")</span>";
+      html += "</li>\n";
+    }
     html += "</ol>\n";
   }
   html += "</body></html>\n";

@@ -6,8 +6,10 @@
 // and DIR/instructions.json with the same content:
 //   {"model", "solved", "required":[names], "overview":"overview.png", "overview_labels":[{"text","x","y"}],
 //    "phases":[{"index", "image", "labels":[{"text","x","y"}],
-//               "steps":[{"step", "parts":[names], "action":{…}, "text"}]}],
-//    "problems":[sentences]}
+//               "steps":[{"step", "parts":[names], "action":{…}, "text", "interference",
+//                         "interference_with", "within_tolerance", "note" (when it interferes)}]}],
+//    "tolerance", "problems":[sentences]}
+// Interference is measured on the original meshes (SPEC §3.2), as the Plan panel shows it.
 // Labels are in image pixels (x right, y down); the HTML lays them over the pictures.
 #include <string>
 #include <vector>
