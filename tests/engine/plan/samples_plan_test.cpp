@@ -1,7 +1,7 @@
 // End to end on every committed sample: preprocess (CPU reference, default parameters), then plan
-// with each movable part required on its own; every solved plan must replay without collision
-// (exact sweep of the shrunk meshes against the parts present at each step). Plus the press's
-// known answer from samples/README.md.
+// with each movable part required on its own (every solved plan is replayed by
+// tests/engine/blocking/plan_replay_test.cpp, with the start of each leg counted). Plus the press's
+// known answer from samples/README.md and replanning through edits.
 #include <doctest/doctest.h>
 
 #include <map>
@@ -32,7 +32,7 @@ std::string names(const Planner& p, int x) {
 
 }  // namespace
 
-TEST_CASE("every plan on every sample replays without collision") {
+TEST_CASE("every part of every sample is planned alone, fused_pair only when fused") {
   for (const samples::SampleSpec& spec : samples::allSamples()) {
     const Prepared& s = prepared(spec.name);
     Planner planner(s.as, s.info);
@@ -45,7 +45,8 @@ TEST_CASE("every plan on every sample replays without collision") {
       const PlanResult& r = p.plan();
       if (!r.solved) continue;
       ++solved;
-      CHECK_MESSAGE(replayCollision(p, r).empty(), spec.name << " require " << part.name << ": " << replayCollision(p, r));
+      // The replay of every such plan (each leg, its start counted) is plan_replay_test.cpp's
+      // "every plan of every sample replays ..."; here: the pruned sequence and the known answers.
       CHECK(r.sequence.size() <= r.peeledCount());
     }
     if (spec.name == "fused_pair") {
