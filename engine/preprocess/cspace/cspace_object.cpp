@@ -244,16 +244,21 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
         };
         vertexCandidates(X, fi, Y, cand, chunkReached, out.stats.prunedTriangles);
         out.stats.testedTriangles += cand.size();
+        auto unreached = [&](std::uint32_t v) {
+          if (!region) return false;
+          const double* y = Y.vertex(v);
+          if (xIsB ? reachable(fLo, fHi, y, y) : reachable(y, y, fLo, fHi)) return false;
+          ++out.stats.prunedTriangles;
+          return true;
+        };
         for (std::uint32_t v : cand) {
-          if (region) {
-            const double* y = Y.vertex(v);
-            if (xIsB ? !reachable(fLo, fHi, y, y) : !reachable(y, y, fLo, fHi)) {
-              ++out.stats.prunedTriangles;
-              continue;
-            }
-          }
+          // The solid rule 1 first: it rejects most candidates at the first sign, cheaper than the
+          // region's lookups (2CylinderEngine: the other order spent 30 % of the stage there);
+          // the surface rule must see both sides of the face to reject, so the region goes first.
           if (doCull && !rule1Keeps(X, f, fd, Y, v)) continue;
+          if (!doCull && unreached(v)) continue;
           if (surfaceCull && !surfaceRule1Keeps(X, f, fd, Y, v)) continue;
+          if (doCull && unreached(v)) continue;
           if (xIsB)
             keep(out, {{f[0], f[1], f[2]}, {v, v, v}, 0});
           else

@@ -22,7 +22,9 @@ struct CullStats {
   // Candidates the exact rules were evaluated on (what the Gauss-map buckets did not rule out).
   std::uint64_t testedTriangles = 0;
   std::uint64_t testedQuads = 0;
-  // Of those, the ones no query can reach (QueryRegion), never tested.
+  // Candidates the query region ruled out (QueryRegion): whole bucket groups and chunks before
+  // any rule (counted once per bucket list they are skipped in), single quads before rule 2 and
+  // single triangles that passed rule 1.
   std::uint64_t prunedTriangles = 0;
   std::uint64_t prunedQuads = 0;
 
