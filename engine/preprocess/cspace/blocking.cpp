@@ -200,13 +200,12 @@ std::optional<QueryRegion> regionOf(const CastJob& job, const MeshTopology& a, c
                                     const BlockingOptions& opt) {
   const std::uint64_t candidates = candidateEstimate(a, b);
   if (candidates < opt.pruneFromCandidates || a.vertexCount() == 0 || b.vertexCount() == 0) return std::nullopt;
-  double lo[3], hi[3];  // the obstacle's box: b − a over both vertex sets
+  double aLo[3], aHi[3], bLo[3], bHi[3], lo[3], hi[3];  // the obstacle's box: b − a over both vertex sets
+  a.bounds(aLo, aHi);
+  b.bounds(bLo, bHi);
   for (int c = 0; c < 3; ++c) {
-    double aLo = a.vertex(0)[c], aHi = aLo, bLo = b.vertex(0)[c], bHi = bLo;
-    for (std::uint32_t v = 1; v < a.vertexCount(); ++v) aLo = std::min(aLo, a.vertex(v)[c]), aHi = std::max(aHi, a.vertex(v)[c]);
-    for (std::uint32_t v = 1; v < b.vertexCount(); ++v) bLo = std::min(bLo, b.vertex(v)[c]), bHi = std::max(bHi, b.vertex(v)[c]);
-    lo[c] = bLo - aHi;
-    hi[c] = bHi - aLo;
+    lo[c] = bLo[c] - aHi[c];
+    hi[c] = bHi[c] - aLo[c];
   }
   // Finer grids for larger obstacles: 16³ cells from 64K candidates, 32³ from 1M, 64³ from 16M.
   const int cells = candidates >= (16u << 20) ? 64 : candidates >= (1u << 20) ? 32 : 16;

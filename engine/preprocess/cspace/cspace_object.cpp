@@ -7,6 +7,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "engine/geometry/morton.h"
 #include "engine/preprocess/cspace/culling_impl.h"
 #include "engine/preprocess/cspace/query_region.h"
 
@@ -219,12 +220,8 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
   };
   double boxA[6], boxB[6];  // lo, hi of each representative
   if (region) {
-    for (const auto& [m, box] : {std::pair{&A, boxA}, std::pair{&B, boxB}}) {
-      for (int c = 0; c < 3; ++c) box[c] = std::numeric_limits<double>::infinity(), box[3 + c] = -box[c];
-      for (std::uint32_t v = 0; v < m->vertexCount(); ++v)
-        for (int c = 0; c < 3; ++c)
-          box[c] = std::min(box[c], m->vertex(v)[c]), box[3 + c] = std::max(box[3 + c], m->vertex(v)[c]);
-    }
+    A.bounds(boxA, boxA + 3);
+    B.bounds(boxB, boxB + 3);
   }
   auto faceVertex = [&](const MeshTopology& X, const MeshTopology& Y, bool xIsB) {
     const double* boxY = xIsB ? boxA : boxB;
@@ -381,18 +378,6 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
   return cs;
 }
 
-namespace {
-// Spreads the low 21 bits of x to every third bit (for a 63-bit Morton code).
-std::uint64_t spreadBits(std::uint64_t x) {
-  x &= 0x1fffff;
-  x = (x | x << 32) & 0x1f00000000ffffULL;
-  x = (x | x << 16) & 0x1f0000ff0000ffULL;
-  x = (x | x << 8) & 0x100f00f00f00f00fULL;
-  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
-  x = (x | x << 2) & 0x1249249249249249ULL;
-  return x;
-}
-}  // namespace
 
 // Primitives in Morton order of their box centres, halved recursively; node boxes bottom-up. One
 // sort instead of a median partition per level: C-space objects of CAD parts with big planar faces
@@ -426,13 +411,12 @@ void CSpaceObject::buildBvh() {
   }
   std::vector<std::pair<std::uint64_t, std::uint32_t>> order(n);
   for (std::size_t k = 0; k < n; ++k) {
-    std::uint64_t code = 0;
+    double t[3];
     for (int c = 0; c < 3; ++c) {
       const double span = chi[c] - clo[c];
-      const double t = span > 0 ? (box[6 * k + c] + box[6 * k + 3 + c] - clo[c]) / span : 0.0;
-      code |= spreadBits(static_cast<std::uint64_t>(std::clamp(t, 0.0, 1.0) * 2097151.0)) << c;
+      t[c] = span > 0 ? (box[6 * k + c] + box[6 * k + 3 + c] - clo[c]) / span : 0.0;
     }
-    order[k] = {code, static_cast<std::uint32_t>(k)};
+    order[k] = {mortonCode(t), static_cast<std::uint32_t>(k)};
   }
   std::sort(order.begin(), order.end());
   // Top-down ranges (children always get larger indices than their parent) ...

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "engine/geometry/morton.h"
 #include "engine/geometry/predicates_impl.h"
 
 namespace dismantle::cspace {
@@ -117,15 +118,14 @@ int GaussBuckets::antipode(int c) {
 }
 
 namespace {
-// Spreads the low 10 bits of x to every third bit (a 30-bit Morton code).
-std::uint32_t spread10(std::uint32_t x) {
-  x &= 0x3ff;
-  x = (x | x << 16) & 0x30000ff;
-  x = (x | x << 8) & 0x300f00f;
-  x = (x | x << 4) & 0x30c30c3;
-  x = (x | x << 2) & 0x9249249;
-  return x;
+// box (lo[3], hi[3]) grown to hold other (lo[3], hi[3]).
+void grow(double* box, const double* other) {
+  for (int c = 0; c < 3; ++c) {
+    box[c] = std::min(box[c], other[c]);
+    box[3 + c] = std::max(box[3 + c], other[3 + c]);
+  }
 }
+
 }  // namespace
 
 void GaussBuckets::build(const std::vector<Cap>& caps, const std::vector<bool>& active, const std::vector<double>& boxes) {
@@ -164,19 +164,19 @@ void GaussBuckets::build(const std::vector<Cap>& caps, const std::vector<bool>& 
   start_[kCells] = static_cast<std::uint32_t>(items_.size());
 
   // Morton order of the item box centres within every list, then the chunk boxes.
-  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-  for (std::size_t i = 0; i < n; ++i)
-    for (int c = 0; c < 3; ++c) {
-      lo[c] = std::min(lo[c], boxes[6 * i + c]);
-      hi[c] = std::max(hi[c], boxes[6 * i + 3 + c]);
-    }
-  std::vector<std::uint32_t> code(n, 0);
-  for (std::size_t i = 0; i < n; ++i)
+  double all[6] = {HUGE_VAL, HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL};  // lo[3], hi[3]
+  for (std::size_t i = 0; i < n; ++i) grow(all, &boxes[6 * i]);
+  const double* lo = all;
+  const double* hi = all + 3;
+  std::vector<std::uint64_t> code(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    double t[3];
     for (int c = 0; c < 3; ++c) {
       const double span = hi[c] - lo[c];
-      const double t = span > 0 ? (0.5 * (boxes[6 * i + c] + boxes[6 * i + 3 + c]) - lo[c]) / span : 0.0;
-      code[i] |= spread10(static_cast<std::uint32_t>(std::clamp(t, 0.0, 1.0) * 1023.0)) << c;
+      t[c] = span > 0 ? (0.5 * (boxes[6 * i + c] + boxes[6 * i + 3 + c]) - lo[c]) / span : 0.0;
     }
+    code[i] = mortonCode(t);
+  }
   auto byCode = [&](std::uint32_t x, std::uint32_t y) { return code[x] != code[y] ? code[x] < code[y] : x < y; };
   for (int c = 0; c < kCells; ++c) std::sort(items_.begin() + start_[c], items_.begin() + start_[c + 1], byCode);
   std::sort(always_.begin(), always_.end(), byCode);
@@ -188,11 +188,7 @@ void GaussBuckets::build(const std::vector<Cap>& caps, const std::vector<bool>& 
     const std::size_t len = listSize(l);
     for (std::size_t first = 0; first < len; first += kChunk) {
       double box[6] = {HUGE_VAL, HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-      for (std::size_t k = first; k < std::min(len, first + kChunk); ++k)
-        for (int c = 0; c < 3; ++c) {
-          box[c] = std::min(box[c], boxes[6 * items[k] + c]);
-          box[3 + c] = std::max(box[3 + c], boxes[6 * items[k] + 3 + c]);
-        }
+      for (std::size_t k = first; k < std::min(len, first + kChunk); ++k) grow(box, &boxes[6 * items[k]]);
       chunkBox_.insert(chunkBox_.end(), box, box + 6);
     }
   }
@@ -203,11 +199,7 @@ void GaussBuckets::build(const std::vector<Cap>& caps, const std::vector<bool>& 
     groupStart_[l] = static_cast<std::uint32_t>(groupBox_.size() / 6);
     for (std::uint32_t k = chunkStart_[l]; k < chunkStart_[l + 1]; k += kGroup) {
       double box[6] = {HUGE_VAL, HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-      for (std::uint32_t q = k; q < std::min(chunkStart_[l + 1], k + kGroup); ++q)
-        for (int c = 0; c < 3; ++c) {
-          box[c] = std::min(box[c], chunkBox_[6 * q + c]);
-          box[3 + c] = std::max(box[3 + c], chunkBox_[6 * q + 3 + c]);
-        }
+      for (std::uint32_t q = k; q < std::min(chunkStart_[l + 1], k + kGroup); ++q) grow(box, &chunkBox_[6 * q]);
       groupBox_.insert(groupBox_.end(), box, box + 6);
     }
   }

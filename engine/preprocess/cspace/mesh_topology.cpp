@@ -93,6 +93,12 @@ void buildGaussData(MeshTopology& t, const std::vector<std::vector<std::uint32_t
 
 }  // namespace
 
+void MeshTopology::bounds(double* lo, double* hi) const {
+  for (int c = 0; c < 3; ++c) lo[c] = HUGE_VAL, hi[c] = -HUGE_VAL;
+  for (std::size_t v = 0; v < vertexCount(); ++v)
+    for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], xyz[3 * v + c]), hi[c] = std::max(hi[c], xyz[3 * v + c]);
+}
+
 std::vector<double> MeshTopology::vertexBoxes() const {
   std::vector<double> out(2 * xyz.size());
   for (std::size_t v = 0; v < vertexCount(); ++v)

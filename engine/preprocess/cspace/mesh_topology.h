@@ -55,6 +55,8 @@ struct MeshTopology {
 
   const double* vertex(std::uint32_t v) const { return &xyz[3 * static_cast<std::size_t>(v)]; }
   std::size_t vertexCount() const { return xyz.size() / 3; }
+  // The box of all vertices (lo[3], hi[3]; inverted when there are none).
+  void bounds(double* lo, double* hi) const;
   // Boxes (lo[3], hi[3]) of every vertex (a point) and every edge, for GaussBuckets::build.
   std::vector<double> vertexBoxes() const;
   std::vector<double> edgeBoxes() const;
