@@ -81,11 +81,7 @@ void addInterferenceJson(nlohmann::json& j, const TolerantPlan& t, const Interfe
   double worst = 0;
   for (std::size_t i = 0; i < t.interference.size() && i < j["sequence"].size(); ++i) {
     const StepInterference& x = t.interference[i];
-    nlohmann::json& step = j["sequence"][i];
-    step["interference"] = x.depth;
-    step["interference_with"] = x.withPart >= 0 ? nlohmann::json(as.parts[x.withPart].name) : nlohmann::json(nullptr);
-    step["interference_part"] = x.movingPart >= 0 ? nlohmann::json(as.parts[x.movingPart].name) : nlohmann::json(nullptr);
-    step["within_tolerance"] = off || x.depth <= meter.tolerance();
+    j["sequence"][i].update(stepInterferenceJson(x, meter.tolerance(), as));
     worst = std::max(worst, x.depth);
   }
   j["max_interference"] = worst;

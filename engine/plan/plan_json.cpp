@@ -51,6 +51,14 @@ ActionKey actionKeyFromJson(const nlohmann::json& j) {
   return k;
 }
 
+nlohmann::json stepInterferenceJson(const StepInterference& x, double tolerance, const Assembly& as) {
+  auto name = [&](int part) { return part >= 0 ? nlohmann::json(as.parts[std::size_t(part)].name) : nlohmann::json(nullptr); };
+  return {{"interference", x.depth},
+          {"interference_with", name(x.withPart)},
+          {"interference_part", name(x.movingPart)},
+          {"within_tolerance", !(x.depth > tolerance)}};
+}
+
 nlohmann::json chosenActionJson(const ChosenAction& a, double delta, bool withDistance) {
   nlohmann::json j{{"type", typeName(a.type)}};
   double distance = a.exitDistance;

@@ -8,6 +8,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "engine/assembly/assembly.h"
+#include "engine/plan/interference.h"
 #include "engine/plan/partition_tree.h"
 
 namespace dismantle {
@@ -15,6 +16,9 @@ namespace dismantle {
 nlohmann::json actionKeyJson(const ActionKey& k);
 ActionKey actionKeyFromJson(const nlohmann::json& j);  // throws nlohmann or Error on bad input
 nlohmann::json chosenActionJson(const ChosenAction& a, double delta, bool withDistance);
+// One step's interference with the original meshes (SPEC §3.2): "interference" (model units),
+// "interference_with" / "interference_part" (names or null), "within_tolerance" (τ = +inf: off).
+nlohmann::json stepInterferenceJson(const StepInterference& x, double tolerance, const Assembly& as);
 nlohmann::json planJson(const PlanResult& plan, const PartitionTree& tree, const Assembly& as, double delta);
 
 }  // namespace dismantle

@@ -132,9 +132,7 @@ InstructionsReport writeInstructions(const InstructionsRequest& req, Document& d
       step["action"] = chosenActionJson(st.action, delta, true);
       step["text"] = motionSentence(partitionName(tree, as, st.partition), st.action.path(delta), up);
       const StepInterference x = s < interference.size() ? interference[s] : StepInterference{};
-      step["interference"] = x.depth;
-      step["interference_with"] = x.withPart >= 0 ? nlohmann::json(as.parts[std::size_t(x.withPart)].name) : nlohmann::json(nullptr);
-      step["within_tolerance"] = !(x.depth > tolerance);
+      step.update(stepInterferenceJson(x, tolerance, as));
       // What a technician is told: a step that only the shrunk meshes allow says so.
       if (x.depth > tolerance) step["note"] = "passes only because of shrinking: " + interferenceText(x, as);
       else if (x.depth > 0) step["note"] = "tight: " + interferenceText(x, as) + ", within the tolerance";

@@ -82,12 +82,6 @@ RandomJob randomJob(std::mt19937_64& rng) {
   return j;
 }
 
-// Blocking with and without the region on one prepared model; both relation sets and stats.
-struct Both {
-  StaticInfo whole, pruned;
-  cspace::BlockingStats stats;
-};
-
 }  // namespace
 
 TEST_CASE("a query region covers every point its queries reach and leaves the rest out") {
