@@ -20,6 +20,7 @@ const char* kInstructionsHelp =
     "  -o DIR               the folder for index.html, instructions.json, overview.png, phase_K.png\n"
     "  --require NAME       a part that must be removed (repeatable; a workspace brings its own)\n"
     "  --fixed NAME         a fixed part (repeatable)\n"
+    "  --flat-tree          ignore the file's subassemblies (one partition per part and the unities)\n"
     "  --tolerance T|off    interference tolerance in model units for a model preprocessed here\n"
     "  --width W --height H size of every picture in pixels (default 960 x 640)\n"
     "exit status: 0 written (solved), 3 written but the plan is not solved, 1 bad input, 2 bad usage\n";
@@ -31,7 +32,7 @@ int runInstructions(const std::vector<std::string>& argv) {
     std::fputs(kInstructionsHelp, stdout);
     return 0;
   }
-  Args args(expandShortOptions(argv), {"output", "require", "fixed", "width", "height", "tolerance"}, {"help"});
+  Args args(expandShortOptions(argv), {"output", "require", "fixed", "width", "height", "tolerance"}, {"help", "flat-tree"});
   if (args.flag("help")) {
     std::fputs(kInstructionsHelp, stdout);
     return 0;
@@ -46,7 +47,8 @@ int runInstructions(const std::vector<std::string>& argv) {
   if (r.width < 64 || r.height < 64 || r.width > 8192 || r.height > 8192)
     throw UsageError{"--width and --height need 64..8192 pixels"};
   RenderInput input =
-      loadRenderInput(args.positionals()[0], /*needPlan=*/true, args.values("fixed"), args.tolerance("tolerance", -1));
+      loadRenderInput(args.positionals()[0], /*needPlan=*/true, args.values("fixed"), args.tolerance("tolerance", -1),
+                      args.flag("flat-tree"));
   const ui::InstructionsReport rep = ui::writeInstructions(r, input.doc, input.viewJson);
   std::fprintf(stderr, "dismantle: wrote %s/index.html: %zu steps in %zu phases%s\n", r.dir.c_str(), rep.steps,
                rep.phases, rep.solved ? "" : " (the plan is not solved: see its diagnosis on the page)");

@@ -31,6 +31,8 @@ const char* kPlanHelp =
     "                       D(+x,+z)  D(1,0,0,0,0,1)@k     dual (primary, secondary), optionally stop k\n"
     "                       E(0,0,5,1,0,0)                 extended: legs (0,0,5), then (1,0,0) to infinity\n"
     "                       axes are +x -x +y -y +z -z; any direction is three numbers\n"
+    "  --flat-tree          ignore the file's subassemblies: start from one partition per part\n"
+    "                       (and the unities) instead of the file's assembly tree\n"
     "  --fuse A,B,...       fuse the partitions holding these parts (they must be siblings)\n"
     "  --fuse-all-like A,B,...  the same, and every repeated copy of them (the same part groups\n"
     "                       shifted by one vector; JSON \"fused_like\", the template first)\n"
@@ -127,7 +129,7 @@ int runPlan(const std::vector<std::string>& argv) {
     std::fputs(kPlanHelp, stdout);
     return 0;
   }
-  Args args(argv, {"require", "designate", "workspace", "model", "fuse", "fuse-all-like", "tolerance"}, {"json", "explode", "help", "suggest", "auto-fuse"});
+  Args args(argv, {"require", "designate", "workspace", "model", "fuse", "fuse-all-like", "tolerance"}, {"json", "explode", "help", "suggest", "auto-fuse", "flat-tree"});
   if (args.flag("help")) {
     std::fputs(kPlanHelp, stdout);
     return 0;
@@ -152,6 +154,7 @@ int runPlan(const std::vector<std::string>& argv) {
     const std::string from = args.positionals()[0] == file ? *wsPath : args.positionals()[0];
     planner.setState(loadWorkspace(from, planner).state);
   }
+  if (args.flag("flat-tree")) planner.collapseImported();
   for (const std::string& f : args.values("fuse")) planner.fuse(topPartitions(planner, f));
   std::vector<int> fusedLike;
   for (const std::string& f : args.values("fuse-all-like")) {
@@ -217,10 +220,12 @@ int runPlan(const std::vector<std::string>& argv) {
       const std::string note = x.depth > meter.tolerance() ? "  OVER TOLERANCE: passes only because of shrinking: " + interferenceText(x, as)
                                : x.depth > 0                ? "  interference " + interferenceText(x, as)
                                                             : "";
+      if (!planner.tree().node(s.partition).name.empty()) names = planner.tree().node(s.partition).name + " {" + names + "}";
       std::printf("  phase %d  %-30s %s%s\n", s.phase, names.c_str(), formatAction(s.action).c_str(), note.c_str());
       for (const InseparableSet& set : plan.inseparable)
         if (set.target == s.partition) std::printf("           %s\n", inseparableSentence(set, planner.tree(), as).c_str());
     }
+    for (const DissolvedPartition& d : plan.dissolved) std::printf("  %s\n", dissolvedSentence(d).c_str());
     // Issue 17: each problem leads with its sentence; the per-action table is folded under it.
     for (const Problem& pr : plan.problems) {
       std::printf("  %s\n", problemSentence(pr, planner.tree(), as).c_str());

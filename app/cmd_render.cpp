@@ -27,6 +27,7 @@ const char* kRenderHelp =
     "  --require NAME       a part that must be removed (repeatable); the plan is computed\n"
     "  --select NAME        highlight a part (repeatable); its partition's action gets its arrows\n"
     "  --fixed NAME         a fixed part (repeatable)\n"
+    "  --flat-tree          ignore the file's subassemblies (one partition per part and the unities)\n"
     "  --tolerance T|off    interference tolerance in model units for a model preprocessed here\n"
     "                       (default: a fraction of the assembly diagonal, as in preprocess)\n"
     "  --style S            transparent | opaque | involved (default: the workspace's, else opaque)\n"
@@ -46,7 +47,7 @@ int runRender(const std::vector<std::string>& argv) {
   Args args(expandShortOptions(argv),
             {"view", "output", "style", "camera", "require", "select", "fixed", "width", "height", "blur", "persistence",
              "tolerance"},
-            {"contacts", "ground", "help"});
+            {"contacts", "ground", "help", "flat-tree"});
   if (args.flag("help")) {
     std::fputs(kRenderHelp, stdout);
     return 0;
@@ -78,7 +79,8 @@ int runRender(const std::vector<std::string>& argv) {
     throw UsageError{"--blur and --persistence are for --view explosion"};
 
   const bool needPlan = r.view == "explosion" || r.view.rfind("phase:", 0) == 0 || !r.required.empty() || r.contacts || r.style == "involved";
-  RenderInput input = loadRenderInput(args.positionals()[0], needPlan, args.values("fixed"), args.tolerance("tolerance", -1));
+  RenderInput input = loadRenderInput(args.positionals()[0], needPlan, args.values("fixed"), args.tolerance("tolerance", -1),
+                      args.flag("flat-tree"));
   const ui::RenderReport report = ui::renderViewToPng(r, input.doc, input.viewJson);
   if (report.planned && !report.solved)
     std::fprintf(stderr, "dismantle: the plan is not solved (%zu problems); drawn as far as it goes\n",

@@ -41,7 +41,8 @@ std::shared_ptr<StaticInfo> staticInfoFor(const Assembly& as, const std::string&
 
 }  // namespace
 
-RenderInput loadRenderInput(const std::string& file, bool needPlan, const std::vector<std::string>& fixed, double tolerance) {
+RenderInput loadRenderInput(const std::string& file, bool needPlan, const std::vector<std::string>& fixed, double tolerance,
+                            bool flatTree) {
   RenderInput in;
   ui::Document& doc = in.doc;
   doc.path = file;
@@ -83,6 +84,7 @@ RenderInput loadRenderInput(const std::string& file, bool needPlan, const std::v
     in.viewJson = full.viewJson;
     doc.workspacePath = file;
   }
+  if (flatTree) planner.collapseImported();
   // Parts fixed on the command line that preprocessing did not fix (a static-information file, a
   // workspace or cached information made without them) are fixed in the planner, as the workbench
   // does. Asked of the information itself: doc.isFixed already counts doc.params.fixed, which

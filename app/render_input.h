@@ -20,8 +20,9 @@ struct RenderInput {
 // style); a plain model is then preprocessed when nothing is cached. `fixed`: part names fixed
 // for that preprocessing (and in the planner otherwise). `tolerance` (τ, SPEC §3.2; < 0 = the
 // default) chooses the information of a plain model like fixed parts do; a static-information
-// file or workspace keeps its own. Errors name the file (InputError).
+// file or workspace keeps its own. `flatTree` (--flat-tree): the file's subassemblies are not
+// partitions (Planner::collapseImported). Errors name the file (InputError).
 RenderInput loadRenderInput(const std::string& file, bool needPlan, const std::vector<std::string>& fixed,
-                            double tolerance = -1);
+                            double tolerance = -1, bool flatTree = false);
 
 }  // namespace dismantle::app

@@ -8,6 +8,7 @@
 //
 // Members of a group differ only by translation, so every translation-invariant computation
 // (C-Space obstacles, shrinking) is done once per group.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,6 +41,16 @@ struct PartGroup {
   bool axesFromFile = false;
 };
 
+// A subassembly of the file's product structure (issue 21): a named glTF node, Inventor group or
+// STEP assembly instance with at least two parts below it. They form a tree below the whole
+// assembly; the planner starts from it (the initial partitioning, §4.2.1, with the file's names).
+struct Subassembly {
+  std::string name;           // unique among subassemblies (duplicates get "#k", as parts do)
+  int parent = -1;            // index into Assembly::subassemblies (always smaller); −1: the whole assembly
+  std::vector<int> parts;     // parts directly in it (not in a child subassembly), ascending
+  std::vector<int> children;  // subassemblies directly in it, ascending
+};
+
 struct Assembly {
   std::string file;    // where it came from (for messages)
   std::string format;  // "iv", "wrl", "obj", "gltf", "glb", "memory"
@@ -47,6 +58,9 @@ struct Assembly {
   std::vector<PartGroup> groups;
   std::vector<Part> parts;
   std::vector<std::string> warnings;
+  // Parents before children; every one has at least two members (parts or children) and fewer
+  // parts than the assembly. Empty for formats without structure (OBJ, placed OBJ).
+  std::vector<Subassembly> subassemblies;
   Aabb bbox;             // BB0
   double diameter = 0;   // L = BB0's diagonal
 
@@ -55,6 +69,14 @@ struct Assembly {
   Aabb partBox(int part) const;
   std::optional<int> findPart(const std::string& name) const;
   const Mesh& shapeOf(int part) const { return groups[parts[part].group].shape; }
+};
+
+// One node of the file's structure above a part, as a loader sees it: `id` tells nodes apart
+// (the same name may occur in several places), `name` is the file's name for it.
+struct RawAssemblyNode {
+  std::uint64_t id = 0;
+  std::string name;
+  bool operator==(const RawAssemblyNode&) const = default;
 };
 
 // One part as a loader sees it: a mesh in some local frame and its placement world = R*v + t.
@@ -67,6 +89,9 @@ struct RawPart {
   // precision·|coordinate|): 2^-24 for floats, 5e-6 for 6 significant digits, 0 when exact.
   // Mesh identity (part groups) tolerates that much, so baked copies still group.
   double precision = 0;
+  // The named nodes that enclose the part, outermost first, below the node common to every part
+  // and above the part's own node (subassemblies.h makes the tree of them).
+  std::vector<RawAssemblyNode> enclosing;
 };
 
 // Builds the assembly: unique names, part groups from geometry identity and equal R (within

@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "engine/assembly/assembly.h"
+#include "engine/assembly/subassemblies.h"
 #include "engine/core/error.h"
 
 namespace dismantle {
@@ -123,6 +124,7 @@ Assembly buildAssembly(std::vector<RawPart> raw, const std::string& file, const 
   std::vector<std::vector<int>> groupsOfMesh;
   std::vector<std::string> degenerate;  // "name (k)" per part that lost triangles
   std::size_t degenerateTotal = 0;
+  std::vector<std::vector<RawAssemblyNode>> chains;  // per kept part: its enclosing named nodes
   for (std::size_t i = 0; i < raw.size(); ++i) {
     RawPart& rp = raw[i];
     if (std::string problem = rp.mesh.validate(); !problem.empty())
@@ -200,6 +202,7 @@ Assembly buildAssembly(std::vector<RawPart> raw, const std::string& file, const 
     p.fileTranslation = rp.t;
     as.groups[groupIndex].members.push_back(p.index);
     as.parts.push_back(std::move(p));
+    chains.push_back(std::move(rp.enclosing));
   }
   if (!degenerate.empty()) {
     // One line, however many parts: CAD exports often carry slivers in every part.
@@ -220,6 +223,7 @@ Assembly buildAssembly(std::vector<RawPart> raw, const std::string& file, const 
         changed = true;
       }
   }
+  as.subassemblies = buildSubassemblies(chains, as.warnings);
   for (PartGroup& g : as.groups) {
     g.shape = as.meshes[g.mesh].transformed(g.R, Vec3::Zero());
     g.box = g.shape.bbox();

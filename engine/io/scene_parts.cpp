@@ -29,6 +29,8 @@ std::size_t partDepth(const ShapeOccurrence& o, std::size_t common, PartRule rul
       return n;
     case PartRule::TopLevel:
       return topLevel;
+    case PartRule::InnermostGroup:
+      return std::max(topLevel, n - 1);
     case PartRule::NearestNamedGroup:
     case PartRule::NearestNamedNode: {
       const std::size_t last = rule == PartRule::NearestNamedNode ? n : n - 1;  // exclusive end
@@ -40,14 +42,45 @@ std::size_t partDepth(const ShapeOccurrence& o, std::size_t common, PartRule rul
   return n;
 }
 
+// Ids for the scene nodes on the paths: a node is its parent's id and its child index, so the
+// same node reached along two paths (an instance used twice) is two nodes, as it is two places.
+class NodeIds {
+ public:
+  // The named nodes of path[from, to), outermost first, each with its id.
+  std::vector<RawAssemblyNode> chain(const std::vector<SceneStep>& path, std::size_t from, std::size_t to) {
+    std::vector<RawAssemblyNode> out;
+    std::uint64_t id = 0;  // the scene root
+    for (std::size_t k = 0; k < to; ++k) {
+      id = ids_.try_emplace({id, path[k].child}, ids_.size() + 1).first->second;
+      if (k >= from && !path[k].name.empty()) out.push_back({id, path[k].name});
+    }
+    return out;
+  }
+
+ private:
+  std::map<std::pair<std::uint64_t, int>, std::uint64_t> ids_;
+};
+
 Eigen::Matrix3d linearPart(const Eigen::Matrix4d& m) { return m.topLeftCorner<3, 3>(); }
 
 constexpr double kComposedPrecision = 1e-6;
+
+// Whether some shape has a named group between the common node and itself.
+bool anyNamedGroup(const std::vector<ShapeOccurrence>& occ, std::size_t common) {
+  for (const ShapeOccurrence& o : occ)
+    for (std::size_t k = common; k + 1 < o.path.size(); ++k)
+      if (!o.path[k].name.empty()) return true;
+  return false;
+}
 
 }  // namespace
 
 std::vector<RawPart> partsFromOccurrences(const std::vector<ShapeOccurrence>& occurrences, PartRule rule) {
   const std::size_t common = commonDepth(occurrences);
+  // A file without any named group (the SGI vise) says nothing about its parts: the group that
+  // holds a shape is the piece its modeller made (issue 21: its top-level children interpenetrate,
+  // so as parts they were one unity block).
+  if (rule == PartRule::NearestNamedGroup && !anyNamedGroup(occurrences, common)) rule = PartRule::InnermostGroup;
   struct Building {
     RawPart part;
     Eigen::Matrix4d frame;
@@ -59,6 +92,7 @@ std::vector<RawPart> partsFromOccurrences(const std::vector<ShapeOccurrence>& oc
   };
   std::vector<Building> parts;
   std::map<std::vector<int>, std::size_t> partOfKey;
+  NodeIds nodeIds;
 
   for (const ShapeOccurrence& o : occurrences) {
     if (o.path.empty() || !o.mesh) continue;
@@ -81,6 +115,8 @@ std::vector<RawPart> partsFromOccurrences(const std::vector<ShapeOccurrence>& oc
         b.frame = b.toLocal = Eigen::Matrix4d::Identity();
       }
       b.part.name = o.path[depth - 1].name;
+      // The nodes between the common node and the part's own node: the file's subassemblies.
+      b.part.enclosing = nodeIds.chain(o.path, common, depth - 1);
       b.partNodeNamed = !b.part.name.empty();
       b.firstShapeName = o.path.back().name;
       b.firstFallback = o.fallbackName;

@@ -131,6 +131,7 @@ PartitionTree PartitionTree::fromNodes(int partCount, std::vector<PartitionNode>
     if (id == kRoot ? n.parent != -1 : (n.parent < 0 || n.parent >= count || !t.nodes_[n.parent].alive))
       fail("partition " + std::to_string(id) + " has an invalid parent");
     if (t.isLeaf(id) && !n.children.empty()) fail("leaf " + std::to_string(id) + " has children");
+    if (t.isLeaf(id) || id == kRoot) n.name.clear();  // parts have their own names; P0 is the assembly
     if (!t.isLeaf(id) && id != kRoot && n.children.empty()) fail("partition " + std::to_string(id) + " has no children");
     std::sort(n.children.begin(), n.children.end());
     for (int c : n.children)
@@ -180,7 +181,7 @@ std::vector<int> PartitionTree::partsOf(const std::vector<int>& ids) const {
 }
 
 void PartitionTree::fuseUnities(const std::vector<std::pair<int, int>>& unities) {
-  // Union–find over parts; every cluster of two or more becomes one partition under P0.
+  // Union–find over parts; every cluster of two or more becomes one partition.
   std::vector<int> up(partCount_);
   std::iota(up.begin(), up.end(), 0);
   auto find = [&](int x) {
@@ -195,10 +196,27 @@ void PartitionTree::fuseUnities(const std::vector<std::pair<int, int>>& unities)
   for (int i = 0; i < partCount_; ++i) clusters[find(i)].push_back(leafOf(i));
   for (auto& c : clusters) {
     if (c.size() < 2) continue;
-    bool underRoot = true;
-    for (int l : c) underRoot = underRoot && node(l).parent == kRoot;
-    if (underRoot) fuse(c);
+    const int holder = commonAncestor(c);
+    // Collapse what lies between the leaves and the holder (only imported partitions can: the
+    // clusters are disjoint, so no earlier unity partition holds one of these leaves).
+    for (int l : c)
+      while (node(l).parent != holder) collapse(node(l).parent);
+    if (holder != kRoot && node(holder).children.size() == c.size()) continue;
+    fuse(c);
   }
+}
+
+int PartitionTree::findNamed(const std::string& name) const {
+  for (const PartitionNode& n : nodes_)
+    if (n.alive && !n.name.empty() && n.name == name) return n.id;
+  return -1;
+}
+
+int PartitionTree::commonAncestor(const std::vector<int>& ids) const {
+  int a = node(ids.at(0)).parent;
+  for (int id : ids)
+    while (a != kRoot && childOfAncestorContaining(a, id) < 0) a = node(a).parent;
+  return a;
 }
 
 }  // namespace dismantle

@@ -3,6 +3,7 @@
 // Ids are stable: P0 = 0, the leaf of part i = i + 1, fused partitions get fresh ids from n + 1
 // and ids are never reused, so designations and workspace files can refer to them.
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -21,6 +22,10 @@ struct PartitionNode {
   // Extended motion (§3.4.1.3): the polyline and the parts it hits (computed by sweep).
   std::optional<std::vector<Vec3>> extendedLegs;
   std::vector<int> extendedBlockers;  // ascending part
+  // The file's name of the subassembly it was imported from (issue 21, "l-bracket-assembly_1");
+  // empty for partitions the user or the unity fusion made. Only named partitions are dissolved
+  // by the planner when they cannot leave as one (Planner::plan).
+  std::string name;
   bool operator==(const PartitionNode&) const = default;
 };
 
@@ -46,6 +51,10 @@ class PartitionTree {
   int depth(int id) const;
   // The ancestor of `id` (or id itself) whose parent is `ancestor`; −1 if id is not below it.
   int childOfAncestorContaining(int ancestor, int id) const;
+  // The alive partition with this name (imported from the file), −1 when there is none.
+  int findNamed(const std::string& name) const;
+  // The nearest partition that has all of `ids` (not P0, at least one) strictly below it.
+  int commonAncestor(const std::vector<int>& ids) const;
 
   // Fuse (§3.4.1.1): siblings (≥ 2, same parent, not P0) become the children of a new partition.
   // Returns the new id; throws Error with a reason when the rules are broken.
@@ -54,7 +63,11 @@ class PartitionTree {
   void collapse(int id);
   // Flatten: every leaf below `id` becomes its immediate child; intermediate partitions go.
   void flatten(int id);
-  // Fuses every cluster of unity pairs (transitively) under P0 (§3.4.1.1 automatic partitioning).
+  // Fuses every cluster of unity pairs (transitively) inside the partition that holds its parts
+  // (§3.4.1.1 automatic partitioning). A cluster split between imported partitions (two CAD
+  // subassemblies) could never leave: neither side is free of the other in any action. So the
+  // named partitions that separate it from the others are collapsed first, and it is fused in
+  // their nearest common ancestor. A cluster that already is a whole partition is left as it is.
   void fuseUnities(const std::vector<std::pair<int, int>>& unities);
 
   // Undo support: node `id` set to `n` (grows the table when needed), the table cut to `count`.

@@ -115,6 +115,7 @@ nlohmann::json planJson(const PlanResult& plan, const PartitionTree& tree, const
                       {"layer", s.layer},
                       {"dependencies", s.dependencies},
                       {"action", chosenActionJson(s.action, delta, true)}};
+    if (!tree.node(s.partition).name.empty()) st["name"] = tree.node(s.partition).name;  // the file's subassembly
     if (auto it = inseparableAt.find(s.partition); it != inseparableAt.end()) {
       st["inseparable"] = true;
       st["note"] = inseparableSentence(*it->second, tree, as);
@@ -131,6 +132,13 @@ nlohmann::json planJson(const PlanResult& plan, const PartitionTree& tree, const
                                 {"parts", together},
                                 {"stuck", s.stuck},
                                 {"sentence", inseparableSentence(s, tree, as)}});
+  }
+  // Issue 21: the file's subassemblies that could not leave as one and were planned dissolved.
+  j["dissolved"] = nlohmann::json::array();
+  for (const DissolvedPartition& d : plan.dissolved) {
+    nlohmann::json parts = nlohmann::json::array();
+    for (int q : d.parts) parts.push_back(as.parts[q].name);
+    j["dissolved"].push_back({{"partition", d.partition}, {"name", d.name}, {"parts", parts}, {"sentence", dissolvedSentence(d)}});
   }
   j["problems"] = nlohmann::json::array();
   for (const Problem& p : plan.problems) {

@@ -53,6 +53,7 @@ std::string actionsPhrase(std::size_t n) {
 
 std::string partitionName(const PartitionTree& tree, const Assembly& as, int partition, std::size_t max) {
   if (partition == PartitionTree::kRoot) return "the whole assembly";
+  if (!tree.node(partition).name.empty()) return tree.node(partition).name;
   const std::vector<int>& parts = tree.node(partition).parts;
   if (parts.size() == 1) return as.parts[parts[0]].name;
   std::string s = "{";
@@ -68,6 +69,10 @@ std::string listText(const std::vector<std::string>& items) {
     s += items[k];
   }
   return s;
+}
+
+std::string dissolvedSentence(const DissolvedPartition& d) {
+  return d.name + " cannot come off as one: planned with its parts separately";
 }
 
 std::string motionSentence(const std::string& subject, const std::vector<Vec3>& legs, int upAxis) {

@@ -2,7 +2,8 @@
 // The sentences that lead a plan's explanation (issue 17), written once here for the CLI text, the
 // JSON and the workbench: how a required part that cannot come out alone leaves with its set, and
 // per problem partition what holds it (most often) and the fewest partitions whose removal would
-// free it. Partitions are named by their parts ("part3", "{a, b, c}"), so the text needs no ids.
+// free it. Partitions are named by their file names or parts ("part3", "{a, b, c}"), so the text
+// needs no ids.
 #include <string>
 #include <vector>
 
@@ -11,7 +12,8 @@
 
 namespace dismantle {
 
-// "lid", or "{cargo_small, cargo_small#2}" for a fused partition (at most `max` names, then "+N").
+// "lid", "l-bracket-assembly_1" for a partition imported from the file's structure, or
+// "{cargo_small, cargo_small#2}" for another fused partition (at most `max` names, then "+N").
 std::string partitionName(const PartitionTree& tree, const Assembly& as, int partition, std::size_t max = 4);
 // "a", "a and b", "a, b and c".
 std::string listText(const std::vector<std::string>& items);
@@ -26,6 +28,9 @@ std::string problemSentence(const Problem& problem, const PartitionTree& tree, c
 // "fuse part3 with part2 and part7: together they leave along S(+z) (sample 4), taking part3 out"
 // (issue 12), with "(they do not touch: two pieces moved at once)" when not contact-connected.
 std::string suggestionSentence(const FusionSuggestion& s, const PartitionTree& tree, const Assembly& as);
+
+// "l-bracket-assembly_1 cannot come off as one: planned with its parts separately" (issue 21).
+std::string dissolvedSentence(const DissolvedPartition& d);
 
 // A removal motion in words for printed instructions (issue 13): `legs` as ChosenAction::path gives
 // them (translations; the last goes on to infinity), `upAxis` the view's up axis (1 = +y, 2 = +z,

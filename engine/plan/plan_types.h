@@ -126,6 +126,15 @@ struct SequenceStep {
   bool operator==(const SequenceStep&) const = default;
 };
 
+// An imported partition (a subassembly of the file, issue 21) that the planner dissolved because
+// it could not leave as one: its children were planned in its place (Planner::plan).
+struct DissolvedPartition {
+  int partition = 0;       // its id (no longer alive)
+  std::string name;        // the file's name
+  std::vector<int> parts;  // ascending part index
+  bool operator==(const DissolvedPartition&) const = default;
+};
+
 struct PlanResult {
   bool solved = false;
   std::vector<PeelingPhase> peeling;          // every removal peeling did
@@ -135,6 +144,7 @@ struct PlanResult {
   std::vector<Problem> problems;              // empty when solved
   std::vector<InseparableSet> inseparable;    // required partitions that come out with others
   std::vector<FusionSuggestion> suggestions;  // when not solved: what to fuse (suggestions.h)
+  std::vector<DissolvedPartition> dissolved;  // since the last edit, in the order dissolved
   std::size_t peeledCount() const;
   bool operator==(const PlanResult&) const = default;
 };

@@ -9,6 +9,7 @@
 #include "engine/plan/constellations.h"
 #include "engine/plan/diagnosis.h"
 #include "engine/plan/hierarchy.h"
+#include "engine/plan/imported_partitions.h"
 #include "engine/plan/inseparable.h"
 #include "engine/plan/peeling.h"
 #include "engine/plan/suggestions.h"
@@ -18,6 +19,7 @@ namespace dismantle {
 Planner::Planner(const Assembly& as, const StaticInfo& info) : as_(&as), info_(&info), index_(as, info) {
   const int n = static_cast<int>(as.parts.size());
   state_.tree = PartitionTree(n);
+  importSubassemblies(state_.tree, as.subassemblies);
   sections_ = separatorSections(as, info.separator, info.contacts);
   std::vector<std::pair<int, int>> unities;
   for (const auto& [a, b] : info.unities)
@@ -88,6 +90,20 @@ PlanResult Planner::planState(const ProblemState& state) const { return planWith
 
 const PlanResult& Planner::plan() {
   if (cached_) return *cached_;
+  computePlan();
+  // Issue 21: a first plan must not be stuck because of the file's structure. Each round
+  // dissolves at least one imported partition, so this ends.
+  while (!cached_->solved) {
+    const std::vector<int> ids = importedPartitionsToDissolve(state_.tree, *cached_);
+    if (ids.empty()) break;
+    dissolve(ids);
+    computePlan();
+  }
+  cached_->dissolved = dissolved_;
+  return *cached_;
+}
+
+void Planner::computePlan() {
   auto memo = std::make_unique<Memo>();
   if (memo_ && memo_->phases) {
     const std::vector<char> changed = changedPartitions(memo_->state, state_);
@@ -101,7 +117,25 @@ const PlanResult& Planner::plan() {
   memo->state = state_;
   memo_ = std::move(memo);
   ++stats_.plans;
-  return *cached_;
+}
+
+void Planner::dissolve(const std::vector<int>& ids) {
+  std::vector<DissolvedPartition> done = std::move(dissolved_);
+  std::vector<int> touched;
+  for (int x : ids) {
+    const PartitionNode& nd = state_.tree.node(x);
+    done.push_back({x, nd.name, nd.parts});
+    touched.push_back(x);
+    touched.push_back(nd.parent);
+    touched.insert(touched.end(), nd.children.begin(), nd.children.end());
+  }
+  const bool follows = !undo_.empty();
+  edit(touched, false, false, [&] {
+    for (int x : ids) state_.tree.collapse(x);
+  });
+  // Undone together with the edit whose plan needed it (and redone with it).
+  undo_.back().withPrevious = follows;
+  dissolved_ = std::move(done);
 }
 
 void Planner::rebase(const StaticInfo& info) {
@@ -149,6 +183,7 @@ void Planner::edit(std::vector<int> touched, bool fixedFlags, bool erasedSet, F&
   if (erasedSet) r.erasedAfter = state_.erased;
   undo_.push_back(std::move(r));
   redo_.clear();
+  dissolved_.clear();
   invalidate();
 }
 
@@ -166,17 +201,24 @@ void Planner::restore(const EditRecord& r, bool forward) {
 
 bool Planner::undo() {
   if (undo_.empty()) return false;
-  restore(undo_.back(), false);
-  redo_.push_back(std::move(undo_.back()));
-  undo_.pop_back();
+  for (bool more = true; more && !undo_.empty();) {
+    more = undo_.back().withPrevious;
+    restore(undo_.back(), false);
+    redo_.push_back(std::move(undo_.back()));
+    undo_.pop_back();
+  }
+  dissolved_.clear();
   return true;
 }
 
 bool Planner::redo() {
   if (redo_.empty()) return false;
-  restore(redo_.back(), true);
-  undo_.push_back(std::move(redo_.back()));
-  redo_.pop_back();
+  do {
+    restore(redo_.back(), true);
+    undo_.push_back(std::move(redo_.back()));
+    redo_.pop_back();
+  } while (!redo_.empty() && redo_.back().withPrevious);
+  dissolved_.clear();
   return true;
 }
 
@@ -300,6 +342,21 @@ void Planner::collapse(int partition) {
 void Planner::flatten(int partition) {
   requireValid(partition, "flatten");
   edit(state_.tree.subtree(partition), false, false, [&] { state_.tree.flatten(partition); });
+}
+
+void Planner::collapseImported() {
+  std::vector<int> ids, touched;
+  for (const PartitionNode& nd : state_.tree.nodes())
+    if (nd.alive && nd.id != PartitionTree::kRoot && !nd.name.empty()) {
+      ids.push_back(nd.id);
+      touched.push_back(nd.parent);
+      touched.insert(touched.end(), nd.children.begin(), nd.children.end());
+    }
+  if (ids.empty()) return;
+  touched.insert(touched.end(), ids.begin(), ids.end());
+  edit(touched, false, false, [&] {
+    for (int x : ids) state_.tree.collapse(x);
+  });
 }
 
 void Planner::setExtendedMotion(int partition, const std::vector<Vec3>& legs) {

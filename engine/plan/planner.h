@@ -20,9 +20,10 @@ namespace dismantle {
 
 class Planner {
  public:
-  // Initial partitioning (§4.2.1, SPEC §4.1): one partition per part under P0, then the unity
-  // clusters fused, except pairs of different separator sections (§3.3.1, sections.h). The
-  // assembly and info must outlive the planner.
+  // Initial partitioning (§4.2.1, SPEC §4.1): one partition per part under P0, the file's
+  // subassemblies as named partitions (issue 21, imported_partitions.h), then the unity clusters
+  // fused inside the partition holding them, except pairs of different separator sections
+  // (§3.3.1, sections.h). The assembly and info must outlive the planner.
   Planner(const Assembly& as, const StaticInfo& info);
   ~Planner();
   Planner(Planner&&) noexcept;
@@ -34,7 +35,11 @@ class Planner {
   const PartitionTree& tree() const { return state_.tree; }
 
   // The plan of the current state (computed on first use after an edit). Replays the previous
-  // plan's peel where the edits since cannot have changed it; equal to planState(state()).
+  // plan's peel where the edits since cannot have changed it; equal to planState(state()) but
+  // for `dissolved`. When it is not solved and imported partitions (named, from the file) are in
+  // the way, those are collapsed as an edit that undo takes back with the edit before it, and
+  // the plan is made again, until it is solved or none is left in the way; `dissolved` lists
+  // them (issue 21: "l-bracket-assembly_1 cannot come off as one").
   const PlanResult& plan();
   // How the last plan() was computed: whether it replayed the previous plan's peel, and how many
   // partition evaluations its peel needed (a fresh peel evaluates every observed partition once
@@ -46,7 +51,7 @@ class Planner {
     std::uint64_t plans = 0;
   };
   const PlanStats& lastPlanStats() const { return stats_; }
-  // The plan of any state, with this planner's prepared structures (no cache involved).
+  // The plan of any state as it is (never dissolves), with this planner's prepared structures.
   PlanResult planState(const ProblemState& state) const;
 
   // Edits. Each throws Error (state unchanged) when it breaks a rule, else records an undo step.
@@ -63,6 +68,9 @@ class Planner {
   std::vector<int> fuseLike(const std::vector<int>& partitions);
   void collapse(int partition);
   void flatten(int partition);
+  // Collapses every imported (named) partition in one edit, so only the unity partitions and the
+  // user's fusions stay (`--flat-tree`); no edit when there is none.
+  void collapseImported();
   // Sweeps the path now (exact, shrunk meshes); the UI may compute blockers in the background
   // with extendedBlockers() and pass them to the second form.
   void setExtendedMotion(int partition, const std::vector<Vec3>& legs);
@@ -101,6 +109,7 @@ class Planner {
     std::vector<std::pair<int, PartitionNode>> before, after;
     std::optional<std::vector<bool>> fixedBefore, fixedAfter;
     std::optional<std::vector<ErasedRelation>> erasedBefore, erasedAfter;
+    bool withPrevious = false;  // undone and redone together with the record before it
   };
   // Runs `change` as one undoable edit touching these partitions (and fixed flags / erased set).
   template <class F>
@@ -111,6 +120,10 @@ class Planner {
   std::vector<int> fusableParts(const std::vector<int>& partitions) const;
   // Drops the plan after an edit, keeping its peel for the next plan() to replay.
   void invalidate();
+  // plan() without the dissolving: plans state_ into cached_, replaying the memo's peel.
+  void computePlan();
+  // Collapses these imported partitions as one edit that follows the previous one.
+  void dissolve(const std::vector<int>& ids);
 
   const Assembly* as_;
   const StaticInfo* info_;
@@ -122,6 +135,7 @@ class Planner {
   struct Memo;
   std::unique_ptr<Memo> memo_;
   PlanStats stats_;
+  std::vector<DissolvedPartition> dissolved_;  // by plan() since the last edit
   mutable std::unique_ptr<PartShapes> shapes_;
   std::vector<int> groupOfPart_;
   Sections sections_;  // from the assembly, the info's separators and contacts (same after rebase)

@@ -23,6 +23,7 @@ Vec3 toVec(const json& j) {
 }
 
 constexpr std::size_t kMaxWorkspaceBytes = 512u << 20;
+constexpr std::size_t kMaxPartitionName = 4096;
 
 // The header every version shares: format tag, version, referenced files, parameters.
 void decodeHeader(const json& j, Workspace& ws) {
@@ -54,6 +55,7 @@ std::string encodeWorkspace(const Workspace& ws) {
     if (!n.alive) continue;
     json p{{"id", n.id}, {"parent", n.parent}, {"children", n.children}};
     if (n.required) p["required"] = true;
+    if (!n.name.empty()) p["name"] = n.name;
     if (n.designated) {
       json d = actionKeyJson(n.designated->key);
       if (n.designated->sample) d["sample"] = *n.designated->sample;
@@ -104,6 +106,8 @@ Workspace decodeWorkspace(const std::string& text, const std::string& file, cons
       nd.parent = p.at("parent").get<int>();
       nd.children = p.at("children").get<std::vector<int>>();
       nd.required = p.value("required", false);
+      nd.name = p.value("name", "");  // absent before issue 21 (and for partitions the user made)
+      if (nd.name.size() > kMaxPartitionName) throw Error("partition " + std::to_string(id) + " has a name that is too long");
       if (p.contains("designated")) {
         const json& d = p["designated"];
         Designation des{actionKeyFromJson(d), std::nullopt, std::nullopt};

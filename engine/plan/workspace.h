@@ -1,8 +1,9 @@
 #pragma once
 // The workspace file (SPEC §1.6, JSON): the model and static-information files it refers to, the
 // partition tree with required flags, designated and extended actions, parts fixed in the
-// planner, erased relations, the preprocessing parameters (version 2) and the UI's view settings
-// (kept as opaque JSON text). Saved atomically; a bad file gets an InputError naming the file and
+// planner, erased relations, the partitions' names (imported from the file's structure; files
+// from before have none and still open), the preprocessing parameters (version 2) and the UI's
+// view settings (kept as opaque JSON text). Saved atomically; a bad file gets an InputError naming the file and
 // the problem. Version 1 files (no parameters) still open.
 #include <optional>
 #include <string>

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <thread>
 
 #include <doctest/doctest.h>
 
@@ -16,8 +17,12 @@ void freshCache(const std::string& name) {
 
 void frameUntilIdle(dismantle::ui::Workbench& wb, int seconds) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
-  do wb.frame();
-  while (wb.busy() && std::chrono::steady_clock::now() < end);
+  do {
+    wb.frame();
+    // A frame on the software renderer takes a core from the task it waits for (issue 21: AS1
+    // preprocessed in 16 s between frames, 2 s alone): the workbench too draws slowly meanwhile.
+    if (wb.busy()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  } while (wb.busy() && std::chrono::steady_clock::now() < end);
   wb.frame();
 }
 
@@ -36,12 +41,16 @@ int part(const dismantle::ui::Workbench& wb, const std::string& name) {
   return *wb.document().assembly->findPart(name);
 }
 
-void openSample(dismantle::ui::Workbench& wb, const std::string& name, const std::string& fixed) {
+void openModel(dismantle::ui::Workbench& wb, const std::string& path, const std::string& fixed) {
   wb.setAutoPreprocess(false);
-  wb.openFile(DISMANTLE_SOURCE_DIR "/samples/" + name + ".obj");
+  wb.openFile(path);
   frameUntilIdle(wb);
-  wb.setFixed({part(wb, fixed)}, true);
+  if (!fixed.empty()) wb.setFixed({part(wb, fixed)}, true);
   wb.runPreprocess();
   frameUntilIdle(wb, 300);
   REQUIRE(wb.planSession() != nullptr);
+}
+
+void openSample(dismantle::ui::Workbench& wb, const std::string& name, const std::string& fixed) {
+  openModel(wb, DISMANTLE_SOURCE_DIR "/samples/" + name + ".obj", fixed);
 }

@@ -14,5 +14,7 @@ int part(const dismantle::ui::Workbench& wb, const std::string& name);
 bool logged(const dismantle::ui::Workbench& wb, const std::string& text);
 // The 3D view after a few frames (ImGui lays out lazily; the scene is rebuilt on the next frame).
 dismantle::ui::Image settledView(dismantle::ui::Workbench& wb);
-// Opens samples/NAME.obj, marks `fixed` fixed, preprocesses and waits; the plan session is there.
+// Opens the model, marks `fixed` fixed (when named), preprocesses and waits; the plan session is there.
+void openModel(dismantle::ui::Workbench& wb, const std::string& path, const std::string& fixed = "");
+// openModel on samples/NAME.obj.
 void openSample(dismantle::ui::Workbench& wb, const std::string& name, const std::string& fixed);

@@ -3,6 +3,7 @@
 // (the working set) with theirs. Click selects a partition (Ctrl adds), double-click enters it
 // (a part: frames it), the context menu edits: focus, required, fuse the selected siblings,
 // collapse, flatten, clear the designated action, and the part flags fixed / separator.
+// Partitions imported from the file read by the file's names ("l-bracket-assembly_1").
 #include "ui/panels/partition_tree_view.h"
 
 #include <imgui.h>
@@ -66,9 +67,11 @@ void breadcrumb(Workbench& wb, PlanSession& s) {
       ImGui::SameLine();
     }
     const int x = path[i];
-    const std::string label = (x == PartitionTree::kRoot ? std::string("P0") : "P" + std::to_string(x)) + "##crumb";
+    const std::string& name = s.planner().tree().node(x).name;  // the file's, for imported partitions
+    const std::string shown = x == PartitionTree::kRoot ? std::string("P0") : !name.empty() ? name : "P" + std::to_string(x);
+    const std::string label = shown + "##crumb" + std::to_string(x);
     if (i + 1 == path.size())
-      ImGui::TextUnformatted(label.substr(0, label.find('#')).c_str());
+      ImGui::TextUnformatted(shown.c_str());
     else if (ImGui::SmallButton(label.c_str()))
       wb.setFocus(x);
     if (ImGui::IsItemHovered())
@@ -103,6 +106,8 @@ void drawPartitionTree(Workbench& wb, PlanSession& s) {
     ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_SpanAvailWidth | ImGuiTreeNodeFlags_OpenOnArrow;
     if (leaf) flags |= ImGuiTreeNodeFlags_Leaf | ImGuiTreeNodeFlags_NoTreePushOnOpen;
     if (selected) flags |= ImGuiTreeNodeFlags_Selected;
+    // The file's top-level subassemblies open at first, so its structure shows (issue 21).
+    if (!n.name.empty() && n.parent == wb.focusPartition()) flags |= ImGuiTreeNodeFlags_DefaultOpen;
     bool required = x != PartitionTree::kRoot;
     for (int q : n.parts) required = required && wb.document().isRequired(q);
     // The swatch is the colour the view draws it in: the focus's children by their index (§4.2.2).
@@ -141,7 +146,10 @@ void drawPartitionTree(Workbench& wb, PlanSession& s) {
     }
     if (open && !leaf) {
       stack.push_back({x, true});
-      for (auto c = n.children.rbegin(); c != n.children.rend(); ++c) stack.push_back({*c, false});
+      // In file order (by first part), not by id: imported partitions get ids innermost first.
+      std::vector<int> kids = n.children;
+      std::sort(kids.begin(), kids.end(), [&](int a, int b) { return t.node(a).parts.front() < t.node(b).parts.front(); });
+      for (auto c = kids.rbegin(); c != kids.rend(); ++c) stack.push_back({*c, false});
     }
   }
 }

@@ -67,6 +67,7 @@ std::string PlanSession::label(int partition) const {
   const PartitionTree& t = planner_->tree();
   if (partition == PartitionTree::kRoot) return "P0";
   if (t.isLeaf(partition)) return assembly_->parts[std::size_t(partition - 1)].name;
+  if (!t.node(partition).name.empty()) return t.node(partition).name;  // the file's subassembly
   return "P" + std::to_string(partition) + "  " + partNames(partition);
 }
 
@@ -98,9 +99,7 @@ std::vector<char> PlanSession::suggestionParts(std::size_t i) {
   const std::vector<FusionSuggestion>& all = plan().suggestions;
   if (i >= all.size()) return {};
   std::vector<char> out(assembly_->parts.size(), 0);
-  std::vector<int> ids = all[i].partitions;
-  ids.push_back(all[i].stuck);
-  for (int q : planner_->tree().partsOf(ids)) out[std::size_t(q)] = 1;  // the plan's own partitions: valid
+  for (int q : planner_->tree().partsOf(all[i].fused())) out[std::size_t(q)] = 1;  // the plan's own partitions: valid
   return out;
 }
 

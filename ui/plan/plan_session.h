@@ -33,7 +33,8 @@ class PlanSession {
   // The partition a click on `part` acts on: the child of P0 holding it, the piece that is
   // removed as one from the assembly (§3.4.1.1).
   int topPartitionOf(int part) const;
-  // "P12  anvil_screw +3" for fused partitions, the part name for leaves.
+  // "P12  anvil_screw +3" for fused partitions, the file's name for imported ones
+  // ("l-bracket-assembly_1"), the part name for leaves.
   std::string label(int partition) const;
   std::string partNames(int partition, std::size_t max = 3) const;
 

@@ -269,6 +269,10 @@ class Workbench {
   void startPlanner();
   void addSelectedPartition(int partition);
   void keepFocusValid();  // after an edit: the focus, or the deepest survivor of its old path
+  // Why the animation view cannot open ("" when it can): no plan, no required part, not solved.
+  std::string nothingToAnimate();
+  // Why flattening partition x would change nothing ("" when it would change something).
+  std::string nothingToFlatten(int x) const;
   void syncPartitionSelection();
   void applyPendingWorkspace();
   std::string viewJson() const;
@@ -328,6 +332,7 @@ class Workbench {
   std::vector<PartAppearance> appearance_;  // as last given to the renderer (stateJson reports it)
   std::string pendingWorkspace_;  // applied once the opened model has static information
   std::string lastPlanLine_;
+  std::string lastDissolvedLine_;  // the last "cannot come off as one" logged (issue 21)
   std::uint64_t planEdits_ = 0;
   bool explosion_ = false, showProblems_ = true;
   int previewedSuggestion_ = -1;

@@ -1,6 +1,8 @@
 // The animation view's commands and its part of each frame (thesis §4.2.5): entering and leaving,
 // stepping from preview to preview, animating a phase, the scene of a phase (its look, guidelines,
 // cue subjects) and the snapshots. Drawing of the strip is in workbench_animation_ui.cpp.
+#include <algorithm>
+
 #include "ui/workbench/workbench.h"
 
 namespace dismantle::ui {
@@ -8,8 +10,8 @@ namespace dismantle::ui {
 void Workbench::setAnimation(bool on) {
   if (on == animationOn_) return;
   if (on) {
-    if (!doc_.plan || doc_.plan->plan().phases.empty()) {
-      log(LogEntry::Level::Warning, "animation view: there is no plan with phases yet (mark a part required)");
+    if (const std::string why = nothingToAnimate(); !why.empty()) {
+      log(LogEntry::Level::Warning, "animation view: " + why);
       return;
     }
     explosion_ = false;
@@ -28,6 +30,20 @@ void Workbench::setAnimation(bool on) {
   }
   shownPhase_ = -1;
   sceneDirty_ = true;
+}
+
+std::string Workbench::nothingToAnimate() {
+  if (!doc_.plan) return "there is no plan yet (preprocess first)";
+  const PlanResult& plan = doc_.plan->plan();
+  if (!plan.phases.empty()) return {};
+  const auto& nodes = doc_.plan->planner().tree().nodes();
+  if (std::none_of(nodes.begin(), nodes.end(), [](const PartitionNode& n) { return n.alive && n.required; }))
+    return "there is no plan yet (mark a part required)";
+  // Issue 21: a part is required; say why that plan has nothing to show.
+  if (!plan.solved)
+    return "the plan is not solved (" + std::to_string(plan.problems.size()) +
+           (plan.problems.size() == 1 ? " problem" : " problems") + ", see the Plan panel): nothing to animate";
+  return "the plan removes nothing (the required parts are free where they are)";
 }
 
 void Workbench::selectPhase(int phase) {

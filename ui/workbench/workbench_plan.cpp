@@ -6,6 +6,7 @@
 
 #include "engine/core/error.h"
 #include "engine/plan/extended_motion.h"
+#include "engine/plan/plan_text.h"
 #include "engine/plan/suggestions.h"
 #include "ui/workbench/workbench.h"
 
@@ -41,6 +42,18 @@ void Workbench::afterPlanEdit() {
 void Workbench::replan() {
   if (!doc_.plan) return;
   const PlanResult& plan = doc_.plan->plan();
+  if (!plan.dissolved.empty()) {
+    // Issue 21: the planner dissolved imported partitions (an edit of the tree): say which, and
+    // drop selections and a focus on partitions that are gone.
+    const PartitionTree& t = doc_.plan->planner().tree();
+    std::erase_if(selectedPartitions_, [&](int x) { return !t.valid(x); });
+    keepFocusValid();
+    std::string line;
+    for (const DissolvedPartition& d : plan.dissolved) line += (line.empty() ? "" : "; ") + dissolvedSentence(d);
+    if (line != lastDissolvedLine_) log(LogEntry::Level::Info, line);
+    lastDissolvedLine_ = line;
+    sceneDirty_ = true;
+  }
   const auto& nodes = doc_.plan->planner().tree().nodes();
   if (std::none_of(nodes.begin(), nodes.end(), [](const PartitionNode& n) { return n.alive && n.required; })) return;
   char line[160];
@@ -176,7 +189,32 @@ void Workbench::collapsePartition(int x) {
 }
 
 void Workbench::flattenPartition(int x) {
+  // Issue 21 (the vise): flattening a partition that holds only parts changes nothing; say so
+  // and what would, instead of an edit that does nothing.
+  if (const std::string why = nothingToFlatten(x); !why.empty()) {
+    log(LogEntry::Level::Warning, "flatten: " + why);
+    return;
+  }
   planEdit("flatten", [&](Planner& p) { p.flatten(x); });
+}
+
+std::string Workbench::nothingToFlatten(int x) const {
+  if (!doc_.plan) return {};
+  const PartitionTree& t = doc_.plan->planner().tree();
+  if (!t.valid(x) || t.isLeaf(x)) return {};
+  const auto& kids = t.node(x).children;
+  if (!std::all_of(kids.begin(), kids.end(), [&](int c) { return t.isLeaf(c); })) return {};
+  std::string why = doc_.plan->label(x) + " holds only parts already, nothing to flatten";
+  if (x == PartitionTree::kRoot) return why;
+  why += "; Collapse releases them into its parent";
+  // A partition the planner fused from unity pairs (§3.4.1.1): say why it exists.
+  const auto& parts = t.node(x).parts;
+  const auto& unities = doc_.plan->info().unities;
+  const bool unity = t.node(x).name.empty() && std::any_of(unities.begin(), unities.end(), [&](const auto& u) {
+    return std::binary_search(parts.begin(), parts.end(), u.first) && std::binary_search(parts.begin(), parts.end(), u.second);
+  });
+  if (unity) why += " (the planner fused them because no evaluated motion separates them: a unity, §3.4.1.1)";
+  return why;
 }
 
 void Workbench::setExplosion(bool on) {

@@ -10,17 +10,13 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <set>
 
-#include "engine/core/task.h"
 #include "engine/io/load.h"
 #include "engine/plan/planner.h"
 #include "engine/plan/suggestions.h"
-#include "engine/preprocess/cspace/mesh_topology.h"
-#include "engine/preprocess/pipeline.h"
+#include "plan_replay_util.h"
 #include "relation_check_util.h"
 #include "samples/builders/samples.h"
-#include "start_sweep_oracle.h"
 #include "test_effort.h"
 
 using namespace dismantle;
@@ -34,37 +30,8 @@ struct ReplayTally {
   std::vector<std::string> errors;
 };
 
-// The first collision of the plan's sequence, or "".
-std::string replay(const Planner& planner, const PlanResult& plan, const std::vector<PlacedShape>& shapes, double eta) {
-  const PartitionTree& tree = planner.tree();
-  std::set<int> removed;
-  for (const SequenceStep& s : plan.sequence) {
-    const PartitionNode& x = tree.node(s.partition);
-    const std::vector<Vec3> legs = s.action.path(planner.info().delta);
-    for (int q : tree.node(x.parent).parts) {
-      if (std::binary_search(x.parts.begin(), x.parts.end(), q)) continue;
-      if (removed.count(tree.childOfAncestorContaining(x.parent, tree.leafOf(q)))) continue;  // already out
-      for (int i : x.parts) {
-        Vec3 start = Vec3::Zero();
-        for (std::size_t l = 0; l < legs.size(); ++l) {
-          const bool last = l + 1 == legs.size();
-          if (motionHits(shapes[i], start, shapes[q], legs[l], last ? SweepExtent::Ray : SweepExtent::Segment, eta))
-            return planner.assembly().parts[i].name + " (leg " + std::to_string(l) + ") hits " +
-                   planner.assembly().parts[q].name;
-          start += legs[l];
-        }
-      }
-    }
-    removed.insert(s.partition);
-  }
-  return {};
-}
-
 void replayEveryPart(const Assembly& as, const StaticInfo& info, const std::string& label, ReplayTally& t) {
-  std::vector<PlacedShape> shapes;
-  std::vector<bool> solid(as.groups.size());
-  for (std::size_t g = 0; g < as.groups.size(); ++g) solid[g] = cspace::buildTopology(info.shrunkShapes[g]).cullable;
-  for (const Part& p : as.parts) shapes.push_back(placeShape(info.shrunkShapes[p.group], p.offset, solid[p.group]));
+  const std::vector<PlacedShape> shapes = placedShrunkShapes(as, info);
   // Short form: about eight required parts per model, spread over it.
   const std::size_t every = shortTests() ? std::max<std::size_t>(1, as.parts.size() / 8) : 1;
   for (const Part& part : as.parts) {
@@ -93,13 +60,6 @@ void replayEveryPart(const Assembly& as, const StaticInfo& info, const std::stri
       if (t.errors.size() < 12) t.errors.push_back(label + ": require " + part.name + ": " + hit);
     }
   }
-}
-
-StaticInfo preprocessDefault(const Assembly& as, const std::string& name) {
-  PreprocessParams params;
-  params.backend = "cpu";
-  NullTaskContext ctx;
-  return preprocess(as, params, ctx, "test:" + name);
 }
 
 void report(const ReplayTally& t, const std::string& label) {
