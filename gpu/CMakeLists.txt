@@ -8,9 +8,14 @@ option(DISMANTLE_CUDA_RESOURCE_USAGE "Print registers/stack/spills of every kern
 file(GLOB_RECURSE GPU_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cu ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(GPU_SOURCES)
   add_library(dismantle_gpu STATIC ${GPU_SOURCES})
-  # CMake 3.25 knows no C++20 flag for nvcc 13; the .cu files need only C++17 (the .cpp files get 20).
+  # The .cu files include engine headers, which are C++20 (defaulted comparisons) like the rest
+  # of the project; CMake 3.25 does not know nvcc 13's C++20 flag, so it is told.
+  if(NOT CMAKE_CUDA20_STANDARD_COMPILE_OPTION)
+    set(CMAKE_CUDA20_STANDARD_COMPILE_OPTION "-std=c++20")
+    set(CMAKE_CUDA20_EXTENSION_COMPILE_OPTION "-std=c++20")
+  endif()
   set_target_properties(dismantle_gpu PROPERTIES CUDA_ARCHITECTURES 90 CUDA_SEPARABLE_COMPILATION OFF
-    CUDA_STANDARD 17 CUDA_STANDARD_REQUIRED ON)
+    CUDA_STANDARD 20 CUDA_STANDARD_REQUIRED ON)
   # --fmad=false: the exact predicates (engine/geometry/predicates_impl.h) and every rounded
   # value shared with the CPU reference must not be contracted into fused multiply-adds, or
   # results would differ from the CPU (SPEC §3: bit-identical backends). IEEE division and

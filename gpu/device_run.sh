@@ -4,6 +4,7 @@
 #   bash .devcarry/device_run.sh [bench args...]
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
+[ -f "$here/lib.tar.xz" ] && [ ! -d "$here/lib" ] && tar -C "$here" -xJf "$here/lib.tar.xz"  # pack_for_device.sh
 export LD_LIBRARY_PATH="$here/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 out=${OUT:-/tmp/out}
 mkdir -p "$out"

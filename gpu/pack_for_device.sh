@@ -26,4 +26,8 @@ for b in "${bins[@]}"; do ldd "$b"; done | awk '/=> \//{print $3}' | sort -u | w
     *) cp -L "$lib" "$dest/lib/" ;;
   esac
 done
+# The libraries travel compressed (Open CASCADE alone is ~60 MB, over the carry limit of 64 MiB);
+# device_run.sh unpacks them.
+tar -C "$dest" -cf - lib | xz -T0 -6 > "$dest/lib.tar.xz"
+rm -rf "$dest/lib"
 du -sh "$dest"

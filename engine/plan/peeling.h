@@ -89,6 +89,16 @@ class PeelingRun {
   // closure reaches a partition holding a fixed part, one without that action, or one with an
   // extended motion; an empty set when X alone is free there. Ascending.
   std::optional<std::vector<int>> fusionClosure(int x, const ActionKey& key, int k) const;
+  // The same closure from several sibling seeds, with `gone` partitions (by id; may be empty)
+  // treated as already removed and failing as well when it reaches `anchor` (−1: none): the
+  // smallest set holding the seeds that leaves as one with the anchor in place. Seeds included.
+  std::optional<std::vector<int>> closureOf(std::vector<int> seeds, const ActionKey& key, int k, int anchor,
+                                            const std::vector<char>& gone) const;
+  // Whether X, or X fused with some siblings, could leave along one of its actions once the `gone`
+  // partitions are out (some closure of X at some sample / stop avoids every fixed part).
+  bool freeableWithout(int x, const std::vector<char>& gone) const;
+  // The siblings blocking X along any of its actions at the current state (ascending).
+  std::vector<int> directBlockers(int x) const;
   // Keys of the evaluated actions X has (those every part of X has; none if X holds a fixed part).
   std::vector<ActionKey> actionKeys(int x) const;
   // Per stop k of X's dual action `key` at the current state (§3.3.5.3, Fig. 3.17): which stops

@@ -134,29 +134,56 @@ bool PeelingRun::fusionFrees(int x, const std::vector<int>& set, const ActionKey
 }
 
 std::optional<std::vector<int>> PeelingRun::fusionClosure(int x, const ActionKey& key, int k) const {
-  // Breadth first from X: every member's blockers at (key, k), as the siblings holding them,
-  // join the set. A sibling is blocked (isActive) by X and the other members too, which the set
-  // holds anyway, so the closure is exactly "no member is blocked from outside" (fusionFrees).
-  std::vector<int> members{x}, parts;
+  auto set = closureOf({x}, key, k, -1, {});
+  if (set) set->erase(std::find(set->begin(), set->end(), x));
+  return set;
+}
+
+std::optional<std::vector<int>> PeelingRun::closureOf(std::vector<int> seeds, const ActionKey& key, int k, int anchor,
+                                                      const std::vector<char>& gone) const {
+  // Breadth first from the seeds: every member's blockers at (key, k), as the siblings holding
+  // them, join the set. A sibling is blocked (isActive) by the members too, which the set holds
+  // anyway, so the closure is exactly "no member is blocked from outside" (fusionFrees).
+  std::vector<int>& members = seeds;
+  std::vector<int> parts;
   std::vector<char> in(tree().nodes().size(), 0);
-  in[x] = 1;
+  for (int y : members) in[y] = 1;
   for (std::size_t at = 0; at < members.size(); ++at) {
     const int y = members[at];
-    if (fixedNode_[y] || tree().node(y).extendedLegs) return std::nullopt;
+    if (y == anchor || fixedNode_[y] || tree().node(y).extendedLegs) return std::nullopt;
     const NodeActions& na = actionsOf(y);
     const auto a = std::find_if(na.actions.begin(), na.actions.end(), [&](const PartitionAction& pa) { return pa.key() == key; });
     if (a == na.actions.end()) return std::nullopt;
     parts.clear();
     blockersAt(y, na, *a, k, parts);
     for (int z : partsToPartitions(y, parts))
-      if (!in[z]) {
+      if (!in[z] && (gone.empty() || !gone[z])) {
         in[z] = 1;
         members.push_back(z);
       }
   }
-  members.erase(members.begin());
   std::sort(members.begin(), members.end());
-  return members;
+  return std::move(members);
+}
+
+bool PeelingRun::freeableWithout(int x, const std::vector<char>& gone) const {
+  const int samples = index_->info().params.res * index_->info().params.res, stops = index_->info().params.stops;
+  const auto& designated = tree().node(x).designated;
+  for (const ActionKey& key : actionKeys(x)) {
+    if (designated && !(designated->key == key)) continue;
+    const int count = key.type == ActionType::Singular ? samples : stops;
+    for (int k = 0; k < count; ++k)
+      if (closureOf({x}, key, k, -1, gone)) return true;
+  }
+  return false;
+}
+
+std::vector<int> PeelingRun::directBlockers(int x) const {
+  std::vector<int> out;
+  for (const Problem::ActionBlockers& a : activeBlockers(x)) out.insert(out.end(), a.blockers.begin(), a.blockers.end());
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 PeelingRun::FreeingSet PeelingRun::smallestFreeingSet(int x) const {

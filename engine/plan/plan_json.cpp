@@ -159,11 +159,11 @@ nlohmann::json planJson(const PlanResult& plan, const PartitionTree& tree, const
     j["problems"].push_back(std::move(pj));
   }
   // Issue 12: subassemblies that would leave as one ("parts": every part of the fused set,
-  // "fuse": the partitions to fuse, the stuck one first).
+  // "fuse": the partitions to fuse, the stuck one first; "detach": the stuck one stays and leaves
+  // once the fused set is out).
   j["suggestions"] = nlohmann::json::array();
   for (const FusionSuggestion& s : plan.suggestions) {
-    std::vector<int> fuse{s.stuck};
-    fuse.insert(fuse.end(), s.partitions.begin(), s.partitions.end());
+    const std::vector<int> fuse = s.fused();
     nlohmann::json parts = nlohmann::json::array(), frees = nlohmann::json::array();
     for (int x : fuse)
       for (const auto& name : partNames(tree, as, x)) parts.push_back(name);
@@ -172,7 +172,7 @@ nlohmann::json planJson(const PlanResult& plan, const PartitionTree& tree, const
     nlohmann::json action = actionKeyJson(s.key);
     action[s.key.type == ActionType::Singular ? "sample" : "stop"] = s.k;
     j["suggestions"].push_back({{"stuck", s.stuck}, {"fuse", fuse}, {"parts", parts}, {"action", action},
-                                {"frees", frees}, {"contact_connected", s.connected}});
+                                {"frees", frees}, {"contact_connected", s.connected}, {"detach", s.detach}});
   }
   j["peeled"] = plan.peeledCount();
   nlohmann::json peeling = nlohmann::json::array();

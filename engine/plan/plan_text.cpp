@@ -143,10 +143,16 @@ std::string problemSentence(const Problem& p, const PartitionTree& tree, const A
 }
 
 std::string suggestionSentence(const FusionSuggestion& sg, const PartitionTree& tree, const Assembly& as) {
-  std::string s = "fuse " + partitionName(tree, as, sg.stuck) + " with " + listText(namesOf(tree, as, sg.partitions)) +
-                  ": together they leave along " + actionKeyText(sg.key) +
-                  (sg.key.type == ActionType::Singular ? " (sample " : " (stop ") + std::to_string(sg.k) + ")";
-  if (!sg.frees.empty()) s += ", taking " + listText(namesOf(tree, as, sg.frees)) + " out";
+  const std::string where = (sg.key.type == ActionType::Singular ? " (sample " : " (stop ") + std::to_string(sg.k) + ")";
+  std::string s;
+  if (sg.detach) {
+    s = "fuse " + listText(namesOf(tree, as, sg.partitions)) + ": together they leave along " + actionKeyText(sg.key) +
+        where + ", after which " + partitionName(tree, as, sg.stuck) + " can come out";
+  } else {
+    s = "fuse " + partitionName(tree, as, sg.stuck) + " with " + listText(namesOf(tree, as, sg.partitions)) +
+        ": together they leave along " + actionKeyText(sg.key) + where;
+    if (!sg.frees.empty()) s += ", taking " + listText(namesOf(tree, as, sg.frees)) + " out";
+  }
   if (!sg.connected) s += " (they do not all touch: more than one piece moved at once)";
   return s;
 }

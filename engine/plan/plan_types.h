@@ -114,6 +114,17 @@ struct FusionSuggestion {
   int k = 0;                     // at this sample (singular) or stop (dual)
   bool connected = true;         // the fused parts touch each other (one contact-connected piece)
   std::vector<int> frees;        // required partitions among the fused ones (ascending)
+  // The fallback when every set holding the stuck partition reaches a fixed part: `partitions`
+  // alone (the stuck one stays) leave as one along `key`, after which the stuck partition can
+  // leave; `frees` then names the stuck partition.
+  bool detach = false;
+  // The partitions to fuse: the stuck one first (unless detached), then `partitions`.
+  std::vector<int> fused() const {
+    std::vector<int> ids;
+    if (!detach) ids.push_back(stuck);
+    ids.insert(ids.end(), partitions.begin(), partitions.end());
+    return ids;
+  }
   bool operator==(const FusionSuggestion&) const = default;
 };
 

@@ -36,6 +36,47 @@ bool contactConnected(const PartitionTree& tree, const std::vector<int>& partiti
   return pieces == 1;
 }
 
+// The fallback when no set holding X can leave (every closure of X reaches a fixed part): sets
+// of X's siblings that leave as one along some action with X in place and after which X, alone or
+// fused, can leave too — Li et al. 2008's "largest detachable" subassembly, restricted to what
+// holds X. For every action of a sibling blocking X and every sample / stop, each such blocker's
+// closure with X as an anchor is a detachable set, and so is their union (a union of closed sets
+// is closed); the ones whose removal frees X are offered. Chains of two detachments before X is
+// free are not searched (a fusion round at a time makes them, when each step frees the next).
+std::vector<FusionSuggestion> detachments(const PeelingRun& run, int x, const StaticInfo& info, const Sections& sections) {
+  const PartitionTree& tree = run.tree();
+  const std::vector<int> blockers = run.directBlockers(x);
+  std::set<ActionKey> keys;
+  for (int y : blockers)
+    for (const ActionKey& key : run.actionKeys(y)) keys.insert(key);
+  const int samples = info.params.res * info.params.res, stops = info.params.stops;
+  std::vector<FusionSuggestion> out;
+  std::set<std::vector<int>> seen;
+  std::vector<char> gone(tree.nodes().size(), 0);
+  auto offer = [&](const std::vector<int>& set, const ActionKey& key, int k) {
+    if (set.empty() || !seen.insert(set).second) return;
+    if (crossingPair(sections, tree.partsOf(set)).first >= 0) return;
+    for (int y : set) gone[y] = 1;
+    const bool frees = run.freeableWithout(x, gone);
+    for (int y : set) gone[y] = 0;
+    if (!frees) return;
+    out.push_back(FusionSuggestion{x, set, key, k, contactConnected(tree, set, info), {x}, true});
+  };
+  for (const ActionKey& key : keys) {
+    const int count = key.type == ActionType::Singular ? samples : stops;
+    for (int k = 0; k < count; ++k) {
+      std::set<int> all;
+      for (int y : blockers)
+        if (const auto set = run.closureOf({y}, key, k, x, {})) {
+          offer(*set, key, k);
+          all.insert(set->begin(), set->end());
+        }
+      offer(std::vector<int>(all.begin(), all.end()), key, k);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<FusionSuggestion> suggestFusions(const PeelingRun& run, const std::vector<Problem>& problems,
@@ -71,6 +112,7 @@ std::vector<FusionSuggestion> suggestFusions(const PeelingRun& run, const std::v
           mine.push_back(std::move(s));
         }
       }
+    if (mine.empty()) mine = detachments(run, x, info, sections);
     // Connected first, then fewest partitions, then the most required ones freed; stable, so
     // ties keep the action order (singular first, then k).
     std::stable_sort(mine.begin(), mine.end(), [](const FusionSuggestion& a, const FusionSuggestion& b) {
@@ -95,8 +137,7 @@ std::vector<int> fuseSuggestions(Planner& planner, int maxRounds) {
     std::set<int> served;
     for (const FusionSuggestion& s : plan.suggestions) {
       if (served.count(s.stuck)) continue;
-      std::vector<int> ids = s.partitions;
-      ids.push_back(s.stuck);
+      const std::vector<int> ids = s.fused();
       if (std::any_of(ids.begin(), ids.end(), [&](int y) { return taken[y] != 0; })) continue;
       for (int y : ids) taken[y] = 1;
       served.insert(s.stuck);

@@ -8,6 +8,9 @@
 // contact-connected ones (a subassembly that holds together) before the others; each says the
 // action it enables and the required partitions that leave with it. Once fused, the planner plans
 // inside the fused partition as usual (§3.4.1.1): which of its parts come off it, in which order.
+// When every such closure reaches a fixed part, the fallback (Li et al. 2008's largest detachable
+// subassembly, restricted to what holds X) offers sets *without* X that leave as one with X in
+// place and after which X can leave (FusionSuggestion::detach; samples/trapped_key).
 #include <vector>
 
 #include "engine/plan/peeling.h"

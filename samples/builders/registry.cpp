@@ -22,6 +22,8 @@ const std::vector<SampleSpec>& allSamples() {
        [] { return threadedBoltParts(); }, 2, 2},
       {"rocker_cover", "rocker arm, shaft and spacer that come out as one, under a cover (issue 17)", {"head"}, {},
        rockerCoverParts, 10, 9},
+      {"trapped_key", "a key under interlocked combs in a fixed frame, freed once the combs leave together (issue 12)",
+       {"A"}, {}, trappedKeyParts, 4, 4},
       {"synthetic_engine", "synthetic engine, 66 parts at the lowest tessellation (benchmarks scale it)", {"crankcase"}, {},
        [] { return syntheticEngineParts({66, 24, 1}); }, 66, 7},
   };

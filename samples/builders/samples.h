@@ -40,6 +40,7 @@ std::vector<RawPart> blockGridParts(int nx, int ny, int nz);  // Table 3.1
 std::vector<RawPart> wheelParts(int rollers);                 // §5.2.5 (mecanum-like)
 std::vector<RawPart> threadedBoltParts();   // §3.3.4: separable only after shrinking
 std::vector<RawPart> rockerCoverParts();    // issue 17: a required part in a three-part unity
+std::vector<RawPart> trappedKeyParts();     // issue 12: freed only by detaching a set without it
 // The same pair built as if both were shrunk radially by clearance/2 (for tests of the claim).
 std::vector<RawPart> threadedBoltParts(double clearance);
 

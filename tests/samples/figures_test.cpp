@@ -77,6 +77,28 @@ TEST_CASE("fused_pair (Fig. 3.5): B and C are stuck alone and free together") {
   CHECK(blockerOf(as, "C", -Z, {"A"}) == "");
 }
 
+TEST_CASE("trapped_key (issue 12): the key is held along every axis until B and C have left together") {
+  const Assembly as = sample("trapped_key");
+  CHECK(as.parts[id(as, "A")].fixed);
+  for (const char* part : {"B", "C", "D"})
+    for (const Vec3& d : kAxes) {
+      CAPTURE(part);
+      CAPTURE(d.transpose());
+      CHECK(blockerOf(as, part, d) != "");
+    }
+  // Every set holding D is held: up, C rests on D, B on C and A's roof over B; sideways the pocket.
+  CHECK(blockerOf(as, "D", Z) == "C");
+  const std::vector<int> bcd = {id(as, "B"), id(as, "C"), id(as, "D")};
+  for (const Vec3& d : kAxes) CHECK(testing::firstBlockerOfSet(as, bcd, d, 1.0, as.diameter) == "A");
+  // B and C leave together along +x only, over the key; then the key lifts out through the roof.
+  const std::vector<int> bc = {id(as, "B"), id(as, "C")};
+  CHECK(testing::firstBlockerOfSet(as, bc, X, 1.0, as.diameter) == "");
+  CHECK(testing::firstBlockerOfSet(as, bc, -X, 1.0, as.diameter) == "A");
+  CHECK(testing::firstBlockerOfSet(as, bc, Z, 1.0, as.diameter) == "A");
+  CHECK(blockerOf(as, "D", Z, {"B", "C"}) == "");
+  CHECK(blockerOf(as, "D", X, {"B", "C"}) == "A");
+}
+
 TEST_CASE("separator_stacks (Fig. 3.7/3.15): each stack top down, the stacks never meet") {
   const Assembly as = sample("separator_stacks");
   CHECK(as.parts[id(as, "separator")].separator);

@@ -159,10 +159,7 @@ bool Workbench::fuseSuggestion(std::size_t i) {
     log(LogEntry::Level::Warning, "fuse suggestion: the plan has no suggestion " + std::to_string(i + 1));
     return false;
   }
-  const FusionSuggestion s = doc_.plan->plan().suggestions[i];
-  std::vector<int> ids{s.stuck};
-  ids.insert(ids.end(), s.partitions.begin(), s.partitions.end());
-  return fusePartitions(ids);
+  return fusePartitions(doc_.plan->plan().suggestions[i].fused());
 }
 
 void Workbench::previewSuggestion(int i) {

@@ -10,6 +10,7 @@
 
 #include "engine/core/task.h"
 #include "engine/plan/planner.h"
+#include "engine/plan/suggestions.h"
 #include "engine/preprocess/pipeline.h"
 #include "samples/builders/samples.h"
 #include "sample_prep_util.h"
@@ -32,42 +33,41 @@ std::string names(const Planner& p, int x) {
 
 }  // namespace
 
-TEST_CASE("every part of every sample is planned alone, fused_pair only when fused") {
+TEST_CASE("every part of every sample is planned alone, fused_pair and trapped_key only with the suggested fusions") {
   for (const samples::SampleSpec& spec : samples::allSamples()) {
     const Prepared& s = prepared(spec.name);
-    Planner planner(s.as, s.info);
-    int solved = 0;
+    // Fig. 3.5 and issue 12's fallback: nothing comes out on its own there.
+    const bool needsFusion = spec.name == "fused_pair" || spec.name == "trapped_key";
+    int solved = 0, fusedSolved = 0;
     for (const Part& part : s.as.parts) {
       if (s.info.fixed[part.index]) continue;
       Planner p(s.as, s.info);
       int x = p.tree().leafOf(part.index);
       p.setRequired(x, true);
       const PlanResult& r = p.plan();
-      if (!r.solved) continue;
+      if (!r.solved) {
+        CHECK_FALSE(r.problems.empty());
+        if (!needsFusion) continue;
+        // The suggestions alone solve it (plan_replay_test replays these plans too).
+        CHECK_FALSE(fuseSuggestions(p).empty());
+        CHECK_MESSAGE(p.plan().solved, spec.name << ": " << part.name);
+        CHECK(replayCollision(p, p.plan()).empty());
+        fusedSolved += p.plan().solved;
+        continue;
+      }
       ++solved;
       // The replay of every such plan (each leg, its start counted) is plan_replay_test.cpp's
       // "every plan of every sample replays ..."; here: the pruned sequence and the known answers.
       CHECK(r.sequence.size() <= r.peeledCount());
     }
-    if (spec.name == "fused_pair") {
-      // Fig. 3.5: nothing comes out on its own; fusing the movable parts solves it.
+    if (needsFusion) {
       CHECK(solved == 0);
-      Planner p(s.as, s.info);
-      std::vector<int> movable;
-      for (const Part& part : s.as.parts)
-        if (!s.info.fixed[part.index]) movable.push_back(p.tree().leafOf(part.index));
-      REQUIRE(movable.size() >= 2);
-      p.setRequired(movable[0], true);
-      CHECK_FALSE(p.plan().solved);
-      CHECK_FALSE(p.plan().problems.empty());
-      if (p.tree().node(movable[0]).parent == PartitionTree::kRoot) p.fuse(movable);
-      const PlanResult& r = p.plan();
-      CHECK(r.solved);
-      CHECK(replayCollision(p, r).empty());
+      CHECK(fusedSolved > 0);
     } else {
       CHECK_MESSAGE(solved > 0, spec.name);
     }
-    MESSAGE(spec.name << ": " << solved << " of " << s.as.parts.size() << " parts removable on their own");
+    MESSAGE(spec.name << ": " << solved << " of " << s.as.parts.size() << " parts removable on their own, "
+                      << fusedSolved << " with the suggested fusions");
   }
 }
 

@@ -2,7 +2,8 @@
 // the interlocked combs are proposed and, fused, leave; on random problems every suggestion is
 // checked against the raw blocking relations by brute force: the fused set is free at its action
 // and sample / stop with the rest in place, and every set containing the stuck partition that is
-// free there contains it (the closure is the smallest).
+// free there contains it (the closure is the smallest). The fallback's detached sets (trapped_key)
+// leave without the stuck partition, which can leave after them.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -61,6 +62,27 @@ bool freeTogether(const StaticInfo& info, const std::vector<int>& inside, const 
         return false;
   }
   return true;
+}
+
+// Whether X, alone or fused with some present top partitions, is free at some action of X and
+// sample / stop with the `present` parts in place (brute force over every subset).
+bool freeableSomehow(const StaticInfo& info, const Planner& p, int x, const std::vector<char>& present) {
+  const PartitionTree& t = p.tree();
+  std::vector<int> others;
+  for (int y : t.node(PartitionTree::kRoot).children)
+    if (y != x && present[t.node(y).parts[0]]) others.push_back(y);
+  REQUIRE(others.size() < 12);
+  for (const ActionKey& key : p.actionsOf(x)) {
+    const int count = key.type == ActionType::Singular ? info.params.res * info.params.res : info.params.stops;
+    for (int k = 0; k < count; ++k)
+      for (unsigned mask = 0; mask < (1u << others.size()); ++mask) {
+        std::vector<int> set = t.node(x).parts;
+        for (std::size_t i = 0; i < others.size(); ++i)
+          if ((mask >> i) & 1) set.insert(set.end(), t.node(others[i]).parts.begin(), t.node(others[i]).parts.end());
+        if (freeTogether(info, set, present, key, k)) return true;
+      }
+  }
+  return false;
 }
 
 // A problem where peeling stalls often: each movable part has two or three singular actions
@@ -141,10 +163,42 @@ TEST_CASE("fused_pair (Fig. 3.5): the interlocked combs are suggested, and fused
   CHECK_FALSE(p.plan().solved);
 }
 
+TEST_CASE("trapped_key: no set holding the key can leave, the combs are detached first, then the key lifts out") {
+  const PreparedSample& s = preparedSample("trapped_key");
+  Planner p(s.as, s.info);
+  const int b = *p.partitionByPartName("B"), c = *p.partitionByPartName("C"), d = *p.partitionByPartName("D");
+  p.setRequired(d, true);
+  const PlanResult stuck = p.plan();
+  REQUIRE_FALSE(stuck.solved);
+  REQUIRE_FALSE(stuck.suggestions.empty());
+  const FusionSuggestion& first = stuck.suggestions.front();
+  CHECK(first.detach);
+  CHECK(first.stuck == d);
+  CHECK(first.partitions == std::vector<int>{b, c});
+  CHECK(first.fused() == std::vector<int>{b, c});
+  CHECK(first.frees == std::vector<int>{d});
+  CHECK(first.connected);
+  CHECK(actionKeyText(first.key) == "S(+x)");
+  const std::string sentence = suggestionSentence(first, p.tree(), s.as);
+  CHECK(sentence.find("fuse B and C: together they leave along S(+x)") == 0);
+  CHECK(sentence.find("after which D can come out") != std::string::npos);
+
+  const std::vector<int> fused = fuseSuggestions(p);
+  REQUIRE(fused.size() == 1);
+  const PlanResult& solved = p.plan();
+  REQUIRE(solved.solved);
+  // {B, C} along +x, then D up through the roof; B and C stay fused (nothing required inside).
+  REQUIRE(solved.sequence.size() == 2);
+  CHECK(solved.sequence[0].partition == fused[0]);
+  CHECK(solved.sequence[1].partition == d);
+  CHECK(actionKeyText(solved.sequence[1].action.key) == "S(+z)");
+  CHECK(replayCollision(p, solved).empty());
+}
+
 TEST_CASE("every suggestion is free at its action with the rest in place, and the smallest such set") {
   std::mt19937 rng(20261220);
   int checked = 0, stuckPlans = 0;
-  int without = 0;
+  int without = 0, detached = 0;
   for (int trial = 0; trial < 1500; ++trial) {
     const int n = 4 + static_cast<int>(rng() % 6);
     SyntheticScene sc = interlocked(n, rng);
@@ -165,6 +219,24 @@ TEST_CASE("every suggestion is free at its action with the rest in place, and th
       CAPTURE(trial);
       const PartitionTree& t = p.tree();
       REQUIRE(t.node(sg.stuck).parent == PartitionTree::kRoot);
+      if (sg.detach) {
+        // The fallback: the set leaves without the stuck partition, and then some set holding
+        // the stuck one (perhaps it alone) can leave at some action and sample / stop.
+        std::vector<int> set;
+        std::vector<char> after = present;
+        for (int y : sg.partitions) {
+          CHECK(y != sg.stuck);
+          CHECK(t.node(y).parent == PartitionTree::kRoot);
+          for (int q : t.node(y).parts) {
+            set.push_back(q);
+            after[q] = 0;
+          }
+        }
+        CHECK(freeTogether(sc.info, set, present, sg.key, sg.k));
+        CHECK(freeableSomehow(sc.info, p, sg.stuck, after));
+        ++detached;
+        continue;
+      }
       std::vector<int> inside = t.node(sg.stuck).parts;
       for (int y : sg.partitions) {
         CHECK(t.node(y).parent == t.node(sg.stuck).parent);  // siblings: fusable
@@ -194,7 +266,7 @@ TEST_CASE("every suggestion is free at its action with the rest in place, and th
       if (pr.reason != "stuck") continue;
       const int x = pr.partition;
       if (std::any_of(plan.suggestions.begin(), plan.suggestions.end(),
-                      [&](const FusionSuggestion& sg) { return sg.stuck == x; }))
+                      [&](const FusionSuggestion& sg) { return sg.stuck == x && !sg.detach; }))
         continue;
       ++without;
       const PartitionTree& t = p.tree();
@@ -215,10 +287,12 @@ TEST_CASE("every suggestion is free at its action with the rest in place, and th
     }
   }
   MESSAGE(stuckPlans << " stuck plans, " << checked << " suggestions checked, " << without
-                     << " stuck partitions without one (checked: none exists)");
+                     << " stuck partitions without one (checked: none exists), " << detached
+                     << " detachments checked");
   CHECK(stuckPlans > 100);
   CHECK(checked > 50);
   CHECK(without > 10);
+  CHECK(detached > 5);
 }
 
 TEST_CASE("fuseSuggestions stops when nothing helps: a part held by a fixed one gets no suggestion") {
