@@ -29,8 +29,6 @@ std::size_t partDepth(const ShapeOccurrence& o, std::size_t common, PartRule rul
       return n;
     case PartRule::TopLevel:
       return topLevel;
-    case PartRule::InnermostGroup:
-      return std::max(topLevel, n - 1);
     case PartRule::NearestNamedGroup:
     case PartRule::NearestNamedNode: {
       const std::size_t last = rule == PartRule::NearestNamedNode ? n : n - 1;  // exclusive end
@@ -65,22 +63,10 @@ Eigen::Matrix3d linearPart(const Eigen::Matrix4d& m) { return m.topLeftCorner<3,
 
 constexpr double kComposedPrecision = 1e-6;
 
-// Whether some shape has a named group between the common node and itself.
-bool anyNamedGroup(const std::vector<ShapeOccurrence>& occ, std::size_t common) {
-  for (const ShapeOccurrence& o : occ)
-    for (std::size_t k = common; k + 1 < o.path.size(); ++k)
-      if (!o.path[k].name.empty()) return true;
-  return false;
-}
-
 }  // namespace
 
 std::vector<RawPart> partsFromOccurrences(const std::vector<ShapeOccurrence>& occurrences, PartRule rule) {
   const std::size_t common = commonDepth(occurrences);
-  // A file without any named group (the SGI vise) says nothing about its parts: the group that
-  // holds a shape is the piece its modeller made (issue 21: its top-level children interpenetrate,
-  // so as parts they were one unity block).
-  if (rule == PartRule::NearestNamedGroup && !anyNamedGroup(occurrences, common)) rule = PartRule::InnermostGroup;
   struct Building {
     RawPart part;
     Eigen::Matrix4d frame;

@@ -29,9 +29,7 @@ struct ShapeOccurrence {
 enum class PartRule {
   EachShape,          // every occurrence is a part
   TopLevel,           // every child of the deepest node common to all shapes
-  NearestNamedGroup,  // nearest named group above the shape, below the common node; else TopLevel,
-                      // and InnermostGroup when no shape has a named group
-  InnermostGroup,     // the group that holds the shape (a shape under the common node: itself)
+  NearestNamedGroup,  // nearest named group above the shape, below the common node; else TopLevel
   NearestNamedNode,   // as above, but the shape itself counts when named
 };
 

@@ -109,7 +109,7 @@ TEST_CASE("info --part-level picks the scene-graph level of parts") {
     REQUIRE(r.exitCode == 0);
     return nlohmann::json::parse(r.out)["parts"].size();
   };
-  CHECK(parts("auto") == 16);  // no named group in the file: the groups holding shapes (issue 21)
+  CHECK(parts("auto") == 10);
   CHECK(parts("top") == 10);
   CHECK(parts("shape") == 23);
   const RunResult bad = runDismantle("info " + iv + " --part-level leaf");

@@ -1,8 +1,8 @@
 // Issue 21 in the workbench (in process, EGL): AS1 opens with the file's subassemblies as named
 // partitions (a window screenshot of the tree is written for a look), requiring l-bracket_1 plans
-// with the stuck ones dissolved and says so in the log; the vise's first plans move more than one
-// block and Flatten on a partition of parts says why it does nothing; `animation on` after a
-// stuck plan says the plan is not solved, not "mark a part required".
+// with the stuck ones dissolved and says so in the log; the vise's unity block: its plan says why
+// it leaves whole, Flatten on it says why it does nothing, Collapse releases it; `animation on`
+// after a stuck plan says the plan is not solved, not "mark a part required".
 #include <doctest/doctest.h>
 
 #include <nlohmann/json.hpp>
@@ -29,7 +29,7 @@ struct OpenBench {
 }  // namespace
 
 
-TEST_CASE("workbench: AS1's partition tree is the file's, by name; l-bracket_1 plans with the stuck ones dissolved") {
+TEST_CASE("workbench: AS1's partition tree is the file's, by name, and l-bracket_1 plans with the stuck ones dissolved") {
   OpenBench bench("cache_cad_tree_as1", 1200, 720);
   Workbench& wb = *bench.wb;
   openModel(wb, DISMANTLE_TEST_DATA "/step_as1-oc-214/derived/as1-oc-214.glb");
@@ -52,36 +52,34 @@ TEST_CASE("workbench: AS1's partition tree is the file's, by name; l-bracket_1 p
   CHECK(wb.planSession()->planner().tree().valid(bracket));
 }
 
-TEST_CASE("workbench: the vise's first plans are not one block; Flatten on a partition of parts says why not") {
+TEST_CASE("workbench: the vise opens as one unity block, Flatten on it says why it does nothing, Collapse releases it") {
+  // The vise names no group, so its parts are its 7 top-level groups, which interpenetrate: 10
+  // of their 21 pairs are unities (§3.4.1.1), one cluster, so the planner starts from one block.
   OpenBench bench("cache_cad_tree_vise", 900, 600);
   Workbench& wb = *bench.wb;
   openModel(wb, DISMANTLE_TEST_DATA "/iv_vise/vise.iv");
   PlanSession& s = *wb.planSession();
-  const PartitionTree& t = s.planner().tree();
-  CHECK(t.node(PartitionTree::kRoot).children.size() > 1);  // not one auto-fused block
-  // A first plan for a part takes it out without taking the whole vise along.
+  const auto& top = s.planner().tree().node(PartitionTree::kRoot).children;
+  REQUIRE(top.size() == 1);
+  const int block = top[0];
+  CHECK(s.planner().tree().node(block).parts.size() == std::size_t(wb.document().partCount()));
+  // Its first plan takes the block out whole and says why.
   wb.setRequired({0}, true);
-  const PlanResult& plan = s.plan();
-  CHECK(plan.solved);
-  std::size_t moved = 0;
-  for (const SequenceStep& st : plan.sequence) moved += s.planner().tree().node(st.partition).parts.size();
-  MESSAGE("vise: " << wb.document().partCount() << " parts, part 0 planned in " << plan.sequence.size()
-                   << " steps moving " << moved << " parts");
-  CHECK(moved < std::size_t(wb.document().partCount()));
-  // Flatten on a partition whose children are parts changes nothing: the log says so.
-  int inner = -1;
-  for (const PartitionNode& n : s.planner().tree().nodes())
-    if (n.alive && n.id != PartitionTree::kRoot && !s.planner().tree().isLeaf(n.id)) inner = n.id;
-  if (inner < 0) {
-    s.planner().fuse({s.planner().tree().leafOf(1), s.planner().tree().leafOf(2)});
-    inner = int(s.planner().tree().nodes().size()) - 1;
-  }
+  CHECK(s.plan().solved);
+  const nlohmann::json state = nlohmann::json::parse(wb.stateJson());
+  REQUIRE(state["plan"]["inseparable"].size() == 1);
+  CHECK(state["plan"]["inseparable"][0].get<std::string>().find("cannot be separated by the evaluated motions") !=
+        std::string::npos);
+  // Flatten changes nothing on a partition of parts: no edit, and the log says why and what would.
   const std::uint64_t edits = wb.planEdits();
-  wb.flattenPartition(inner);
+  wb.flattenPartition(block);
   CHECK(wb.planEdits() == edits);
-  CHECK(logged(wb, "holds only parts already, nothing to flatten; Collapse releases them into its parent"));
-  wb.collapsePartition(inner);
-  CHECK_FALSE(s.planner().tree().valid(inner));
+  CHECK(logged(wb, "holds only parts already, nothing to flatten; Collapse releases them into its parent (the planner "
+                   "fused them because no evaluated motion separates them: a unity"));
+  wb.collapsePartition(block);
+  CHECK(s.planner().tree().node(PartitionTree::kRoot).children.size() == std::size_t(wb.document().partCount()));
+  CHECK_FALSE(s.plan().solved);  // apart, the pieces block each other: the Plan panel's diagnosis
+  CHECK(!s.plan().problems.empty());
 }
 
 TEST_CASE("workbench: animation on after a stuck plan says it is not solved") {

@@ -93,7 +93,10 @@ class PropertiesPanel final : public Panel {
     const PartitionNode& n = s.planner().tree().node(x);
     colourSwatch(n.required ? kRequiredRed : Eigen::Vector4f(0.85f, 0.85f, 0.85f, 1));
     ImGui::SameLine();
-    ImGui::Text("Partition P%d", x);
+    if (n.name.empty())
+      ImGui::Text("Partition P%d", x);
+    else
+      ImGui::Text("%s  (P%d, a subassembly of the file)", n.name.c_str(), x);  // issue 21
     ImGui::TextWrapped("%s", s.partNames(x, 12).c_str());
     ImGui::Separator();
     bool req = n.required;

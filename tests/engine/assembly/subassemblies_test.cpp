@@ -47,7 +47,7 @@ TEST_CASE("subassemblies: unnamed nodes are skipped, the whole assembly is none,
   CHECK(buildSubassemblies(all, warnings).empty());
 }
 
-TEST_CASE("subassemblies: a node under two parents or repeated in a chain drops the structure; deep chains are cut") {
+TEST_CASE("subassemblies: a node under two parents or repeated in a chain drops the structure, deep chains are cut") {
   std::vector<std::string> warnings;
   const std::vector<Chain> twoParents{{{1, "a"}, {3, "x"}}, {{2, "b"}, {3, "x"}}, {{1, "a"}}};
   CHECK(buildSubassemblies(twoParents, warnings).empty());

@@ -37,7 +37,7 @@ const As1& as1() {
 
 }  // namespace
 
-TEST_CASE("AS1: the planner starts from the file's tree; l-bracket_1 is planned with the stuck subassemblies dissolved") {
+TEST_CASE("AS1: the planner starts from the file's tree, l-bracket_1 is planned with the stuck subassemblies dissolved") {
   const As1& m = as1();
   Planner p(m.as, m.info);
   for (const char* name : {"rod-assembly_1", "l-bracket-assembly_1", "l-bracket-assembly_2", "nut-bolt-assembly_1",

@@ -44,17 +44,13 @@ std::size_t rawTriangles(const std::vector<RawPart>& raw) {
 
 }  // namespace
 
-TEST_CASE("iv_simpleEngine (binary Open Inventor): 16 parts (the groups holding its 23 shapes), 1,140 triangles") {
+TEST_CASE("iv_simpleEngine (binary Open Inventor): 10 top-level parts of 23 shapes, 1,140 triangles") {
   const Assembly as = loadAssembly(data("iv_simpleEngine/simpleEngine.iv"));
   CHECK(as.format == "iv");
-  // No group is named: each group holding shapes is a part (issue 21). Two pairs of equal cubes
-  // differ only by translation (parts 7/9 and 8/10), four cylinders too (2..5): 8 groups.
-  checkCounts(as, {16, 8, 8, 1140});
-  CHECK(as.parts[7].group == as.parts[9].group);
-  CHECK(as.parts[8].group == as.parts[10].group);
-  LoadOptions top;
-  top.partLevel = LoadOptions::PartLevel::TopLevel;
-  CHECK(loadAssembly(data("iv_simpleEngine/simpleEngine.iv"), top).parts.size() == 10);
+  // Two pairs of equal cubes differ only by translation (parts 4/6 and 5/7): 10 parts, 8 groups.
+  checkCounts(as, {10, 8, 8, 1140});
+  CHECK(as.parts[4].group == as.parts[6].group);
+  CHECK(as.parts[5].group == as.parts[7].group);
   LoadOptions shapes;
   shapes.partLevel = LoadOptions::PartLevel::Shape;
   const Assembly perShape = loadAssembly(data("iv_simpleEngine/simpleEngine.iv"), shapes);
@@ -81,15 +77,10 @@ TEST_CASE("binary and ASCII Open Inventor of the same model load to the same par
   }
 }
 
-TEST_CASE("iv_vise (binary Open Inventor): 27 parts, the groups holding its 31 shapes") {
-  // No group in the file is named: each group that holds shapes is a part (issue 21; its 7
-  // top-level children interpenetrate and were one unity block as parts).
+TEST_CASE("iv_vise (binary Open Inventor): 7 top-level parts of 31 shapes") {
   const Assembly as = loadAssembly(data("iv_vise/vise.iv"));
   // 1,642 triangles from Coin, of which 8 FaceSet slivers have zero area and are dropped.
-  checkCounts(as, {27, 25, 22, 1634});
-  LoadOptions top;
-  top.partLevel = LoadOptions::PartLevel::TopLevel;
-  CHECK(loadAssembly(data("iv_vise/vise.iv"), top).parts.size() == 7);
+  checkCounts(as, {7, 7, 7, 1634});
   CHECK(as.warnings.size() == 1);
   LoadOptions shapes;
   shapes.partLevel = LoadOptions::PartLevel::Shape;

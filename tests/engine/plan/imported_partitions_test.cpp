@@ -129,7 +129,7 @@ TEST_CASE("imported partitions: a plan stuck on one is planned with it dissolved
   CHECK_FALSE(p.canRedo());
 }
 
-TEST_CASE("imported partitions: the user's fusions are never dissolved; collapseImported is --flat-tree") {
+TEST_CASE("imported partitions: the user's fusions are never dissolved, collapseImported is --flat-tree") {
   HandScene sc = bracketScene();
   Planner p(sc.as, sc.info);
   p.collapseImported();
@@ -148,7 +148,7 @@ TEST_CASE("imported partitions: the user's fusions are never dissolved; collapse
   CHECK(p.tree().findNamed("bracket-assembly") > 0);
 }
 
-TEST_CASE("workspace: partition names round trip; a file from before names still opens") {
+TEST_CASE("workspace: partition names round trip, a file from before names still opens") {
   HandScene sc = bracketScene();
   Planner p(sc.as, sc.info);
   p.setRequired(p.tree().leafOf(2), true);  // no plan made: the file's partition stays
