@@ -34,8 +34,12 @@ std::vector<int> importedPartitionsToDissolve(const PartitionTree& tree, const P
   std::vector<char> removed(tree.nodes().size(), 0);
   for (const PeelingPhase& ph : plan.peeling)
     for (const Actor& a : ph.actors) removed[std::size_t(a.partition)] = 1;
+  // A partition the user marked required or gave an action is theirs now: dissolving it would
+  // drop that edit.
   auto imported = [&](int x) {
-    return tree.valid(x) && x != PartitionTree::kRoot && !tree.node(x).name.empty() && !removed[std::size_t(x)];
+    if (!tree.valid(x) || x == PartitionTree::kRoot || removed[std::size_t(x)]) return false;
+    const PartitionNode& n = tree.node(x);
+    return !n.name.empty() && !n.required && !n.designated && !n.extendedLegs;
   };
   // Least first: the stuck ones holding required parts; else what the diagnosis names around
   // them; else whatever imported partition peeling left in place.

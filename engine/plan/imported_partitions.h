@@ -21,7 +21,8 @@ void importSubassemblies(PartitionTree& tree, const std::vector<Subassembly>& su
 // allows (each round replans in milliseconds, so the file's tree stays where it does no harm):
 // the stuck ones that hold required parts; if none, the others the diagnosis names (problems and
 // their blockers); if none, every one peeling left in place. Only partitions peeling did not
-// remove. Ascending; empty when the plan is solved or nothing imported is in the way.
+// remove, and none the user marked required or gave a designated or extended action. Ascending;
+// empty when the plan is solved or nothing imported is in the way.
 std::vector<int> importedPartitionsToDissolve(const PartitionTree& tree, const PlanResult& plan);
 
 }  // namespace dismantle

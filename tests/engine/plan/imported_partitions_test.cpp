@@ -148,6 +148,22 @@ TEST_CASE("imported partitions: the user's fusions are never dissolved, collapse
   CHECK(p.tree().findNamed("bracket-assembly") > 0);
 }
 
+TEST_CASE("imported partitions: one the user marked required or gave an action is kept as it is") {
+  HandScene sc = bracketScene();
+  Planner p(sc.as, sc.info);
+  const int assembly = p.tree().findNamed("bracket-assembly");
+  p.setRequired(assembly, true);
+  CHECK_FALSE(p.plan().solved);  // the whole subassembly cannot come out: the diagnosis says why
+  CHECK(p.plan().dissolved.empty());
+  CHECK(p.tree().valid(assembly));
+  p.setRequired(assembly, false);
+  p.designate(assembly, Designation{singularKey(kUp), std::nullopt, std::nullopt});
+  p.setRequired(p.tree().leafOf(1), true);
+  CHECK_FALSE(p.plan().solved);
+  CHECK(p.plan().dissolved.empty());
+  CHECK(p.tree().node(assembly).designated.has_value());
+}
+
 TEST_CASE("workspace: partition names round trip, a file from before names still opens") {
   HandScene sc = bracketScene();
   Planner p(sc.as, sc.info);
