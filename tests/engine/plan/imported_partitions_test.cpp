@@ -148,6 +148,27 @@ TEST_CASE("imported partitions: the user's fusions are never dissolved, collapse
   CHECK(p.tree().findNamed("bracket-assembly") > 0);
 }
 
+TEST_CASE("imported partitions: a free one leaves as one step, named in the plan's words and JSON") {
+  HandScene sc(3);
+  sc.singular(0, kUp, {});
+  sc.singular(0, kDown, {1});
+  sc.singular(1, kUp, {0});
+  sc.singular(1, kDown, {});
+  sc.singular(2, kUp, {});
+  sc.as.subassemblies = {{"pair", -1, {0, 1}, {}}};
+  Planner p(sc.as, sc.info);
+  p.setRequired(p.tree().leafOf(1), true);
+  const PlanResult& r = p.plan();
+  REQUIRE(r.solved);
+  CHECK(r.dissolved.empty());
+  REQUIRE(r.sequence.size() == 2);  // the pair up, then p1 down out of it
+  const int pair = p.tree().findNamed("pair");
+  CHECK(r.sequence[0].partition == pair);
+  const nlohmann::json j = planJson(r, p.tree(), sc.as, sc.info.delta);
+  CHECK(j["sequence"][0]["name"] == "pair");
+  CHECK(partitionName(p.tree(), sc.as, pair) == "pair");
+}
+
 TEST_CASE("imported partitions: one the user marked required or gave an action is kept as it is") {
   HandScene sc = bracketScene();
   Planner p(sc.as, sc.info);
