@@ -7,6 +7,7 @@
 #include <mutex>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "engine/core/task.h"
 
@@ -40,6 +41,20 @@ class CliTaskContext : public TaskContext {
   std::string stage_;
   int percent_ = -1;
   std::chrono::steady_clock::time_point start_;
+};
+
+// All of a task's reports as one stage, with the inner context's cancel check: loading a model
+// ("tessellating 12 of 40 shapes" ...) is one line on stderr, not one per text the reader gives.
+class OneStage final : public TaskContext {
+ public:
+  OneStage(TaskContext& inner, std::string stage) : inner_(inner), stage_(std::move(stage)) {}
+  void progress(double fraction, std::string_view) override { inner_.progress(fraction, stage_); }
+  bool cancelled() const override { return inner_.cancelled(); }
+  void warn(std::string message) override { inner_.warn(std::move(message)); }
+
+ private:
+  TaskContext& inner_;
+  std::string stage_;
 };
 
 }  // namespace dismantle::app

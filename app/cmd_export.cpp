@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "app/args.h"
+#include "app/load_options_arg.h"
 #include "app/static_info_cli.h"
 #include "engine/core/error.h"
 #include "engine/io/load.h"
@@ -15,7 +16,7 @@
 namespace dismantle::app {
 
 int runExport(const std::vector<std::string>& argv) {
-  Args args(expandShortOptions(argv), {"output", "model"}, {"shrunk", "original"});
+  Args args(expandShortOptions(argv), withLoadOptions({"output", "model"}), {"shrunk", "original"});
   if (args.positionals().size() != 1) throw UsageError{"export needs exactly one FILE"};
   if (args.flag("shrunk") == args.flag("original")) throw UsageError{"export needs exactly one of --shrunk and --original"};
   const auto out = args.value("output");
@@ -25,14 +26,14 @@ int runExport(const std::vector<std::string>& argv) {
   std::ostringstream obj;
   if (isStaticInfoFile(file)) {
     const StaticInfo info = readStaticInfo(file);
-    const Assembly as = loadModelFor(info, file, args.value("model"));
+    const Assembly as = loadModelFor(info, file, args.value("model"), tessellationArg(args));
     if (args.flag("shrunk")) writeObj(obj, as, info.shrunkShapes);
     else writeObj(obj, as);
   } else {
     if (args.flag("shrunk"))
       throw InputError(file, "not a static-information file: --shrunk needs the output of `dismantle preprocess`");
     if (args.value("model")) throw UsageError{"--model only applies to a static-information FILE"};
-    writeObj(obj, loadAssembly(file));
+    writeObj(obj, loadAssembly(file, loadOptionsFor(tessellationArg(args), file)));
   }
   store::writeFileAtomically(*out, obj.str());
   return 0;

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/args.h"
+#include "app/load_options_arg.h"
 #include "app/static_info_cli.h"
 #include "engine/store/static_info_file.h"
 #include "engine/io/load.h"
@@ -25,11 +26,11 @@ LoadOptions::PartLevel partLevel(const std::optional<std::string>& v) {
 }  // namespace
 
 int runInfo(const std::vector<std::string>& argv) {
-  Args args(argv, {"part-level"}, {"json"});
+  Args args(argv, withLoadOptions({"part-level"}), {"json"});
   if (args.positionals().size() != 1) throw UsageError{"info needs exactly one FILE"};
   const std::string& file = args.positionals()[0];
   if (isStaticInfoFile(file)) return runInfoOnStaticInfo(file, args.flag("json"));
-  LoadOptions options;
+  LoadOptions options = loadOptionsFor(tessellationArg(args), file);
   options.partLevel = partLevel(args.value("part-level"));
   Assembly as = loadAssembly(file, options);
   if (args.flag("json")) {

@@ -5,6 +5,7 @@
 
 #include "app/args.h"
 #include "app/commands.h"
+#include "app/load_options_arg.h"
 #include "app/render_input.h"
 #include "app/static_info_cli.h"
 #include "engine/core/error.h"
@@ -23,18 +24,20 @@ const char* kInstructionsHelp =
     "  --flat-tree          ignore the file's subassemblies (one partition per part and the unities)\n"
     "  --tolerance T|off    interference tolerance in model units for a model preprocessed here\n"
     "  --width W --height H size of every picture in pixels (default 960 x 640)\n"
+    "%s"
     "exit status: 0 written (solved), 3 written but the plan is not solved, 1 bad input, 2 bad usage\n";
 
 }  // namespace
 
 int runInstructions(const std::vector<std::string>& argv) {
   if (!argv.empty() && (argv[0] == "--help" || argv[0] == "-h")) {
-    std::fputs(kInstructionsHelp, stdout);
+    std::printf(kInstructionsHelp, kLoadOptionsHelp);
     return 0;
   }
-  Args args(expandShortOptions(argv), {"output", "require", "fixed", "width", "height", "tolerance"}, {"help", "flat-tree"});
+  Args args(expandShortOptions(argv), withLoadOptions({"output", "require", "fixed", "width", "height", "tolerance"}),
+            {"help", "flat-tree"});
   if (args.flag("help")) {
-    std::fputs(kInstructionsHelp, stdout);
+    std::printf(kInstructionsHelp, kLoadOptionsHelp);
     return 0;
   }
   if (args.positionals().size() != 1) throw UsageError{"instructions needs exactly one FILE"};
@@ -48,7 +51,7 @@ int runInstructions(const std::vector<std::string>& argv) {
     throw UsageError{"--width and --height need 64..8192 pixels"};
   RenderInput input =
       loadRenderInput(args.positionals()[0], /*needPlan=*/true, args.values("fixed"), args.tolerance("tolerance", -1),
-                      args.flag("flat-tree"));
+                      args.flag("flat-tree"), tessellationArg(args));
   const ui::InstructionsReport rep = ui::writeInstructions(r, input.doc, input.viewJson);
   std::fprintf(stderr, "dismantle: wrote %s/index.html: %zu steps in %zu phases%s\n", r.dir.c_str(), rep.steps,
                rep.phases, rep.solved ? "" : " (the plan is not solved: see its diagnosis on the page)");

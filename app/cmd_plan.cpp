@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/args.h"
+#include "app/load_options_arg.h"
 #include "app/static_info_cli.h"
 #include "engine/core/error.h"
 #include "engine/plan/action_syntax.h"
@@ -47,6 +48,7 @@ const char* kPlanHelp =
     "  --auto-fuse          fuse the first suggestion of every stuck partition and plan again,\n"
     "                       until solved or nothing helps (JSON \"auto_fused\")\n"
     "  --json               print the plan as JSON (SPEC 6), else a short summary\n"
+    "%s"
     "exit status: 0 solved, 4 not solved (the problems are listed), 1 bad input, 2 bad usage\n";
 
 int partitionOfName(const Planner& p, const std::string& name) {
@@ -126,12 +128,12 @@ nlohmann::json partitionsJson(const Planner& planner, const Assembly& as, const 
 
 int runPlan(const std::vector<std::string>& argv) {
   if (!argv.empty() && (argv[0] == "--help" || argv[0] == "-h")) {
-    std::fputs(kPlanHelp, stdout);
+    std::printf(kPlanHelp, kLoadOptionsHelp);
     return 0;
   }
-  Args args(argv, {"require", "designate", "workspace", "model", "fuse", "fuse-all-like", "tolerance"}, {"json", "explode", "help", "suggest", "auto-fuse", "flat-tree"});
+  Args args(argv, withLoadOptions({"require", "designate", "workspace", "model", "fuse", "fuse-all-like", "tolerance"}), {"json", "explode", "help", "suggest", "auto-fuse", "flat-tree"});
   if (args.flag("help")) {
-    std::fputs(kPlanHelp, stdout);
+    std::printf(kPlanHelp, kLoadOptionsHelp);
     return 0;
   }
   if (args.positionals().size() != 1) throw UsageError{"plan needs exactly one FILE"};
@@ -148,7 +150,10 @@ int runPlan(const std::vector<std::string>& argv) {
   const double toleranceOverride = args.tolerance("tolerance", -1);
   std::optional<std::string> model = args.value("model");
   if (!model && startWs && !startWs->modelFile.empty()) model = startWs->modelFile;
-  const Assembly as = loadModelFor(info, file, model);
+  // The command line's tessellation, else the workspace's (both absent: the defaults).
+  std::optional<Tessellation> tessellation = tessellationArg(args);
+  if (!tessellation && startWs) tessellation = startWs->tessellation;
+  const Assembly as = loadModelFor(info, file, model, tessellation);
   Planner planner(as, info);
   if (startWs) {
     const std::string from = args.positionals()[0] == file ? *wsPath : args.positionals()[0];
@@ -189,6 +194,7 @@ int runPlan(const std::vector<std::string>& argv) {
     ws.staticInfoFile = std::filesystem::absolute(file).string();
     ws.modelFile = locateModel(info, file, model);
     ws.modelHash = info.modelHash;
+    if (isTessellatedFormat(ws.modelFile)) ws.tessellation = tessellation.value_or(Tessellation{});
     ws.params = info.params;  // as preprocessing used them, so the workbench finds this information
     ws.state = planner.state();
     saveWorkspace(*wsPath, ws);

@@ -6,12 +6,13 @@
 
 #include "app/args.h"
 #include "app/cli_task_context.h"
+#include "app/load_options_arg.h"
 #include "app/static_info_cli.h"
 #include "engine/core/error.h"
 #include "engine/io/load.h"
+#include "engine/io/model_key.h"
 #include "engine/preprocess/backend.h"
 #include "engine/preprocess/pipeline.h"
-#include "engine/store/content_hash.h"
 #include "engine/store/static_info_file.h"
 
 namespace dismantle::app {
@@ -34,7 +35,7 @@ Vec3 parseDirection(const std::string& text) {
 
 int runPreprocess(const std::vector<std::string>& argv) {
   Args args(expandShortOptions(argv),
-            {"output", "tolerance", "sigma", "lambda", "crack-tolerance", "fov", "res", "contact", "stops", "fixed", "separator", "direction", "backend"},
+            withLoadOptions({"output", "tolerance", "sigma", "lambda", "crack-tolerance", "fov", "res", "contact", "stops", "fixed", "separator", "direction", "backend"}),
             {"quiet"});
   if (args.positionals().size() != 1) throw UsageError{"preprocess needs exactly one MODEL"};
   const auto out = args.value("output");
@@ -56,6 +57,7 @@ int runPreprocess(const std::vector<std::string>& argv) {
   for (const std::string& d : args.values("direction")) params.extraDirections.push_back(parseDirection(d));
   params.backend = args.value("backend").value_or("auto");
   if (std::string problem = params.validate(); !problem.empty()) throw UsageError{problem};
+  const std::optional<Tessellation> tessellation = tessellationArg(args);
   chooseBackend(params.backend, {});  // an unavailable --backend fails now, before the model is read
 
   namespace fs = std::filesystem;
@@ -66,8 +68,11 @@ int runPreprocess(const std::vector<std::string>& argv) {
   InterruptGuard interrupts;
   CliTaskContext ctx(args.flag("quiet"));
   try {
-    const std::string hash = store::modelContentHash(model);
-    const Assembly as = loadAssembly(model);
+    LoadOptions options = loadOptionsFor(tessellation, model);
+    OneStage loading(ctx, "loading");
+    options.task = &loading;  // a long STEP read shows its progress and stops on Ctrl-C
+    const std::string hash = modelHash(model, options);
+    const Assembly as = loadAssembly(model, options);
     for (const std::string& w : as.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     if (!args.flag("quiet"))
       std::fprintf(stderr, "preprocess: %s: %zu parts, %zu groups, %zu triangles\n", model.c_str(), as.parts.size(),

@@ -5,6 +5,7 @@
 
 #include "app/args.h"
 #include "app/commands.h"
+#include "app/load_options_arg.h"
 #include "app/render_input.h"
 #include "app/static_info_cli.h"
 #include "engine/core/error.h"
@@ -35,21 +36,22 @@ const char* kRenderHelp =
     "  --ground             the ground grid under what is shown\n"
     "  --contacts           the contact graph (tubes between touching parts)\n"
     "  --width W --height H image size in pixels (default 1280 x 800)\n"
+    "%s"
     "exit status: 0 written (an unsolved plan is drawn too and said on stderr), 1 bad input, 2 bad usage\n";
 
 }  // namespace
 
 int runRender(const std::vector<std::string>& argv) {
   if (!argv.empty() && (argv[0] == "--help" || argv[0] == "-h")) {
-    std::fputs(kRenderHelp, stdout);
+    std::printf(kRenderHelp, kLoadOptionsHelp);
     return 0;
   }
   Args args(expandShortOptions(argv),
-            {"view", "output", "style", "camera", "require", "select", "fixed", "width", "height", "blur", "persistence",
-             "tolerance"},
+            withLoadOptions({"view", "output", "style", "camera", "require", "select", "fixed", "width", "height", "blur",
+                             "persistence", "tolerance"}),
             {"contacts", "ground", "help", "flat-tree"});
   if (args.flag("help")) {
-    std::fputs(kRenderHelp, stdout);
+    std::printf(kRenderHelp, kLoadOptionsHelp);
     return 0;
   }
   if (args.positionals().size() != 1) throw UsageError{"render needs exactly one FILE"};
@@ -80,7 +82,7 @@ int runRender(const std::vector<std::string>& argv) {
 
   const bool needPlan = r.view == "explosion" || r.view.rfind("phase:", 0) == 0 || !r.required.empty() || r.contacts || r.style == "involved";
   RenderInput input = loadRenderInput(args.positionals()[0], needPlan, args.values("fixed"), args.tolerance("tolerance", -1),
-                      args.flag("flat-tree"));
+                                      args.flag("flat-tree"), tessellationArg(args));
   const ui::RenderReport report = ui::renderViewToPng(r, input.doc, input.viewJson);
   if (report.planned && !report.solved)
     std::fprintf(stderr, "dismantle: the plan is not solved (%zu problems); drawn as far as it goes\n",

@@ -30,17 +30,17 @@ int runWorkbenchCommand(const std::vector<std::string>& args);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
-      {"info", "FILE|MODEL [--json] [--part-level auto|shape|top|named]", runInfo},
+      {"info", "FILE|MODEL [--json] [--part-level auto|shape|top|named] [--deflection F] [--mesh-angle RAD]", runInfo},
       {"preprocess",
        "MODEL -o FILE [--tolerance T|off] [--sigma S] [--lambda N] [--crack-tolerance F] [--fov DEG] [--res R] [--contact D] [--stops N] [--fixed NAME]... "
-       "[--separator NAME]... [--direction X,Y,Z]... [--backend auto|cpu|cuda] [--quiet]",
+       "[--separator NAME]... [--direction X,Y,Z]... [--backend auto|cpu|cuda] [--deflection F] [--mesh-angle RAD] [--quiet]",
        runPreprocess},
       {"blocking", "FILE [--part NAME] [--json]", runBlocking},
-      {"export", "FILE --shrunk|--original -o OUT.obj [--model PATH]", runExport},
+      {"export", "FILE --shrunk|--original -o OUT.obj [--model PATH] [--deflection F] [--mesh-angle RAD]", runExport},
       {"andor", "FILE [--root NAME,...] [--singular-only] [--max-arcs N] [-o OUT.json] [--json]", runAndOr},
-      {"plan", "FILE --require NAME... [--designate NAME=ACTION] [--workspace W] [--json] (plan --help)", runPlan},
-      {"render", "FILE|WORKSPACE [--view planning|explosion] -o OUT.png [--blur N --persistence P] [--require NAME]... [--ground] [--contacts] [--style S] [--camera iso|front|...] [--width W --height H] (render --help)", runRender},
-      {"instructions", "FILE|WORKSPACE -o DIR [--require NAME]... [--fixed NAME]... [--width W --height H] (instructions --help)",
+      {"plan", "FILE --require NAME... [--designate NAME=ACTION] [--workspace W] [--deflection F] [--json] (plan --help)", runPlan},
+      {"render", "FILE|WORKSPACE [--view planning|explosion] -o OUT.png [--blur N --persistence P] [--require NAME]... [--ground] [--contacts] [--style S] [--camera iso|front|...] [--width W --height H] [--deflection F] (render --help)", runRender},
+      {"instructions", "FILE|WORKSPACE -o DIR [--require NAME]... [--fixed NAME]... [--width W --height H] [--deflection F] (instructions --help)",
        runInstructions},
   };
   return table;

@@ -4,12 +4,13 @@
 #include <filesystem>
 
 #include "app/cli_task_context.h"
+#include "app/load_options_arg.h"
 #include "app/static_info_cli.h"
 #include "engine/core/error.h"
 #include "engine/io/load.h"
+#include "engine/io/model_key.h"
 #include "engine/plan/workspace.h"
 #include "engine/preprocess/pipeline.h"
-#include "engine/store/content_hash.h"
 #include "engine/store/static_info_file.h"
 #include "ui/workbench/static_info_cache.h"
 #include "ui/workbench/workbench.h"
@@ -42,29 +43,34 @@ std::shared_ptr<StaticInfo> staticInfoFor(const Assembly& as, const std::string&
 }  // namespace
 
 RenderInput loadRenderInput(const std::string& file, bool needPlan, const std::vector<std::string>& fixed, double tolerance,
-                            bool flatTree) {
+                            bool flatTree, const std::optional<Tessellation>& tessellation) {
   RenderInput in;
   ui::Document& doc = in.doc;
   doc.path = file;
   doc.params.fixed = fixed;
   std::optional<Workspace> ws;
+  std::optional<Tessellation> meshing = tessellation;
   if (ui::isWorkspacePath(file)) {
     ws = peekWorkspace(file);  // InputError naming the file when it is not one
     if (ws->modelFile.empty()) throw InputError(file, "the workspace names no model file");
     if (ws->params) doc.params = *ws->params, doc.params.fixed.insert(doc.params.fixed.end(), fixed.begin(), fixed.end());
     doc.path = ws->modelFile;
+    if (!meshing) meshing = ws->tessellation;
   } else if (isStaticInfoFile(file)) {
     auto info = std::make_shared<StaticInfo>(readStaticInfo(file));
-    doc.assembly = std::make_shared<Assembly>(loadModelFor(*info, file, std::nullopt));
+    doc.assembly = std::make_shared<Assembly>(loadModelFor(*info, file, std::nullopt, meshing));
     doc.modelHash = info->modelHash;
     doc.params = info->params;
     doc.info = std::move(info);
   }
-  if (!doc.assembly) doc.assembly = std::make_shared<Assembly>(loadAssembly(doc.path));
+  // A static-information file's model is loaded already (loadModelFor noted the options there).
+  const LoadOptions options = loadOptionsFor(doc.info ? std::nullopt : meshing, doc.path);
+  doc.tessellation = meshing.value_or(Tessellation{});
+  if (!doc.assembly) doc.assembly = std::make_shared<Assembly>(loadAssembly(doc.path, options));
   for (const std::string& n : fixed)
     if (!doc.assembly->findPart(n)) throw InputError(file, "no part named '" + n + "'");
   if (!doc.info && (needPlan || ws)) {
-    doc.modelHash = store::modelContentHash(doc.path);
+    doc.modelHash = modelHash(doc.path, options);
     // A workspace's parameters choose its information; a plain model takes what was cached last
     // unless parts are fixed for it.
     std::optional<PreprocessParams> params;

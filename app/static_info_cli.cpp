@@ -5,9 +5,10 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/load_options_arg.h"
 #include "engine/core/error.h"
 #include "engine/io/load.h"
-#include "engine/store/content_hash.h"
+#include "engine/io/model_key.h"
 #include "engine/store/static_info_file.h"
 
 namespace dismantle::app {
@@ -64,10 +65,12 @@ std::string locateModel(const StaticInfo& info, const std::string& infoFile, con
   throw InputError(infoFile, "cannot find the model it was computed from ('" + info.modelFile + "'); pass --model PATH");
 }
 
-Assembly loadModelFor(const StaticInfo& info, const std::string& infoFile, const std::optional<std::string>& explicitModel) {
+Assembly loadModelFor(const StaticInfo& info, const std::string& infoFile, const std::optional<std::string>& explicitModel,
+                      const std::optional<Tessellation>& tessellation) {
   const std::string model = locateModel(info, infoFile, explicitModel);
-  checkModelHash(info, infoFile, store::modelContentHash(model));
-  Assembly as = loadAssembly(model);
+  const LoadOptions options = loadOptionsFor(tessellation, model);
+  checkModelKey(info, infoFile, modelHash(model, options));
+  Assembly as = loadAssembly(model, options);
   checkStaticInfoMatches(info, as, infoFile);
   return as;
 }
@@ -92,6 +95,8 @@ int runInfoOnStaticInfo(const std::string& file, bool json) {
     j["format_version"] = StaticInfo::kFormatVersion;
     j["model_file"] = info.modelFile;
     j["model_hash"] = info.modelHash;
+    if (const auto t = tessellationOfKey(info.modelHash))
+      j["tessellation"] = {{"deflection", t->deflection}, {"angle", t->angle}};
     j["parts"] = nlohmann::json::array();
     for (std::size_t p = 0; p < info.partNames.size(); ++p) {
       nlohmann::json part = partJson(info, p);
@@ -118,6 +123,9 @@ int runInfoOnStaticInfo(const std::string& file, bool json) {
               p.lambda, p.fovDeg, p.res, p.contactD, p.stops, info.delta, info.diameter);
   std::printf("  actions: %zu singular, %zu dual; blocking relations: %zu singular, %zu primary, %zu secondary\n", singular,
               dual, singularRelations, primaryRelations, secondaryRelations);
+  if (const auto t = tessellationOfKey(info.modelHash))
+    std::printf("  tessellation: deflection %g of each part's size, angle %g rad (--deflection %g --mesh-angle %g)\n",
+                t->deflection, t->angle, t->deflection, t->angle);
   for (const std::string& w : info.warnings) std::printf("  warning: %s\n", w.c_str());
   return 0;
 }

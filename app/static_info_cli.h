@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/assembly/assembly.h"
+#include "engine/io/load.h"
 #include "engine/preprocess/static_info.h"
 
 namespace dismantle::app {
@@ -24,8 +25,10 @@ nlohmann::json partJson(const StaticInfo& info, std::size_t p);
 // path, else a file of the same name next to infoFile. InputError(infoFile, ...) when none exists.
 std::string locateModel(const StaticInfo& info, const std::string& infoFile, const std::optional<std::string>& explicitModel);
 
-// Loads that model and checks it is the one the info was computed from (content hash, parts).
-Assembly loadModelFor(const StaticInfo& info, const std::string& infoFile, const std::optional<std::string>& explicitModel);
+// Loads that model, tessellated as asked (--deflection, app/load_options_arg.h), and checks it is
+// the one the info was computed from (model key with its tessellation, engine/io/model_key.h; parts).
+Assembly loadModelFor(const StaticInfo& info, const std::string& infoFile, const std::optional<std::string>& explicitModel,
+                      const std::optional<Tessellation>& tessellation);
 
 // `dismantle info FILE [--json]` for a static-information file (called by cmd_info.cpp).
 int runInfoOnStaticInfo(const std::string& file, bool json);

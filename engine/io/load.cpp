@@ -51,6 +51,12 @@ Content sniff(const std::string& path) {
   return Content::Text;
 }
 
+std::string lowerExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
 [[noreturn]] void wrongContent(const std::string& path, const std::string& ext, Content c, const char* expected) {
   throw InputError(path, "the extension '" + ext + "' says " + expected + ", but the content is " + describe(c) +
                              " (wrong extension, or a damaged file)");
@@ -58,14 +64,29 @@ Content sniff(const std::string& path) {
 
 }  // namespace
 
+std::string Tessellation::problem() const {
+  if (!(deflection > 0 && deflection <= 0.1))
+    return "the tessellation deflection must be in (0, 0.1] (a fraction of each shape's size)";
+  if (!(angle > 0 && angle <= 1.5)) return "the tessellation angle must be in (0, 1.5] radians";
+  return "";
+}
+
+bool isTessellatedFormat(const std::string& path) {
+  const std::string ext = lowerExtension(path);
+  return ext == ".stp" || ext == ".step" || ext == ".igs" || ext == ".iges";
+}
+
 Assembly loadAssembly(const std::string& path, const LoadOptions& options) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path, "no such file");
   if (fs::is_directory(path, ec)) throw InputError(path, "is a directory, not a model file");
   if (fs::file_size(path, ec) == 0) throw InputError(path, "file is empty");
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string ext = lowerExtension(path);
+  if (options.task) {
+    options.task->throwIfCancelled();
+    options.task->progress(0.0, "reading");
+  }
   const Content content = sniff(path);
   std::vector<std::string> warnings;
   std::vector<RawPart> raw;
@@ -105,6 +126,7 @@ Assembly loadAssembly(const std::string& path, const LoadOptions& options) {
     throw InputError(path, std::to_string(raw.size()) + " parts exceed the limit of " + std::to_string(options.maxParts));
   Assembly as = buildAssembly(std::move(raw), path, format);
   as.warnings.insert(as.warnings.begin(), warnings.begin(), warnings.end());
+  if (options.task) options.task->progress(1.0, "assembling parts");
   return as;
 }
 

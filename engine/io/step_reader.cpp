@@ -439,6 +439,17 @@ std::string openness(const MeshTopology& topo) {
   return s;
 }
 
+// Where the reader's progress fraction stands when tessellation starts (reading and translating
+// the file come before: OCCT reports nothing finer for them).
+constexpr double kTranslationStart = 0.3, kTessellationStart = 0.5;
+
+// Progress of the phases before tessellation, with the cancel check between them.
+void reportPhase(const LoadOptions& options, double fraction, const std::string& what) {
+  if (!options.task) return;
+  options.task->throwIfCancelled();
+  options.task->progress(fraction, what);
+}
+
 class XcafParts {
  public:
   XcafParts(const std::string& path, const LoadOptions& options, std::vector<std::string>* warnings)
@@ -506,15 +517,18 @@ class XcafParts {
 
   void tessellate() {
     std::size_t triangles = 0;
-    for (Prototype& p : prototypes_) {
+    for (std::size_t i = 0; i < prototypes_.size(); ++i) {
+      reportShape(i);
+      Prototype& p = prototypes_[i];
       p.mesh = std::make_shared<Mesh>();
       Bnd_Box box;
       BRepBndLib::Add(p.shape, box, false);
       if (box.IsVoid()) continue;  // no geometry: buildAssembly drops the part and says so
       const double diagonal = std::sqrt(box.SquareExtent());
       if (!(diagonal > 0) || !std::isfinite(diagonal)) continue;
-      const TopoDS_Shape shape = sewLooseFaces(p.shape, 0.1 * options_.meshDeflection * diagonal);
-      BRepMesh_IncrementalMesh mesher(shape, options_.meshDeflection * diagonal, false, options_.meshAngle, true);
+      const double deflection = options_.tessellation.deflection * diagonal;
+      const TopoDS_Shape shape = sewLooseFaces(p.shape, 0.1 * deflection);
+      BRepMesh_IncrementalMesh mesher(shape, deflection, false, options_.tessellation.angle, true);
       Mesh& mesh = *p.mesh;
       std::size_t untessellated = 0, shells = 0, shellIndex = 0;
       for (TopExp_Explorer e(shape, TopAbs_SHELL); e.More(); e.Next()) ++shells;
@@ -556,8 +570,20 @@ class XcafParts {
       triangles += mesh.triangleCount() * p.uses;
       if (triangles > options_.maxTriangles)
         throw InputError(path_, "the tessellation has more than " + std::to_string(options_.maxTriangles) +
-                                    " triangles (the limit; a larger meshDeflection gives fewer)");
+                                    " triangles (the limit; a larger tessellation deflection gives fewer)");
     }
+  }
+
+  // Polls the cancel check before each shape; reports "tessellating 12 of 40 shapes" for at most
+  // about 50 of them, since each new text is a new stage a progress display may keep.
+  void reportShape(std::size_t i) const {
+    TaskContext* task = options_.task;
+    if (!task) return;
+    task->throwIfCancelled();
+    const std::size_t n = prototypes_.size(), every = std::max<std::size_t>(1, n / 50);
+    if (i % every != 0) return;
+    task->progress(kTessellationStart + (1 - kTessellationStart) * double(i) / double(n),
+                   "tessellating " + std::to_string(i + 1) + " of " + std::to_string(n) + " shapes");
   }
 
   // Surface models (IGES trimmed surfaces, STEP face sets) come as faces that share no edges:
@@ -597,10 +623,7 @@ class XcafParts {
 };
 
 void checkMeshOptions(const std::string& path, const LoadOptions& options) {
-  if (!(options.meshDeflection > 0 && options.meshDeflection <= 0.1))
-    throw InputError(path, "the tessellation deflection must be in (0, 0.1] (a fraction of each shape's size)");
-  if (!(options.meshAngle > 0 && options.meshAngle <= 1.5))
-    throw InputError(path, "the tessellation angle must be in (0, 1.5] radians");
+  if (const std::string problem = options.tessellation.problem(); !problem.empty()) throw InputError(path, problem);
 }
 
 template <class Reader>
@@ -619,6 +642,7 @@ std::vector<RawPart> readWithXcaf(const std::string& path, const LoadOptions& op
         reader.SetNameMode(true);
     reader.SetColorMode(true);
     reader.SetLayerMode(false);
+    reportPhase(options, 0.0, std::string("reading the ") + format + " file");
     const IFSelect_ReturnStatus status = reader.ReadFile(path.c_str());
     if (status != IFSelect_RetDone)
       throw InputError(path,
@@ -639,6 +663,7 @@ std::vector<RawPart> readWithXcaf(const std::string& path, const LoadOptions& op
       session = reader.ChangeReader().WS();
     else
       session = reader.WS();
+    reportPhase(options, kTranslationStart, std::string("translating the ") + format + " shapes");
     if (!reader.Transfer(document.doc())) {
       const std::string problems = damage(session);
       throw InputError(path, std::string("Open CASCADE could not translate the ") + format + " shapes" +

@@ -36,6 +36,15 @@ void decodeHeader(const json& j, Workspace& ws) {
   ws.staticInfoFile = j.value("static_info", "");
   ws.modelHash = j.value("model_hash", "");
   if (j.contains("preprocess")) ws.params = paramsFromJson(j.at("preprocess"));
+  if (j.contains("tessellation")) {
+    const json& t = j.at("tessellation");
+    if (!t.is_object()) throw Error("tessellation must be an object");
+    Tessellation m;
+    m.deflection = t.value("deflection", m.deflection);
+    m.angle = t.value("angle", m.angle);
+    if (const std::string problem = m.problem(); !problem.empty()) throw Error(problem);
+    ws.tessellation = m;
+  }
 }
 
 }  // namespace
@@ -48,6 +57,7 @@ std::string encodeWorkspace(const Workspace& ws) {
   j["static_info"] = ws.staticInfoFile;
   j["model_hash"] = ws.modelHash;
   if (ws.params) j["preprocess"] = paramsToJson(*ws.params);
+  if (ws.tessellation) j["tessellation"] = {{"deflection", ws.tessellation->deflection}, {"angle", ws.tessellation->angle}};
   j["part_count"] = ws.state.tree.partCount();
   j["node_count"] = ws.state.tree.nodes().size();
   json parts = json::array();

@@ -3,11 +3,13 @@
 // partition tree with required flags, designated and extended actions, parts fixed in the
 // planner, erased relations, the partitions' names (imported from the file's structure; files
 // from before have none and still open), the preprocessing parameters (version 2) and the UI's
-// view settings (kept as opaque JSON text). Saved atomically; a bad file gets an InputError naming the file and
+// view settings (kept as opaque JSON text), and the tessellation a STEP / IGES model was loaded
+// with (files without it load with the defaults). Saved atomically; a bad file gets an InputError naming the file and
 // the problem. Version 1 files (no parameters) still open.
 #include <optional>
 #include <string>
 
+#include "engine/io/load.h"
 #include "engine/plan/problem_state.h"
 #include "engine/preprocess/params.h"
 
@@ -22,6 +24,8 @@ struct Workspace {
   std::string modelHash;
   // The parameters the user set for preprocessing; absent in version 1 files.
   std::optional<PreprocessParams> params;
+  // How the model was tessellated (STEP / IGES only; absent for other formats and older files).
+  std::optional<Tessellation> tessellation;
   ProblemState state;
   std::string viewJson = "{}";  // view settings, owned by the UI
 };

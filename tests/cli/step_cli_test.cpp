@@ -86,3 +86,54 @@ TEST_CASE("info on damaged STEP data: loads with a warning or one clear line, ne
   }
   MESSAGE(loaded << " loaded with warnings, " << refused << " refused (" << faulted << " after a fault in OCCT)");
 }
+
+// Issue 13: the tessellation is part of the model's key. Static information made from AS1 meshed
+// at one deflection serves `plan` loading it the same way, and is refused, naming the deflection
+// and the option to pass, for any other (the defaults included).
+TEST_CASE("preprocess --deflection, then plan: the same deflection uses the file, another is refused") {
+  if (!dismantle::stepImportBuiltIn()) return;
+  ScratchDir dir;
+  const std::string info = dir.file("as1.dstat");
+  // Coarse and few samples: this is about which file serves, not about the relations.
+  const RunResult pre = runDismantle("preprocess " + quote(kStep) + " -o " + quote(info) +
+                                     " --deflection 0.004 --res 1 --stops 8 --lambda 4 --quiet");
+  CAPTURE(pre.err);
+  REQUIRE(pre.exitCode == 0);
+  const RunResult shown = runDismantle("info " + quote(info) + " --json");
+  REQUIRE(shown.exitCode == 0);
+  CHECK(nlohmann::json::parse(shown.out)["tessellation"]["deflection"] == 0.004);
+
+  const RunResult same = runDismantle("plan " + quote(info) + " --require nut_1 --json --deflection 0.004");
+  CAPTURE(same.err);
+  CHECK((same.exitCode == 0 || same.exitCode == 4));  // planned (solved or not), not refused
+  CHECK(nlohmann::json::parse(same.out).contains("phases"));
+
+  for (const std::string other : {"", " --deflection 0.002"}) {
+    const RunResult r = runDismantle("plan " + quote(info) + " --require nut_1" + other);
+    CAPTURE(other);
+    CAPTURE(r.err);
+    CHECK(r.exitCode == 1);
+    CHECK(r.err.find("another tessellation") != std::string::npos);
+    CHECK(r.err.find("pass --deflection 0.004") != std::string::npos);
+  }
+}
+
+TEST_CASE("--deflection and --mesh-angle: bad values refused, the triangle count follows, no effect said for OBJ") {
+  for (const std::string bad : {"--deflection 0", "--deflection 0.5", "--deflection fine", "--mesh-angle 2"}) {
+    const RunResult r = runDismantle("info " + quote(kStep) + " " + bad);
+    CAPTURE(bad);
+    CHECK(r.exitCode == 2);
+    CHECK(r.err.find(bad.substr(0, bad.find(' '))) != std::string::npos);
+  }
+  const std::string obj = std::string(DISMANTLE_TEST_DATA) + "/step_as1-oc-214/derived/as1-oc-214.obj";
+  const RunResult r = runDismantle("info " + quote(obj) + " --deflection 0.002 --json");
+  CHECK(r.exitCode == 0);
+  CHECK(r.err.find("no effect") != std::string::npos);
+  if (!dismantle::stepImportBuiltIn()) return;
+  const RunResult coarse = runDismantle("info " + quote(kStep) + " --json --deflection 0.004 --mesh-angle 1");
+  const RunResult standard = runDismantle("info " + quote(kStep) + " --json");
+  REQUIRE(coarse.exitCode == 0);
+  REQUIRE(standard.exitCode == 0);
+  CHECK(nlohmann::json::parse(coarse.out)["triangles"] < nlohmann::json::parse(standard.out)["triangles"]);
+  CHECK(coarse.err.find("no effect") == std::string::npos);
+}

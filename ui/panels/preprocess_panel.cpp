@@ -1,5 +1,6 @@
-// Preprocessing (SPEC §1.3, §3): the parameters σ, λ, α, res, D, stops, directions and backend;
-// run / cancel; one progress bar per pipeline stage; what the last run produced.
+// Preprocessing (SPEC §1.3, §3): the parameters σ, λ, α, res, D, stops, directions and backend,
+// and a STEP / IGES model's tessellation (issue 13: it makes the meshes preprocessing works on);
+// run / cancel; one progress bar per pipeline stage; what the last run produced; loading progress.
 #include <imgui.h>
 
 #include <cmath>
@@ -20,14 +21,16 @@ class PreprocessPanel final : public Panel {
 
   void draw(Workbench& wb) override {
     Document& doc = wb.mutableDocument();
+    loadingBar(wb);
     if (!doc.hasModel()) {
       ImGui::TextDisabled("No model open.");
       return;
     }
     const bool running = wb.preprocessing();
     PreprocessParams& p = doc.params;
-    ImGui::BeginDisabled(running);
+    ImGui::BeginDisabled(running || wb.loading());
     ImGui::PushItemWidth(-130);
+    if (doc.tessellated()) tessellation(wb, doc);
     bool changed = false;
     // τ (SPEC §3.2): model units; the default follows the assembly's size, "off" is the thesis.
     const double L = doc.assembly->diameter;
@@ -110,6 +113,40 @@ class PreprocessPanel final : public Panel {
   }
 
  private:
+  // A long STEP read reports each shape it tessellates; Cancel keeps the open document.
+  static void loadingBar(Workbench& wb) {
+    const BackgroundTask* task = wb.loadTask();
+    if (!task || !task->running()) return;
+    const auto stages = task->progress().stages();
+    const double f = stages.empty() ? 0.0 : stages.back().fraction;
+    ImGui::ProgressBar(float(f), ImVec2(-1, 0), stages.empty() ? "loading" : stages.back().name.c_str());
+    ImGui::BeginDisabled(task->cancelRequested());
+    if (ImGui::Button("Cancel loading", ImVec2(160, 0))) wb.cancelLoading();
+    ImGui::EndDisabled();
+    ImGui::Separator();
+  }
+
+  // Shown as a fraction of each part's size, applied when the field is left (each change loads
+  // the model again, so not at every keystroke).
+  void tessellation(Workbench& wb, const Document& doc) {
+    ImGui::TextUnformatted("Tessellation (STEP/IGES)");
+    if (!editingDeflection_) deflection_ = doc.tessellation.deflection;
+    ImGui::InputDouble("deflection", &deflection_, 0, 0, "%.6g");
+    editingDeflection_ = ImGui::IsItemActive();
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("How closely the triangles follow the model's curved surfaces: at most this\n"
+                        "fraction of each part's size away from them (0.001 = a thousandth).\n"
+                        "Smaller is finer: more triangles, slower preprocessing. Between 0 and 0.1.\n"
+                        "Changing it loads the model again; results are kept per deflection.");
+    if (ImGui::IsItemDeactivatedAfterEdit()) {
+      Tessellation t = doc.tessellation;
+      t.deflection = deflection_;
+      if (t.problem().empty()) wb.retessellate(t);
+      else deflection_ = doc.tessellation.deflection;
+    }
+    ImGui::Separator();
+  }
+
   static void stageBars(Workbench& wb) {
     // Only while a run goes on: a cancelled or failed run's bars would say "shrinking 45 %"
     // beside results that are the previous ones (or none); the result below says what is there.
@@ -151,6 +188,8 @@ class PreprocessPanel final : public Panel {
   }
 
   float newDirection_[3] = {0, 0, 1};
+  double deflection_ = 0.001;  // as typed, until the field is left
+  bool editingDeflection_ = false;
 };
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/assembly/assembly.h"
+#include "engine/io/load.h"
 #include "engine/preprocess/params.h"
 #include "engine/preprocess/static_info.h"
 #include "ui/plan/plan_session.h"
@@ -18,7 +19,8 @@ namespace dismantle::ui {
 
 struct Document {
   std::string path;       // the model (or workspace) file
-  std::string modelHash;  // content hash of the model file (store/content_hash.h)
+  std::string modelHash;  // the model's key: content hash and tessellation (engine/io/model_key.h)
+  Tessellation tessellation;  // how a STEP / IGES model was meshed (ignored for other formats)
   std::shared_ptr<const Assembly> assembly;
   std::shared_ptr<const StaticInfo> info;  // null until preprocessed
   PreprocessParams params;
@@ -28,6 +30,7 @@ struct Document {
   bool modified = false;
 
   bool hasModel() const { return assembly != nullptr; }
+  bool tessellated() const { return hasModel() && isTessellatedFormat(path); }
   int partCount() const { return assembly ? int(assembly->parts.size()) : 0; }
   const std::string& partName(int p) const { return assembly->parts[std::size_t(p)].name; }
   // Fixed for preprocessing, by the static information, or in the planner only.

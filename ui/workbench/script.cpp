@@ -55,14 +55,14 @@ const std::map<std::string, Spec>& specs() {
       {"screenshot-view", {1, 1, "screenshot-view PATH      save the 3D view only as PNG"}},
       {"dump-state", {1, 1, "dump-state PATH           write what is shown (panels, selection, flags) as JSON"}},
       {"preprocess", {0, 0, "preprocess                run preprocessing now (waits until done)"}},
-      {"cancel", {0, 0, "cancel                    cancel preprocessing right away (does not wait)"}},
+      {"cancel", {0, 0, "cancel                    cancel preprocessing or loading right away (does not wait)"}},
       {"wait-key", {1, 2, "wait-key KEY [SECONDS]    wait until the shortcut KEY is pressed on the keyboard after the previous command ran (default 30 s, then fail)"}},
       {"wait-stage", {1, 1, "wait-stage NAME           wait until preprocessing reaches stage NAME (shrinking, contacts, directions, blocking, unities), not until it ends"}},
       {"close", {0, 0, "close                     close the window as a user does: asks first about unsaved edits (does not wait)"}},
       {"answer", {1, 1, "answer save|discard|cancel  answer the unsaved-changes prompt (does not wait)"}},
       {"orbit", {1, 2, "orbit N [PATH]            render benchmark: turn the camera once around in N frames, print median/p90 frame time and triangles (JSON to PATH)"}},
       {"frame-stats", {1, 2, "frame-stats start|stop [PATH]  record frame times; stop prints median/p90/max (and writes JSON to PATH)"}},
-      {"param", {2, 2, "param NAME VALUE          tolerance|sigma|lambda|fov|res|contact|stops|backend"}},
+      {"param", {2, 2, "param NAME VALUE          tolerance|sigma|lambda|fov|res|contact|stops|backend; deflection (STEP/IGES: loads the model again)"}},
       {"autopreprocess", {1, 1, "autopreprocess on|off     preprocess models as they open (default on)"}},
       {"designate", {2, 2, "designate NAME ACTION     designate S(+z), S(+z)#k, D(+z,+y)@stop for NAME's partition"}},
       {"undesignate", {1, 1, "undesignate NAME          clear the designated action of NAME's partition"}},
@@ -352,6 +352,7 @@ void ScriptRunner::run(Workbench& wb, const ScriptCommand& c) {
     wb.runPreprocess();
   } else if (c.name == "cancel") {
     wb.cancelPreprocess();
+    wb.cancelLoading();
   } else if (c.name == "wait-key") {
     // pressed (step checked it)
   } else if (c.name == "wait-stage" || c.name == "wait-selection") {
@@ -407,7 +408,13 @@ void ScriptRunner::run(Workbench& wb, const ScriptCommand& c) {
       p.contactD = x;
     else if (a[0] == "stops")
       p.stops = int(x);
-    else
+    else if (a[0] == "deflection") {
+      if (!wb.document().tessellated()) throw Error("param deflection: the open model is not STEP or IGES");
+      Tessellation t = wb.document().tessellation;
+      t.deflection = x;
+      if (const std::string problem = t.problem(); !problem.empty()) throw Error("param deflection: " + problem);
+      wb.retessellate(t);
+    } else
       throw Error("unknown parameter '" + a[0] + "'");
   } else if (c.name == "autopreprocess") {
     if (a[0] != "on" && a[0] != "off") throw Error("autopreprocess on|off, got '" + a[0] + "'");

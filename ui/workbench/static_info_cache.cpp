@@ -61,7 +61,8 @@ std::string latestStaticInfoCachePath(const std::string& modelHash) {
   fs::file_time_type bestTime{};
   for (const auto& entry : fs::directory_iterator(cacheDir(), ec)) {
     const std::string name = entry.path().filename().string();
-    if (name.rfind(stem, 0) != 0 || entry.path().extension() != ".dstat") continue;
+    // This model's files only: a STEP key meshed at 0.001 is a prefix of one meshed at 0.0015.
+    if (entry.path().extension() != ".dstat" || (name.rfind(stem + "-", 0) != 0 && name != stem + ".dstat")) continue;
     const auto t = entry.last_write_time(ec);
     if (ec) continue;
     if (best.empty() || t > bestTime) best = entry.path().string(), bestTime = t;

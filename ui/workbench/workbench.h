@@ -58,6 +58,12 @@ class Workbench {
   // ---- commands (menus, shortcuts, panels and scripts all go through these) ----
   // A model, or a workspace (its model, then its edits); in the background; errors go to the log.
   void openFile(const std::string& path);
+  // Loads the open STEP / IGES model again meshed with `t` (Preprocessing panel), keeping the
+  // parameters and the edits; static information made for `t` is taken from the cache, else
+  // preprocessing runs. Marks the document modified. Not undoable, as the other parameters.
+  void retessellate(const Tessellation& t);
+  void cancelLoading();  // the previous document stays as it was
+  bool loading() const { return loadTask_ && loadTask_->running(); }
   // Preprocessing with the document's parameters, in the background (SPEC §1.3). The previous
   // static information stays in use until the new one is complete; cancel keeps it.
   void runPreprocess();
@@ -257,10 +263,19 @@ class Workbench {
   void animationState(nlohmann::json& j) const;
   std::string taskLine() const;  // "Preprocessing  2/5 contacts 40%"
 
-  // `params`: a workspace's preprocessing parameters, which the document takes over.
-  void onModelLoaded(std::shared_ptr<Assembly> assembly, const std::string& path, const std::string& hash,
-                     std::shared_ptr<StaticInfo> cached, const std::string& cacheFile,
-                     const std::optional<PreprocessParams>& params);
+  // What a load task reads and what the document takes over once it is done.
+  struct LoadRequest {
+    std::string path;       // what was opened: a workspace or the model
+    std::string model;
+    std::string namedInfo;  // a workspace's static-information file
+    std::optional<PreprocessParams> params;  // a workspace's (or the document's, retessellating)
+    Tessellation tessellation;
+    bool retessellation = false;          // the same document meshed again: keep view and edits
+    std::optional<ProblemState> carried;  // its edits, restored once it is planned
+  };
+  void startLoading(LoadRequest request);
+  void onModelLoaded(std::shared_ptr<Assembly> assembly, const std::string& hash, std::shared_ptr<StaticInfo> cached,
+                     const std::string& cacheFile, const LoadRequest& request);
   void onPreprocessed(std::shared_ptr<StaticInfo> info, double seconds, const std::string& cacheFile);
   // Runs one edit on the planner; a refused edit is logged and changes nothing.
   bool planEdit(const std::string& what, const std::function<void(Planner&)>& change);
@@ -331,6 +346,7 @@ class Workbench {
   std::vector<int> focusTrail_{0};          // the focus path when it was set (to recover after edits)
   std::vector<PartAppearance> appearance_;  // as last given to the renderer (stateJson reports it)
   std::string pendingWorkspace_;  // applied once the opened model has static information
+  std::optional<ProblemState> carriedState_;  // a retessellated document's edits, for startPlanner
   std::string lastPlanLine_;
   std::string lastDissolvedLine_;  // the last "cannot come off as one" logged (issue 21)
   std::uint64_t planEdits_ = 0;

@@ -7,7 +7,7 @@
 #include "engine/io/load.h"
 #include "engine/plan/workspace.h"
 #include "engine/preprocess/pipeline.h"
-#include "engine/store/content_hash.h"
+#include "engine/io/model_key.h"
 #include "ui/plan/focus.h"
 #include "ui/workbench/static_info_cache.h"
 #include "ui/workbench/up_axis.h"
@@ -19,15 +19,16 @@ void Workbench::openFile(const std::string& path) {
   log(LogEntry::Level::Info, "opening " + path);
   loadFailed_ = false;
   pendingWorkspace_.clear();
-  std::string model = path, namedInfo;
-  std::optional<PreprocessParams> params;  // a workspace's: they choose the static information
+  LoadRequest request;
+  request.path = request.model = path;
   if (isWorkspacePath(path)) {
     try {
       const Workspace ws = peekWorkspace(path);  // InputError naming the file when it is not one
       if (ws.modelFile.empty()) throw InputError(path, "the workspace names no model file");
-      model = ws.modelFile;
-      namedInfo = ws.staticInfoFile;
-      params = ws.params;
+      request.model = ws.modelFile;
+      request.namedInfo = ws.staticInfoFile;
+      request.params = ws.params;  // they choose the static information
+      request.tessellation = ws.tessellation.value_or(Tessellation{});
     } catch (const std::exception& e) {
       loadFailed_ = true;
       log(LogEntry::Level::Error, e.what());
@@ -37,44 +38,77 @@ void Workbench::openFile(const std::string& path) {
     }
     pendingWorkspace_ = path;
   }
+  startLoading(std::move(request));
+}
+
+void Workbench::retessellate(const Tessellation& t) {
+  if (!doc_.tessellated() || loading() || t == doc_.tessellation) return;
+  if (const std::string problem = t.problem(); !problem.empty()) {
+    log(LogEntry::Level::Error, problem);
+    return;
+  }
+  char line[160];
+  std::snprintf(line, sizeof line, "tessellating %s again at %g of each part's size",
+                std::filesystem::path(doc_.path).filename().string().c_str(), t.deflection);
+  log(LogEntry::Level::Info, line);
+  LoadRequest request;
+  request.path = doc_.workspacePath.empty() ? doc_.path : doc_.workspacePath;
+  request.model = doc_.path;
+  request.params = doc_.params;
+  request.tessellation = t;
+  request.retessellation = true;
+  if (doc_.plan) request.carried = doc_.plan->planner().state();
+  startLoading(std::move(request));
+}
+
+void Workbench::cancelLoading() {
+  if (loadTask_) loadTask_->cancel();
+}
+
+void Workbench::startLoading(LoadRequest request) {
   struct Loaded {
     std::shared_ptr<Assembly> assembly;
     std::string hash, cacheFile, cacheNote;
     std::shared_ptr<StaticInfo> cached;
   };
   auto result = std::make_shared<Loaded>();
+  const std::string model = request.model;
   loadTask_ = std::make_unique<BackgroundTask>(
       "Loading " + std::filesystem::path(model).filename().string(), queue_,
-      [model, namedInfo, params, result](TaskContext& ctx) {
-        ctx.progress(0.0, "loading");
-        result->assembly = std::make_shared<Assembly>(loadAssembly(model));
-        ctx.progress(0.8, "loading");
-        // Static information computed before for this very file loads at once.
-        result->hash = store::modelContentHash(model);
-        FoundStaticInfo found = findStaticInfo(*result->assembly, result->hash, params, namedInfo);
+      [request, result](TaskContext& ctx) {
+        LoadOptions options;
+        options.tessellation = request.tessellation;
+        options.task = &ctx;  // a STEP read reports each shape tessellated and stops on Cancel
+        result->assembly = std::make_shared<Assembly>(loadAssembly(request.model, options));
+        ctx.progress(1.0, "looking for static information");
+        // Static information computed before for this very file, meshed this way, loads at once.
+        result->hash = modelHash(request.model, options);
+        FoundStaticInfo found = findStaticInfo(*result->assembly, result->hash, request.params, request.namedInfo);
         result->cached = std::move(found.info);
         result->cacheFile = std::move(found.file);
         if (found.fewerFixed) result->cacheNote = std::move(found.note);
-        ctx.progress(1.0, "loading");
       },
-      [this, path, model, params, result, direct = model == path](BackgroundTask::Outcome outcome,
-                                                           const std::string& message) {
+      [this, request, result](BackgroundTask::Outcome outcome, const std::string& message) {
         if (outcome == BackgroundTask::Outcome::Done) {
-          onModelLoaded(result->assembly, model, result->hash, result->cached, result->cacheFile, params);
+          onModelLoaded(result->assembly, result->hash, result->cached, result->cacheFile, request);
           if (!result->cacheNote.empty()) log(LogEntry::Level::Info, "static information " + result->cacheNote);
-        } else {
-          loadFailed_ = true;
-          pendingWorkspace_.clear();
-          if (outcome == BackgroundTask::Outcome::Failed) {
-            settings_.removeRecent(path);
-            saveSettingsQuietly();
-          }
-          // The previous document stays as it was. A .json that is no workspace was read as
-          // placed OBJ parts: say so, since the user may have meant a workspace.
-          const bool json = direct && std::filesystem::path(model).extension() == ".json";
-          log(LogEntry::Level::Error,
-              message + (json ? " (read as placed OBJ parts: it is not a dismantle workspace)" : ""));
+          return;
         }
+        loadFailed_ = true;
+        pendingWorkspace_.clear();
+        if (outcome == BackgroundTask::Outcome::Cancelled) {
+          log(LogEntry::Level::Info, "loading " + request.model + " cancelled; " +
+                                         (doc_.hasModel() ? "the open document stays as it was" : "nothing is open"));
+          return;
+        }
+        if (outcome == BackgroundTask::Outcome::Failed && !request.retessellation) {
+          settings_.removeRecent(request.path);
+          saveSettingsQuietly();
+        }
+        // The previous document stays as it was. A .json that is no workspace was read as
+        // placed OBJ parts: say so, since the user may have meant a workspace.
+        const bool json = request.model == request.path && std::filesystem::path(request.model).extension() == ".json";
+        log(LogEntry::Level::Error, message + (json ? " (read as placed OBJ parts: it is not a dismantle workspace)" : ""));
       });
 }
 
@@ -136,9 +170,13 @@ void Workbench::onPreprocessed(std::shared_ptr<StaticInfo> info, double seconds,
         log(LogEntry::Level::Warning, w);
 }
 
-void Workbench::onModelLoaded(std::shared_ptr<Assembly> assembly, const std::string& path, const std::string& hash,
+void Workbench::onModelLoaded(std::shared_ptr<Assembly> assembly, const std::string& hash,
                               std::shared_ptr<StaticInfo> cached, const std::string& cacheFile,
-                              const std::optional<PreprocessParams>& params) {
+                              const LoadRequest& request) {
+  const std::string& path = request.model;
+  const std::optional<PreprocessParams>& params = request.params;
+  const std::string workspacePath = doc_.workspacePath;  // a retessellated document keeps its file
+  const std::vector<char> required = doc_.required;
   preprocessTask_.reset();  // it was for the previous model
   sweepTask_.reset();
   doc_.plan.reset();  // before the assembly and information it points into
@@ -147,25 +185,34 @@ void Workbench::onModelLoaded(std::shared_ptr<Assembly> assembly, const std::str
   keepFocusValid();  // no planner yet: back to P0
   doc_.path = path;
   doc_.modelHash = hash;
+  doc_.tessellation = request.tessellation;
   doc_.assembly = std::move(assembly);
   doc_.required.assign(doc_.assembly->parts.size(), 0);
   if (params) doc_.params = *params;  // the workspace's, whether or not their results are cached
-  selection_.clear();
-  hidden_.clear();
-  section_ = Section{};
+  carriedState_ = request.carried;
+  if (request.retessellation) {
+    doc_.workspacePath = workspacePath;
+    doc_.modified = true;
+    if (required.size() == doc_.required.size()) doc_.required = required;
+  }
   scene_->setAssembly(doc_.assembly.get());
-  const bool ortho = camera_.orthographic;  // a preference of the user, not of the model
-  camera_ = OrbitCamera{};
-  camera_.orthographic = ortho;
-  upAxis_ = UpAxis::Auto;  // unless the user chose one for this model before
-  if (const auto it = settings_.upAxisByModel.find(hash); it != settings_.upAxisByModel.end())
-    parseUpAxis(it->second, upAxis_);
-  applyUpAxis();
-  camera_.sceneRadius = float(std::max(doc_.assembly->diameter, 1e-9) * 0.5);
-  fitPending_ = true;
+  if (!request.retessellation) {  // the same model meshed again keeps the view
+    selection_.clear();
+    hidden_.clear();
+    section_ = Section{};
+    const bool ortho = camera_.orthographic;  // a preference of the user, not of the model
+    camera_ = OrbitCamera{};
+    camera_.orthographic = ortho;
+    upAxis_ = UpAxis::Auto;  // unless the user chose one for this model before
+    if (const auto it = settings_.upAxisByModel.find(hash); it != settings_.upAxisByModel.end())
+      parseUpAxis(it->second, upAxis_);
+    applyUpAxis();
+    camera_.sceneRadius = float(std::max(doc_.assembly->diameter, 1e-9) * 0.5);
+    fitPending_ = true;
+    settings_.addRecent(request.path);
+    saveSettingsQuietly();
+  }
   sceneDirty_ = true;
-  settings_.addRecent(path);
-  saveSettingsQuietly();
   const Assembly& as = *doc_.assembly;
   char line[256];
   std::snprintf(line, sizeof line, "loaded %s: %zu parts, %zu groups, %zu triangles", path.c_str(), as.parts.size(),
@@ -197,6 +244,7 @@ void Workbench::closeDocument() {
   selectedPartitions_.clear();
   keepFocusValid();
   pendingWorkspace_.clear();
+  carriedState_.reset();
   scene_->setAssembly(nullptr);
   sceneDirty_ = true;
 }

@@ -3,6 +3,7 @@
 // Plan panel read it the same frame). An edit the planner refuses leaves the state unchanged
 // and says why in the log.
 #include <algorithm>
+#include <utility>
 
 #include "engine/core/error.h"
 #include "engine/plan/extended_motion.h"
@@ -64,7 +65,8 @@ void Workbench::replan() {
 }
 
 void Workbench::startPlanner() {
-  std::optional<ProblemState> previous;
+  // The edits of the planner being replaced, or of the document before it was meshed again.
+  std::optional<ProblemState> previous = std::exchange(carriedState_, std::nullopt);
   if (doc_.plan && int(doc_.plan->assembly().parts.size()) == doc_.partCount()) previous = doc_.plan->planner().state();
   sweepTask_.reset();  // it reads the planner being replaced
   doc_.plan = std::make_unique<PlanSession>(doc_.assembly, doc_.info);

@@ -89,6 +89,7 @@ Workspace Workbench::currentWorkspace() const {
   ws.staticInfoFile = staticInfoFile_;
   ws.modelHash = doc_.modelHash;
   ws.params = doc_.params;  // as set in the Preprocessing panel (and fixed/separator marks)
+  if (doc_.tessellated()) ws.tessellation = doc_.tessellation;  // reopening meshes it the same way
   ws.state = doc_.plan->planner().state();
   ws.viewJson = viewJson();
   return ws;

@@ -155,10 +155,10 @@ TEST_CASE("step_as1-oc-214: part levels and tessellation options") {
 
   const std::size_t standard = loadAssembly(kStep).triangleCount();
   LoadOptions coarse, fine;
-  coarse.meshDeflection = 0.02;
-  coarse.meshAngle = 1.0;
-  fine.meshDeflection = 0.0002;
-  fine.meshAngle = 0.2;
+  coarse.tessellation.deflection = 0.02;
+  coarse.tessellation.angle = 1.0;
+  fine.tessellation.deflection = 0.0002;
+  fine.tessellation.angle = 0.2;
   const Assembly c = loadAssembly(kStep, coarse), f = loadAssembly(kStep, fine);
   CHECK(c.triangleCount() < standard);
   CHECK(f.triangleCount() > standard);
@@ -167,10 +167,10 @@ TEST_CASE("step_as1-oc-214: part levels and tessellation options") {
   CHECK(f.warnings.empty());
 
   LoadOptions bad;
-  bad.meshDeflection = 0;
+  bad.tessellation.deflection = 0;
   CHECK(errorOf(kStep, bad).find("deflection must be in (0, 0.1]") != std::string::npos);
-  bad.meshDeflection = 0.001;
-  bad.meshAngle = -1;
+  bad.tessellation.deflection = 0.001;
+  bad.tessellation.angle = -1;
   CHECK(errorOf(kStep, bad).find("angle must be in") != std::string::npos);
   LoadOptions few;
   few.maxTriangles = 1000;
