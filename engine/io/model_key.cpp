@@ -19,8 +19,6 @@ std::string exact(double v) {
   return std::string(buf, r.ptr);
 }
 
-std::string contentOfKey(const std::string& key) { return key.substr(0, key.find(kMeshTag)); }
-
 std::string describe(const Tessellation& t) {
   char line[160];
   std::snprintf(line, sizeof line, "deflection %g of each part's size, angle %g rad", t.deflection, t.angle);
@@ -28,6 +26,8 @@ std::string describe(const Tessellation& t) {
 }
 
 }  // namespace
+
+std::string contentOfKey(const std::string& key) { return key.substr(0, key.find(kMeshTag)); }
 
 std::string modelHash(const std::string& path, const LoadOptions& options) {
   std::string key = store::modelContentHash(path);

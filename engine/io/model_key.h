@@ -15,6 +15,10 @@ namespace dismantle {
 // file cannot be read.
 std::string modelHash(const std::string& path, const LoadOptions& options);
 
+// The file's part of a key: what does not depend on the tessellation (the view's up axis is
+// remembered per file, not per meshing).
+std::string contentOfKey(const std::string& key);
+
 // The tessellation a key records (nullopt for keys of untessellated formats and older keys).
 std::optional<Tessellation> tessellationOfKey(const std::string& key);
 

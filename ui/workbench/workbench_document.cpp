@@ -204,7 +204,7 @@ void Workbench::onModelLoaded(std::shared_ptr<Assembly> assembly, const std::str
     camera_ = OrbitCamera{};
     camera_.orthographic = ortho;
     upAxis_ = UpAxis::Auto;  // unless the user chose one for this model before
-    if (const auto it = settings_.upAxisByModel.find(hash); it != settings_.upAxisByModel.end())
+    if (const auto it = settings_.upAxisByModel.find(contentOfKey(hash)); it != settings_.upAxisByModel.end())
       parseUpAxis(it->second, upAxis_);
     applyUpAxis();
     camera_.sceneRadius = float(std::max(doc_.assembly->diameter, 1e-9) * 0.5);

@@ -1,6 +1,7 @@
 // What the 3D view shows and from where: render style, camera fits and presets, the up axis,
 // and rebuilding the scene (appearance, explosion offsets, arrows, contact graph, ground) after
 // anything it depends on changed.
+#include "engine/io/model_key.h"
 #include "ui/plan/action_arrows.h"
 #include "ui/plan/contact_graph.h"
 #include "ui/plan/explosion_guidelines.h"
@@ -54,9 +55,9 @@ void Workbench::setUpAxis(UpAxis up) {
   upAxis_ = up;
   if (doc_.hasModel() && !doc_.modelHash.empty()) {
     if (up == UpAxis::Auto)
-      settings_.upAxisByModel.erase(doc_.modelHash);
+      settings_.upAxisByModel.erase(contentOfKey(doc_.modelHash));
     else if (settings_.upAxisByModel.size() < 500)
-      settings_.upAxisByModel[doc_.modelHash] = upAxisName(up);
+      settings_.upAxisByModel[contentOfKey(doc_.modelHash)] = upAxisName(up);
   }
   applyUpAxis();
   fitView(false);
