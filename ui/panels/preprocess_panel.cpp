@@ -131,7 +131,7 @@ class PreprocessPanel final : public Panel {
   void tessellation(Workbench& wb, const Document& doc) {
     ImGui::TextUnformatted("Tessellation (STEP/IGES)");
     if (!editingDeflection_) deflection_ = doc.tessellation.deflection;
-    ImGui::InputDouble("deflection", &deflection_, 0, 0, "%.6g");
+    ImGui::InputDouble("deflection × size", &deflection_, 0, 0, "%.6g");
     editingDeflection_ = ImGui::IsItemActive();
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("How closely the triangles follow the model's curved surfaces: at most this\n"
