@@ -49,6 +49,7 @@ const std::vector<Expected>& expectedUp() {
       {DISMANTLE_SOURCE_DIR "/samples/separator_stacks.obj", UpAxis::Z},  // open tray, wall upright
       {DISMANTLE_SOURCE_DIR "/samples/synthetic_engine.obj", UpAxis::Z},
       {DISMANTLE_SOURCE_DIR "/samples/threaded_bolt.obj", UpAxis::Z},
+      {DISMANTLE_SOURCE_DIR "/samples/trapped_key.obj", UpAxis::Z},  // fused_pair's frame, floor below
       {DISMANTLE_SOURCE_DIR "/samples/wheel.obj", UpAxis::Z},
   };
   return table;
