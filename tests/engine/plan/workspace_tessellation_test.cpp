@@ -14,7 +14,7 @@
 using namespace dismantle;
 using namespace dismantle::test;
 
-TEST_CASE("workspace round trip of the tessellation; files without it have none") {
+TEST_CASE("workspace round trip of the tessellation, files without it have none") {
   std::mt19937 rng(5);
   SyntheticScene s = randomSynthetic(6, rng, 1);
   Planner planner(s.as, s.info);
