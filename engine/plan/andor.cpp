@@ -28,6 +28,11 @@ struct Relations {
   std::vector<Mask> adj;                 // contact neighbours per part
   std::vector<Mask> partsWith;           // per key: the parts evaluated with it
   std::vector<Mask> block;               // [key][sample][part]: blockers of part there
+  // Per key, the samples worth trying: a sample whose blockers include, part by part, another
+  // sample's is left out (a set free there is free at the other; of equal rows the first stays).
+  // On the block grids the exact axis dominates its 24 tilted samples, which also meet the cubes
+  // touching sideways, so one sample per key is tried instead of 25.
+  std::vector<std::vector<int>> usefulSamples;
 
   // Dual translations (SPEC §3.7) per key: who has it, per part its primary blockers (bit, first
   // blocked stop), and per part with the key and stop the parts blocking its secondary motion.
@@ -36,6 +41,10 @@ struct Relations {
     std::vector<std::vector<std::pair<int, int>>> primary;  // per part
     std::vector<int> slot;                                   // per part: row in `secondary`, −1 without the key
     std::vector<Mask> secondary;                             // [slot][stop]
+    // The stops worth trying, ascending: a stop whose secondary blockers include, part by part,
+    // those of an earlier stop is left out (whenever it is reachable so is the earlier one, and a
+    // set free there is free at the earlier one).
+    std::vector<int> usefulStops;
   };
   std::vector<Dual> duals;
   int stops = 0;
@@ -59,7 +68,7 @@ struct Relations {
   bool leaves(Mask moving, Mask still) const {
     for (std::size_t key = 0; key < partsWith.size(); ++key) {
       if ((moving & ~partsWith[key]) != 0) continue;
-      for (int k = 0; k < samples; ++k) {
+      for (int k : usefulSamples[key]) {
         Mask hit = 0;
         for (Mask a = moving; a && !(hit & still); a &= a - 1) hit |= blockers(key, k, bitIndex(lowBit(a)));
         if (!(hit & still)) return true;
@@ -73,7 +82,8 @@ struct Relations {
       for (Mask a = moving; a; a &= a - 1)
         for (const auto& [b, first] : d.primary[bitIndex(lowBit(a))])
           if ((still >> b) & 1) reach = std::min(reach, first);
-      for (int k = 0; k < reach; ++k) {
+      for (int k : d.usefulStops) {
+        if (k >= reach) break;
         Mask hit = 0;
         for (Mask a = moving; a && !(hit & still); a &= a - 1)
           hit |= d.secondary[std::size_t(d.slot[bitIndex(lowBit(a))]) * stops + k];
@@ -113,6 +123,22 @@ Relations relationsOf(const StaticInfo& info, const std::vector<int>& parts, boo
           if ((b.mask >> k) & 1) r.block[(key * r.samples + k) * r.m + i] |= Mask{1} << ib->second;
       }
     }
+  r.usefulSamples.resize(keys.size());
+  for (std::size_t key = 0; key < keys.size(); ++key) {
+    auto row = [&](int k) { return &r.block[(key * r.samples + std::size_t(k)) * r.m]; };
+    auto within = [&](int j, int k) {  // sample j's blockers ⊆ sample k's, part by part
+      const Mask *a = row(j), *b = row(k);
+      for (int i = 0; i < r.m; ++i)
+        if (a[i] & ~b[i]) return false;
+      return true;
+    };
+    for (int k = 0; k < r.samples; ++k) {
+      bool dominated = false;
+      for (int j = 0; j < r.samples && !dominated; ++j)
+        dominated = j != k && within(j, k) && (!within(k, j) || j < k);
+      if (!dominated) r.usefulSamples[key].push_back(k);
+    }
+  }
   if (!withDual) return r;
   r.stops = info.params.stops;
   std::map<ActionKey, std::size_t> dualKeys;
@@ -137,6 +163,19 @@ Relations relationsOf(const StaticInfo& info, const std::vector<int>& parts, boo
           for (int k = std::max(0, range.first); k <= range.last && k < r.stops; ++k) row[k] |= Mask{1} << ib->second;
       }
     }
+  for (Relations::Dual& d : r.duals) {
+    const std::size_t rows = d.secondary.size() / std::size_t(r.stops);
+    auto within = [&](int j, int k) {  // stop j's blockers ⊆ stop k's, for every part with the key
+      for (std::size_t slot = 0; slot < rows; ++slot)
+        if (d.secondary[slot * r.stops + j] & ~d.secondary[slot * r.stops + k]) return false;
+      return true;
+    };
+    for (int k = 0; k < r.stops; ++k) {
+      // Comparing with the last kept stop is enough for the common case (runs of equal rows);
+      // a stop kept needlessly costs time, never a different count.
+      if (d.usefulStops.empty() || !within(d.usefulStops.back(), k)) d.usefulStops.push_back(k);
+    }
+  }
   return r;
 }
 
