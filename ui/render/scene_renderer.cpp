@@ -140,7 +140,17 @@ void SceneRenderer::drawTransparentParts() {
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glDepthMask(GL_FALSE);
+  // Issue 21 (z-fighting): where a see-through part touches an opaque one, its contact face lies
+  // in the plane of the opaque face but is triangulated differently, so the LEQUAL test against
+  // the opaque depth passed at some pixels and not others, a pattern that changed with every
+  // sub-pixel camera move. Pushing the see-through faces back by a few depth steps (scaled with
+  // their slope, so grazing views hold too) makes the opaque face win every tie, as it should:
+  // the contact face is the same surface, seen once through the see-through part. The offset is
+  // far below any real gap between faces, and the opaque pass is not offset, so it is unchanged.
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(1.0f, 4.0f);
   parts_->drawTransparent();
+  glDisable(GL_POLYGON_OFFSET_FILL);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
 }
