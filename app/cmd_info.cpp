@@ -44,6 +44,14 @@ int runInfo(const std::vector<std::string>& argv) {
                             {"group", p.group},
                             {"triangles", as.shapeOf(p.index).triangleCount()},
                             {"bbox", box(as.partBox(p.index))}});
+    // The file's assembly tree (issue 21): each subassembly by name, its parent's index (−1: the
+    // whole assembly) and the parts directly in it; the planner's initial partitions.
+    j["subassemblies"] = nlohmann::json::array();
+    for (const Subassembly& sub : as.subassemblies) {
+      nlohmann::json parts = nlohmann::json::array();
+      for (int q : sub.parts) parts.push_back(as.parts[std::size_t(q)].name);
+      j["subassemblies"].push_back({{"name", sub.name}, {"parent", sub.parent}, {"parts", parts}});
+    }
     j["groups"] = as.groups.size();
     j["meshes"] = as.meshes.size();
     j["triangles"] = as.triangleCount();
@@ -58,6 +66,7 @@ int runInfo(const std::vector<std::string>& argv) {
               as.meshes.size(), as.triangleCount());
   std::printf("  bbox [%g %g %g] .. [%g %g %g]  diameter L = %g\n", as.bbox.lo.x(), as.bbox.lo.y(), as.bbox.lo.z(),
               as.bbox.hi.x(), as.bbox.hi.y(), as.bbox.hi.z(), as.diameter);
+  if (!as.subassemblies.empty()) std::printf("  subassemblies %zu (the file's assembly tree)\n", as.subassemblies.size());
   for (const std::string& w : as.warnings) std::printf("  warning: %s\n", w.c_str());
   return 0;
 }

@@ -39,3 +39,30 @@ TEST_CASE("plan on AS1: the file's tree, the dissolved subassemblies reported, -
   CHECK(f["dissolved"].empty());
   CHECK(f["sequence"].size() == j["sequence"].size());
 }
+
+TEST_CASE("info lists the file's subassemblies: AS1's nested tree, none for an OBJ") {
+  const std::string model = std::string(DISMANTLE_TEST_DATA) + "/step_as1-oc-214/derived/as1-oc-214.glb";
+  const RunResult r = runDismantle("info " + quote(model) + " --json");
+  REQUIRE(r.exitCode == 0);
+  const json j = json::parse(r.out);
+  const json& subs = j["subassemblies"];
+  REQUIRE(subs.size() == 9);  // rod-assembly, 2 l-bracket assemblies, 6 nut-bolt assemblies
+  int nested = 0;
+  for (const json& s : subs) {
+    const int parent = s["parent"].get<int>();
+    REQUIRE(parent < static_cast<int>(subs.size()));
+    if (parent >= 0) {
+      ++nested;
+      CHECK(subs[std::size_t(parent)]["name"].get<std::string>().rfind("l-bracket-assembly", 0) == 0);
+      CHECK(s["name"].get<std::string>().rfind("nut-bolt-assembly", 0) == 0);
+      CHECK(s["parts"].size() == 2);
+    }
+  }
+  CHECK(nested == 6);
+  const RunResult text = runDismantle("info " + quote(model));
+  CHECK(text.out.find("subassemblies 9 (the file's assembly tree)") != std::string::npos);
+
+  const RunResult obj = runDismantle("info " + quote(std::string(DISMANTLE_SOURCE_DIR) + "/samples/press.obj") + " --json");
+  REQUIRE(obj.exitCode == 0);
+  CHECK(json::parse(obj.out)["subassemblies"].empty());
+}
