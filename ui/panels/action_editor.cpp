@@ -71,6 +71,10 @@ void ActionEditor::designatedSlider(Workbench& wb, int x, const PlanSession::Act
     ImGui::SliderInt("##stop", &sliderValue_, 0, p.stops - 1, "stop %d");
   else
     ImGui::SliderInt("##sample", &sliderValue_, -1, p.res * p.res - 1, sliderValue_ < 0 ? "any sample" : "sample %d");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(dual ? "Stop: how far the first move goes before the part turns (stop k = k * L / n)."
+                           : "Sample: one of the slightly tilted directions around the axis that are tested\n"
+                             "(a res x res grid within the angle alpha); any sample lets the planner choose.");
   sliderActive_ = ImGui::IsItemActive();
   const bool released = ImGui::IsItemDeactivatedAfterEdit();
   if (dual) drawStopStrip(st.stops, sliderValue_);  // which stops of the chain are free
@@ -159,7 +163,8 @@ void ActionEditor::draw(Workbench& wb, int x) {
     ImGui::Selectable(names.c_str(), false);
     if (st.free) ImGui::PopStyleColor();
     if (ImGui::IsItemHovered() && !st.blockers.empty())
-      ImGui::SetTooltip("%s\nRight-click to erase a blocking relation (§3.4.3)", names.c_str());
+      ImGui::SetTooltip("%s\nRight-click to say a part does not really block this motion (erase the\n"
+                        "blocking relation, thesis §3.4.3)", names.c_str());
     if (!st.blockers.empty() && ImGui::BeginPopupContextItem("erase")) {
       ImGui::TextDisabled("%s of %s is not blocked by ...", actionKeyText(st.key).c_str(), s.label(x).c_str());
       for (int b : st.blockers)

@@ -64,8 +64,12 @@ class PlanPanel final : public Panel {
     else
       ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "Not solved");
     ImGui::SameLine();
-    ImGui::TextDisabled("  %zu phases, %zu steps, %zu removals peeled", plan.phases.size(), plan.sequence.size(),
+    ImGui::TextDisabled("  %zu phases, %zu steps, %zu removals tried", plan.phases.size(), plan.sequence.size(),
                         plan.peeledCount());
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Phases: groups of steps that can happen at the same time. Steps: what the plan moves.\n"
+                        "Removals tried: parts the search took off layer by layer to reach the required ones\n"
+                        "(thesis: peeling, Alg. 4.1); the plan keeps only those in the way.");
     if (const std::size_t added = session->toleranceRelations(); added > 0) {
       ImGui::TextDisabled("%zu %s added where the original meshes interfere by more than the tolerance (%.4g)", added,
                           added == 1 ? "blocking relation" : "blocking relations", session->meter().tolerance());

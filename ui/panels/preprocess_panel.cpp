@@ -180,8 +180,15 @@ class PreprocessPanel final : public Panel {
       ImGui::SameLine();
       ImGui::TextDisabled("  %.2f s", wb.lastPreprocessSeconds());
     }
-    ImGui::Text("%zu contacts, %zu unities", info.contacts.size(), info.unities.size());
-    ImGui::Text("%zu singular + %zu dual actions", singular, dual);
+    ImGui::Text("%zu contacts, %zu inseparable pairs", info.contacts.size(), info.unities.size());
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Contacts: pairs of parts that touch (closer than D).\n"
+                        "Inseparable pairs: parts no evaluated motion separates; the planner moves each such\n"
+                        "cluster as one block (thesis: unities, §3.4.1.1).");
+    ImGui::Text("%zu straight + %zu two-step removal motions", singular, dual);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Straight: one translation to infinity (thesis: singular actions).\n"
+                        "Two-step: a short first move, then a second direction (thesis: dual translations).");
     ImGui::TextDisabled("τ %.4g  σ %.3f  λ %d  α %.2f°  res %d  D %.4g  n %d", info.params.tolerance, info.params.sigma,
                         info.params.lambda, info.params.fovDeg, info.params.res, info.params.contactD, info.params.stops);
     for (const std::string& w : info.warnings) ImGui::TextColored(ImVec4(1, 0.8f, 0.35f, 1), "%s", w.c_str());

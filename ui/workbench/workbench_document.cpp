@@ -160,7 +160,7 @@ void Workbench::onPreprocessed(std::shared_ptr<StaticInfo> info, double seconds,
   staticInfoFile_ = cacheFile;  // empty when it could not be cached (warned)
   sceneDirty_ = true;
   char line[200];
-  std::snprintf(line, sizeof line, "preprocessed in %.2f s (%s): %zu contacts, %zu unities", seconds,
+  std::snprintf(line, sizeof line, "preprocessed in %.2f s (%s): %zu contacts, %zu inseparable pairs (unities)", seconds,
                 doc_.info->backendUsed.c_str(), doc_.info->contacts.size(), doc_.info->unities.size());
   log(LogEntry::Level::Info, line);
   for (const std::string& w : doc_.info->warnings) log(LogEntry::Level::Warning, w);
