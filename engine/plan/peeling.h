@@ -94,6 +94,8 @@ class PeelingRun {
   // smallest set holding the seeds that leaves as one with the anchor in place. Seeds included.
   std::optional<std::vector<int>> closureOf(std::vector<int> seeds, const ActionKey& key, int k, int anchor,
                                             const std::vector<char>& gone) const;
+  // How many instances an action has: res² samples for a singular one, n stops for a dual one.
+  int instanceCount(const ActionKey& key) const;
   // Whether X, or X fused with some siblings, could leave along one of its actions once the `gone`
   // partitions are out (some closure of X at some sample / stop avoids every fixed part).
   bool freeableWithout(int x, const std::vector<char>& gone) const;

@@ -166,13 +166,16 @@ std::optional<std::vector<int>> PeelingRun::closureOf(std::vector<int> seeds, co
   return std::move(members);
 }
 
+int PeelingRun::instanceCount(const ActionKey& key) const {
+  const PreprocessParams& p = index_->info().params;
+  return key.type == ActionType::Singular ? p.res * p.res : p.stops;
+}
+
 bool PeelingRun::freeableWithout(int x, const std::vector<char>& gone) const {
-  const int samples = index_->info().params.res * index_->info().params.res, stops = index_->info().params.stops;
   const auto& designated = tree().node(x).designated;
   for (const ActionKey& key : actionKeys(x)) {
     if (designated && !(designated->key == key)) continue;
-    const int count = key.type == ActionType::Singular ? samples : stops;
-    for (int k = 0; k < count; ++k)
+    for (int k = 0, count = instanceCount(key); k < count; ++k)
       if (closureOf({x}, key, k, -1, gone)) return true;
   }
   return false;

@@ -49,7 +49,6 @@ std::vector<FusionSuggestion> detachments(const PeelingRun& run, int x, const St
   std::set<ActionKey> keys;
   for (int y : blockers)
     for (const ActionKey& key : run.actionKeys(y)) keys.insert(key);
-  const int samples = info.params.res * info.params.res, stops = info.params.stops;
   std::vector<FusionSuggestion> out;
   std::set<std::vector<int>> seen;
   std::vector<char> gone(tree.nodes().size(), 0);
@@ -63,8 +62,7 @@ std::vector<FusionSuggestion> detachments(const PeelingRun& run, int x, const St
     out.push_back(FusionSuggestion{x, set, key, k, contactConnected(tree, set, info), {x}, true});
   };
   for (const ActionKey& key : keys) {
-    const int count = key.type == ActionType::Singular ? samples : stops;
-    for (int k = 0; k < count; ++k) {
+    for (int k = 0, count = run.instanceCount(key); k < count; ++k) {
       std::set<int> all;
       for (int y : blockers)
         if (const auto set = run.closureOf({y}, key, k, x, {})) {
@@ -87,7 +85,6 @@ std::vector<FusionSuggestion> suggestFusions(const PeelingRun& run, const std::v
   for (const Problem& p : problems)
     if (p.reason == "stuck") stuck.push_back(p.partition);
   std::sort(stuck.begin(), stuck.end());
-  const int samples = info.params.res * info.params.res, stops = info.params.stops;
   std::vector<FusionSuggestion> out;
   for (int x : stuck) {
     // Every action (singular first, the designated one only if set) and sample / stop.
@@ -97,8 +94,7 @@ std::vector<FusionSuggestion> suggestFusions(const PeelingRun& run, const std::v
     for (ActionType type : {ActionType::Singular, ActionType::Dual})
       for (const ActionKey& key : run.actionKeys(x)) {
         if (key.type != type || (designated && !(designated->key == key))) continue;
-        const int count = type == ActionType::Singular ? samples : stops;
-        for (int k = 0; k < count; ++k) {
+        for (int k = 0, count = run.instanceCount(key); k < count; ++k) {
           const auto set = run.fusionClosure(x, key, k);
           if (!set || set->empty() || !seen.insert(*set).second) continue;
           FusionSuggestion s{x, *set, key, k, true, {}};
