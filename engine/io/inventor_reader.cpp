@@ -18,6 +18,7 @@
 
 #include "engine/core/error.h"
 #include "engine/io/file_bytes.h"
+#include "engine/io/inventor_checks.h"
 #include "engine/io/scene_parts.h"
 
 namespace dismantle {
@@ -86,6 +87,7 @@ struct Traversal {
   std::unordered_map<const SoNode*, std::string> nameCache;
   std::size_t triangles = 0;
   bool overLimit = false;
+  std::string unsafe;  // why a shape cannot be handed to Coin (inventor_checks.h); stops the traversal
 
   // A node's part name: the first-child Label's text, else its DEF name. Coin writes shared
   // unnamed nodes as "DEF _+0" and reads that back as the name "_": it means no name.
@@ -105,9 +107,12 @@ struct Traversal {
   }
 };
 
-SoCallbackAction::Response beginShape(void* data, SoCallbackAction* action, const SoNode*) {
+SoCallbackAction::Response beginShape(void* data, SoCallbackAction* action, const SoNode* node) {
   auto* t = static_cast<Traversal*>(data);
   if (t->overLimit) return SoCallbackAction::ABORT;
+  // Before Coin generates the shape's triangles: it would read its arrays at any index given.
+  t->unsafe = unsafeShapeInput(action->getState(), static_cast<const SoShape*>(node));
+  if (!t->unsafe.empty()) return SoCallbackAction::ABORT;
   const SoPath* path = action->getCurPath();
   ShapeOccurrence o;
   for (int i = 1; i < path->getLength(); ++i)  // node 0 is the root readAll made
@@ -116,6 +121,10 @@ SoCallbackAction::Response beginShape(void* data, SoCallbackAction* action, cons
   // Coin's matrices act on row vectors (p' = p·M): transpose into column convention.
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) o.model(r, c) = static_cast<double>(m[c][r]);
+  if (!o.model.allFinite()) {
+    t->unsafe = std::string(node->getTypeId().getName().getString()) + ": its transformation is not finite";
+    return SoCallbackAction::ABORT;
+  }
   t->current = std::make_shared<Mesh>();
   t->weld.clear();
   o.mesh = t->current;
@@ -135,7 +144,13 @@ std::uint32_t corner(Traversal* t, const SoPrimitiveVertex* v) {
 void addTriangle(void* data, SoCallbackAction*, const SoPrimitiveVertex* a, const SoPrimitiveVertex* b,
                  const SoPrimitiveVertex* c) {
   auto* t = static_cast<Traversal*>(data);
-  if (t->overLimit || !t->current) return;
+  if (t->overLimit || !t->current || !t->unsafe.empty()) return;
+  for (const SoPrimitiveVertex* v : {a, b, c})
+    for (int k = 0; k < 3; ++k)
+      if (absurdCoordinate(v->getPoint()[k])) {
+        t->unsafe = "a shape's triangles have corners that are not finite points within ±1e12 (absurd sizes)";
+        return;
+      }
   if (++t->triangles > t->options->maxTriangles) {
     t->overLimit = true;
     return;
@@ -146,7 +161,7 @@ void addTriangle(void* data, SoCallbackAction*, const SoPrimitiveVertex* a, cons
 SoCallbackAction::Response endShape(void* data, SoCallbackAction*, const SoNode*) {
   auto* t = static_cast<Traversal*>(data);
   t->current.reset();
-  return t->overLimit ? SoCallbackAction::ABORT : SoCallbackAction::CONTINUE;
+  return t->overLimit || !t->unsafe.empty() ? SoCallbackAction::ABORT : SoCallbackAction::CONTINUE;
 }
 
 PartRule ruleFor(LoadOptions::PartLevel level) {
@@ -192,6 +207,7 @@ std::vector<RawPart> readInventorParts(const std::string& path, const LoadOption
   action.addTriangleCallback(SoShape::getClassTypeId(), addTriangle, &t);
   action.addPostCallback(SoShape::getClassTypeId(), endShape, &t);
   action.apply(root);
+  if (!t.unsafe.empty()) throw InputError(path, "unsafe to read: " + t.unsafe);
   if (t.overLimit) throw InputError(path, "more than " + std::to_string(options.maxTriangles) + " triangles (the limit)");
   if (warnings && !errors.messages.empty()) warnings->push_back("Coin: " + errors.text());
   if (t.occurrences.size() > options.maxParts)

@@ -10,6 +10,7 @@
 #include "engine/core/error.h"
 #include "engine/io/inventor_reader.h"
 #include "engine/io/load.h"
+#include "temp_file_util.h"
 
 using namespace dismantle;
 namespace fs = std::filesystem;
@@ -17,11 +18,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string writeTemp(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / ("dismantle_iv_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::string path = (dir / name).string();
-  std::ofstream(path, std::ios::binary) << text;
-  return path;
+  return test::writeTempFile("dismantle_iv", name, text);
 }
 
 // Signed volume of a closed mesh (divergence theorem): a cheap check that primitives are solids.
