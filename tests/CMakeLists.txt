@@ -66,6 +66,13 @@ endif()
 add_test(NAME test_case_names_have_no_semicolon
   COMMAND sh -c "! grep -rn --include=*_test.cpp 'TEST_CASE(\"[^\"]*;' ${CMAKE_CURRENT_SOURCE_DIR}")
 
+# The engine's layering (ARCHITECTURE.md): no include from ui/, gpu/, app/, GL, ImGui, GLFW or CUDA
+# under engine/; the self-test proves the check catches each kind.
+add_test(NAME engine_includes_no_ui_gpu_app
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/layering/engine_includes.sh ${PROJECT_SOURCE_DIR}/engine)
+add_test(NAME engine_includes_check_catches_each_kind
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/layering/engine_includes.sh --self-test)
+
 # Real X key events under Xvfb (xdotool): an executable of its own, run whole by one ctest test,
 # whose main exits 77 when xdotool is missing, which ctest reports as skipped.
 if(TARGET test_ui)
@@ -75,6 +82,7 @@ if(TARGET test_ui)
   target_link_libraries(test_ui_keys PRIVATE dismantle_ui doctest::doctest)
   target_include_directories(test_ui_keys PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/ui)
   target_compile_definitions(test_ui_keys PRIVATE
+    DISMANTLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     DISMANTLE_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
     DISMANTLE_BINARY="$<TARGET_FILE:dismantle>")
   add_dependencies(test_ui_keys dismantle)
