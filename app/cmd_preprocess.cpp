@@ -13,7 +13,7 @@
 #include "engine/io/model_key.h"
 #include "engine/preprocess/backend.h"
 #include "engine/preprocess/pipeline.h"
-#include "engine/store/static_info_file.h"
+#include "engine/store/preprocess_and_cache.h"
 
 namespace dismantle::app {
 namespace {
@@ -78,11 +78,9 @@ int runPreprocess(const std::vector<std::string>& argv) {
       std::fprintf(stderr, "preprocess: %s: %zu parts, %zu groups, %zu triangles\n", model.c_str(), as.parts.size(),
                    as.groups.size(), as.triangleCount());
     ctx.throwIfCancelled();
-    StaticInfo info = preprocess(as, params, ctx, hash);
+    const PreprocessedInfo made = preprocessAndCache(as, model, hash, params, ctx, *out);
+    const StaticInfo& info = *made.info;
     ctx.finish();
-    info.modelFile = fs::absolute(model).lexically_normal().string();  // export/plan reload it from here
-    ctx.throwIfCancelled();
-    writeStaticInfo(*out, info);
     if (!args.flag("quiet"))
       std::fprintf(stderr, "preprocess: wrote %s (%ju bytes, backend %s, tolerance %g%s)\n", out->c_str(),
                    static_cast<std::uintmax_t>(fs::file_size(*out, ec)), info.backendUsed.c_str(), info.params.tolerance,

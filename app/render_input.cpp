@@ -10,10 +10,10 @@
 #include "engine/io/load.h"
 #include "engine/io/model_key.h"
 #include "engine/plan/workspace.h"
-#include "engine/preprocess/pipeline.h"
+#include "engine/session/workspace_path.h"
+#include "engine/store/preprocess_and_cache.h"
+#include "engine/store/static_info_cache.h"
 #include "engine/store/static_info_file.h"
-#include "ui/workbench/static_info_cache.h"
-#include "ui/workbench/workbench.h"
 
 namespace dismantle::app {
 namespace {
@@ -21,7 +21,7 @@ namespace {
 // Cached static information for the model, else a preprocessing run now (cached afterwards).
 std::shared_ptr<StaticInfo> staticInfoFor(const Assembly& as, const std::string& model, const std::string& hash,
                                           const std::optional<PreprocessParams>& params, const std::string& namedInfo) {
-  ui::FoundStaticInfo found = ui::findStaticInfo(as, hash, params, namedInfo);
+  FoundStaticInfo found = findStaticInfo(as, hash, params, namedInfo);
   if (found.info) return found.info;
   const PreprocessParams p = params.value_or(PreprocessParams{});
   if (const std::string problem = p.validate(); !problem.empty()) throw InputError(model, problem);
@@ -29,15 +29,13 @@ std::shared_ptr<StaticInfo> staticInfoFor(const Assembly& as, const std::string&
   std::fprintf(stderr, "dismantle: %s: %s; preprocessing it now\n", model.c_str(), found.note.c_str());
   InterruptGuard interrupts;
   CliTaskContext ctx(false);
-  auto info = std::make_shared<StaticInfo>(preprocess(as, p, ctx, hash));
+  PreprocessedInfo made = preprocessAndCache(as, model, hash, p, ctx);
   ctx.finish();
-  info->modelFile = std::filesystem::absolute(model).lexically_normal().string();
-  try {
-    std::fprintf(stderr, "dismantle: cached it as %s\n", ui::cacheStaticInfo(hash, *info).c_str());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "warning: cannot cache static information: %s\n", e.what());
-  }
-  return info;
+  if (made.cacheProblem.empty())
+    std::fprintf(stderr, "dismantle: cached it as %s\n", made.file.c_str());
+  else
+    std::fprintf(stderr, "warning: %s\n", made.cacheProblem.c_str());
+  return made.info;
 }
 
 }  // namespace
@@ -45,12 +43,12 @@ std::shared_ptr<StaticInfo> staticInfoFor(const Assembly& as, const std::string&
 RenderInput loadRenderInput(const std::string& file, bool needPlan, const std::vector<std::string>& fixed, double tolerance,
                             bool flatTree, const std::optional<Tessellation>& tessellation) {
   RenderInput in;
-  ui::Document& doc = in.doc;
+  Document& doc = in.doc;
   doc.path = file;
   doc.params.fixed = fixed;
   std::optional<Workspace> ws;
   std::optional<Tessellation> meshing = tessellation;
-  if (ui::isWorkspacePath(file)) {
+  if (isWorkspacePath(file)) {
     ws = peekWorkspace(file);  // InputError naming the file when it is not one
     if (ws->modelFile.empty()) throw InputError(file, "the workspace names no model file");
     if (ws->params) doc.params = *ws->params, doc.params.fixed.insert(doc.params.fixed.end(), fixed.begin(), fixed.end());
@@ -80,7 +78,7 @@ RenderInput loadRenderInput(const std::string& file, bool needPlan, const std::v
   }
   doc.required.assign(doc.assembly->parts.size(), 0);
   if (!doc.info) return in;
-  doc.plan = std::make_unique<ui::PlanSession>(doc.assembly, doc.info);
+  doc.plan = std::make_unique<PlanSession>(doc.assembly, doc.info);
   Planner& planner = doc.plan->planner();
   if (ws) {
     const Workspace full = loadWorkspace(file, planner);

@@ -9,12 +9,12 @@
 #include <vector>
 
 #include "engine/io/load.h"
-#include "ui/workbench/document.h"
+#include "engine/session/document.h"
 
 namespace dismantle::app {
 
 struct RenderInput {
-  ui::Document doc;     // plan set whenever there is static information
+  Document doc;     // plan set whenever there is static information
   std::string viewJson = "{}";  // a workspace's view settings (style, up axis, ground)
 };
 

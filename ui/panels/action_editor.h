@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "ui/plan/plan_session.h"
+#include "engine/session/plan_session.h"
 
 namespace dismantle::ui {
 

@@ -2,10 +2,13 @@
 // Small widgets shared by panels.
 #include <Eigen/Core>
 
+namespace dismantle {
+struct Document;
+}
+
 namespace dismantle::ui {
 
 class Workbench;
-struct Document;
 
 void colourSwatch(const Eigen::Vector4f& colour);
 // "required / fixed / separator" badges at the right end of the current row.

@@ -1,6 +1,6 @@
 #pragma once
 // The planner's partition tree, drawn inside the Partitions panel (see partition_tree_view.cpp).
-#include "ui/plan/plan_session.h"
+#include "engine/session/plan_session.h"
 
 namespace dismantle::ui {
 

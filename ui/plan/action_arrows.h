@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "engine/plan/plan_types.h"
-#include "ui/plan/plan_session.h"
+#include "engine/session/plan_session.h"
 #include "ui/render/overlay_renderer.h"
 
 namespace dismantle::ui {

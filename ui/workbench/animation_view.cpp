@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "ui/plan/explosion_guidelines.h"
-#include "ui/plan/plan_session.h"
+#include "engine/session/plan_session.h"
 
 namespace dismantle::ui {
 namespace {

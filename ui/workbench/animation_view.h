@@ -8,14 +8,16 @@
 #include <cstdint>
 #include <vector>
 
-#include "ui/plan/phase_pose.h"
+#include "engine/animation/phase_pose.h"
 #include "ui/render/cue_pass.h"
 #include "ui/render/part_appearance.h"
 #include "ui/workbench/phase_snapshots.h"
 
-namespace dismantle::ui {
-
+namespace dismantle {
 class PlanSession;
+}
+
+namespace dismantle::ui {
 
 // Red of the partitions that move in a phase (snapshots and the view alike), brighter than the
 // required parts' red so a required actor still reads as moving.

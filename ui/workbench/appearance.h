@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "ui/render/part_appearance.h"
-#include "ui/workbench/document.h"
+#include "engine/session/document.h"
 
 namespace dismantle::ui {
 

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "ui/workbench/document.h"
+#include "engine/session/document.h"
 
 namespace dismantle::ui {
 

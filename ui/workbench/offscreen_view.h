@@ -9,7 +9,7 @@
 
 #include "ui/plan/screen_labels.h"
 #include "ui/render/motion_blur_params.h"
-#include "ui/workbench/document.h"
+#include "engine/session/document.h"
 
 namespace dismantle::ui {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "engine/assembly/assembly.h"
-#include "ui/plan/phase_pose.h"
+#include "engine/animation/phase_pose.h"
 #include "ui/render/camera.h"
 #include "ui/render/part_appearance.h"
 #include "ui/render/render_target.h"

@@ -22,7 +22,7 @@
 #include "ui/workbench/animation_view.h"
 #include "ui/workbench/appearance.h"
 #include "ui/workbench/background_task.h"
-#include "ui/workbench/document.h"
+#include "engine/session/document.h"
 #include "ui/workbench/frame_pacer.h"
 #include "ui/workbench/frame_stats.h"
 #include "ui/workbench/orbit_benchmark.h"
@@ -33,10 +33,6 @@ namespace dismantle::ui {
 class FileDialog;
 class ScriptRunner;
 
-// A workspace (.json tagged dismantle-workspace) rather than a model (placed-OBJ .json included).
-bool isWorkspacePath(const std::string& path);
-// What the Open dialog lists of .json files: workspaces and placed-OBJ assemblies.
-bool isOpenableJson(const std::string& path);
 enum class UnsavedChoice { Save, Discard, Cancel };
 
 struct LogEntry {

@@ -5,11 +5,12 @@
 
 #include "engine/core/error.h"
 #include "engine/io/load.h"
-#include "engine/plan/workspace.h"
-#include "engine/preprocess/pipeline.h"
 #include "engine/io/model_key.h"
+#include "engine/plan/workspace.h"
+#include "engine/session/workspace_path.h"
+#include "engine/store/preprocess_and_cache.h"
+#include "engine/store/static_info_cache.h"
 #include "ui/plan/focus.h"
-#include "ui/workbench/static_info_cache.h"
 #include "ui/workbench/up_axis.h"
 #include "ui/workbench/workbench.h"
 
@@ -121,27 +122,19 @@ void Workbench::runPreprocess() {
   auto assembly = doc_.assembly;
   const PreprocessParams params = doc_.params;
   const std::string hash = doc_.modelHash;
-  auto result = std::make_shared<std::shared_ptr<StaticInfo>>();
-  auto seconds = std::make_shared<double>(0.0);
-  auto cacheFile = std::make_shared<std::string>();
+  const std::string model = doc_.path;
+  auto result = std::make_shared<PreprocessedInfo>();
   log(LogEntry::Level::Info, "preprocessing " + std::filesystem::path(doc_.path).filename().string());
   preprocessTask_ = std::make_unique<BackgroundTask>(
       "Preprocessing", queue_,
-      [assembly, params, hash, result, seconds, cacheFile](TaskContext& ctx) {
-        const auto t0 = std::chrono::steady_clock::now();
-        auto info = std::make_shared<StaticInfo>(preprocess(*assembly, params, ctx, hash));
-        *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        try {
-          *cacheFile = cacheStaticInfo(hash, *info);
-        } catch (const std::exception& e) {
-          ctx.warn(std::string("cannot cache static information: ") + e.what());
-        }
-        *result = std::move(info);
+      [assembly, model, params, hash, result](TaskContext& ctx) {
+        *result = preprocessAndCache(*assembly, model, hash, params, ctx);
+        if (!result->cacheProblem.empty()) ctx.warn(result->cacheProblem);
       },
-      [this, assembly, result, seconds, cacheFile](BackgroundTask::Outcome outcome, const std::string& message) {
+      [this, assembly, result](BackgroundTask::Outcome outcome, const std::string& message) {
         if (assembly != doc_.assembly) return;  // a different model was opened meanwhile
         if (outcome == BackgroundTask::Outcome::Done)
-          onPreprocessed(*result, *seconds, *cacheFile);
+          onPreprocessed(result->info, result->seconds, result->file);
         else if (outcome == BackgroundTask::Outcome::Cancelled)
           log(LogEntry::Level::Info, "preprocessing cancelled; the previous results stay in use");
         else

@@ -2,7 +2,7 @@
 // The disassembly problem being edited in the workbench (SPEC §2): the assembly, its static
 // information when preprocessing has run, the preprocessing parameters (which carry the fixed
 // parts and separators), the required parts, and — once there is static information — the
-// planner holding the partition tree and every edit. The Workbench changes it through its
+// planner holding the partition tree and every edit. The workbench changes it through its
 // commands and marks it modified.
 #include <algorithm>
 #include <memory>
@@ -13,9 +13,9 @@
 #include "engine/io/load.h"
 #include "engine/preprocess/params.h"
 #include "engine/preprocess/static_info.h"
-#include "ui/plan/plan_session.h"
+#include "engine/session/plan_session.h"
 
-namespace dismantle::ui {
+namespace dismantle {
 
 struct Document {
   std::string path;       // the model (or workspace) file
@@ -48,4 +48,4 @@ struct Document {
   }
 };
 
-}  // namespace dismantle::ui
+}  // namespace dismantle

@@ -10,9 +10,9 @@
 #include "engine/assembly/assembly.h"
 #include "engine/plan/partition_tree.h"
 #include "engine/plan/plan_types.h"
-#include "ui/plan/animation_path.h"
+#include "engine/animation/animation_path.h"
 
-namespace dismantle::ui {
+namespace dismantle {
 
 enum class PhaseRole : std::uint8_t {
   Remainder,  // still in the assembly during the phase (drawn in the current style)
@@ -60,4 +60,4 @@ std::vector<Vec3> phaseFramePoints(const AnimationPhase& phase, const Assembly& 
 // path to where the preview shows it.
 std::vector<std::vector<Vec3>> phaseGuidelines(const AnimationPhase& phase);
 
-}  // namespace dismantle::ui
+}  // namespace dismantle

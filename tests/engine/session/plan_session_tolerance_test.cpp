@@ -9,10 +9,9 @@
 
 #include "engine/preprocess/pipeline.h"
 #include "samples/builders/samples.h"
-#include "ui/plan/plan_session.h"
+#include "engine/session/plan_session.h"
 
 using namespace dismantle;
-using namespace dismantle::ui;
 
 namespace {
 

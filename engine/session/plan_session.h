@@ -15,7 +15,7 @@
 #include "engine/plan/planner.h"
 #include "engine/plan/tolerant_plan.h"
 
-namespace dismantle::ui {
+namespace dismantle {
 
 class PlanSession {
  public:
@@ -93,4 +93,4 @@ class PlanSession {
   std::size_t toleranceRelations_ = 0;
 };
 
-}  // namespace dismantle::ui
+}  // namespace dismantle

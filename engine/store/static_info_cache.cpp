@@ -1,4 +1,4 @@
-#include "ui/workbench/static_info_cache.h"
+#include "engine/store/static_info_cache.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -9,7 +9,7 @@
 #include "engine/store/content_hash.h"
 #include "engine/store/static_info_file.h"
 
-namespace dismantle::ui {
+namespace dismantle {
 namespace {
 
 namespace fs = std::filesystem;
@@ -149,4 +149,4 @@ std::string cacheStaticInfo(const std::string& modelHash, const StaticInfo& info
   return cache.string();
 }
 
-}  // namespace dismantle::ui
+}  // namespace dismantle

@@ -1,10 +1,10 @@
-#include "ui/plan/animation_path.h"
+#include "engine/animation/animation_path.h"
 
 #include <algorithm>
 
 #include "engine/plan/explosion.h"
 
-namespace dismantle::ui {
+namespace dismantle {
 namespace {
 
 // Smoothstep: zero velocity at both ends of a segment, so consecutive segments join without a jump
@@ -63,4 +63,4 @@ std::vector<Vec3> finiteRemovalPath(const ChosenAction& action, double delta, co
   return legs;
 }
 
-}  // namespace dismantle::ui
+}  // namespace dismantle

@@ -1,11 +1,11 @@
-#include "ui/plan/plan_session.h"
+#include "engine/session/plan_session.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "engine/plan/peeling.h"
 
-namespace dismantle::ui {
+namespace dismantle {
 
 PlanSession::PlanSession(std::shared_ptr<const Assembly> assembly, std::shared_ptr<const StaticInfo> info)
     : assembly_(std::move(assembly)),
@@ -169,4 +169,4 @@ std::vector<StopState> PlanSession::dualStopsWhenRemoved(int partition, const Ac
   return PeelingRun(planner_->index(), state).dualStopStates(partition, key);
 }
 
-}  // namespace dismantle::ui
+}  // namespace dismantle

@@ -9,7 +9,7 @@
 #include "engine/geometry/types.h"
 #include "engine/plan/plan_types.h"
 
-namespace dismantle::ui {
+namespace dismantle {
 
 // How fast paths play: constant speed per segment, eased at both ends, so a dual action visibly
 // comes to rest at its stop before it turns.
@@ -48,4 +48,4 @@ class AnimationPath {
 std::vector<Vec3> finiteRemovalPath(const ChosenAction& action, double delta, const Aabb& box, const Aabb& clearOf,
                                     double minLast);
 
-}  // namespace dismantle::ui
+}  // namespace dismantle

@@ -2,7 +2,7 @@
 // animation phase of the plan, its actors moving along paths that start at their initial place,
 // are continuous, end where the phase preview shows them (clear of what remains), and for a dual
 // action rest at the chosen stop before they turn; parts removed earlier are not drawn.
-#include "ui/plan/phase_pose.h"
+#include "engine/animation/phase_pose.h"
 
 #include <doctest/doctest.h>
 
@@ -15,7 +15,6 @@
 #include "samples/builders/samples.h"
 
 using namespace dismantle;
-using namespace dismantle::ui;
 
 namespace {
 

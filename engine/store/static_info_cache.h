@@ -11,7 +11,7 @@
 #include "engine/preprocess/params.h"
 #include "engine/preprocess/static_info.h"
 
-namespace dismantle::ui {
+namespace dismantle {
 
 // A hash of what preprocessing results depend on, from parameters as resolveParams gives them
 // (D resolved, fixed names from the file added): σ, λ, α, res, D, stops, fixed parts and
@@ -54,4 +54,4 @@ FoundStaticInfo findStaticInfo(const Assembly& as, const std::string& modelHash,
 // returns the file; throws dismantle::Error when it cannot.
 std::string cacheStaticInfo(const std::string& modelHash, const StaticInfo& info);
 
-}  // namespace dismantle::ui
+}  // namespace dismantle

@@ -1,9 +1,9 @@
-#include "ui/plan/phase_pose.h"
+#include "engine/animation/phase_pose.h"
 
 #include <algorithm>
 #include <map>
 
-namespace dismantle::ui {
+namespace dismantle {
 namespace {
 
 void addCorners(std::vector<Vec3>& out, const Aabb& b) {
@@ -97,4 +97,4 @@ std::vector<std::vector<Vec3>> phaseGuidelines(const AnimationPhase& phase) {
   return out;
 }
 
-}  // namespace dismantle::ui
+}  // namespace dismantle
