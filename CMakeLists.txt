@@ -17,6 +17,7 @@ option(DISMANTLE_WITH_CUDA "Build the CUDA preprocessing backend (gpu/)" ${_cuda
 option(DISMANTLE_BUILD_TESTS "Build the doctest suites under tests/" ON)
 option(DISMANTLE_BENCHMARKS "Build the benchmark programs under tests/bench/" ON)
 option(DISMANTLE_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(DISMANTLE_FUZZ "Build only the readers and their libFuzzer targets (tests/fuzz; needs clang)" OFF)
 option(DISMANTLE_WITH_OCCT "STEP and IGES import through Open CASCADE, when it is found (engine/io/step_reader.h)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -94,6 +95,11 @@ if(DISMANTLE_WITH_OCCT)
   else()
     message(STATUS "Open CASCADE not found: STEP and IGES import not built in (setup.sh installs libocct-*-dev)")
   endif()
+endif()
+
+if(DISMANTLE_FUZZ)
+  add_subdirectory(tests/fuzz)  # the readers and their fuzz targets, nothing else (tests/fuzz/README.md)
+  return()
 endif()
 
 add_subdirectory(third_party)

@@ -7,7 +7,8 @@ packages=(build-essential cmake pkg-config ccache libimgui-dev libglfw3-dev pyth
   libtinyobjloader-dev libcoin-dev doctest-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libtbb-dev fonts-dejavu-core libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri xvfb xauth xdotool
   chromium  # chromium: the instructions page is checked in a real browser (tests/ui/instructions_test.cpp)
-  libocct-data-exchange-dev)  # STEP/IGES import (engine/io/step_reader.h); pulls in the other libocct-*-dev
+  libocct-data-exchange-dev  # STEP/IGES import (engine/io/step_reader.h); pulls in the other libocct-*-dev
+  clang libclang-rt-14-dev)  # the readers' libFuzzer targets (tests/fuzz), a short run of which CI makes
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

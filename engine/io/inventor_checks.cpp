@@ -17,8 +17,11 @@
 #include <Inventor/fields/SoSFInt32.h>
 #include <Inventor/fields/SoSFNode.h>
 #include <Inventor/misc/SoState.h>
+#include <Inventor/nodes/SoFaceSet.h>
 #include <Inventor/nodes/SoShape.h>
+#include <Inventor/nodes/SoTriangleStripSet.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -52,17 +55,32 @@ const E* elementOf(SoState* state) {
   return enabled<E>(state) ? E::getInstance(state) : nullptr;
 }
 
+// How a shape's normals, colours or texture coordinates are selected, as far as the checks care.
+enum class Binding {
+  Unindexed,         // overall, per part, per face or per vertex in order
+  PerPartIndexed,    // through the attribute's own index: one per strip or face
+  PerFaceIndexed,    // one per face (a strip set: per triangle)
+  PerVertexIndexed,  // through its own index, else through coordIndex
+  VrmlPerFace,       // VRML 2 colorPerVertex / normalPerVertex FALSE: own index optional
+};
+
+Binding fromElement(int value) {  // SoNormalBindingElement and SoMaterialBindingElement share values
+  switch (value) {
+    case SoNormalBindingElement::PER_PART_INDEXED: return Binding::PerPartIndexed;
+    case SoNormalBindingElement::PER_FACE_INDEXED: return Binding::PerFaceIndexed;
+    case SoNormalBindingElement::PER_VERTEX_INDEXED: return Binding::PerVertexIndexed;
+    default: return Binding::Unindexed;
+  }
+}
+
 // The arrays Coin will read for this shape: its own nodes (VRML 2 `coord`, `normal`, ...), an
 // Inventor vertexProperty that supplies them, else what the traversal state holds.
 struct Arrays {
   int coords = 0, normals = 0, colours = 0, texCoords = 0;
   const SbVec3f* coords3 = nullptr;
   const SbVec4f* coords4 = nullptr;
-  // Attributes that coordIndex selects when their own index field is left at its default.
-  bool normalsPerVertex = false, coloursPerVertex = false, texCoordsPerVertex = false;
+  Binding normalBinding = Binding::Unindexed, colourBinding = Binding::Unindexed, texBinding = Binding::Unindexed;
 };
-
-bool indexedBinding(int binding) { return binding == SoNormalBindingElement::PER_VERTEX_INDEXED; }
 
 Arrays vrmlArrays(const SoShape* shape) {
   Arrays a;
@@ -73,11 +91,13 @@ Arrays vrmlArrays(const SoShape* shape) {
   a.normals = countIn(nodeIn(shape, "normal"), "vector");
   a.colours = countIn(nodeIn(shape, "color"), "color");
   a.texCoords = countIn(nodeIn(shape, "texCoord"), "point");
-  const auto* nPerVertex = fieldOf<SoSFBool>(shape, "normalPerVertex");
-  const auto* cPerVertex = fieldOf<SoSFBool>(shape, "colorPerVertex");
-  a.normalsPerVertex = nPerVertex && nPerVertex->getValue();
-  a.coloursPerVertex = cPerVertex && cPerVertex->getValue();
-  a.texCoordsPerVertex = true;
+  const auto perVertex = [&](const char* field) {
+    const auto* f = fieldOf<SoSFBool>(shape, field);
+    return f && f->getValue() ? Binding::PerVertexIndexed : Binding::VrmlPerFace;
+  };
+  a.normalBinding = perVertex("normalPerVertex");
+  a.colourBinding = perVertex("colorPerVertex");
+  a.texBinding = Binding::PerVertexIndexed;
   return a;
 }
 
@@ -92,32 +112,33 @@ Arrays inventorArrays(SoState* state, const SoShape* shape) {
     if (c->is3D()) a.coords3 = c->getArrayPtr3();
     else a.coords4 = c->getArrayPtr4();
   }
-  const auto* vpNormalBinding = fieldOf<SoSFEnum>(vp, "normalBinding");
-  const auto* vpMaterialBinding = fieldOf<SoSFEnum>(vp, "materialBinding");
+  // A vertexProperty's bindings hold when it supplies the attribute, the state's otherwise.
+  const auto vpBinding = [&](const char* field) {
+    const auto* f = fieldOf<SoSFEnum>(vp, field);
+    return fromElement(f ? f->getValue() : SoNormalBindingElement::OVERALL);
+  };
   if (int n = countIn(vp, "normal"); n > 0) {
     a.normals = n;
-    a.normalsPerVertex = vpNormalBinding && indexedBinding(vpNormalBinding->getValue());
+    a.normalBinding = vpBinding("normalBinding");
   } else if (const auto* e = elementOf<SoNormalElement>(state)) {
     a.normals = e->getNum();
-    a.normalsPerVertex = enabled<SoNormalBindingElement>(state) &&
-                         indexedBinding(SoNormalBindingElement::get(state));
+    if (enabled<SoNormalBindingElement>(state)) a.normalBinding = fromElement(SoNormalBindingElement::get(state));
   }
   if (int n = countIn(vp, "orderedRGBA"); n > 0) {
     a.colours = n;
-    a.coloursPerVertex = vpMaterialBinding && indexedBinding(vpMaterialBinding->getValue());
+    a.colourBinding = vpBinding("materialBinding");
   } else if (const auto* e = elementOf<SoLazyElement>(state)) {
     a.colours = e->getNumDiffuse();
-    a.coloursPerVertex = enabled<SoMaterialBindingElement>(state) &&
-                         SoMaterialBindingElement::get(state) == SoMaterialBindingElement::PER_VERTEX_INDEXED;
+    if (enabled<SoMaterialBindingElement>(state)) a.colourBinding = fromElement(SoMaterialBindingElement::get(state));
   }
   if (int n = countIn(vp, "texCoord"); n > 0) {
     a.texCoords = n;
-    a.texCoordsPerVertex = true;
+    a.texBinding = Binding::PerVertexIndexed;
   } else if (const auto* e = elementOf<SoTextureCoordinateElement>(state)) {
     a.texCoords = e->getNum();
-    a.texCoordsPerVertex = enabled<SoTextureCoordinateBindingElement>(state) &&
-                           SoTextureCoordinateBindingElement::get(state) ==
-                               SoTextureCoordinateBindingElement::PER_VERTEX_INDEXED;
+    if (enabled<SoTextureCoordinateBindingElement>(state) &&
+        SoTextureCoordinateBindingElement::get(state) == SoTextureCoordinateBindingElement::PER_VERTEX_INDEXED)
+      a.texBinding = Binding::PerVertexIndexed;
   }
   return a;
 }
@@ -135,23 +156,58 @@ std::string badIndex(const SoMFInt32& index, std::int64_t count, const std::stri
   return {};
 }
 
-// An attribute (normals, colours, texture coordinates) is read through its own index field, or
-// through coordIndex when that is left at its default and the binding is per vertex, indexed.
-std::string badAttributeIndex(const SoShape* shape, const char* field, int count, bool perVertex, const char* items) {
-  if (count <= 0) return {};  // none supplied: Coin generates normals, uses the default colour
-  const auto* own = fieldOf<SoMFInt32>(shape, field);
-  if (own && !isDefaultIndex(*own)) return badIndex(*own, count, field, items);
-  const auto* coordIndex = fieldOf<SoMFInt32>(shape, "coordIndex");
-  if (perVertex && coordIndex) {
-    std::string why = badIndex(*coordIndex, count, "coordIndex", items);
-    if (!why.empty()) return why + " (" + field + " is empty, so coordIndex selects them too)";
+// Faces (strips, polylines) of a coordIndex, and the triangles a strip set makes of them.
+struct Runs {
+  std::int64_t runs = 0, stripTriangles = 0;
+};
+Runs runsOf(const SoMFInt32& coordIndex) {
+  Runs r;
+  std::int64_t length = 0;
+  for (int i = 0; i <= coordIndex.getNum(); ++i) {
+    if (i == coordIndex.getNum() || coordIndex[i] < 0) {
+      if (length > 0) ++r.runs;
+      r.stripTriangles += std::max<std::int64_t>(length - 2, 0);
+      length = 0;
+    } else {
+      ++length;
+    }
   }
+  return r;
+}
+
+// An attribute (normals, colours, texture coordinates) of an indexed shape is read through its
+// own index field, or through coordIndex when that is left at its default and the binding is per
+// vertex, indexed. Coin reads a per-face or per-part indexed binding's index array without
+// looking: a missing one is a null dereference (SoIndexedFaceSet, SoIndexedTriangleStripSet), a
+// short one reads past its end.
+std::string badAttributeIndex(const SoShape* shape, const char* field, int count, Binding binding, const char* items) {
+  const auto* coordIndex = fieldOf<SoMFInt32>(shape, "coordIndex");
+  if (count <= 0 || !coordIndex || binding == Binding::Unindexed) return {};
+  const auto* own = fieldOf<SoMFInt32>(shape, field);
+  const bool given = own && !isDefaultIndex(*own);
+  if (!given) {
+    if (binding == Binding::PerVertexIndexed) {
+      std::string why = badIndex(*coordIndex, count, "coordIndex", items);
+      if (!why.empty()) return why + " (" + field + " is empty, so coordIndex selects them too)";
+    }
+    if (binding == Binding::PerPartIndexed || binding == Binding::PerFaceIndexed)
+      return std::string("its ") + items + " are bound per " + (binding == Binding::PerPartIndexed ? "part" : "face") +
+             ", indexed, but " + field + " is empty";
+    return {};
+  }
+  if (std::string why = badIndex(*own, count, field, items); !why.empty()) return why;
+  const Runs runs = runsOf(*coordIndex);
+  const bool strips = shape->isOfType(SoType::fromName("IndexedTriangleStripSet"));
+  const std::int64_t needed = binding == Binding::PerVertexIndexed ? coordIndex->getNum()
+                              : binding == Binding::PerFaceIndexed && strips ? runs.stripTriangles
+                                                                            : runs.runs;
+  if (own->getNum() < needed)
+    return std::string(field) + " has " + std::to_string(own->getNum()) + " entries where Coin reads " + std::to_string(needed);
   return {};
 }
 
 // Non-indexed shapes use consecutive coordinates from startIndex: FaceSet, TriangleStripSet and
-// LineSet by numVertices (-1, the last, takes the rest), QuadMesh by rows × columns, PointSet by
-// numPoints.
+// LineSet by numVertices, QuadMesh by rows × columns, PointSet by numPoints.
 std::string badVertexCounts(const SoShape* shape, std::int64_t coords) {
   std::int64_t start = 0;
   if (const auto* s = fieldOf<SoSFInt32>(shape, "startIndex")) {
@@ -160,11 +216,20 @@ std::string badVertexCounts(const SoShape* shape, std::int64_t coords) {
   }
   std::int64_t needed = 0;
   if (const auto* counts = fieldOf<SoMFInt32>(shape, "numVertices")) {
-    for (int i = 0; i < counts->getNum(); ++i) {
-      const std::int64_t n = (*counts)[i];
-      if (n == -1 && i == counts->getNum() - 1) break;
-      if (n < 0) return "numVertices[" + std::to_string(i) + "] = " + std::to_string(n) + " is negative";
-      needed += n;
+    // Coin faults on a face of fewer than 3 vertices and loops without end on such a strip; -1
+    // ("the rest") works only as the one entry.
+    const bool triangles = shape->isOfType(SoFaceSet::getClassTypeId()) || shape->isOfType(SoTriangleStripSet::getClassTypeId());
+    const std::int64_t least = triangles ? 3 : 0;
+    if (counts->getNum() == 1 && (*counts)[0] == -1) {
+      if (triangles && coords - start < least)
+        return "numVertices -1 leaves " + std::to_string(std::max<std::int64_t>(coords - start, 0)) + " coordinates, fewer than 3";
+    } else {
+      for (int i = 0; i < counts->getNum(); ++i) {
+        const std::int64_t n = (*counts)[i];
+        if (n < 0) return "numVertices[" + std::to_string(i) + "] = " + std::to_string(n) + " is negative or not the only entry";
+        if (n < least) return "numVertices[" + std::to_string(i) + "] = " + std::to_string(n) + " is fewer than 3 vertices";
+        needed += n;
+      }
     }
   } else if (const auto* points = fieldOf<SoSFInt32>(shape, "numPoints")) {
     if (points->getValue() < -1) return "numPoints " + std::to_string(points->getValue()) + " is negative";
@@ -220,9 +285,9 @@ std::string firstProblem(SoState* state, const SoShape* shape) {
   const char* normalIndex = "normalIndex";
   const char* colourIndex = vrml2 ? "colorIndex" : "materialIndex";
   const char* texIndex = vrml2 ? "texCoordIndex" : "textureCoordIndex";
-  for (const std::string& why : {badAttributeIndex(shape, normalIndex, a.normals, a.normalsPerVertex, "normals"),
-                                 badAttributeIndex(shape, colourIndex, a.colours, a.coloursPerVertex, "colours"),
-                                 badAttributeIndex(shape, texIndex, a.texCoords, a.texCoordsPerVertex, "texture coordinates")})
+  for (const std::string& why : {badAttributeIndex(shape, normalIndex, a.normals, a.normalBinding, "normals"),
+                                 badAttributeIndex(shape, colourIndex, a.colours, a.colourBinding, "colours"),
+                                 badAttributeIndex(shape, texIndex, a.texCoords, a.texBinding, "texture coordinates")})
     if (!why.empty()) return why;
   return badCoordinates(a);
 }

@@ -14,6 +14,7 @@
 
 #include <cstring>
 #include <mutex>
+#include <new>
 #include <unordered_map>
 
 #include "engine/core/error.h"
@@ -187,7 +188,14 @@ std::vector<RawPart> readInventorParts(const std::string& path, const LoadOption
   SoInput in;
   if (!in.openFile(path.c_str(), /*okIfNotFound=*/TRUE)) throw InputError(path, "cannot open the file for reading");
   if (!in.isValidFile()) throw InputError(path, "not an Open Inventor or VRML file (no valid '#Inventor' or '#VRML' header)");
-  SoSeparator* root = SoDB::readAll(&in);
+  SoSeparator* root = nullptr;
+  try {
+    root = SoDB::readAll(&in);
+  } catch (const std::bad_alloc&) {
+    // A binary file's value count is allocated as read (SoMField::allocValues): nothing to check
+    // before Coin acts on it, but the allocation fails and unwinds to here.
+    throw InputError(path, "Coin could not allocate what the file asks for (a count in it is absurd)");
+  }
   if (!root) {
     const std::string why = errors.text();
     throw InputError(path, "not a readable Open Inventor / VRML file" + (why.empty() ? std::string() : ": " + why));
@@ -223,8 +231,17 @@ std::vector<RawPart> readInventorParts(const std::string& path, const LoadOption
 
 }  // namespace dismantle
 
-#if defined(__SANITIZE_ADDRESS__)
-// SoDB::init allocates global fields it never frees (SoSFTime "realTime"): not our leak, and it
-// would turn every sanitizer run that touches Coin into an exit code 23.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libCoin.so\n"; }
+// Leaks that are the libraries' own, kept out of LeakSanitizer's reports (the sanitizer build and
+// the fuzz targets): here because this file is linked wherever a model is read; a file of its own
+// in the static library would not be.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)  // clang (the fuzz build) does not define GCC's macro
+#define DISMANTLE_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(DISMANTLE_ASAN)
+// Coin: SoDB::init allocates global fields it never frees (SoSFTime "realTime"), and the part of a
+// scene it had read stays allocated when an absurd count in a binary file makes an allocation
+// throw. Open CASCADE (libTK*): its STEP reader keeps entities of a malformed file it gave up on.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libCoin.so\nleak:libTK\n"; }
 #endif

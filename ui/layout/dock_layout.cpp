@@ -105,7 +105,10 @@ void DockLayout::reconcile(const std::vector<std::pair<std::string, DockEdge>>& 
     if (std::find(r.tabs.begin(), r.tabs.end(), r.active) == r.tabs.end())
       r.active = r.tabs.empty() ? "" : r.tabs.front();
   }
-  for (const auto& [id, edge] : panels) {
+  for (const auto& panel : panels) {
+    // Not a structured binding: clang 14 (the fuzz build, tests/fuzz) cannot capture one in a lambda.
+    const auto& id = panel.first;
+    const auto& edge = panel.second;
     const bool placed = std::any_of(regions.begin(), regions.end(), [&](const DockRegion& r) {
       return std::find(r.tabs.begin(), r.tabs.end(), id) != r.tabs.end();
     });

@@ -50,6 +50,10 @@ TEST_CASE("every file in fuzz_regressions is an InputError, never a crash") {
   int files = 0;
   for (const auto& entry : fs::directory_iterator(kRegressions)) {
     if (entry.path().filename() == "SOURCE.txt") continue;
+#if defined(__SANITIZE_ADDRESS__)
+    // ASan's operator new aborts on an absurd size where a plain build throws (SOURCE.txt).
+    if (entry.path().filename().string().find("absurd_count") != std::string::npos) continue;
+#endif
     ++files;
     CAPTURE(entry.path().string());
     CHECK_THROWS_AS(loadAssembly(entry.path().string()), InputError);
@@ -78,6 +82,15 @@ TEST_CASE("non-indexed shapes: vertex counts and start indices past the coordina
             .find("QuadMesh: uses coordinates 0 to 17 of its 4") != std::string::npos);
   CHECK(refusal(writeTemp("negcount.iv", inventor(std::string(kSquare) + "FaceSet { numVertices [ -5 ] }")))
             .find("numVertices[0] = -5 is negative") != std::string::npos);
+  // Faces and strips of fewer than 3 vertices: Coin faults (FaceSet) or never ends (TriangleStripSet).
+  CHECK(refusal(writeTemp("two.iv", inventor(std::string(kSquare) + "FaceSet { numVertices [ 2 ] }")))
+            .find("numVertices[0] = 2 is fewer than 3 vertices") != std::string::npos);
+  CHECK(refusal(writeTemp("strip1.iv", inventor(std::string(kSquare) + "TriangleStripSet { numVertices [ 3, 1 ] }")))
+            .find("numVertices[1] = 1 is fewer than 3 vertices") != std::string::npos);
+  CHECK(refusal(writeTemp("rest.iv", inventor(std::string(kSquare) + "FaceSet { numVertices [ 3, -1 ] }")))
+            .find("not the only entry") != std::string::npos);
+  CHECK(refusal(writeTemp("rest2.iv", inventor(std::string(kSquare) + "FaceSet { startIndex 2 numVertices [ -1 ] }")))
+            .find("numVertices -1 leaves 2 coordinates, fewer than 3") != std::string::npos);
 }
 
 TEST_CASE("normals and colours selected by index must exist") {
@@ -96,6 +109,21 @@ TEST_CASE("normals and colours selected by index must exist") {
 
 // Coin's text parser refuses "nan" and "inf" and reads 1e39 as 0, but 1e30 passes (and a binary
 // file holds any bit pattern, NaN included).
+TEST_CASE("an indexed per-face or per-part binding needs its own index, long enough") {
+  // Coin reads the missing index array: a null dereference (tests/data/fuzz_regressions).
+  CHECK(refusal(kRegressions + "/inventor_strip_material_per_face_indexed.iv")
+            .find("IndexedTriangleStripSet: its colours are bound per face, indexed, but materialIndex is empty") != std::string::npos);
+  const std::string perFace = "Normal { vector [ 0 0 1 ] }\nNormalBinding { value PER_FACE_INDEXED }\n";
+  CHECK(refusal(writeTemp("pf.iv", inventor(std::string(kSquare) + perFace + "IndexedFaceSet { coordIndex [ 0, 1, 2, -1, 0, 2, 3, -1 ] }")))
+            .find("IndexedFaceSet: its normals are bound per face, indexed, but normalIndex is empty") != std::string::npos);
+  CHECK(refusal(writeTemp("short.iv", inventor(std::string(kSquare) + perFace +
+                                                "IndexedFaceSet { coordIndex [ 0, 1, 2, -1, 0, 2, 3, -1 ] normalIndex [ 0 ] }")))
+            .find("normalIndex has 1 entries where Coin reads 2") != std::string::npos);
+  // Given in full, it loads.
+  CHECK_NOTHROW(loadAssembly(writeTemp("pf_ok.iv", inventor(std::string(kSquare) + perFace +
+                                                             "IndexedFaceSet { coordIndex [ 0, 1, 2, -1, 0, 2, 3, -1 ] normalIndex [ 0, 0 ] }"))));
+}
+
 TEST_CASE("non-finite coordinates, sizes and transforms are refused") {
   CHECK(refusal(writeTemp("nan.iv", inventor("Coordinate3 { point [ 0 0 0, 1 0 0, 1e30 1 0 ] }\nIndexedFaceSet { coordIndex [ 0, 1, 2, -1 ] }")))
             .find("coordinate 2 is not a finite point within ±1e12") != std::string::npos);
@@ -116,6 +144,6 @@ Shape { geometry IndexedFaceSet {
 TEST_CASE("valid indexed and non-indexed shapes still load") {
   const Assembly as = loadAssembly(writeTemp("ok.iv", inventor(std::string(kSquare) +
                                                                 "IndexedFaceSet { coordIndex [ 0, 1, 2, -1, 0, 2, 3, -1 ] }\n"
-                                                                "FaceSet { numVertices [ 3 ] }\nQuadMesh { verticesPerColumn 2 verticesPerRow 2 }")));
+                                                                "FaceSet { numVertices [ 3 ] }\nTriangleStripSet { numVertices [ -1 ] }\nQuadMesh { verticesPerColumn 2 verticesPerRow 2 }")));
   CHECK(as.parts.size() >= 1);
 }
