@@ -2,12 +2,13 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 
 #include "engine/core/error.h"
 #include "engine/io/gltf_writer.h"
 #include "engine/io/inventor_writer.h"
 #include "engine/io/obj_writer.h"
+#include "engine/store/atomic_file.h"
 
 namespace dismantle {
 
@@ -17,28 +18,14 @@ void saveAssembly(const Assembly& as, const std::string& path) {
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext != ".iv" && ext != ".obj" && ext != ".gltf" && ext != ".glb")
     throw Error(path + ": cannot save as '" + ext + "' (expected .iv, .obj, .gltf or .glb)");
-  const std::string tmp = path + ".partial";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(path + ": cannot open for writing");
-    if (ext == ".iv") writeInventor(out, as);
-    else if (ext == ".obj") writeObj(out, as);
-    else if (ext == ".gltf") writeGltf(out, as);
-    else writeGlb(out, as);
-    out.flush();
-    if (!out) {
-      out.close();
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw Error(path + ": writing failed (disk full?)");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw Error(path + ": cannot replace the file: " + ec.message());
-  }
+  // Rendered in memory, then store::writeFileAtomically (temporary file, fsync, rename, directory
+  // fsync): a kill -9 or power loss at any moment leaves the previous file or the new one.
+  std::ostringstream out;
+  if (ext == ".iv") writeInventor(out, as);
+  else if (ext == ".obj") writeObj(out, as);
+  else if (ext == ".gltf") writeGltf(out, as);
+  else writeGlb(out, as);
+  store::writeFileAtomically(path, out.str());
 }
 
 }  // namespace dismantle

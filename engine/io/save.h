@@ -1,7 +1,7 @@
 #pragma once
-// Saving an assembly by extension (.iv, .obj, .gltf, .glb), atomically: the file is written next
-// to the target and renamed over it only when complete, so a good file is never replaced by a
-// half-written one (SPEC §8).
+// Saving an assembly by extension (.iv, .obj, .gltf, .glb), atomically (store::writeFileAtomically:
+// written next to the target, flushed to disk, renamed over it), so a good file is never replaced
+// by a half-written one, even by kill -9 or a power loss (SPEC §8).
 #include <string>
 
 #include "engine/assembly/assembly.h"

@@ -123,6 +123,7 @@ TEST_CASE("saving is atomic: a failed save leaves the old file alone") {
   fs::create_directories(blocker / "inside");
   CHECK_THROWS_WITH_AS(saveAssembly(a, blocker.string()), doctest::Contains("blocked.obj"), Error);
   CHECK(fs::is_directory(blocker / "inside"));
-  CHECK(!fs::exists(blocker.string() + ".partial"));
+  for (const auto& e : fs::directory_iterator(dir))  // the temporary file is removed
+    CHECK(e.path().filename().string().find(".tmp") == std::string::npos);
   fs::remove_all(dir);
 }
