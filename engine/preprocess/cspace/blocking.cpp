@@ -21,6 +21,7 @@
 #include "engine/preprocess/cspace/group_meaning.h"
 #include "engine/preprocess/cspace/query_region.h"
 #include "engine/preprocess/cspace/start_overlap.h"
+#include "engine/preprocess/memory_limit.h"
 #include "engine/preprocess/stages.h"
 
 namespace dismantle::cspace {
@@ -270,14 +271,21 @@ void evaluate(const Stage& sg, const std::vector<int>& selected, const std::vect
     sg.ctx.throwIfCancelled();
     // One batch: consecutive group pairs within the candidate budget (at least one).
     std::size_t end = next;
-    std::uint64_t used = 0;
+    std::uint64_t used = 0, largest = 0;
+    std::pair<int, int> largestPair;
     while (end < groupJobs.size()) {
       const auto [ga, gb] = groupJobs[end].first;
       const std::uint64_t est = candidateEstimate(sg.topo[ga], sg.topo[gb]);
       if (end > next && used + est > budget) break;
       used += est;
+      if (est >= largest) {
+        largest = est;
+        largestPair = groupJobs[end].first;
+      }
       ++end;
     }
+    // Bounded memory (memory_limit.h): this batch on top of what is resident (the batch in flight included).
+    checkObstacleMemory(q.as, used, largestPair.first, largestPair.second, largest);
     auto jobs = std::make_shared<std::vector<CastJob>>(end - next);
     std::vector<CullStats> cull(jobs->size());
     std::vector<std::uint64_t> deadCount(jobs->size(), 0), regions(jobs->size(), 0);
