@@ -1,5 +1,6 @@
 // `dismantle [MODEL|WORKSPACE] [--script FILE] [--screenshot OUT.png]` (SPEC §6): the workbench.
-// With no model it opens the bundled sample (SPEC §1.1). Without a display it says so and
+// With no model it opens the bundled sample (SPEC §1.1), planned: base fixed, platen required,
+// in the explosion preview, with a hint for what to try next (issue 14). Without a display it says so and
 // renders headless instead (a PNG of the workbench, by default dismantle-sample.png here).
 #include <cstdio>
 
@@ -23,7 +24,7 @@ int runWorkbenchCommand(const std::vector<std::string>& argv) {
   if (!args.positionals().empty())
     options.model = args.positionals()[0];
   else if (options.script.empty())
-    options.model = defaultSamplePath();
+    options.model = defaultSamplePath(), options.firstRun = true;  // planned at once (issue 14)
   options.screenshot = args.value("screenshot").value_or("");
   options.headless = args.flag("headless");
   options.width = args.integer("width", 0);

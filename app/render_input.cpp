@@ -97,7 +97,6 @@ RenderInput loadRenderInput(const std::string& file, bool needPlan, const std::v
     const int p = *doc.assembly->findPart(n);
     if (!doc.info->fixed[std::size_t(p)]) planner.setPlannerFixed(p, true);
   }
-  doc.required = doc.plan->requiredParts();
   return in;
 }
 

@@ -80,6 +80,13 @@ std::vector<char> PlanSession::requiredParts() const {
   return out;
 }
 
+bool PlanSession::partRequired(int part) const {
+  const PartitionTree& t = planner_->tree();
+  for (int x = t.leafOf(part); x >= 0; x = t.node(x).parent)
+    if (t.node(x).required) return true;
+  return false;
+}
+
 std::vector<char> PlanSession::involvedParts() {
   std::vector<char> out = requiredParts();
   for (const SequenceStep& s : plan().sequence)

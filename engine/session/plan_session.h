@@ -40,6 +40,8 @@ class PlanSession {
 
   // Per part: inside a required partition.
   std::vector<char> requiredParts() const;
+  // The same for one part (its leaf or a partition above it is required).
+  bool partRequired(int part) const;
   // Per part: in a partition of the pruned plan's sequence (or required).
   std::vector<char> involvedParts();
   // Per part: in a partition the diagnosis names (stuck, problem, futile, circular, no actions).

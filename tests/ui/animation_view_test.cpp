@@ -10,6 +10,7 @@
 
 #include "ui/render/gl_context.h"
 #include "ui/render/visual_cues.h"
+#include "ui/workbench/animation_view.h"
 #include "ui/workbench/workbench.h"
 #include "ui_test_util.h"
 #include "workbench_util.h"

@@ -29,10 +29,11 @@ bool hasStage(const BackgroundTask& task, const std::string& name) {
 
 // Fast parameters: this is about which meshes and information are used, not the relations.
 void fastParams(Workbench& wb) {
-  PreprocessParams& p = wb.mutableDocument().params;
+  PreprocessParams p = wb.document().params;
   p.res = 1;
   p.stops = 8;
   p.lambda = 4;
+  wb.setPreprocessParams(p, "parameters");
 }
 
 }  // namespace

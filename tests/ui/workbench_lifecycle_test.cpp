@@ -105,7 +105,9 @@ TEST_CASE("preprocessing runs in the background, cancel keeps the previous resul
   REQUIRE(std::filesystem::exists(wb.staticInfoFile()));
 
   // Re-run with another σ, cancel midway: the first results stay in use.
-  wb.mutableDocument().params.sigma = 0.03;
+  dismantle::PreprocessParams sigma = wb.document().params;
+  sigma.sigma = 0.03;
+  wb.setPreprocessParams(sigma, "sigma");
   wb.runPreprocess();
   for (int i = 0; i < 3; ++i) wb.frame();
   REQUIRE(wb.preprocessing());

@@ -32,7 +32,7 @@ TEST_CASE("a workspace restores the preprocessing parameters and up axis, and fi
     wb.openFile(kBlocks);
     frameUntilIdle(wb);
     REQUIRE(wb.document().hasModel());
-    PreprocessParams& p = wb.mutableDocument().params;
+    PreprocessParams p = wb.document().params;
     p.sigma = 0.01;
     p.lambda = 5;
     p.fovDeg = 3;
@@ -40,6 +40,7 @@ TEST_CASE("a workspace restores the preprocessing parameters and up axis, and fi
     p.stops = 63;
     p.extraDirections = {Vec3(1, 1, 0)};
     p.backend = "cpu";
+    wb.setPreprocessParams(p, "parameters");
     wb.setFixed({0}, true);
     wb.runPreprocess();
     frameUntilIdle(wb);

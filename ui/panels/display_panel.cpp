@@ -68,10 +68,12 @@ class DisplayPanel final : public Panel {
     if (ImGui::Button("Fit selection", ImVec2(110, 0))) wb.fitView(true);
     ImGui::Spacing();
     ImGui::TextDisabled("Background");
-    ViewLook& look = wb.scene().look();
-    ImGui::ColorEdit3("Top", look.backgroundTop.data(), ImGuiColorEditFlags_NoInputs);
+    // Edited on a copy and set through the workbench: undoable, saved with the workspace.
+    Eigen::Vector3f top = wb.scene().look().backgroundTop, bottom = wb.scene().look().backgroundBottom;
+    bool background = ImGui::ColorEdit3("Top", top.data(), ImGuiColorEditFlags_NoInputs);
     ImGui::SameLine();
-    ImGui::ColorEdit3("Bottom", look.backgroundBottom.data(), ImGuiColorEditFlags_NoInputs);
+    background |= ImGui::ColorEdit3("Bottom", bottom.data(), ImGuiColorEditFlags_NoInputs);
+    if (background) wb.setBackground(top, bottom);
     ImGui::Spacing();
     ImGui::Separator();
     ImGui::TextDisabled("%s", wb.context().rendererName().c_str());

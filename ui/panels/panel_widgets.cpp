@@ -46,6 +46,13 @@ void partFlagMenu(Workbench& wb) {
   if (ImGui::MenuItem("Fit View", "Shift+F")) wb.fitView(true);
 }
 
+bool beginPropertyTable(const char* id, int flags) {
+  if (!ImGui::BeginTable(id, 2, flags | ImGuiTableFlags_SizingFixedFit)) return false;
+  ImGui::TableSetupColumn("label", ImGuiTableColumnFlags_WidthFixed);  // fits the widest label
+  ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch);
+  return true;
+}
+
 void propertyRow(const char* label, const char* fmt, ...) {
   ImGui::TableNextRow();
   ImGui::TableSetColumnIndex(0);

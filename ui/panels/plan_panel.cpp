@@ -34,11 +34,11 @@ class PlanPanel final : public Panel {
       return;
     }
     const Planner& planner = session->planner();
-    ImGui::BeginDisabled(!planner.canUndo());
+    ImGui::BeginDisabled(!wb.canUndo());
     if (ImGui::Button("Undo")) wb.undo();
     ImGui::EndDisabled();
     ImGui::SameLine();
-    ImGui::BeginDisabled(!planner.canRedo());
+    ImGui::BeginDisabled(!wb.canRedo());
     if (ImGui::Button("Redo")) wb.redo();
     ImGui::EndDisabled();
     ImGui::SameLine();

@@ -20,18 +20,23 @@ class PreprocessPanel final : public Panel {
   DockEdge defaultEdge() const override { return DockEdge::Right; }
 
   void draw(Workbench& wb) override {
-    Document& doc = wb.mutableDocument();
+    const Document& doc = wb.document();
     loadingBar(wb);
     if (!doc.hasModel()) {
       ImGui::TextDisabled("No model open.");
       return;
     }
     const bool running = wb.preprocessing();
-    PreprocessParams& p = doc.params;
+    // Edited on a copy: a change goes through the workbench's command (undoable, the document
+    // marked modified), named by the parameter so one slider dragged is one edit.
+    PreprocessParams p = doc.params;
+    const char* changed = nullptr;
+    const auto edited = [&](bool c, const char* what) {
+      if (c) changed = what;
+    };
     ImGui::BeginDisabled(running || wb.loading());
     ImGui::PushItemWidth(-130);
     if (doc.tessellated()) tessellation(wb, doc);
-    bool changed = false;
     // τ (SPEC §3.2): model units; the default follows the assembly's size, "off" is the thesis.
     const double L = doc.assembly->diameter;
     int mode = p.toleranceOff() ? 2 : p.tolerance < 0 ? 0 : 1;
@@ -40,40 +45,38 @@ class PreprocessPanel final : public Panel {
     if (ImGui::Combo("interference", &mode, modes, 3)) {
       p.tolerance = mode == 0 ? -1.0 : mode == 2 ? PreprocessParams::kToleranceOff : p.toleranceFor(L);
       if (mode == 1 && !std::isfinite(p.tolerance)) p.tolerance = kDefaultToleranceOfL * L;
-      changed = true;
+      changed = "tolerance";
     }
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("Steps interfering with the original meshes by more than τ are infeasible;\n"
                         "each part shrinks by at most τ/2. Default %.4g here.", kDefaultToleranceOfL * L);
     if (mode == 1) {
       float t = float(p.tolerance);
-      if (ImGui::InputFloat("tolerance  τ", &t, 0, 0, "%.5g")) p.tolerance = std::max(0.0f, t), changed = true;
+      if (ImGui::InputFloat("tolerance  τ", &t, 0, 0, "%.5g")) p.tolerance = std::max(0.0f, t), changed = "tolerance";
     }
     float sigma = float(p.sigma), fov = float(p.fovDeg);
-    changed |= ImGui::SliderFloat("shrink limit  σ", &sigma, 0.0f, 0.1f, "%.3f");
-    changed |= ImGui::SliderInt("iterations  λ", &p.lambda, 0, 60);
-    changed |= ImGui::SliderFloat("frustum angle  α°", &fov, 0.0f, 10.0f, "%.2f");
+    if (ImGui::SliderFloat("shrink limit  σ", &sigma, 0.0f, 0.1f, "%.3f")) p.sigma = sigma, changed = "sigma";
+    edited(ImGui::SliderInt("iterations  λ", &p.lambda, 0, 60), "lambda");
+    if (ImGui::SliderFloat("frustum angle  α°", &fov, 0.0f, 10.0f, "%.2f")) p.fovDeg = fov, changed = "fov";
     int res = p.res;
     if (ImGui::SliderInt("samples  res", &res, 1, 7)) {
       p.res = res % 2 ? res : res + 1;  // odd, so the centre sample is the direction itself
-      changed = true;
+      changed = "res";
     }
     bool autoD = p.contactD < 0;
     if (ImGui::Checkbox("contact D = 0.001·L", &autoD)) {
       p.contactD = autoD ? -1.0 : 0.001 * doc.assembly->diameter;
-      changed = true;
+      changed = "contact";
     }
     if (!autoD) {
       float d = float(p.contactD);
-      if (ImGui::InputFloat("contact  D", &d, 0, 0, "%.5g")) p.contactD = std::max(0.0f, d), changed = true;
+      if (ImGui::InputFloat("contact  D", &d, 0, 0, "%.5g")) p.contactD = std::max(0.0f, d), changed = "contact";
     }
-    changed |= ImGui::SliderInt("stops  n", &p.stops, 2, 1023);
+    edited(ImGui::SliderInt("stops  n", &p.stops, 2, 1023), "stops");
     const char* backends[] = {"auto", "cpu", "cuda"};
     int backend = p.backend == "cpu" ? 1 : p.backend == "cuda" ? 2 : 0;
-    if (ImGui::Combo("backend", &backend, backends, 3)) p.backend = backends[backend], changed = true;
+    if (ImGui::Combo("backend", &backend, backends, 3)) p.backend = backends[backend], changed = "backend";
     ImGui::PopItemWidth();
-    p.sigma = sigma;
-    p.fovDeg = fov;
     if (ImGui::TreeNode("Extra directions")) {
       int erase = -1;
       for (std::size_t i = 0; i < p.extraDirections.size(); ++i) {
@@ -84,19 +87,19 @@ class PreprocessPanel final : public Panel {
         if (ImGui::SmallButton("remove")) erase = int(i);
         ImGui::PopID();
       }
-      if (erase >= 0) p.extraDirections.erase(p.extraDirections.begin() + erase), changed = true;
+      if (erase >= 0) p.extraDirections.erase(p.extraDirections.begin() + erase), changed = "remove direction";
       ImGui::SetNextItemWidth(-60);
       ImGui::InputFloat3("##newdir", newDirection_);
       ImGui::SameLine();
       const Vec3 v(newDirection_[0], newDirection_[1], newDirection_[2]);
       ImGui::BeginDisabled(v.norm() < 1e-9);
-      if (ImGui::Button("add")) p.extraDirections.push_back(v.normalized()), changed = true;
+      if (ImGui::Button("add")) p.extraDirections.push_back(v.normalized()), changed = "add direction";
       ImGui::EndDisabled();
       ImGui::TreePop();
     }
     ImGui::TextDisabled("%zu fixed, %zu separators (mark them in Partitions)", p.fixed.size(), p.separators.size());
     ImGui::EndDisabled();
-    if (changed) doc.modified = true;
+    if (changed) wb.setPreprocessParams(p, changed);
     const std::string problem = p.validate();
     if (!problem.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", problem.c_str());
 

@@ -60,7 +60,7 @@ class PropertiesPanel final : public Panel {
   static void assemblySummary(const Document& doc) {
     const Assembly& as = *doc.assembly;
     ImGui::TextUnformatted("Assembly");
-    if (ImGui::BeginTable("summary", 2, ImGuiTableFlags_SizingStretchProp)) {
+    if (beginPropertyTable("summary")) {
       propertyRow("file", "%s", as.file.c_str());
       propertyRow("format", "%s", as.format.c_str());
       propertyRow("parts", "%zu", as.parts.size());
@@ -120,7 +120,7 @@ class PropertiesPanel final : public Panel {
     ImGui::Separator();
     flagEditors(wb);
     ImGui::Spacing();
-    if (ImGui::BeginTable("part", 2, ImGuiTableFlags_SizingStretchProp)) {
+    if (beginPropertyTable("part")) {
       const Aabb box = as.partBox(p);
       const Vec3 size = box.hi - box.lo;
       propertyRow("index", "%d", p);
@@ -155,7 +155,7 @@ class PropertiesPanel final : public Panel {
     const PartActions& acts = info.actions[std::size_t(p)];
     if (ImGui::CollapsingHeader("Removal actions", ImGuiTreeNodeFlags_DefaultOpen)) {
       if (acts.singular.empty() && acts.dual.empty()) ImGui::TextDisabled("none (fixed part)");
-      if (ImGui::BeginTable("actions", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
+      if (beginPropertyTable("actions", ImGuiTableFlags_RowBg)) {
         for (const SingularAction& s : acts.singular)
           propertyRow(("S" + dirText(s.dir)).c_str(), "%zu blockers", s.blockers.size());
         for (const DualAction& d : acts.dual)

@@ -98,7 +98,7 @@ InstructionsReport writeInstructions(const InstructionsRequest& req, Document& d
   j["solved"] = plan.solved;
   j["required"] = nlohmann::json::array();
   for (int p = 0; p < doc.partCount(); ++p)
-    if (doc.required.size() > std::size_t(p) && doc.required[std::size_t(p)]) j["required"].push_back(as.parts[std::size_t(p)].name);
+    if (doc.isRequired(p)) j["required"].push_back(as.parts[std::size_t(p)].name);
   j["overview"] = "overview.png";
   j["overview_labels"] = labelsJson(over);
   j["problems"] = nlohmann::json::array();

@@ -5,15 +5,14 @@
 
 #include "engine/core/error.h"
 #include "engine/plan/plan_text.h"
-#include "ui/plan/action_arrows.h"
 #include "ui/plan/contact_graph.h"
-#include "ui/plan/explosion_guidelines.h"
 #include "ui/render/gl_context.h"
 #include "ui/render/png_writer.h"
 #include "ui/render/cue_pass.h"
 #include "ui/render/scene_renderer.h"
 #include "ui/workbench/animation_view.h"
 #include "ui/workbench/appearance.h"
+#include "ui/workbench/scene_composition.h"
 #include "ui/workbench/up_axis.h"
 
 namespace dismantle::ui {
@@ -99,7 +98,6 @@ RenderReport renderViewToPng(const ViewRequest& r, Document& doc, const std::str
   if (doc.plan) {
     Planner& planner = doc.plan->planner();
     for (const auto& n : r.required) find(n), planner.setRequired(*planner.partitionByPartName(n), true);
-    doc.required = doc.plan->requiredParts();
     for (int p : in.selection) selectedPartitions.push_back(doc.plan->topPartitionOf(p));
     const PlanResult& plan = doc.plan->plan();
     report = {true, plan.solved, plan.sequence.size(), plan.problems.size()};
@@ -113,36 +111,28 @@ RenderReport renderViewToPng(const ViewRequest& r, Document& doc, const std::str
   SceneRenderer scene;
   scene.setAssembly(doc.assembly.get());
   std::vector<PartAppearance> look = computeAppearance(doc, in);
+  // As the workbench composes its views (scene_composition.h).
   ExplosionLayout layout;
-  if (explosion) {
-    layout = doc.plan->planner().explosion();
-    for (std::size_t p = 0; p < look.size() && p < layout.partOffset.size(); ++p)
-      look[p].displacement = layout.partOffset[p].cast<float>();
-    scene.setMotionBlur(r.blur.clamped());
-  }
-  // A phase preview (§4.2.5.3) as the animation view shows it: the phase's actors red at the end of
-  // their paths, guidelines back to their start, their visual cues (§4.2.5.4).
   std::vector<AnimationPhase> phases;
   CuePass cues;
   if (phase >= 0) {
+    // A phase preview (§4.2.5.3) as the animation view shows it: the phase's actors red at the
+    // end of their paths, guidelines back to their start, their visual cues (§4.2.5.4).
     phases = phasesOf(*doc.plan);
     if (phase >= int(phases.size()))
       throw Error("render: --view " + r.view + ": the plan has " +
                   (phases.empty() ? std::string("no animation phases (no required parts?)")
                                   : "phases 0.." + std::to_string(phases.size() - 1)));
     const std::vector<Vec3> offsets = previewOffsets(phases[std::size_t(phase)]);
-    applyPhaseLook(look, phases[std::size_t(phase)], offsets);
+    composePhaseScene(scene, *doc.assembly, phases[std::size_t(phase)], look, offsets, true);
     cues.setSubjects(cueSubjects(phases[std::size_t(phase)], offsets));
     scene.setFrameExtra([&cues](SceneRenderer& s, const OrbitCamera& c, int w, int h) { cues.draw(s, c, w, h); });
+    if (r.contacts) addContactGraph(scene.overlay(), *doc.assembly, *doc.info);
+  } else {
+    PlanningScene s{std::move(look), explosion, r.blur, selectedPartitions, PartitionTree::kRoot, r.contacts};
+    layout = composePlanningScene(scene, doc, s);
+    look = std::move(s.look);
   }
-  scene.parts()->setAppearance(look);
-  OverlayRenderer& overlay = scene.overlay();
-  if (phase >= 0)
-    addPhaseGuidelines(overlay, phases[std::size_t(phase)], doc.assembly->diameter);
-  else if (doc.plan)
-    addPlanArrows(overlay, *doc.plan, selectedPartitions, explosion ? layout.partOffset : std::vector<Vec3>{});
-  if (explosion) addExplosionGuidelines(overlay, explosionGuidelines(*doc.plan, layout), doc.assembly->diameter);
-  if (r.contacts) addContactGraph(overlay, *doc.assembly, *doc.info);
 
   OrbitCamera camera;
   camera.zUp = upAxisOfView(*doc.assembly, viewJson) == UpAxis::Z;  // upright, as the workbench shows it

@@ -9,6 +9,7 @@
 
 #include "engine/core/error.h"
 #include "ui/render/gl_context.h"
+#include "ui/workbench/first_run.h"
 #include "ui/workbench/script.h"
 #include "ui/workbench/settings.h"
 #include "ui/workbench/workbench.h"
@@ -39,7 +40,8 @@ int runWorkbench(const WorkbenchOptions& options) {
     throw Error("the workbench needs a display; without one, give --screenshot OUT.png or --script FILE");
 
   Workbench wb(*context, settingsFile);
-  if (!options.model.empty()) wb.openFile(options.model);
+  if (!options.model.empty())
+    wb.openFile(options.model, options.firstRun ? std::optional(pressStarter()) : std::nullopt);
   const bool hadScript = script != nullptr;
   wb.setScript(std::move(script));
 

@@ -10,6 +10,7 @@ struct WorkbenchOptions {
   std::string script;      // --script FILE
   std::string screenshot;  // --screenshot OUT.png: first complete frame, then exit
   bool headless = false;   // never try a window (tests, CI)
+  bool firstRun = false;   // `model` is the bundled press: open it planned (first_run.h)
   // Where the no-display fallback writes its picture when no --screenshot was given.
   std::string fallbackScreenshot = "dismantle-sample.png";
   int width = 0, height = 0;  // 0: remembered window size (windowed) or 1600×960 (headless)

@@ -19,80 +19,6 @@
 namespace dismantle::ui {
 namespace {
 
-struct Spec {
-  int minArgs, maxArgs;  // maxArgs < 0: any number
-  const char* help;
-};
-
-const std::map<std::string, Spec>& specs() {
-  static const std::map<std::string, Spec> table = {
-      {"open", {1, 1, "open PATH                 load a model (waits until loaded)"}},
-      {"select", {1, -1, "select NAME...            select these parts (replaces the selection)"}},
-      {"select+", {1, -1, "select+ NAME...           add parts to the selection"}},
-      {"deselect", {0, 0, "deselect                  clear the selection"}},
-      {"require", {0, -1, "require [NAME...]         mark parts required (default: the selection)"}},
-      {"unrequire", {0, -1, "unrequire [NAME...]       clear the required mark"}},
-      {"fix", {0, -1, "fix [NAME...]             mark parts fixed"}},
-      {"unfix", {0, -1, "unfix [NAME...]           clear fixed (and separator)"}},
-      {"separator", {0, -1, "separator [NAME...]       mark parts as separators"}},
-      {"style", {1, 1, "style transparent|opaque|involved"}},
-      {"view", {1, 1, "view iso|front|back|left|right|top|bottom"}},
-      {"fit", {0, 1, "fit [selection]           frame the assembly (or the selection)"}},
-      {"contacts", {1, 1, "contacts on|off           contact-graph overlay"}},
-      {"hide", {0, -1, "hide [NAME...]            hide parts (default: the selection)"}},
-      {"isolate", {0, -1, "isolate [NAME...]         show only these parts (default: the selection)"}},
-      {"show-all", {0, 0, "show-all                  show every hidden part again"}},
-      {"projection", {1, 1, "projection perspective|orthographic"}},
-      {"labels", {1, 1, "labels on|off             number and name each plan step's partition in the view"}},
-      {"section", {1, 3, "section off|x|y|z [POSITION] [flip]  section plane across the model's box at POSITION (0..1, default 0.5), keeping the side above it (flip: below)"}},
-      {"wait-selection", {0, 1, "wait-selection [SECONDS]  wait until a part is selected (by a real click), default 30 s, then fail"}},
-      {"ground", {1, 1, "ground on|off             the ground grid under the model"}},
-      {"panel", {1, 1, "panel NAME                show a docked panel's tab (its title or id, e.g. Preprocessing)"}},
-      {"key", {1, 1, "key KEY                   press a shortcut (T, O, I, F, Escape, Ctrl+S ...)"}},
-      {"wait", {0, 0, "wait                      wait for background tasks"}},
-      {"frames", {1, 1, "frames N                  render N frames"}},
-      {"screenshot", {1, 1, "screenshot PATH           save the whole window as PNG"}},
-      {"screenshot-view", {1, 1, "screenshot-view PATH      save the 3D view only as PNG"}},
-      {"dump-state", {1, 1, "dump-state PATH           write what is shown (panels, selection, flags) as JSON"}},
-      {"preprocess", {0, 0, "preprocess                run preprocessing now (waits until done)"}},
-      {"cancel", {0, 0, "cancel                    cancel preprocessing or loading right away (does not wait)"}},
-      {"wait-key", {1, 2, "wait-key KEY [SECONDS]    wait until the shortcut KEY is pressed on the keyboard after the previous command ran (default 30 s, then fail)"}},
-      {"wait-stage", {1, 1, "wait-stage NAME           wait until preprocessing reaches stage NAME (shrinking, contacts, directions, blocking, unities), not until it ends"}},
-      {"close", {0, 0, "close                     close the window as a user does: asks first about unsaved edits (does not wait)"}},
-      {"answer", {1, 1, "answer save|discard|cancel  answer the unsaved-changes prompt (does not wait)"}},
-      {"orbit", {1, 2, "orbit N [PATH]            render benchmark: turn the camera once around in N frames, print median/p90 frame time and triangles (JSON to PATH)"}},
-      {"frame-stats", {1, 2, "frame-stats start|stop [PATH]  record frame times; stop prints median/p90/max (and writes JSON to PATH)"}},
-      {"param", {2, 2, "param NAME VALUE          tolerance|sigma|lambda|fov|res|contact|stops|backend; deflection (STEP/IGES: loads the model again)"}},
-      {"autopreprocess", {1, 1, "autopreprocess on|off     preprocess models as they open (default on)"}},
-      {"designate", {2, 2, "designate NAME ACTION     designate S(+z), S(+z)#k, D(+z,+y)@stop for NAME's partition"}},
-      {"undesignate", {1, 1, "undesignate NAME          clear the designated action of NAME's partition"}},
-      {"fuse", {2, -1, "fuse NAME NAME...         fuse the partitions holding these parts (siblings)"}},
-      {"fuse-like", {2, -1, "fuse-like NAME NAME...    the same, and every repeated copy of them (the same part groups shifted)"}},
-      {"fuse-suggestion", {1, 1, "fuse-suggestion K|all     fuse the plan's suggestion K (1 = first), or all of them"}},
-      {"collapse", {1, 1, "collapse NAME             collapse the fused partition holding NAME"}},
-      {"flatten", {1, 1, "flatten NAME              flatten the fused partition holding NAME"}},
-      {"select-partition", {1, 1, "select-partition NAME     select the partition holding NAME (as a click does)"}},
-      {"focus", {1, 1, "focus NAME|parent|root    enter the focus's child holding NAME; step out; back to P0"}},
-      {"erase", {3, 3, "erase NAME ACTION BLOCKER  NAME's partition moving with ACTION is not blocked by BLOCKER's"}},
-      {"extended", {2, -1, "extended NAME X,Y,Z...     extended motion for NAME's partition (legs; the last goes on)"}},
-      {"undo", {0, 0, "undo                      undo the last planning edit"}},
-      {"redo", {0, 0, "redo                      redo it"}},
-      {"plan", {0, 1, "plan [solved|unsolved]    replan now (it also runs after every edit); fail unless as given"}},
-      {"explode", {1, 1, "explode on|off            explosion preview of the plan"}},
-      {"blur", {1, 2, "blur N [PERSISTENCE]      the explosion preview's static motion blur: N frames (0 = sharp, at most 64), persistence 0..1 (default 0.5)"}},
-      {"animation", {1, 1, "animation on|off          the animation view of the plan (its phases, snapshots, cues)"}},
-      {"phase", {1, 1, "phase K                   preview animation phase K (0 = the first), framed"}},
-      {"next", {0, 0, "next                      next preview (Space; confirms a phase being animated)"}},
-      {"animate", {0, 0, "animate                   animate the phase shown, looping (Right; again: confirm it)"}},
-      {"animate-step", {1, 1, "animate-step T|P%         hold the phase's animation at T seconds (or P% of its loop)"}},
-      {"up", {1, 1, "up auto|y|z               the view's up axis"}},
-      {"save", {1, 1, "save PATH                 save the workspace (atomically)"}},
-      {"export-instructions", {1, 1, "export-instructions DIR   the plan as pages (index.html, pictures, JSON) in DIR, as File > Export Instructions"}},
-      {"quit", {0, 0, "quit                      close the workbench"}},
-  };
-  return table;
-}
-
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
   std::string cur;
@@ -138,7 +64,7 @@ void reportOrbit(Workbench& wb, const std::string& path) {
 const char* scriptHelp() {
   static const std::string text = [] {
     std::string s;
-    for (const auto& [name, spec] : specs()) s += std::string("  ") + spec.help + "\n";
+    for (const auto& [name, spec] : scriptSpecs()) s += std::string("  ") + spec.help + "\n";
     return s;
   }();
   return text.c_str();
@@ -154,8 +80,8 @@ std::vector<ScriptCommand> parseScriptText(const std::string& text, const std::s
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const auto words = split(line);
     if (words.empty() || words[0][0] == '#') continue;
-    const auto it = specs().find(words[0]);
-    if (it == specs().end())
+    const auto it = scriptSpecs().find(words[0]);
+    if (it == scriptSpecs().end())
       throw InputError(file, "line " + std::to_string(number) + ": unknown command '" + words[0] + "'");
     const int n = int(words.size()) - 1;
     if (n < it->second.minArgs || (it->second.maxArgs >= 0 && n > it->second.maxArgs))
@@ -382,43 +308,8 @@ void ScriptRunner::run(Workbench& wb, const ScriptCommand& c) {
       reportFrameStats(wb, a.size() > 1 ? a[1] : "");
     else
       throw Error("frame-stats start|stop [PATH], got '" + a[0] + "'");
-  } else if (c.name == "param") {
-    PreprocessParams& p = wb.mutableDocument().params;
-    const std::string& v = a[1];
-    char* end = nullptr;
-    const double x = std::strtod(v.c_str(), &end);
-    const bool number = end && *end == '\0' && !v.empty();
-    if (a[0] == "backend")
-      p.backend = v;
-    else if (a[0] == "tolerance" && v == "off")
-      p.tolerance = PreprocessParams::kToleranceOff;
-    else if (!number)
-      throw Error("param " + a[0] + ": '" + v + "' is not a number");
-    else if (a[0] == "sigma")
-      p.sigma = x;
-    else if (a[0] == "tolerance")
-      p.tolerance = x;  // < 0: the default
-    else if (a[0] == "lambda")
-      p.lambda = int(x);
-    else if (a[0] == "fov")
-      p.fovDeg = x;
-    else if (a[0] == "res")
-      p.res = int(x);
-    else if (a[0] == "contact")
-      p.contactD = x;
-    else if (a[0] == "stops")
-      p.stops = int(x);
-    else if (a[0] == "deflection") {
-      if (!wb.document().tessellated()) throw Error("param deflection: the open model is not STEP or IGES");
-      Tessellation t = wb.document().tessellation;
-      t.deflection = x;
-      if (const std::string problem = t.problem(); !problem.empty()) throw Error("param deflection: " + problem);
-      wb.retessellate(t);
-    } else
-      throw Error("unknown parameter '" + a[0] + "'");
-  } else if (c.name == "autopreprocess") {
-    if (a[0] != "on" && a[0] != "off") throw Error("autopreprocess on|off, got '" + a[0] + "'");
-    wb.setAutoPreprocess(a[0] == "on");
+  } else if (runDocumentCommand(wb, c)) {
+    // parameters, autopreprocess, background (script_document.cpp)
   } else if (runVisibilityCommand(wb, c)) {
     // what the view shows (script_visibility.cpp)
   } else if (runAnimationCommand(wb, c)) {

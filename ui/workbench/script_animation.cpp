@@ -5,6 +5,7 @@
 #include <string>
 
 #include "engine/core/error.h"
+#include "ui/workbench/animation_view.h"
 #include "ui/workbench/script_commands.h"
 #include "ui/workbench/workbench.h"
 

@@ -1,6 +1,7 @@
 #include "ui/workbench/shortcuts.h"
 
 #include "engine/session/workspace_path.h"
+#include "ui/workbench/animation_view.h"
 #include "ui/workbench/file_dialog.h"
 #include "ui/workbench/workbench.h"
 // GLFW after glad (pulled in by workbench.h): only key codes are used here.

@@ -14,6 +14,7 @@
 #include <mutex>
 
 #include "ui/render/png_writer.h"
+#include "ui/workbench/animation_view.h"
 #include "ui/workbench/file_dialog.h"
 #include "ui/workbench/key_queue.h"
 #include "ui/workbench/script.h"
@@ -48,7 +49,7 @@ bool anyInput(const ImGuiIO& io) {
 }  // namespace
 
 Workbench::Workbench(GlContext& context, std::string settingsFile)
-    : context_(context), settingsFile_(std::move(settingsFile)) {
+    : context_(context), settingsFile_(std::move(settingsFile)), animation_(std::make_unique<AnimationView>()) {
   if (!settingsFile_.empty()) settings_ = loadSettings(settingsFile_);
   parseStyle(settings_.style, style_);
   showGround_ = settings_.ground;
@@ -196,7 +197,7 @@ bool Workbench::frame() {
     sceneDirty_ = false;
   }
   drawUi();
-  drawUnsavedPrompt();
+  if (const auto choice = unsaved_.draw()) resolveUnsaved(*choice);
   ImGui::Render();
   endFrame();
   if (orbiting) glFinish();  // the benchmark counts the drawing, which llvmpipe finishes late

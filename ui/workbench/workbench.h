@@ -14,26 +14,28 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "engine/plan/workspace.h"
+#include "engine/session/document.h"
+#include "engine/session/edit_history.h"
 #include "ui/panels/panel.h"
 #include "ui/plan/screen_labels.h"
 #include "ui/render/camera.h"
 #include "ui/render/gl_context.h"
 #include "ui/render/scene_renderer.h"
-#include "ui/workbench/animation_view.h"
 #include "ui/workbench/appearance.h"
 #include "ui/workbench/background_task.h"
-#include "engine/session/document.h"
+#include "ui/workbench/first_run.h"
 #include "ui/workbench/frame_pacer.h"
 #include "ui/workbench/frame_stats.h"
 #include "ui/workbench/orbit_benchmark.h"
 #include "ui/workbench/settings.h"
+#include "ui/workbench/unsaved_prompt.h"
 
 namespace dismantle::ui {
 
+class AnimationView;  // animation_view.h: only the files that draw or drive it include it
 class FileDialog;
 class ScriptRunner;
 
-enum class UnsavedChoice { Save, Discard, Cancel };
 
 struct LogEntry {
   enum class Level { Info, Warning, Error } level = Level::Info;
@@ -53,7 +55,10 @@ class Workbench {
 
   // ---- commands (menus, shortcuts, panels and scripts all go through these) ----
   // A model, or a workspace (its model, then its edits); in the background; errors go to the log.
-  void openFile(const std::string& path);
+  // `starter`: a problem set up once it is planned (the first run, first_run.h).
+  void openFile(const std::string& path, std::optional<StarterProblem> starter = std::nullopt);
+  // The one-line hint of a starter problem, while nothing was edited since ("" otherwise).
+  std::string statusHint() const { return planEdits_ == hintEdits_ ? hint_ : std::string(); }
   // Loads the open STEP / IGES model again meshed with `t` (Preprocessing panel), keeping the
   // parameters and the edits; static information made for `t` is taken from the cache, else
   // preprocessing runs. Marks the document modified. Not undoable, as the other parameters.
@@ -117,8 +122,7 @@ class Workbench {
   // The same, and every repeated copy of them in the same edit (Planner::fuseLike).
   bool fusePartitionsLike(const std::vector<int>& partitions);
   // Issue 12: fuse suggestion i of the current plan (its stuck partition with its set), or every
-  // suggestion round by round until the plan is solved or none is left; each fusion is one
-  // undoable edit. False (and a log line) when there was nothing to fuse.
+  // suggestion round by round until the plan is solved or none is left, as one undoable edit. False (and a log line) when there was nothing to fuse.
   bool fuseSuggestion(std::size_t i);
   bool fuseAllSuggestions();
   // Outlines suggestion i's parts in the view instead of the diagnosis (the Plan panel sets the
@@ -127,8 +131,18 @@ class Workbench {
   int previewedSuggestion() const { return previewedSuggestion_; }
   void collapsePartition(int partition);
   void flattenPartition(int partition);
+  // The document's one undo timeline (engine/session/edit_history.h): planner edits,
+  // preprocessing parameters, fixed parts and the view's look, in the order they were made.
   void undo();
   void redo();
+  bool canUndo() const { return history_.canUndo(); }
+  bool canRedo() const { return history_.canRedo(); }
+  // The Preprocessing panel's parameters (and script `param`): undoable, the document modified;
+  // they take effect at the next preprocessing run. `what` names the parameter (consecutive
+  // changes of one are one edit).
+  void setPreprocessParams(const PreprocessParams& params, const std::string& what);
+  // The view's background gradient (Display panel): undoable, saved with the workspace.
+  void setBackground(const Eigen::Vector3f& top, const Eigen::Vector3f& bottom);
 
   // ---- the focus partition (thesis §4.2.2): its immediate children are the view's working set,
   // the rest of the assembly is context (dimmed or hidden by the rendering style) ----
@@ -159,7 +173,7 @@ class Workbench {
   // entering it leaves the explosion preview, leaving it gives the planning view its camera back ----
   bool animationShown() const { return animationOn_; }
   void setAnimation(bool on);  // refused (logged) without a plan with phases
-  const AnimationView& animation() const { return animation_; }
+  const AnimationView& animation() const;
   void selectPhase(int phase);  // its preview, framed (§4.2.5.4)
   void nextPreview();           // Space
   void previousPreview();       // Left
@@ -177,7 +191,7 @@ class Workbench {
   bool hasUnsavedEdits() const;
   // Runs `proceed` now, or after the user chose Save or Discard in the unsaved-changes prompt.
   void guardUnsaved(const std::string& what, std::function<void()> proceed);
-  bool unsavedPromptOpen() const { return unsavedProceed_ != nullptr; }
+  bool unsavedPromptOpen() const { return unsaved_.open(); }
   void resolveUnsaved(UnsavedChoice choice);
   // Runs a keyboard shortcut by name ("T", "Ctrl+O", "F", "Escape"...); false if unknown.
   bool runShortcut(const std::string& key);
@@ -193,7 +207,6 @@ class Workbench {
 
   // ---- state panels read ----
   const Document& document() const { return doc_; }
-  Document& mutableDocument() { return doc_; }
   const std::vector<int>& selection() const { return selection_; }
   RenderStyle style() const { return style_; }
   bool contactGraphShown() const { return showContacts_; }
@@ -257,6 +270,7 @@ class Workbench {
   void drawAnimationOverlay(const Rect& view);
   void drawAnimationStrip(const Rect& strip);
   void animationState(nlohmann::json& j) const;
+  bool animating() const;  // the phase shown is animating (not its preview)
   std::string taskLine() const;  // "Preprocessing  2/5 contacts 40%"
 
   // What a load task reads and what the document takes over once it is done.
@@ -275,9 +289,12 @@ class Workbench {
   void onPreprocessed(std::shared_ptr<StaticInfo> info, double seconds, const std::string& cacheFile);
   // Runs one edit on the planner; a refused edit is logged and changes nothing.
   bool planEdit(const std::string& what, const std::function<void(Planner&)>& change);
+  // The same, recorded as one edit with changes made just before it (`before`: the facts then).
+  bool planEditFrom(DocumentFacts before, const std::string& what, const std::function<void(Planner&)>& change);
   void afterPlanEdit();
   void replan();
   void startPlanner();
+  void applyStarter();  // starter_ on the planner just started, as the state at open
   void addSelectedPartition(int partition);
   void keepFocusValid();  // after an edit: the focus, or the deepest survivor of its old path
   // Why the animation view cannot open ("" when it can): no plan, no required part, not solved.
@@ -287,9 +304,16 @@ class Workbench {
   void syncPartitionSelection();
   void applyPendingWorkspace();
   std::string viewJson() const;
+  // The document's facts as one value (the undo timeline's unit), and restoring them.
+  DocumentFacts facts() const;
+  void restoreFacts(const DocumentFacts& f);
+  void stepHistory(bool forward);  // redo (true) or undo the edit next to the present
+  // Records the edit that just ran, from the facts before it.
+  void recordEdit(const std::string& what, DocumentFacts before, bool coalesce = false);
+  std::string lookJson() const;  // the view's look the workspace keeps (background)
+  void applyLookJson(const std::string& text);
   Workspace currentWorkspace() const;  // needs doc_.plan
   void applyViewJson(const std::string& text);
-  void drawUnsavedPrompt();
   void applyUpAxis();
   void saveSettingsQuietly();
   double now() const;
@@ -301,6 +325,7 @@ class Workbench {
   std::unique_ptr<SceneRenderer> scene_;
   OrbitCamera camera_;
   Document doc_;
+  EditHistory history_;
   std::vector<int> selection_;
   std::vector<char> hidden_;  // per part: hidden by the user (empty: none)
   bool showLabels_ = false;
@@ -342,6 +367,9 @@ class Workbench {
   std::vector<int> focusTrail_{0};          // the focus path when it was set (to recover after edits)
   std::vector<PartAppearance> appearance_;  // as last given to the renderer (stateJson reports it)
   std::string pendingWorkspace_;  // applied once the opened model has static information
+  std::optional<StarterProblem> starter_;  // set up once the opened model is planned
+  std::string hint_;
+  std::uint64_t hintEdits_ = ~0ull;  // planEdits_ when the hint was given
   std::optional<ProblemState> carriedState_;  // a retessellated document's edits, for startPlanner
   std::string lastPlanLine_;
   std::string lastDissolvedLine_;  // the last "cannot come off as one" logged (issue 21)
@@ -350,16 +378,14 @@ class Workbench {
   int previewedSuggestion_ = -1;
   UpAxis upAxis_ = UpAxis::Auto;
   bool animationOn_ = false;
-  AnimationView animation_;
+  std::unique_ptr<AnimationView> animation_;
   OrbitCamera planningCamera_;              // given back when the animation view is left
   std::uint64_t animationShown_ = ~0ull;    // animation_.revision() the scene shows
   int shownPhase_ = -1;                     // phase and stage the scene was built for
-  AnimationView::Stage shownStage_ = AnimationView::Stage::Preview;
+  bool shownAnimating_ = false;
   Rect animationView_, stripRect_;          // window pixels, as last drawn
   std::vector<Rect> snapshotRects_;
-  std::string unsavedWhat_;
-  std::function<void()> unsavedProceed_;
-  bool unsavedPromptPending_ = false;
+  UnsavedPrompt unsaved_;
 };
 
 }  // namespace dismantle::ui

@@ -3,9 +3,15 @@
 // cue subjects) and the snapshots. Drawing of the strip is in workbench_animation_ui.cpp.
 #include <algorithm>
 
+#include "ui/workbench/animation_view.h"
+#include "ui/workbench/scene_composition.h"
 #include "ui/workbench/workbench.h"
 
 namespace dismantle::ui {
+
+const AnimationView& Workbench::animation() const { return *animation_; }
+
+bool Workbench::animating() const { return animation_->stage() == AnimationView::Stage::Animating; }
 
 void Workbench::setAnimation(bool on) {
   if (on == animationOn_) return;
@@ -17,10 +23,10 @@ void Workbench::setAnimation(bool on) {
     explosion_ = false;
     planningCamera_ = camera_;
     animationOn_ = true;
-    animation_.sync(*doc_.plan, planEdits_);
-    animation_.select(animation_.phase());
+    animation_->sync(*doc_.plan, planEdits_);
+    animation_->select(animation_->phase());
     scene_->setFrameExtra(
-        [this](SceneRenderer& s, const OrbitCamera& c, int w, int h) { animation_.cues().draw(s, c, w, h); });
+        [this](SceneRenderer& s, const OrbitCamera& c, int w, int h) { animation_->cues().draw(s, c, w, h); });
     updateAnimation(0);  // snapshots, before the scene below takes the phase's look
     fitView(false);
   } else {
@@ -48,33 +54,33 @@ std::string Workbench::nothingToAnimate() {
 
 void Workbench::selectPhase(int phase) {
   if (!animationOn_) return;
-  animation_.select(phase);
+  animation_->select(phase);
   fitView(false);
 }
 
 void Workbench::nextPreview() {
   if (!animationOn_) return;
-  const int before = animation_.phase();
-  animation_.nextPreview();
-  if (animation_.phase() != before) fitView(false);
+  const int before = animation_->phase();
+  animation_->nextPreview();
+  if (animation_->phase() != before) fitView(false);
 }
 
 void Workbench::previousPreview() {
   if (!animationOn_) return;
-  const int before = animation_.phase();
-  animation_.previousPreview();
-  if (animation_.phase() != before) fitView(false);
+  const int before = animation_->phase();
+  animation_->previousPreview();
+  if (animation_->phase() != before) fitView(false);
 }
 
 void Workbench::animatePhase() {
   if (!animationOn_) return;
-  const int before = animation_.phase();
-  animation_.animate();
-  if (animation_.phase() != before) fitView(false);
+  const int before = animation_->phase();
+  animation_->animate();
+  if (animation_->phase() != before) fitView(false);
 }
 
 void Workbench::holdAnimation(double seconds) {
-  if (animationOn_) animation_.hold(seconds);
+  if (animationOn_) animation_->hold(seconds);
 }
 
 float Workbench::viewAspect() const {
@@ -84,48 +90,44 @@ float Workbench::viewAspect() const {
 
 void Workbench::updateAnimation(double dt) {
   if (!doc_.plan) {
-    animation_.reset();
+    animation_->reset();
     return setAnimation(false);
   }
-  if (animation_.sync(*doc_.plan, planEdits_)) {
-    if (!animation_.current()) return setAnimation(false);  // the edit left no phases
+  if (animation_->sync(*doc_.plan, planEdits_)) {
+    if (!animation_->current()) return setAnimation(false);  // the edit left no phases
     fitView(false);
   }
-  if (animation_.snapshotsStale()) {
-    animation_.snapshots().render(*scene_, animation_.phases(), planningAppearance(), camera_, *doc_.assembly);
-    animation_.snapshotsDone();
+  if (animation_->snapshotsStale()) {
+    animation_->snapshots().render(*scene_, animation_->phases(), planningAppearance(), camera_, *doc_.assembly);
+    animation_->snapshotsDone();
     sceneDirty_ = true;  // the parts have the last snapshot's look
   }
-  animation_.advance(dt);
-  if (animation_.revision() == animationShown_ || sceneDirty_) return;
+  animation_->advance(dt);
+  if (animation_->revision() == animationShown_ || sceneDirty_) return;
   // Only the clock moved: move the actors. A new phase or stage needs the whole scene.
-  if (animation_.phase() != shownPhase_ || animation_.stage() != shownStage_)
+  if (animation_->phase() != shownPhase_ || animating() != shownAnimating_)
     sceneDirty_ = true;
   else
     applyAnimationPose();
 }
 
 void Workbench::applyAnimationPose() {
-  const std::vector<Vec3> offsets = animation_.offsets();
+  const std::vector<Vec3> offsets = animation_->offsets();
   for (std::size_t q = 0; q < offsets.size() && q < appearance_.size(); ++q)
     appearance_[q].displacement = offsets[q].cast<float>();
   scene_->parts()->setAppearance(appearance_);
-  animation_.cues().setSubjects(cueSubjects(*animation_.current(), offsets));
+  animation_->cues().setSubjects(cueSubjects(*animation_->current(), offsets));
   scene_->touch();
-  animationShown_ = animation_.revision();
+  animationShown_ = animation_->revision();
 }
 
 void Workbench::rebuildAnimationScene() {
-  const AnimationPhase& ph = *animation_.current();
+  const AnimationPhase& ph = *animation_->current();
   appearance_ = planningAppearance();
-  applyPhaseLook(appearance_, ph, {});
+  composePhaseScene(*scene_, *doc_.assembly, ph, appearance_, {}, animation_->stage() == AnimationView::Stage::Preview);
   placeGround();
-  OverlayRenderer& overlay = scene_->overlay();
-  overlay.clear();
-  // §4.2.5.3: guidelines from each actor's initial place along its path to where it is shown.
-  if (animation_.stage() == AnimationView::Stage::Preview) addPhaseGuidelines(overlay, ph, doc_.assembly->diameter);
-  shownPhase_ = animation_.phase();
-  shownStage_ = animation_.stage();
+  shownPhase_ = animation_->phase();
+  shownAnimating_ = animating();
   applyAnimationPose();
 }
 

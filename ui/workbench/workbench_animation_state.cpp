@@ -3,6 +3,7 @@
 // visual cue it got (§4.2.5.4), so tests check the view without guessing from pixels alone.
 #include <nlohmann/json.hpp>
 
+#include "ui/workbench/animation_view.h"
 #include "ui/workbench/workbench.h"
 
 namespace dismantle::ui {
@@ -15,23 +16,23 @@ nlohmann::json rectJson(const Rect& r) { return {r.x, r.y, r.w, r.h}; }
 void Workbench::animationState(nlohmann::json& j) const {
   nlohmann::json a;
   a["on"] = animationOn_;
-  a["phases"] = animation_.phaseCount();
-  a["phase"] = animation_.phase();
-  a["stage"] = animation_.stage() == AnimationView::Stage::Animating ? "animating" : "preview";
-  a["held"] = animation_.held();
-  a["time"] = animation_.loopTime();
-  a["period"] = animation_.period();
-  a["snapshots"] = animation_.snapshots().size();
-  a["snapshot_renders"] = animation_.snapshots().renders();
+  a["phases"] = animation_->phaseCount();
+  a["phase"] = animation_->phase();
+  a["stage"] = animation_->stage() == AnimationView::Stage::Animating ? "animating" : "preview";
+  a["held"] = animation_->held();
+  a["time"] = animation_->loopTime();
+  a["period"] = animation_->period();
+  a["snapshots"] = animation_->snapshots().size();
+  a["snapshot_renders"] = animation_->snapshots().renders();
   a["view"] = rectJson(animationView_);
   a["strip"] = rectJson(stripRect_);
   a["snapshot_rects"] = nlohmann::json::array();
   for (const Rect& r : snapshotRects_) a["snapshot_rects"].push_back(rectJson(r));
   a["actors"] = nlohmann::json::array();
-  const AnimationPhase* ph = animationOn_ ? animation_.current() : nullptr;
+  const AnimationPhase* ph = animationOn_ ? animation_->current() : nullptr;
   if (ph && doc_.plan) {
-    const std::vector<Vec3> offsets = animation_.offsets();
-    const auto& results = animation_.cues().results();
+    const std::vector<Vec3> offsets = animation_->offsets();
+    const auto& results = animation_->cues().results();
     for (std::size_t i = 0; i < ph->actors.size(); ++i) {
       const PhaseActor& actor = ph->actors[i];
       nlohmann::json e;

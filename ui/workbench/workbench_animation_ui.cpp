@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <string>
 
+#include "ui/workbench/animation_view.h"
 #include "ui/workbench/workbench.h"
 
 namespace dismantle::ui {
@@ -20,13 +21,13 @@ ImTextureID textureId(GLuint texture) { return reinterpret_cast<ImTextureID>(sta
 void Workbench::drawAnimationOverlay(const Rect& view) {
   animationView_ = view;
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  const AnimationPhase* ph = animation_.current();
+  const AnimationPhase* ph = animation_->current();
   if (!ph) return;
   // Which phase, what it does, and the keys.
   char line[256];
-  const bool animating = animation_.stage() == AnimationView::Stage::Animating;
-  std::snprintf(line, sizeof line, "Phase %d (of 0-%d)  -  %zu partition%s removed  -  %s", animation_.phase(),
-                animation_.phaseCount() - 1, ph->actors.size(), ph->actors.size() == 1 ? "" : "s",
+  const bool animating = animation_->stage() == AnimationView::Stage::Animating;
+  std::snprintf(line, sizeof line, "Phase %d (of 0-%d)  -  %zu partition%s removed  -  %s", animation_->phase(),
+                animation_->phaseCount() - 1, ph->actors.size(), ph->actors.size() == 1 ? "" : "s",
                 animating ? "animating" : "preview");
   const char* keys = animating ? "Space / Right: confirm, next preview     Esc: leave"
                                : "Space: next preview     Right: animate     Left: previous     Esc: leave";
@@ -52,7 +53,7 @@ void Workbench::drawAnimationOverlay(const Rect& view) {
                 depth.c_str());
   dl->AddText(ImVec2(p0.x + (boxW - b.x) / 2, p0.y + 9 + a.y + (depth.empty() ? 0 : c.y + 2)), IM_COL32(170, 176, 186, 255), keys);
   // Names on the close-ups, in the red of their frames.
-  const auto& results = animation_.cues().results();
+  const auto& results = animation_->cues().results();
   int k = 0;
   for (std::size_t i = 0; i < results.size() && i < ph->actors.size(); ++i) {
     if (!results[i].inset) continue;
@@ -71,13 +72,13 @@ void Workbench::drawAnimationStrip(const Rect& strip) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(ImVec2(strip.x, strip.y), ImVec2(strip.x + strip.w, strip.y + strip.h), IM_COL32(24, 26, 30, 255));
   dl->AddLine(ImVec2(strip.x, strip.y), ImVec2(strip.x + strip.w, strip.y), IM_COL32(60, 64, 72, 255));
-  const PhaseSnapshots& shots = animation_.snapshots();
+  const PhaseSnapshots& shots = animation_->snapshots();
   const float sw = float(PhaseSnapshots::kWidth), sh = float(PhaseSnapshots::kHeight), gap = 10, pad = 8;
   ImGui::SetCursorScreenPos(ImVec2(strip.x, strip.y + 1));
   // A child window so a long plan scrolls sideways instead of running off the strip.
   ImGui::BeginChild("##phase-strip", ImVec2(strip.w, strip.h - 1), false, ImGuiWindowFlags_HorizontalScrollbar);
   ImDrawList* cl = ImGui::GetWindowDrawList();
-  for (std::size_t k = 0; k < shots.size() && int(k) < animation_.phaseCount(); ++k) {
+  for (std::size_t k = 0; k < shots.size() && int(k) < animation_->phaseCount(); ++k) {
     const ImVec2 p(ImGui::GetWindowPos().x + pad + float(k) * (sw + gap) - ImGui::GetScrollX(),
                    ImGui::GetWindowPos().y + pad);
     ImGui::SetCursorScreenPos(p);
@@ -87,13 +88,13 @@ void Workbench::drawAnimationStrip(const Rect& strip) {
     ImGui::PopID();
     snapshotRects_.push_back(Rect{p.x, p.y, sw, sh});
     cl->AddImage(textureId(shots.texture(k)), p, ImVec2(p.x + sw, p.y + sh), ImVec2(0, 1), ImVec2(1, 0));
-    const bool selected = int(k) == animation_.phase();
+    const bool selected = int(k) == animation_->phase();
     const ImU32 frame = selected  ? IM_COL32(64, 200, 255, 255)
                         : hovered ? IM_COL32(150, 156, 166, 255)
                                   : IM_COL32(70, 74, 82, 255);
     cl->AddRect(ImVec2(p.x - 1, p.y - 1), ImVec2(p.x + sw + 1, p.y + sh + 1), frame, 0, 0, selected ? 3.0f : 1.0f);
     char label[64];
-    std::snprintf(label, sizeof label, "phase %zu  (%zu)", k, animation_.phases()[k].actors.size());
+    std::snprintf(label, sizeof label, "phase %zu  (%zu)", k, animation_->phases()[k].actors.size());
     cl->AddText(ImVec2(p.x + 2, p.y + sh + 4), selected ? IM_COL32(235, 240, 245, 255) : IM_COL32(160, 166, 176, 255),
                 label);
   }

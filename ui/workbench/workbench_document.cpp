@@ -11,17 +11,23 @@
 #include "engine/store/preprocess_and_cache.h"
 #include "engine/store/static_info_cache.h"
 #include "ui/plan/focus.h"
+#include "ui/workbench/animation_view.h"
 #include "ui/workbench/up_axis.h"
 #include "ui/workbench/workbench.h"
 
 namespace dismantle::ui {
 
-void Workbench::openFile(const std::string& path) {
+void Workbench::openFile(const std::string& path, std::optional<StarterProblem> starter) {
   log(LogEntry::Level::Info, "opening " + path);
   loadFailed_ = false;
   pendingWorkspace_.clear();
+  starter_ = std::move(starter);
   LoadRequest request;
   request.path = request.model = path;
+  if (starter_) {
+    request.params = PreprocessParams{};  // its fixed parts are fixed for preprocessing too
+    request.params->fixed = starter_->fixed;
+  }
   if (isWorkspacePath(path)) {
     try {
       const Workspace ws = peekWorkspace(path);  // InputError naming the file when it is not one
@@ -169,11 +175,12 @@ void Workbench::onModelLoaded(std::shared_ptr<Assembly> assembly, const std::str
   const std::string& path = request.model;
   const std::optional<PreprocessParams>& params = request.params;
   const std::string workspacePath = doc_.workspacePath;  // a retessellated document keeps its file
-  const std::vector<char> required = doc_.required;
+  const std::vector<char> required = doc_.requiredParts();
   preprocessTask_.reset();  // it was for the previous model
   sweepTask_.reset();
   doc_.plan.reset();  // before the assembly and information it points into
   doc_ = Document{};
+  history_.clear();  // a new document (a retessellated one keeps its problem, not its undo steps)
   selectedPartitions_.clear();
   keepFocusValid();  // no planner yet: back to P0
   doc_.path = path;
@@ -186,6 +193,7 @@ void Workbench::onModelLoaded(std::shared_ptr<Assembly> assembly, const std::str
   if (request.retessellation) {
     doc_.workspacePath = workspacePath;
     doc_.modified = true;
+    history_.forgetSaved();
     if (required.size() == doc_.required.size()) doc_.required = required;
   }
   scene_->setAssembly(doc_.assembly.get());
@@ -228,9 +236,10 @@ void Workbench::closeDocument() {
   loadTask_.reset();
   sweepTask_.reset();
   setAnimation(false);
-  animation_.reset();
+  animation_->reset();
   doc_.plan.reset();
   doc_ = Document{};
+  history_.clear();
   selection_.clear();
   hidden_.clear();
   section_ = Section{};

@@ -60,10 +60,12 @@ void Workbench::setRequired(const std::vector<int>& parts, bool required) {
     });
     return;
   }
+  DocumentFacts before = facts();
   for (int p : parts)
     if (p >= 0 && p < doc_.partCount()) doc_.required[std::size_t(p)] = required;
   doc_.modified = true;
   sceneDirty_ = true;
+  recordEdit(required ? "required" : "not required", std::move(before));
 }
 
 namespace {
@@ -75,33 +77,42 @@ void setName(std::vector<std::string>& names, const std::string& name, bool on) 
 }  // namespace
 
 void Workbench::setFixed(const std::vector<int>& parts, bool fixed) {
+  DocumentFacts before = facts();
   for (int p : parts) {
     if (p < 0 || p >= doc_.partCount()) continue;
     setName(doc_.params.fixed, doc_.partName(p), fixed);
     if (!fixed) setName(doc_.params.separators, doc_.partName(p), false);  // a separator is fixed
   }
-  // In the planner at once (the parameters take effect at the next preprocessing run).
-  if (doc_.plan)
-    planEdit("fixed", [&](Planner& planner) {
-      for (int p : parts)
-        if (p >= 0 && p < doc_.partCount() && !doc_.info->fixed[std::size_t(p)]) planner.setPlannerFixed(p, fixed);
-    });
   doc_.modified = true;
   sceneDirty_ = true;
+  // In the planner at once (the parameters take effect at the next preprocessing run); the
+  // parameters and the planner change as one edit.
+  if (!doc_.plan) return recordEdit(fixed ? "fixed" : "not fixed", std::move(before));
+  const PreprocessParams previous = before.params;
+  if (!planEditFrom(std::move(before), fixed ? "fixed" : "not fixed", [&](Planner& planner) {
+        for (int p : parts)
+          if (p >= 0 && p < doc_.partCount() && !doc_.info->fixed[std::size_t(p)]) planner.setPlannerFixed(p, fixed);
+      }))
+    doc_.params = previous;  // refused: the marks stay as they were
 }
 
 void Workbench::setSeparator(const std::vector<int>& parts, bool separator) {
+  DocumentFacts before = facts();
   for (int p : parts)
     if (p >= 0 && p < doc_.partCount()) setName(doc_.params.separators, doc_.partName(p), separator);
-  if (doc_.plan && separator) {
-    // A separator is a fixed part for planning now; its occlusion culling needs preprocessing.
-    planEdit("separator", [&](Planner& planner) {
-      for (int p : parts)
-        if (p >= 0 && p < doc_.partCount() && !doc_.info->fixed[std::size_t(p)]) planner.setPlannerFixed(p, true);
-    });
-    log(LogEntry::Level::Info, "separators take full effect when preprocessing runs again");
-  }
   doc_.modified = true;
   sceneDirty_ = true;
+  const std::string what = separator ? "separator" : "not a separator";
+  if (!doc_.plan || !separator) return recordEdit(what, std::move(before));
+  // A separator is a fixed part for planning now; its occlusion culling needs preprocessing.
+  const PreprocessParams previous = before.params;
+  if (!planEditFrom(std::move(before), what, [&](Planner& planner) {
+        for (int p : parts)
+          if (p >= 0 && p < doc_.partCount() && !doc_.info->fixed[std::size_t(p)]) planner.setPlannerFixed(p, true);
+      })) {
+    doc_.params = previous;
+    return;
+  }
+  log(LogEntry::Level::Info, "separators take full effect when preprocessing runs again");
 }
 }  // namespace dismantle::ui

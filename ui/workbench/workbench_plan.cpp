@@ -14,6 +14,10 @@
 namespace dismantle::ui {
 
 bool Workbench::planEdit(const std::string& what, const std::function<void(Planner&)>& change) {
+  return planEditFrom(facts(), what, change);
+}
+
+bool Workbench::planEditFrom(DocumentFacts before, const std::string& what, const std::function<void(Planner&)>& change) {
   if (!doc_.plan) {
     log(LogEntry::Level::Warning, what + ": the plan needs static information; preprocess first");
     return false;
@@ -25,11 +29,11 @@ bool Workbench::planEdit(const std::string& what, const std::function<void(Plann
     return false;
   }
   afterPlanEdit();
+  recordEdit(what, std::move(before));  // after the replan: with what the planner dissolved for it
   return true;
 }
 
 void Workbench::afterPlanEdit() {
-  doc_.required = doc_.plan->requiredParts();
   // Partitions may have been fused or deleted: keep only the selected ones that still exist.
   const PartitionTree& t = doc_.plan->planner().tree();
   std::erase_if(selectedPartitions_, [&](int x) { return !t.valid(x); });
@@ -68,6 +72,13 @@ void Workbench::startPlanner() {
   // The edits of the planner being replaced, or of the document before it was meshed again.
   std::optional<ProblemState> previous = std::exchange(carriedState_, std::nullopt);
   if (doc_.plan && int(doc_.plan->assembly().parts.size()) == doc_.partCount()) previous = doc_.plan->planner().state();
+  // The planner owned the required marks: the next one starts from them if the edits do not fit.
+  if (doc_.plan) doc_.required = doc_.plan->requiredParts();
+  // A first planner is the document's baseline: edits made before it cannot be restored onto it.
+  if (!doc_.plan && !previous) {
+    history_.clear();
+    if (doc_.modified) history_.forgetSaved();  // marked before it: undo never makes it unmodified
+  }
   sweepTask_.reset();  // it reads the planner being replaced
   doc_.plan = std::make_unique<PlanSession>(doc_.assembly, doc_.info);
   Planner& planner = doc_.plan->planner();
@@ -85,15 +96,16 @@ void Workbench::startPlanner() {
     for (int p = 0; p < doc_.partCount(); ++p)
       if (doc_.required[std::size_t(p)]) planner.setRequired(planner.tree().leafOf(p), true);
     for (int p = 0; p < doc_.partCount(); ++p)
-      if (doc_.isFixed(p) && !doc_.info->fixed[std::size_t(p)]) planner.setPlannerFixed(p, true);
+      if (doc_.listedFixed(p) && !doc_.info->fixed[std::size_t(p)]) planner.setPlannerFixed(p, true);
   }
   keepFocusValid();
   syncPartitionSelection();
   if (!pendingWorkspace_.empty()) applyPendingWorkspace();
-  doc_.required = doc_.plan->requiredParts();
+  if (starter_) applyStarter();
   lastPlanLine_.clear();
   sceneDirty_ = true;
   ++planEdits_;
+  if (!hint_.empty() && hintEdits_ == ~0ull) hintEdits_ = planEdits_;  // shown until the next edit
   replan();
 }
 
@@ -251,18 +263,6 @@ void Workbench::eraseRelation(int x, const ActionKey& key, int blocker) {
   if (planEdit("erase relation", [&](Planner& p) { p.eraseRelation(x, key, blocker); }))
     log(LogEntry::Level::Info,
         "erased: " + doc_.plan->label(x) + " is no longer blocked by " + doc_.plan->label(blocker));
-}
-
-void Workbench::undo() {
-  planEdit("undo", [&](Planner& p) {
-    if (!p.undo()) throw Error("nothing to undo");
-  });
-}
-
-void Workbench::redo() {
-  planEdit("redo", [&](Planner& p) {
-    if (!p.redo()) throw Error("nothing to redo");
-  });
 }
 
 }  // namespace dismantle::ui

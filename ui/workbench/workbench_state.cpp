@@ -32,6 +32,12 @@ std::string Workbench::stateJson() const {
   for (int p : selection_) j["selection"].push_back(doc_.partName(p));
   j["viewport"] = {viewportRect_.x, viewportRect_.y, viewportRect_.w, viewportRect_.h};
   j["modified"] = doc_.modified;
+  j["status_hint"] = statusHint();
+  j["params"] = {{"tolerance", doc_.params.tolerance}, {"sigma", doc_.params.sigma},   {"lambda", doc_.params.lambda},
+                 {"fov", doc_.params.fovDeg},         {"res", doc_.params.res},       {"contact", doc_.params.contactD},
+                 {"stops", doc_.params.stops},        {"backend", doc_.params.backend}};
+  j["separators"] = names([&](int p) { return doc_.isSeparator(p); });
+  j["look"] = nlohmann::json::parse(lookJson());
   j["workspace"] = doc_.workspacePath;
   j["up"] = camera_.zUp ? "z" : "y";
   j["projection"] = camera_.orthographic ? "orthographic" : "perspective";
@@ -91,7 +97,7 @@ std::string Workbench::stateJson() const {
     }
     pj["fused"] = fused;
     pj["designated"] = designated;
-    pj["can_undo"] = s.planner().canUndo();
+    pj["can_undo"] = canUndo();
     pj["focus_sequence"] = nlohmann::json::array();  // the steps inside the focus (Plan panel)
     for (const SequenceStep& st : plan.sequence)
       if (insideFocus(s.planner().tree(), focus_, st.partition)) pj["focus_sequence"].push_back(s.label(st.partition));

@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "engine/core/error.h"
+#include "ui/workbench/animation_view.h"
 #include "ui/workbench/file_dialog.h"
 #include "ui/workbench/key_queue.h"
 #include "ui/workbench/shortcuts.h"
@@ -99,10 +100,8 @@ void Workbench::drawMenuBar() {
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
-    const bool canUndo = doc_.plan && doc_.plan->planner().canUndo();
-    const bool canRedo = doc_.plan && doc_.plan->planner().canRedo();
-    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, canUndo)) undo();
-    if (ImGui::MenuItem("Redo", "Ctrl+Y", false, canRedo)) redo();
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, canUndo())) undo();
+    if (ImGui::MenuItem("Redo", "Ctrl+Y", false, canRedo())) redo();
     if (ImGui::MenuItem("Fuse Selected Partitions", nullptr, false, selectedPartitions_.size() >= 2))
       fusePartitions(selectedPartitions_);
     ImGui::Separator();
@@ -213,6 +212,8 @@ void Workbench::drawStatusBar(float y, float height) {
   ImGui::PushClipRect(at, ImVec2(display.x - rightWidth - 28, y + height), true);
   if (busy()) {
     ImGui::Text("%s", taskLine().c_str());
+  } else if (const std::string hint = statusHint(); !hint.empty()) {
+    ImGui::TextColored(ImVec4(0.55f, 0.85f, 1, 1), "%s", hint.c_str());
   } else if (!log_.empty()) {
     const LogEntry& e = log_.back();
     const ImVec4 colour = e.level == LogEntry::Level::Error     ? ImVec4(1, 0.45f, 0.4f, 1)

@@ -2,10 +2,9 @@
 // and rebuilding the scene (appearance, explosion offsets, arrows, contact graph, ground) after
 // anything it depends on changed.
 #include "engine/io/model_key.h"
-#include "ui/plan/action_arrows.h"
-#include "ui/plan/contact_graph.h"
-#include "ui/plan/explosion_guidelines.h"
 #include "ui/plan/focus.h"
+#include "ui/workbench/animation_view.h"
+#include "ui/workbench/scene_composition.h"
 #include "ui/workbench/up_axis.h"
 #include "ui/workbench/workbench.h"
 
@@ -29,8 +28,8 @@ void Workbench::fitView(bool selectionOnly) {
   };
   if (selectionOnly && !selection_.empty())
     for (int p : selection_) addBox(doc_.assembly->partBox(p));
-  else if (animationOn_ && animation_.current())  // every path of the phase stays in view (§4.2.5.4)
-    for (const Vec3& v : phaseFramePoints(*animation_.current(), *doc_.assembly)) points.push_back(v.cast<float>());
+  else if (animationOn_ && animation_->current())  // every path of the phase stays in view (§4.2.5.4)
+    for (const Vec3& v : phaseFramePoints(*animation_->current(), *doc_.assembly)) points.push_back(v.cast<float>());
   else if (explosion_ && doc_.plan)
     addBox(doc_.plan->planner().explosion().bounds);  // the exploded parts, all of them
   else if (doc_.plan && focus_ != PartitionTree::kRoot) {
@@ -92,27 +91,12 @@ std::vector<PartAppearance> Workbench::planningAppearance() const {
 void Workbench::rebuildScene() {
   applySection();
   if (!doc_.hasModel()) return scene_->setGround(GroundPlane{});  // closed: no floor under nothing
-  if (animationOn_ && animation_.current()) return rebuildAnimationScene();
-  std::vector<Vec3> offsets;  // explosion preview (§3.4.4.1), per part
-  std::vector<Guideline> guidelines;
-  const bool exploded = explosion_ && doc_.plan;
-  if (exploded) {
-    const ExplosionLayout layout = doc_.plan->planner().explosion();
-    offsets = layout.partOffset;
-    guidelines = explosionGuidelines(*doc_.plan, layout);
-  }
-  // Only the explosion preview is blurred: displacements elsewhere (animation) stay sharp.
-  scene_->setMotionBlur(exploded ? settings_.explosionBlur : MotionBlurParams{});
-  appearance_ = planningAppearance();
-  for (std::size_t p = 0; p < offsets.size() && p < appearance_.size(); ++p)
-    appearance_[p].displacement = offsets[p].cast<float>();
-  scene_->parts()->setAppearance(appearance_);
+  if (animationOn_ && animation_->current()) return rebuildAnimationScene();
+  // As `dismantle render` composes it (scene_composition.h); the explosion preview (§3.4.4.1).
+  PlanningScene s{planningAppearance(), explosion_, settings_.explosionBlur, selectedPartitions_, focus_, showContacts_};
+  composePlanningScene(*scene_, doc_, s);
+  appearance_ = std::move(s.look);
   placeGround();
-  OverlayRenderer& overlay = scene_->overlay();
-  overlay.clear();
-  if (doc_.plan) addPlanArrows(overlay, *doc_.plan, selectedPartitions_, offsets, focus_);
-  addExplosionGuidelines(overlay, guidelines, doc_.assembly->diameter);
-  if (showContacts_ && doc_.info) addContactGraph(overlay, *doc_.assembly, *doc_.info);
 }
 
 void Workbench::placeGround() {
@@ -120,8 +104,8 @@ void Workbench::placeGround() {
   // Under the exploded parts too, so the preview never sinks through the floor.
   Aabb box = doc_.assembly->bbox;
   if (explosion_ && doc_.plan) box.extend(doc_.plan->planner().explosion().bounds);
-  if (animationOn_ && animation_.current())
-    for (const Vec3& v : phaseFramePoints(*animation_.current(), *doc_.assembly)) box.extend(v);
+  if (animationOn_ && animation_->current())
+    for (const Vec3& v : phaseFramePoints(*animation_->current(), *doc_.assembly)) box.extend(v);
   scene_->setGround(groundUnder(box, camera_.zUp));
 }
 }  // namespace dismantle::ui

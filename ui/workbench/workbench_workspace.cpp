@@ -25,6 +25,7 @@ std::string Workbench::viewJson() const {
                  {"pitch", camera_.pitch},
                  {"distance", camera_.distance}};
   j["focus"] = focus_;  // the focus partition (§4.2.2): a partition id of the saved tree
+  j["look"] = nlohmann::json::parse(lookJson());
   return j.dump();
 }
 
@@ -34,6 +35,7 @@ void Workbench::applyViewJson(const std::string& text) {
   RenderStyle s;
   if (j.contains("style") && j["style"].is_string() && parseStyle(j["style"].get<std::string>(), s)) style_ = s;
   if (j.contains("ground") && j["ground"].is_boolean()) setGround(j["ground"].get<bool>());
+  if (j.contains("look") && j["look"].is_object()) applyLookJson(j["look"].dump());
   UpAxis up;
   if (j.contains("up") && j["up"].is_string() && parseUpAxis(j["up"].get<std::string>(), up)) setUpAxis(up);
   if (j.contains("camera") && j["camera"].is_object()) {
@@ -82,6 +84,7 @@ bool Workbench::saveWorkspaceAs(const std::string& path) {
   }
   doc_.workspacePath = path;
   doc_.modified = false;
+  history_.markSaved();
   settings_.addRecent(path);
   log(LogEntry::Level::Info, "saved workspace " + path);
   return true;
@@ -98,6 +101,7 @@ void Workbench::applyPendingWorkspace() {
     applyViewJson(ws.viewJson);
     doc_.workspacePath = path;
     doc_.modified = false;
+    history_.clear();  // the workspace as opened is where undo stops
     log(LogEntry::Level::Info, "workspace " + path + " applied");
   } catch (const std::exception& e) {
     // The model stays open without the edits; the file on disk is untouched.

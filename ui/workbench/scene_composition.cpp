@@ -1,0 +1,42 @@
+#include "ui/workbench/scene_composition.h"
+
+#include "ui/plan/action_arrows.h"
+#include "ui/plan/contact_graph.h"
+#include "ui/plan/explosion_guidelines.h"
+#include "ui/render/scene_renderer.h"
+#include "ui/workbench/animation_view.h"
+
+namespace dismantle::ui {
+
+ExplosionLayout composePlanningScene(SceneRenderer& scene, Document& doc, PlanningScene& s) {
+  ExplosionLayout layout;
+  std::vector<Guideline> guidelines;
+  const bool exploded = s.explosion && doc.plan;
+  if (exploded) {
+    layout = doc.plan->planner().explosion();
+    guidelines = explosionGuidelines(*doc.plan, layout);
+    for (std::size_t p = 0; p < layout.partOffset.size() && p < s.look.size(); ++p)
+      s.look[p].displacement = layout.partOffset[p].cast<float>();
+  }
+  // Only the explosion preview is blurred: displacements elsewhere (animation) stay sharp.
+  scene.setMotionBlur(exploded ? s.blur.clamped() : MotionBlurParams{});
+  scene.parts()->setAppearance(s.look);
+  OverlayRenderer& overlay = scene.overlay();
+  overlay.clear();
+  if (doc.plan) addPlanArrows(overlay, *doc.plan, s.selectedPartitions, layout.partOffset, s.focus);
+  addExplosionGuidelines(overlay, guidelines, doc.assembly->diameter);
+  if (s.contacts && doc.info) addContactGraph(overlay, *doc.assembly, *doc.info);
+  return layout;
+}
+
+void composePhaseScene(SceneRenderer& scene, const Assembly& assembly, const AnimationPhase& phase,
+                       std::vector<PartAppearance>& look, const std::vector<Vec3>& offsets, bool guidelines) {
+  applyPhaseLook(look, phase, offsets);
+  scene.parts()->setAppearance(look);
+  OverlayRenderer& overlay = scene.overlay();
+  overlay.clear();
+  // §4.2.5.3: guidelines from each actor's initial place along its path to where it is shown.
+  if (guidelines) addPhaseGuidelines(overlay, phase, assembly.diameter);
+}
+
+}  // namespace dismantle::ui
