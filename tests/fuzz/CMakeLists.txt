@@ -18,7 +18,7 @@ file(GLOB reader_sources CONFIGURE_DEPENDS ${src}/io/*.cpp ${src}/assembly/*.cpp
 list(FILTER reader_sources EXCLUDE REGEX "_writer\\.cpp$|/save\\.cpp$")  # readers only
 list(APPEND reader_sources ${src}/store/atomic_file.cpp ${src}/store/content_hash.cpp ${src}/store/static_info_codec.cpp
      ${src}/store/static_info_file.cpp)
-add_library(dismantle_readers STATIC ${reader_sources} ${src}/core/task.cpp ${src}/preprocess/params.cpp ${src}/geometry/mesh.cpp
+add_library(dismantle_readers STATIC ${reader_sources} ${src}/core/task.cpp ${src}/preprocess/params.cpp ${src}/preprocess/memory_limit.cpp ${src}/geometry/mesh.cpp
             ${src}/geometry/mesh_topology.cpp)
 target_include_directories(dismantle_readers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dismantle_readers PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json TBB::tbb

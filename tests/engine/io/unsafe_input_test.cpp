@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "engine/core/error.h"
+#include "engine/io/child_reader.h"
 #include "engine/io/inventor_reader.h"
 #include "engine/io/load.h"
 #include "temp_file_util.h"
@@ -56,7 +57,8 @@ TEST_CASE("every file in fuzz_regressions is an InputError, never a crash") {
 #endif
     ++files;
     CAPTURE(entry.path().string());
-    CHECK_THROWS_AS(loadAssembly(entry.path().string()), InputError);
+    // Crash-proof: some of these make Coin's own parser fault, which no check can prevent.
+    CHECK_THROWS_AS(loadAssemblyCrashProof(entry.path().string()), InputError);
   }
   CHECK(files >= 1);
 }

@@ -1,0 +1,49 @@
+// Crash-proof opening (issue 15): a file that makes Coin's own parser corrupt memory and abort
+// becomes an InputError naming the file and the crash, and this process goes on (it reads the
+// next file as usual); a clean refusal in the child keeps its message; Cancel kills the child.
+#include <doctest/doctest.h>
+
+#include <thread>
+
+#include "engine/core/error.h"
+#include "engine/core/task.h"
+#include "engine/io/child_reader.h"
+#include "engine/io/load.h"
+
+using namespace dismantle;
+
+namespace {
+const std::string kData = DISMANTLE_TEST_DATA;
+}
+
+TEST_CASE("a reader that crashes in the child is an InputError, and the process goes on") {
+  const std::string bad = kData + "/fuzz_regressions/inventor_binary_heap_overflow.iv";
+  try {
+    loadAssemblyCrashProof(bad);
+    FAIL("the crashing file loaded");
+  } catch (const InputError& e) {
+    CHECK(e.file() == bad);
+    CHECK(e.problem().find("the Open Inventor reader (Coin3D) crashed on it") != std::string::npos);
+  }
+  // Still here: the next file opens as usual.
+  const Assembly vise = loadAssemblyCrashProof(kData + "/iv_vise/vise.iv");
+  CHECK(vise.parts.size() == loadAssembly(kData + "/iv_vise/vise.iv").parts.size());
+}
+
+TEST_CASE("the child's clean refusal keeps its message, and formats we parse ourselves skip the child") {
+  CHECK(readerMayCrash("a.IV"));
+  CHECK(readerMayCrash("b.step"));
+  CHECK_FALSE(readerMayCrash("c.obj"));
+  CHECK_FALSE(readerMayCrash("d.glb"));
+  CHECK(readInChildProcess(kData + "/fuzz_regressions/inventor_strip_index_past_coordinates.iv", {})
+            .find("coordIndex[11] = 29999 is past its 8 coordinates") != std::string::npos);
+  CHECK(readInChildProcess(kData + "/iv_simpleEngine/simpleEngine.iv", {}).empty());
+}
+
+TEST_CASE("cancel while the child reads kills it and throws Cancelled") {
+  RecordingTaskContext ctx;
+  ctx.cancel();  // before the child can finish even the smallest file
+  LoadOptions options;
+  options.task = &ctx;
+  CHECK_THROWS_AS(readInChildProcess(kData + "/step_as1-oc-214/as1-oc-214.stp", options), Cancelled);
+}
