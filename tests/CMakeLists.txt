@@ -54,6 +54,14 @@ foreach(n cli ui gpu samples)
   endif()
 endforeach()
 
+# The cancel storm with LeakSanitizer on (issue 15: no leak when preprocessing is cancelled at any
+# moment). CI's sanitizer pass runs with detect_leaks=0 for the libraries' own leaks (Coin, Mesa);
+# preprocessing an OBJ touches none of them.
+if(DISMANTLE_SANITIZE AND TARGET test_engine_pipeline)
+  add_test(NAME cancel_storm_no_leaks COMMAND test_engine_pipeline "-tc=*cancelled at random moments*")
+  set_tests_properties(cancel_storm_no_leaks PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1")
+endif()
+
 # The STEP/IGES tests write an IGES file through OCCT (tests/engine/io/step_reader_test.cpp).
 if(TARGET test_engine_io AND DISMANTLE_HAVE_OCCT)
   target_include_directories(test_engine_io SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
