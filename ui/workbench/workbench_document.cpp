@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "engine/core/error.h"
+#include "engine/io/child_reader.h"
 #include "engine/io/load.h"
 #include "engine/io/model_key.h"
 #include "engine/plan/workspace.h"
@@ -86,7 +87,9 @@ void Workbench::startLoading(LoadRequest request) {
         LoadOptions options;
         options.tessellation = request.tessellation;
         options.task = &ctx;  // a STEP read reports each shape tessellated and stops on Cancel
-        result->assembly = std::make_shared<Assembly>(loadAssembly(request.model, options));
+        // Coin / Open CASCADE formats are read in a child process first: a crash there is an error
+        // message, not the end of the session (engine/io/child_reader.h).
+        result->assembly = std::make_shared<Assembly>(loadAssemblyCrashProof(request.model, options));
         ctx.progress(1.0, "looking for static information");
         // Static information computed before for this very file, meshed this way, loads at once.
         result->hash = modelHash(request.model, options);
