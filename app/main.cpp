@@ -6,6 +6,7 @@
 #include "app/args.h"
 #include "app/commands.h"
 #include "engine/core/error.h"
+#include "engine/preprocess/memory_limit.h"
 #ifdef DISMANTLE_HAS_CUDA
 #include "gpu/cuda_backend.h"
 #endif
@@ -52,7 +53,28 @@ namespace {
 
 void printUsage(std::FILE* to) {
   std::fprintf(to, "usage: dismantle [MODEL|WORKSPACE] [--script FILE] [--screenshot OUT.png] [--headless] [--help-script]\n");
+  std::fprintf(to, "       any command: --max-memory SIZE (8G, 512M: preprocessing stops, naming the part groups, before it\n"
+                   "       would pass SIZE; default 80%% of the machine's memory)\n");
   for (const auto& c : dismantle::app::commands()) std::fprintf(to, "       dismantle %s %s\n", c.name, c.usage);
+}
+
+// --max-memory SIZE (or =SIZE) holds for every command that may preprocess (engine/preprocess/
+// memory_limit.h): taken out of the arguments here, before a command sees them.
+std::vector<std::string> takeMemoryLimit(std::vector<std::string> args) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const bool joined = args[i].rfind("--max-memory=", 0) == 0;
+    if (args[i] != "--max-memory" && !joined) continue;
+    if (!joined && i + 1 == args.size()) throw dismantle::app::UsageError{"--max-memory needs a SIZE (8G, 512M)"};
+    const std::string size = joined ? args[i].substr(13) : args[i + 1];
+    try {
+      dismantle::setMemoryLimit(dismantle::parseMemorySize(size));
+    } catch (const dismantle::Error& e) {
+      throw dismantle::app::UsageError{std::string("--max-memory: ") + e.what()};
+    }
+    args.erase(args.begin() + static_cast<std::ptrdiff_t>(i), args.begin() + static_cast<std::ptrdiff_t>(i) + (joined ? 1 : 2));
+    --i;
+  }
+  return args;
 }
 
 }  // namespace
@@ -63,6 +85,12 @@ int main(int argc, char** argv) {
   dismantle::gpu::registerCudaBackend();  // `--backend auto|cuda` (SPEC §6); says why when unusable
 #endif
   std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    args = takeMemoryLimit(std::move(args));
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "dismantle: %s\n", e.message.c_str());
+    return 2;
+  }
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
     printUsage(stdout);
     return 0;

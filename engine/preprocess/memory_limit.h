@@ -22,8 +22,8 @@ std::string memoryText(std::uint64_t bytes);
 // The process's resident memory now (/proc/self/statm; 0 where it cannot be read).
 std::uint64_t residentBytes();
 
-// Bytes that building C-space obstacles of this many candidate primitives takes at most: each kept
-// primitive (about 28 bytes) with its share of the hierarchy, culled candidates never stored.
+// Bytes that building C-space obstacles of this many candidate primitives takes, estimated: each
+// kept primitive is about 28 bytes with its hierarchy, but culling and the query regions keep few.
 std::uint64_t obstacleBytes(std::uint64_t candidates);
 
 // Throws Error when the resident memory plus obstacles of `candidates` candidate primitives would

@@ -9,8 +9,9 @@ endif()
 
 # Instrumented for coverage (fuzzer-no-link) and checked (ASan + UBSan) everywhere, the libraries
 # of the readers included; only the targets link libFuzzer's main.
+set(DISMANTLE_FUZZ_OPT "-O1" CACHE STRING "Optimisation of the fuzz build (CI: -O0, a third less compile time)")
 add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined
-                    -fno-omit-frame-pointer -O1 -g1)
+                    -fno-omit-frame-pointer ${DISMANTLE_FUZZ_OPT} -g1)
 add_link_options(-fsanitize=address,undefined)
 
 set(src ${PROJECT_SOURCE_DIR}/engine)

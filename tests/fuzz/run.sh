@@ -15,7 +15,9 @@ targets=("$@")
 ((${#targets[@]})) || targets=(obj inventor gltf step static_info settings)
 build=${DISMANTLE_FUZZ_BUILD:-build-fuzz}
 
-CC=clang CXX=clang++ cmake -S . -B "$build" -DDISMANTLE_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+# DISMANTLE_FUZZ_OPT=-O0 (CI) compiles a third faster; -O1 (the default) runs the inputs faster.
+CC=clang CXX=clang++ cmake -S . -B "$build" -DDISMANTLE_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DDISMANTLE_FUZZ_OPT="${DISMANTLE_FUZZ_OPT:--O1}" >/dev/null
 cmake --build "$build" -j"$(nproc)" -- --no-print-directory | grep -v "^\[" || true
 [ -x "$build/tests/fuzz/fuzz_settings" ] || { echo "fuzz: build failed" >&2; exit 1; }
 
@@ -42,7 +44,9 @@ for t in "${targets[@]}"; do
   extra=()
   [ "$t" = step ] && extra=(-max_len=32768)
   if [ -n "${DISMANTLE_FUZZ_RUNS:-}" ]; then
-    extra+=(-runs="$DISMANTLE_FUZZ_RUNS" -seed=1)  # deterministic: the same inputs every time
+    runs=$DISMANTLE_FUZZ_RUNS
+    [ "$t" = step ] && runs=$((runs / 4))  # Open CASCADE takes ~0.1 s an input
+    extra+=(-runs="$runs" -seed=1)  # deterministic: the same inputs every time
   else
     extra+=(-max_total_time="$seconds" -fork=1 -ignore_timeouts=1 -ignore_ooms=1)
   fi
