@@ -84,9 +84,7 @@ Workbench::~Workbench() {
   // on stderr: closing must stay prompt however far a task got (issue 5).
   const bool wasBusy = busy();
   const auto t0 = std::chrono::steady_clock::now();
-  sweepTask_.reset();
-  preprocessTask_.reset();
-  loadTask_.reset();
+  tasks_.stopDocumentWork();
   if (wasBusy)
     std::fprintf(stderr, "dismantle: background work cancelled on close in %.3f s\n",
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
@@ -118,10 +116,6 @@ void Workbench::saveSettingsQuietly() {
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dismantle: cannot save settings: %s\n", e.what());
   }
-}
-
-bool Workbench::busy() const {
-  return (loadTask_ && loadTask_->running()) || preprocessing() || sweeping() || (exportTask_ && exportTask_->running());
 }
 
 bool Workbench::settled() const { return doc_.hasModel() && !busy(); }
@@ -183,7 +177,7 @@ bool Workbench::frame() {
   const double dt = frameIndex_ > 0 ? std::chrono::duration<double>(t0 - lastFrame_).count() : 0.0;
   if (frameIndex_ > 0) frameStats_.record(1000.0 * dt, busy());
   lastFrame_ = t0;
-  queue_.drain();
+  tasks_.queue.drain();
   handleDrops();
   const bool orbiting = orbit_.running();
   if (orbiting) orbit_.turn(camera_);

@@ -23,6 +23,7 @@
 #include "ui/render/scene_renderer.h"
 #include "ui/workbench/appearance.h"
 #include "ui/workbench/background_task.h"
+#include "ui/workbench/document_tasks.h"
 #include "ui/workbench/first_run.h"
 #include "ui/workbench/frame_pacer.h"
 #include "ui/workbench/frame_stats.h"
@@ -64,7 +65,7 @@ class Workbench {
   // preprocessing runs. Marks the document modified. Not undoable, as the other parameters.
   void retessellate(const Tessellation& t);
   void cancelLoading();  // the previous document stays as it was
-  bool loading() const { return loadTask_ && loadTask_->running(); }
+  bool loading() const { return DocumentTasks::running(tasks_.load); }
   // Preprocessing with the document's parameters, in the background (SPEC §1.3). The previous
   // static information stays in use until the new one is complete; cancel keeps it.
   void runPreprocess();
@@ -160,7 +161,7 @@ class Workbench {
   // it is done (one at a time; a new one replaces a running one).
   void setExtendedMotion(int partition, std::vector<Vec3> legs);
   void clearExtendedMotion(int partition);
-  bool sweeping() const { return sweepTask_ && sweepTask_->running(); }
+  bool sweeping() const { return DocumentTasks::running(tasks_.sweep); }
   std::uint64_t planEdits() const { return planEdits_; }  // grows with every change of the problem
   bool explosionShown() const { return explosion_; }
   void setExplosion(bool on);  // and frames what is then shown
@@ -210,11 +211,11 @@ class Workbench {
   const std::vector<int>& selection() const { return selection_; }
   RenderStyle style() const { return style_; }
   bool contactGraphShown() const { return showContacts_; }
-  bool busy() const;  // a background task is running
+  bool busy() const { return tasks_.busy(); }  // a background task is running
   bool lastLoadFailed() const { return loadFailed_; }
-  const BackgroundTask* loadTask() const { return loadTask_.get(); }
-  const BackgroundTask* preprocessTask() const { return preprocessTask_.get(); }
-  bool preprocessing() const { return preprocessTask_ && preprocessTask_->running(); }
+  const BackgroundTask* loadTask() const { return tasks_.load.get(); }
+  const BackgroundTask* preprocessTask() const { return tasks_.preprocess.get(); }
+  bool preprocessing() const { return DocumentTasks::running(tasks_.preprocess); }
   // Seconds the last completed preprocessing took, and where its result is cached.
   double lastPreprocessSeconds() const { return lastPreprocessSeconds_; }
   const std::string& staticInfoFile() const { return staticInfoFile_; }
@@ -271,7 +272,6 @@ class Workbench {
   void drawAnimationStrip(const Rect& strip);
   void animationState(nlohmann::json& j) const;
   bool animating() const;  // the phase shown is animating (not its preview)
-  std::string taskLine() const;  // "Preprocessing  2/5 contacts 40%"
 
   // What a load task reads and what the document takes over once it is done.
   struct LoadRequest {
@@ -341,11 +341,7 @@ class Workbench {
   bool quit_ = false;
   bool loadFailed_ = false;
   std::deque<LogEntry> log_;
-  MainThreadQueue queue_;  // declared before the tasks: tasks post into it until joined
-  std::unique_ptr<BackgroundTask> loadTask_;
-  std::unique_ptr<BackgroundTask> preprocessTask_;
-  std::unique_ptr<BackgroundTask> sweepTask_;
-  std::unique_ptr<BackgroundTask> exportTask_;  // reads the planner's shapes: reset before the planner goes
+  DocumentTasks tasks_;
   bool autoPreprocess_ = true;
   double lastPreprocessSeconds_ = 0;
   std::string staticInfoFile_;

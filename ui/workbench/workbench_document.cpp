@@ -70,7 +70,7 @@ void Workbench::retessellate(const Tessellation& t) {
 }
 
 void Workbench::cancelLoading() {
-  if (loadTask_) loadTask_->cancel();
+  if (tasks_.load) tasks_.load->cancel();
 }
 
 void Workbench::startLoading(LoadRequest request) {
@@ -81,8 +81,8 @@ void Workbench::startLoading(LoadRequest request) {
   };
   auto result = std::make_shared<Loaded>();
   const std::string model = request.model;
-  loadTask_ = std::make_unique<BackgroundTask>(
-      "Loading " + std::filesystem::path(model).filename().string(), queue_,
+  tasks_.load = std::make_unique<BackgroundTask>(
+      "Loading " + std::filesystem::path(model).filename().string(), tasks_.queue,
       [request, result](TaskContext& ctx) {
         LoadOptions options;
         options.tessellation = request.tessellation;
@@ -134,8 +134,8 @@ void Workbench::runPreprocess() {
   const std::string model = doc_.path;
   auto result = std::make_shared<PreprocessedInfo>();
   log(LogEntry::Level::Info, "preprocessing " + std::filesystem::path(doc_.path).filename().string());
-  preprocessTask_ = std::make_unique<BackgroundTask>(
-      "Preprocessing", queue_,
+  tasks_.preprocess = std::make_unique<BackgroundTask>(
+      "Preprocessing", tasks_.queue,
       [assembly, model, params, hash, result](TaskContext& ctx) {
         *result = preprocessAndCache(*assembly, model, hash, params, ctx);
         if (!result->cacheProblem.empty()) ctx.warn(result->cacheProblem);
@@ -152,7 +152,7 @@ void Workbench::runPreprocess() {
 }
 
 void Workbench::cancelPreprocess() {
-  if (preprocessTask_) preprocessTask_->cancel();
+  if (tasks_.preprocess) tasks_.preprocess->cancel();
 }
 
 void Workbench::onPreprocessed(std::shared_ptr<StaticInfo> info, double seconds, const std::string& cacheFile) {
@@ -166,8 +166,8 @@ void Workbench::onPreprocessed(std::shared_ptr<StaticInfo> info, double seconds,
                 doc_.info->backendUsed.c_str(), doc_.info->contacts.size(), doc_.info->unities.size());
   log(LogEntry::Level::Info, line);
   for (const std::string& w : doc_.info->warnings) log(LogEntry::Level::Warning, w);
-  if (preprocessTask_)
-    for (const std::string& w : preprocessTask_->progress().warnings())
+  if (tasks_.preprocess)
+    for (const std::string& w : tasks_.preprocess->progress().warnings())
       if (std::find(doc_.info->warnings.begin(), doc_.info->warnings.end(), w) == doc_.info->warnings.end())
         log(LogEntry::Level::Warning, w);
 }
@@ -179,8 +179,8 @@ void Workbench::onModelLoaded(std::shared_ptr<Assembly> assembly, const std::str
   const std::optional<PreprocessParams>& params = request.params;
   const std::string workspacePath = doc_.workspacePath;  // a retessellated document keeps its file
   const std::vector<char> required = doc_.requiredParts();
-  preprocessTask_.reset();  // it was for the previous model
-  sweepTask_.reset();
+  tasks_.preprocess.reset();  // it was for the previous model
+  tasks_.sweep.reset();
   doc_.plan.reset();  // before the assembly and information it points into
   doc_ = Document{};
   history_.clear();  // a new document (a retessellated one keeps its problem, not its undo steps)
@@ -235,9 +235,7 @@ void Workbench::onModelLoaded(std::shared_ptr<Assembly> assembly, const std::str
 }
 
 void Workbench::closeDocument() {
-  preprocessTask_.reset();
-  loadTask_.reset();
-  sweepTask_.reset();
+  tasks_.stopDocumentWork();
   setAnimation(false);
   animation_->reset();
   doc_.plan.reset();

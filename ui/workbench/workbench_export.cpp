@@ -66,7 +66,7 @@ void Workbench::exportInstructions(const std::string& dir) {
     log(LogEntry::Level::Error, "export instructions: no plan before preprocessing has produced static information");
     return;
   }
-  if (exportTask_ && exportTask_->running()) {
+  if (DocumentTasks::running(tasks_.exportPages)) {
     log(LogEntry::Level::Error, "export instructions: an export is still running");
     return;
   }
@@ -81,8 +81,8 @@ void Workbench::exportInstructions(const std::string& dir) {
   }
   const std::string logFile = (std::filesystem::path(dir) / "instructions.log").string();
   auto status = std::make_shared<int>(-1);
-  exportTask_ = std::make_unique<BackgroundTask>(
-      "Exporting instructions", queue_,
+  tasks_.exportPages = std::make_unique<BackgroundTask>(
+      "Exporting instructions", tasks_.queue,
       [workspace, dir, logFile, status](TaskContext&) { *status = runSelf({"instructions", workspace, "-o", dir}, logFile); },
       [this, dir, logFile, status](BackgroundTask::Outcome outcome, const std::string& message) {
         if (outcome != BackgroundTask::Outcome::Done) {

@@ -79,7 +79,7 @@ void Workbench::startPlanner() {
     history_.clear();
     if (doc_.modified) history_.forgetSaved();  // marked before it: undo never makes it unmodified
   }
-  sweepTask_.reset();  // it reads the planner being replaced
+  tasks_.sweep.reset();  // it reads the planner being replaced
   doc_.plan = std::make_unique<PlanSession>(doc_.assembly, doc_.info);
   Planner& planner = doc_.plan->planner();
   bool restored = false;
@@ -241,9 +241,9 @@ void Workbench::setExtendedMotion(int x, std::vector<Vec3> legs) {
   const PartShapes& shapes = session->planner().shapes();  // built here, on the main thread
   const std::vector<int> parts = session->planner().tree().node(x).parts;
   auto blockers = std::make_shared<std::vector<int>>();
-  sweepTask_.reset();  // joins a previous sweep first
-  sweepTask_ = std::make_unique<BackgroundTask>(
-      "Sweeping " + session->label(x), queue_,
+  tasks_.sweep.reset();  // joins a previous sweep first
+  tasks_.sweep = std::make_unique<BackgroundTask>(
+      "Sweeping " + session->label(x), tasks_.queue,
       [&shapes, parts, legs, blockers](TaskContext&) { *blockers = extendedBlockers(shapes, parts, legs); },
       [this, session, x, legs, blockers](BackgroundTask::Outcome outcome, const std::string& message) {
         if (doc_.plan.get() != session) return;  // the planner was replaced meanwhile

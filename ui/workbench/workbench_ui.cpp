@@ -25,19 +25,6 @@ std::string fileName(const std::string& path) { return std::filesystem::path(pat
 
 }  // namespace
 
-std::string Workbench::taskLine() const {
-  const BackgroundTask* task = preprocessing() ? preprocessTask_.get() : loadTask_.get();
-  if (!task) return "";
-  std::string line = task->name();
-  const auto stages = task->progress().stages();
-  if (!stages.empty()) {
-    char pct[32];
-    std::snprintf(pct, sizeof pct, " %.0f%%", 100.0 * stages.back().fraction);
-    line += "  " + stages.back().name + pct;
-  }
-  if (task->cancelRequested()) line += "  (cancelling)";
-  return line;
-}
 
 bool Workbench::runShortcut(const std::string& key) {
   for (const Shortcut& s : shortcuts())
@@ -211,7 +198,7 @@ void Workbench::drawStatusBar(float y, float height) {
   const ImVec2 at = ImGui::GetCursorScreenPos();
   ImGui::PushClipRect(at, ImVec2(display.x - rightWidth - 28, y + height), true);
   if (busy()) {
-    ImGui::Text("%s", taskLine().c_str());
+    ImGui::Text("%s", tasks_.line().c_str());
   } else if (const std::string hint = statusHint(); !hint.empty()) {
     ImGui::TextColored(ImVec4(0.55f, 0.85f, 1, 1), "%s", hint.c_str());
   } else if (!log_.empty()) {
@@ -329,7 +316,7 @@ void Workbench::drawViewport(const Rect& r) {
     drawAnimationStrip(Rect{origin.x, origin.y + float(h), float(w), strip});
   }
   if (busy()) {
-    const std::string text = taskLine();
+    const std::string text = tasks_.line();
     const ImVec2 size = ImGui::CalcTextSize(text.c_str());
     const ImVec2 p(origin.x + (w - size.x) / 2, origin.y + h - 60);
     dl->AddRectFilled(ImVec2(p.x - 14, p.y - 8), ImVec2(p.x + size.x + 14, p.y + size.y + 8), IM_COL32(20, 22, 26, 210),
