@@ -44,12 +44,15 @@ struct Writer {
 // both must occur, or the kills missed the saves.
 std::pair<int, int> killWhileSaving(const Writer& w, const std::string& path, int kills, std::mt19937& rng) {
   w.save(path, 0);
-  // The delay spans two saves, so kills land in every phase: writing the temporary file, fsync,
-  // rename, the folder's fsync, and between saves.
+  // The delay is drawn up to a few saves' time, so kills land in every phase: writing the
+  // temporary file, fsync, rename, the folder's fsync, and between saves. The range adapts (the
+  // child's first save is slower than the parent's, its pages copied as it writes, and the
+  // machine's load varies): longer after a kill that came before the rename, shorter after one
+  // that came after, so both kinds keep coming.
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < 4; ++i) w.save(path, i % 2);
-  const auto perSave = (std::chrono::steady_clock::now() - t0) / 4;
-  std::uniform_int_distribution<long> delayNs(0, std::chrono::duration_cast<std::chrono::nanoseconds>(perSave * 2).count());
+  const double perSaveNs = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / 4;
+  double range = 2.0;  // saves
   int before = 0, after = 0;
   int held = 0;  // the version in the file
   for (int k = 0; k < kills; ++k) {
@@ -65,7 +68,8 @@ std::pair<int, int> killWhileSaving(const Writer& w, const std::string& path, in
     REQUIRE(::read(started[0], &c, 1) == 1);
     ::close(started[0]);
     ::close(started[1]);
-    std::this_thread::sleep_for(std::chrono::nanoseconds(delayNs(rng)));
+    std::uniform_real_distribution<double> delayNs(0, range * perSaveNs);
+    std::this_thread::sleep_for(std::chrono::nanoseconds(static_cast<long>(delayNs(rng))));
     ::kill(child, SIGKILL);
     int status = 0;
     ::waitpid(child, &status, 0);
@@ -76,6 +80,7 @@ std::pair<int, int> killWhileSaving(const Writer& w, const std::string& path, in
     CHECK_NOTHROW(w.read(path));
     const int found = now == w.bytes[1] ? 1 : 0;
     (found == held ? before : after)++;
+    range *= found == held ? 1.25 : 0.8;
     held = found;
   }
   return {before, after};
