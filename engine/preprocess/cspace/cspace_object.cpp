@@ -241,6 +241,11 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
         };
         vertexCandidates(X, fi, Y, cand, chunkReached, out.stats.prunedTriangles);
         out.stats.testedTriangles += cand.size();
+        // The bucket's cell is coarser than the vertices' caps: test each cap first (CapReach).
+        const double* n = &X.faceNormal[3 * fi];
+        const double negN[3] = {-n[0], -n[1], -n[2]};
+        const bool capTest = cull && buckets && (n[0] != 0 || n[1] != 0 || n[2] != 0);
+        const std::vector<CapReach>& reach = doCull ? Y.vertexReach : Y.surfaceVertexReach;
         auto unreached = [&](std::uint32_t v) {
           if (!region) return false;
           const double* y = Y.vertex(v);
@@ -249,6 +254,7 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
           return true;
         };
         for (std::uint32_t v : cand) {
+          if (capTest && !reach[v].mayHold(negN)) continue;
           // The solid rule 1 first: it rejects most candidates at the first sign, cheaper than the
           // region's lookups (2CylinderEngine: the other order spent 30 % of the stage there);
           // the surface rule must see both sides of the face to reject, so the region goes first.
@@ -300,14 +306,6 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
       takeList(doCull ? GaussBuckets::antipode(static_cast<int>(*c)) : static_cast<int>(*c));
     takeList(GaussBuckets::kAlways);
   };
-  // The caps of two arcs (solid: −A's against B's) are apart by more than their radii.
-  auto capsApart = [&](const Cap& ca, const Cap& cb) {
-    if (ca.radius >= kWholeSphere || cb.radius >= kWholeSphere) return false;
-    const double neg[3] = {-ca.axis[0], -ca.axis[1], -ca.axis[2]};
-    const double reach = ca.radius + cb.radius + kCapMargin;
-    const bool symmetric = ca.symmetric || cb.symmetric;
-    return !(angleBetween(neg, cb.axis) <= reach || (symmetric && angleBetween(ca.axis, cb.axis) <= reach));
-  };
   const std::vector<ScanChunk> edges =
       scanInChunks(A.edges.size(), [&](std::size_t begin, std::size_t end, ScanChunk& out) {
         std::vector<std::uint32_t> cand, stamp;
@@ -323,8 +321,14 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
           auto chunkReached = [&](const double* box) { return !region || reachable(box, box + 3, aLo, aHi); };
           edgeCandidates(ia, cand, stamp, epoch, chunkReached, out.stats.prunedQuads);
           out.stats.testedQuads += cand.size();
+          // The arcs' caps (solid: −A's against B's; surfaces: the unoriented wedges) first, one
+          // dot product, then the region's lookups, then rule 2.
+          const CapReach& capA = doCull ? A.edgeReach[ia] : A.surfaceEdgeReach[ia];
+          const std::vector<CapReach>& capsB = doCull ? B.edgeReach : B.surfaceEdgeReach;
           for (std::uint32_t ib : cand) {
             const TopoEdge& eb = B.edges[ib];
+            if (doCull && eb.reflex) continue;  // rule 3
+            if (cull && buckets && capsApart(capA, capsB[ib])) continue;  // arcs (wedges) cannot meet
             if (region) {
               boxOf(B, {eb.v0, eb.v1}, bLo, bHi);
               if (!reachable(bLo, bHi, aLo, aHi)) {
@@ -333,13 +337,10 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
               }
             }
             if (doCull) {
-              if (eb.reflex) continue;  // rule 3
-              if (buckets && capsApart(A.edgeCap[ia], B.edgeCap[ib])) continue;  // arcs cannot meet
               if (!edgeEdgeMayContribute(A.vertex(ea.v0), A.vertex(ea.v1), A.vertex(ea.w0), A.vertex(ea.w1),
                                          B.vertex(eb.v0), B.vertex(eb.v1), B.vertex(eb.w0), B.vertex(eb.w1)))
                 continue;  // rule 2
             } else if (surfaceCull) {
-              if (buckets && capsApart(A.surfaceEdgeCap[ia], B.surfaceEdgeCap[ib])) continue;  // wedges cannot meet
               if (!edgeEdgeMayContributeFast(A.vertex(ea.v0), A.vertex(ea.v1), A.vertex(ea.w0), A.vertex(ea.w1),
                                              B.vertex(eb.v0), B.vertex(eb.v1), B.vertex(eb.w0), B.vertex(eb.w1)))
                 continue;  // rule 2 holds for surfaces too (it never uses the orientation)

@@ -101,6 +101,23 @@ Cap boundingCap(const std::vector<const double*>& pts) {
   return c;
 }
 
+CapReach CapReach::of(const Cap& c) {
+  CapReach r;
+  r.symmetric = c.symmetric;
+  if (c.none) {
+    r.minDot = 3;  // no direction
+    return r;
+  }
+  if (c.radius >= kWholeSphere) return r;
+  for (int k = 0; k < 3; ++k) r.axis[k] = c.axis[k];
+  r.cosR = std::cos(c.radius);
+  r.sinR = std::sin(c.radius);
+  // One more kCapMargin than the cap, and 8 ulps of the dot product of two rounded unit vectors:
+  // a direction the cap holds always passes.
+  r.minDot = std::cos(c.radius + kCapMargin) - 8 * pred::kEps;
+  return r;
+}
+
 int GaussBuckets::cellOf(const double* v) {
   int axis = 0;
   for (int c = 1; c < 3; ++c)
@@ -137,7 +154,7 @@ void GaussBuckets::build(const std::vector<Cap>& caps, const std::vector<bool>& 
   always_.clear();
   for (std::size_t i = 0; i < n; ++i) {
     cellStart_[i] = static_cast<std::uint32_t>(cells_.size());
-    if (!active[i]) continue;
+    if (!active[i] || caps[i].none) continue;
     if (caps[i].radius >= kWholeSphere) {
       always_.push_back(static_cast<std::uint32_t>(i));
       continue;

@@ -17,6 +17,9 @@ struct Cap {
   // The set is the cap and its antipode. A flat edge or flat vertex (all its faces coplanar with
   // normal n) passes its rule for c = ±n alike, because zeros satisfy both sign cases.
   bool symmetric = false;
+  // No direction at all: the rule can never pass (a vertex whose rule-1 cone is {0},
+  // surface_gauss.cpp's dualCone). Such items are in no list.
+  bool none = false;
 };
 inline constexpr double kWholeSphere = 1.5;  // caps this wide are not bucketed (kept always)
 
@@ -80,6 +83,36 @@ class GaussBuckets {
 // Angle between unit vectors (clamped acos).
 double angleBetween(const double* a, const double* b);
 inline constexpr double kCapMargin = 1e-7;  // radians: covers every rounding of caps and normals
+
+// A cap as one dot product: the exact rule a bucket hands a candidate to can only pass where the
+// candidate's direction lies in the cap (that is what makes the buckets sound), so a direction
+// clearly outside it is rejected without the rule. The buckets' cells are about 11° wide; caps of
+// CAD vertices (flat ones: a point; cylinder rims: a few degrees) are far narrower, and most
+// candidates a cell hands over fail here at a fraction of the rule's cost (issue 11).
+struct CapReach {
+  double axis[3] = {0, 0, 1};
+  double minDot = -2;  // cos(radius + kCapMargin) less rounding; -2: anywhere, 3: nowhere
+  double cosR = -1, sinR = 0;  // of the radius (edge pairs: capsApart)
+  bool symmetric = false;
+  static CapReach of(const Cap& c);
+  bool anywhere() const { return minDot < -1; }
+  // dir unit (rounded): may dir (or, for a symmetric cap, −dir) lie in the cap?
+  bool mayHold(const double* dir) const {
+    const double d = axis[0] * dir[0] + axis[1] * dir[1] + axis[2] * dir[2];
+    return d >= minDot || (symmetric && -d >= minDot);
+  }
+};
+
+// Are −a's cap and b's apart by more than their radii and kCapMargin (either symmetric: both
+// ways)? cos(ra + rb) = cos ra cos rb − sin ra sin rb, and cos(x + m) >= cos x − m, so a dot
+// product below cos(ra + rb) − kCapMargin (less rounding) is an angle beyond the reach: no acos.
+inline bool capsApart(const CapReach& a, const CapReach& b) {
+  if (a.anywhere() || b.anywhere()) return false;
+  if (a.cosR * b.cosR - a.sinR * b.sinR < -1 + 2 * kCapMargin) return false;  // ra + rb near π
+  const double limit = a.cosR * b.cosR - a.sinR * b.sinR - kCapMargin - 1e-14;
+  const double d = -(a.axis[0] * b.axis[0] + a.axis[1] * b.axis[1] + a.axis[2] * b.axis[2]);  // (−a)·b
+  return d < limit && (!(a.symmetric || b.symmetric) || -d < limit);
+}
 
 // Bounding cap of unit vectors (axis = normalised sum, radius + kCapMargin); the whole sphere
 // when a vector is zero (no normal), the sum is ill-defined or the cap is wider than kWholeSphere.

@@ -55,6 +55,8 @@ void buildGaussData(MeshTopology& t, const std::vector<std::vector<std::uint32_t
     t.convexVertex[v] = convex;
   }
   t.vertexBuckets.build(vcap, t.convexVertex, t.vertexBoxes());
+  t.vertexReach.resize(nv);
+  for (std::uint32_t v = 0; v < nv; ++v) t.vertexReach[v] = CapReach::of(t.convexVertex[v] ? vcap[v] : surfaceCaps[v]);
   // A non-convex vertex passes rule 1 only for orientation·n_f in its cone K (a concave vertex's
   // is bounded, a saddle's is not shown to be): its unoriented surface cap bounds that.
   std::vector<bool> nonConvex(nv);
@@ -89,6 +91,8 @@ void buildGaussData(MeshTopology& t, const std::vector<std::vector<std::uint32_t
     active[i] = true;
   }
   t.edgeBuckets.build(t.edgeCap, active, t.edgeBoxes());
+  t.edgeReach.resize(t.edges.size());
+  for (std::size_t i = 0; i < t.edges.size(); ++i) t.edgeReach[i] = CapReach::of(t.edgeCap[i]);
 }
 
 }  // namespace

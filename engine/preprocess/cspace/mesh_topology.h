@@ -44,13 +44,19 @@ struct MeshTopology {
   // the vertex star, exact test) are bucketed by the cap of their normal cone, the others are
   // always candidates; strictly convex-or-flat edges are bucketed by the cap of their normal arc.
   std::vector<bool> convexVertex;
+  // Per vertex, the cap a face's −n must lie in for the solid rule 1 to keep it (convex vertices:
+  // their normal cone's; the others: their unoriented surface cap), as one dot product.
+  std::vector<CapReach> vertexReach;
   std::vector<Cap> edgeCap;
+  std::vector<CapReach> edgeReach;  // edgeCap's, for capsApart
   GaussBuckets vertexBuckets, edgeBuckets;
   // The other vertices, by the unoriented cap of their cone (surface_gauss.h; saddles: always).
   GaussBuckets nonConvexVertexBuckets;
   // The same prefilter for the surface rules (every mesh; see surface_gauss.h): unoriented caps
   // of each vertex's rule-1 cone and each edge's rule-2 wedge.
   std::vector<Cap> surfaceEdgeCap;
+  std::vector<CapReach> surfaceVertexReach;  // the surface rule 1's (unoriented) caps
+  std::vector<CapReach> surfaceEdgeReach;    // surfaceEdgeCap's
   GaussBuckets surfaceVertexBuckets, surfaceEdgeBuckets;
 
   const double* vertex(std::uint32_t v) const { return &xyz[3 * static_cast<std::size_t>(v)]; }

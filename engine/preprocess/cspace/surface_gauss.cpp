@@ -158,11 +158,81 @@ Cap neighbourCone(const MeshTopology& t, std::uint32_t v) {
   return c;
 }
 
-// The tighter of the two bounds.
+// K = {n : n·e_k >= 0} (e_k = y_k − y over v's neighbours) from its extreme rays. A pointed
+// polyhedral cone is the conic hull of its extreme rays, and each lies on two of the planes
+// n·e_i = 0: ±(e_i × e_j) satisfying every constraint. Any subset of the constraints bounds a
+// superset of K, so neighbour directions within 1e-6 rad of one kept (up to sign) are dropped,
+// which leaves only well-conditioned pairs: every cross product's direction is then known within
+// `err`, which loosens the feasibility test and widens the cap. No feasible ray: K = {0} (rule 1
+// never passes: every plane through v has neighbours strictly on both sides, so the solid and
+// the surface rule 1 drop v against every face; saddles of fillets and blends are such vertices).
+// Rays spread wider than kWholeSphere, or K holding a line: the whole sphere. Non-convex
+// vertices where a flat face meets a concave wall (a hole's rim, a pocket's floor) have a tiny K
+// but neither a convex fan nor a plane their neighbours hug, so fanCone and neighbourCone give up
+// there (2CylinderEngine: most of its "always" candidates, issue 11).
+Cap dualCone(const MeshTopology& t, std::uint32_t v) {
+  const std::uint32_t b = t.nbrStart[v], n = t.nbrStart[v + 1] - b;
+  if (n < 3 || n > 16) return wholeSphere();
+  const double* y = t.vertex(v);
+  struct Dir {
+    Eigen::Vector3d u;  // unit e_k
+    double err;         // bound on the angle between u and the exact direction
+  };
+  std::vector<Dir> dirs;
+  for (std::uint32_t k = b; k < b + n; ++k) {
+    const double* q = t.vertex(t.nbr[k]);
+    const Eigen::Vector3d e(q[0] - y[0], q[1] - y[1], q[2] - y[2]);
+    const double len = e.norm();
+    double mag = 0;
+    for (int c = 0; c < 3; ++c) mag = std::max(mag, std::abs(q[c]) + std::abs(y[c]));
+    if (!(len > 0)) return wholeSphere();
+    const double err = 8 * pred::kEps * mag / len + 8 * pred::kEps;  // rounded differences, norm
+    if (err > 1e-9) return wholeSphere();
+    const Eigen::Vector3d u = e / len;
+    bool redundant = false;
+    for (const Dir& d : dirs) redundant = redundant || u.cross(d.u).norm() < 1e-6;
+    if (!redundant) dirs.push_back({u, err});
+  }
+  std::vector<Eigen::Vector3d> rays;
+  double worst = 0;
+  for (std::size_t i = 0; i < dirs.size(); ++i)
+    for (std::size_t j = i + 1; j < dirs.size(); ++j) {
+      const Eigen::Vector3d c = dirs[i].u.cross(dirs[j].u);
+      const double s = c.norm();  // >= sin(1e-6) by the pruning, less rounding
+      // A unit vector's direction moves by at most its inputs' errors over the sine.
+      const double err = (dirs[i].err + dirs[j].err + 8 * pred::kEps) / (s - 4 * pred::kEps) + 4 * pred::kEps;
+      const Eigen::Vector3d r = c / s;
+      for (const double sign : {1.0, -1.0}) {
+        bool feasible = true;
+        for (const Dir& d : dirs) feasible = feasible && sign * r.dot(d.u) >= -(err + d.err + 4 * pred::kEps);
+        if (feasible) {
+          rays.push_back(sign * r);
+          worst = std::max(worst, err);
+        }
+      }
+    }
+  if (rays.empty()) {
+    Cap none;
+    none.none = true;
+    return none;
+  }
+  std::vector<const double*> pts;
+  for (const Eigen::Vector3d& r : rays) pts.push_back(r.data());
+  Cap c = boundingCap(pts);  // a line in K (r and −r) gives a zero sum: the whole sphere
+  if (c.radius >= kWholeSphere) return wholeSphere();
+  c.radius = std::min(kWholeSphere, c.radius + worst);
+  c.symmetric = true;  // K ∪ −K, as every cap here
+  return c;
+}
+
+// The tightest of the bounds (none when K = {0}).
 Cap vertexCone(const MeshTopology& t, std::uint32_t v, const std::vector<std::uint32_t>& faces) {
+  const Cap dual = dualCone(t, v);
+  if (dual.none) return dual;
   const Cap fan = fanCone(t, v, faces);
   const Cap any = neighbourCone(t, v);
-  return fan.radius <= any.radius ? fan : any;
+  const Cap& tighter = fan.radius <= any.radius ? fan : any;
+  return dual.radius < tighter.radius ? dual : tighter;
 }
 
 }  // namespace
@@ -175,9 +245,13 @@ std::vector<Cap> surfaceVertexCaps(const MeshTopology& t, const std::vector<std:
 
 void buildSurfaceGaussData(MeshTopology& t, const std::vector<Cap>& vertexCaps) {
   t.surfaceVertexBuckets.build(vertexCaps, std::vector<bool>(vertexCaps.size(), true), t.vertexBoxes());
+  t.surfaceVertexReach.resize(vertexCaps.size());
+  for (std::size_t v = 0; v < vertexCaps.size(); ++v) t.surfaceVertexReach[v] = CapReach::of(vertexCaps[v]);
   t.surfaceEdgeCap.resize(t.edges.size());
   for (std::size_t i = 0; i < t.edges.size(); ++i) t.surfaceEdgeCap[i] = edgeWedge(t, t.edges[i]);
   t.surfaceEdgeBuckets.build(t.surfaceEdgeCap, std::vector<bool>(t.edges.size(), true), t.edgeBoxes());
+  t.surfaceEdgeReach.resize(t.edges.size());
+  for (std::size_t i = 0; i < t.edges.size(); ++i) t.surfaceEdgeReach[i] = CapReach::of(t.surfaceEdgeCap[i]);
 }
 
 }  // namespace dismantle::cspace
