@@ -107,8 +107,7 @@ struct CapReach {
 // ways)? cos(ra + rb) = cos ra cos rb − sin ra sin rb, and cos(x + m) >= cos x − m, so a dot
 // product below cos(ra + rb) − kCapMargin (less rounding) is an angle beyond the reach: no acos.
 inline bool capsApart(const CapReach& a, const CapReach& b) {
-  if (a.anywhere() || b.anywhere()) return false;
-  if (a.cosR * b.cosR - a.sinR * b.sinR < -1 + 2 * kCapMargin) return false;  // ra + rb near π
+  if (a.anywhere() || b.anywhere()) return false;  // radii below kWholeSphere: ra + rb < π
   const double limit = a.cosR * b.cosR - a.sinR * b.sinR - kCapMargin - 1e-14;
   const double d = -(a.axis[0] * b.axis[0] + a.axis[1] * b.axis[1] + a.axis[2] * b.axis[2]);  // (−a)·b
   return d < limit && (!(a.symmetric || b.symmetric) || -d < limit);

@@ -193,6 +193,7 @@ Cap dualCone(const MeshTopology& t, std::uint32_t v) {
     for (const Dir& d : dirs) redundant = redundant || u.cross(d.u).norm() < 1e-6;
     if (!redundant) dirs.push_back({u, err});
   }
+  if (dirs.size() < 2) return wholeSphere();  // one direction: K is a half-space, and no pair below
   std::vector<Eigen::Vector3d> rays;
   double worst = 0;
   for (std::size_t i = 0; i < dirs.size(); ++i)

@@ -61,7 +61,6 @@ void checkVertex(const MeshTopology& t, std::uint32_t v, const Face& f, Counts& 
 void checkMesh(const Mesh& mesh, std::mt19937_64& rng, Counts& n, int randomPerVertex) {
   const MeshTopology t = buildTopology(mesh);
   std::normal_distribution<double> N(0, 1);
-  std::uniform_real_distribution<double> U(0, 1);
   for (std::uint32_t v = 0; v < t.vertexCount(); ++v) {
     if (t.surfaceVertexReach[v].minDot > 2) ++n.noneVertices;
     const Eigen::Map<const Eigen::Vector3d> y(t.vertex(v));
@@ -88,7 +87,6 @@ void checkMesh(const Mesh& mesh, std::mt19937_64& rng, Counts& n, int randomPerV
       Face f;
       if (d.norm() > 0 && faceWithNormal(d, f)) checkVertex(t, v, f, n);
     }
-    (void)U;
   }
 }
 
