@@ -7,3 +7,6 @@ endif()
 target_compile_definitions(dismantle PRIVATE DISMANTLE_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 dismantle_warnings(dismantle)
 set_target_properties(dismantle PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+add_subdirectory(read)
+add_dependencies(dismantle dismantle-read)  # dismantle opens files through it (engine/io/child_reader.h)

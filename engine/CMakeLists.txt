@@ -17,6 +17,9 @@ if(DISMANTLE_HAVE_OCCT)
 else()
   set_source_files_properties(io/step_reader.cpp PROPERTIES COMPILE_DEFINITIONS DISMANTLE_WITH_OCCT=0)
 endif()
+# Where app/read/ builds dismantle-read, for programs of this build that do not sit beside it.
+set_property(SOURCE io/child_reader.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             DISMANTLE_READER_BUILT_AT="${PROJECT_BINARY_DIR}/dismantle-read")
 if(DISMANTLE_RUNTIME_OPT)  # the sanitizer build's -O1 elsewhere (top-level CMakeLists.txt)
   target_compile_options(dismantle_engine PRIVATE ${DISMANTLE_RUNTIME_OPT})
 endif()

@@ -17,14 +17,24 @@ namespace dismantle {
 // True for the formats read through Coin3D or Open CASCADE (.iv .wrl .stp .step .igs .iges).
 bool readerMayCrash(const std::string& path);
 
-// Reads the file with loadAssembly in a forked child (its address space bounded by memoryLimit(),
-// options.task polled for Cancel every 20 ms: a cancel kills the child and throws Cancelled).
+// The reader program, dismantle-read (app/read/): $DISMANTLE_READER when set, else the one beside
+// this executable, else the build tree's; "" when there is none.
+std::string readerProgram();
+
+// Reads the file with loadAssembly in a new process running readerProgram() (its address space
+// bounded by memoryLimit(), options.task polled for Cancel every 20 ms: a cancel kills the child
+// and throws Cancelled). Error when the process cannot be started.
 // Returns "" when the child read it, else the problem: the child's InputError message, or "the
 // Open Inventor reader (Coin3D) crashed on it (segmentation fault) ..." The child reports no
 // progress (its TaskContext belongs to the parent).
 std::string readInChildProcess(const std::string& path, const LoadOptions& options);
 
-// loadAssembly, with the child-process read first where readerMayCrash(path).
+// dismantle-read's main: argv as readInChildProcess passes it; loadAssembly, then the problem (or
+// nothing) written to the stdout it was given; exit status 0 read, 1 refused, 2 bad arguments.
+int readerChildMain(int argc, char** argv);
+
+// loadAssembly, with the child-process read first where readerMayCrash(path). Without a reader
+// program it reads in this process and says so once on stderr.
 Assembly loadAssemblyCrashProof(const std::string& path, const LoadOptions& options = {});
 
 }  // namespace dismantle

@@ -3,7 +3,14 @@
 // next file as usual); a clean refusal in the child keeps its message; Cancel kills the child.
 #include <doctest/doctest.h>
 
+#include <sys/wait.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "engine/core/error.h"
 #include "engine/core/task.h"
@@ -46,4 +53,33 @@ TEST_CASE("cancel while the child reads kills it and throws Cancelled") {
   LoadOptions options;
   options.task = &ctx;
   CHECK_THROWS_AS(readInChildProcess(kData + "/step_as1-oc-214/as1-oc-214.stp", options), Cancelled);
+}
+
+// The workbench reads in a child while its UI, GL driver and task threads allocate and format.
+// A bare fork copied whichever allocator lock one of them held at that instant (AddressSanitizer's
+// allocator has no fork handler in GCC 12), and the copy hung on its first allocation: CI's
+// sanitizer pass timed out in the workbench's STEP test. A spawned process starts clean.
+TEST_CASE("reading in the child while other threads allocate never hangs") {
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> busy;
+  for (int t = 0; t < 3; ++t)
+    busy.emplace_back([&stop, t] {
+      std::vector<std::string> held(64);
+      for (std::size_t i = 0; !stop.load(std::memory_order_relaxed); ++i)
+        held[i % held.size()] = std::to_string(i * (t + 1)) + std::string(16 + i % 4096, 'x');
+    });
+  for (int i = 0; i < 20; ++i) CHECK(readInChildProcess(kData + "/iv_simpleEngine/simpleEngine.iv", {}).empty());
+  stop = true;
+  for (std::thread& t : busy) t.join();
+}
+
+TEST_CASE("the reader program is found beside the executable or in the build tree, and refuses bad arguments") {
+  const std::string program = readerProgram();
+  REQUIRE_FALSE(program.empty());
+  CHECK(std::filesystem::path(program).filename() == "dismantle-read");
+  // By hand, without the arguments dismantle passes: a usage line and status 2, no read.
+  const std::string command = "'" + program + "' extra 2>/dev/null";
+  const int status = std::system(command.c_str());
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 2);
 }
