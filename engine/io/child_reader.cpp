@@ -4,13 +4,11 @@
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -21,6 +19,8 @@
 
 #include "engine/core/error.h"
 #include "engine/core/task.h"
+#include "engine/io/raw_assembly_codec.h"
+#include "engine/io/reader_channel.h"
 #include "engine/preprocess/memory_limit.h"
 
 extern char** environ;
@@ -45,17 +45,6 @@ std::string library(const std::string& path) {
   return ext == ".iv" || ext == ".wrl" ? "the Open Inventor reader (Coin3D)" : "the STEP/IGES reader (Open CASCADE)";
 }
 
-bool underAddressSanitizer() {
-#if defined(__SANITIZE_ADDRESS__)
-  return true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-  return true;
-#endif
-#endif
-  return false;
-}
-
 bool executable(const std::filesystem::path& p) { return !p.empty() && ::access(p.c_str(), X_OK) == 0; }
 
 // The reader program's arguments: FILE and every LoadOptions field that changes what is read, and
@@ -75,45 +64,58 @@ std::vector<std::string> readerArguments(const std::string& program, const std::
           path};
 }
 
-template <class T>
-bool parseNumber(const char* text, T& value) {
-  const char* end = text + std::strlen(text);
-  const auto [rest, error] = std::from_chars(text, end, value);
-  return error == std::errc() && rest == end;
-}
-
-void writeAll(int fd, const std::string& message) {
-  for (std::size_t done = 0; done < message.size();) {
-    const ssize_t n = ::write(fd, message.data() + done, message.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    done += static_cast<std::size_t>(n);
-  }
-}
-
-// Polls the child until it exits, collecting what it writes; a cancel kills it.
-int waitForChild(pid_t child, int channel, TaskContext* task, std::string& message) {
-  char buffer[4096];
-  int status = 0;
-  for (bool exited = false; !exited;) {
-    if (task && task->cancelled()) {
-      ::kill(child, SIGKILL);
-      ::waitpid(child, &status, 0);
-      ::close(channel);
-      throw Cancelled();
+// The spawned reader: killed and reaped however the parent leaves it (Cancel, a malformed
+// stream, an exception), so no reader outlives the load that started it.
+class ReaderProcess {
+ public:
+  ReaderProcess(pid_t pid, int channel) : pid_(pid), channel_(channel) {}
+  ReaderProcess(const ReaderProcess&) = delete;
+  ReaderProcess& operator=(const ReaderProcess&) = delete;
+  ~ReaderProcess() {
+    if (channel_ >= 0) ::close(channel_);
+    if (pid_ > 0) {
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, nullptr, 0);
     }
-    exited = ::waitpid(child, &status, WNOHANG) == child;
-    // The message is short; read what there is without blocking the cancel check.
+  }
+
+  // Hands what the child writes to `stream` as it comes, polling Cancel at least every 20 ms,
+  // until the child has closed its end and exited; returns its wait status.
+  int collect(TaskContext* task, ReaderStream& stream) {
+    std::vector<char> buffer(std::size_t{1} << 20);
     for (;;) {
-      pollfd p{channel, POLLIN, 0};
-      if (::poll(&p, 1, exited ? 0 : 20) <= 0) break;
-      const ssize_t n = ::read(channel, buffer, sizeof buffer);
-      if (n <= 0) break;
-      message.append(buffer, static_cast<std::size_t>(n));
+      if (task && task->cancelled()) throw Cancelled();
+      if (channel_ >= 0) {
+        pollfd p{channel_, POLLIN, 0};
+        if (::poll(&p, 1, 20) <= 0) continue;
+        const ssize_t n = ::read(channel_, buffer.data(), buffer.size());
+        if (n > 0) {
+          stream.take(std::string_view(buffer.data(), static_cast<std::size_t>(n)));
+        } else if (n == 0 || (errno != EINTR && errno != EAGAIN)) {
+          ::close(channel_);
+          channel_ = -1;
+        }
+        continue;
+      }
+      int status = 0;
+      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+        pid_ = 0;
+        return status;
+      }
+      ::poll(nullptr, 0, 20);
     }
   }
-  ::close(channel);
-  return status;
+
+ private:
+  pid_t pid_;
+  int channel_;
+};
+
+std::string crashed(const std::string& path, int status) {
+  // A signal, or a sanitizer's report (it exits with a status of its own and no refusal of ours).
+  const std::string how = WIFSIGNALED(status) ? strsignal(WTERMSIG(status)) : "exit status " + std::to_string(WEXITSTATUS(status));
+  return library(path) + " crashed on it (" + how +
+         "): the file is malformed in a way that cannot be checked before reading; nothing else was affected";
 }
 
 }  // namespace
@@ -134,7 +136,7 @@ std::string readerProgram() {
   return "";
 }
 
-std::string readInChildProcess(const std::string& path, const LoadOptions& options) {
+RawAssembly readInChildProcess(const std::string& path, const LoadOptions& options) {
   const std::string program = readerProgram();
   if (program.empty()) throw Error(path + ": cannot start a reader process: dismantle-read is not next to this program");
   // A fresh process (posix_spawn = fork + exec), never a bare fork: this process has other threads
@@ -142,6 +144,7 @@ std::string readInChildProcess(const std::string& path, const LoadOptions& optio
   // held at that instant, malloc's and the sanitizers' included; a read in such a copy can hang.
   int channel[2];
   if (::pipe2(channel, O_CLOEXEC) != 0) throw Error(path + ": cannot start a reader process: " + std::strerror(errno));
+  ::fcntl(channel[0], F_SETPIPE_SZ, 1 << 20);  // a large result in fewer reads; the default (64 KiB) when refused
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, channel[1], STDOUT_FILENO);  // the report; dup2 clears CLOEXEC
@@ -157,69 +160,30 @@ std::string readInChildProcess(const std::string& path, const LoadOptions& optio
     ::close(channel[0]);
     throw Error(path + ": cannot start the reader process " + program + ": " + std::strerror(spawned));
   }
-  std::string message;
-  const int status = waitForChild(child, channel[0], options.task, message);
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 1 && !message.empty()) return message;  // a clean refusal
-  // A signal, or a sanitizer's report (it exits with a status of its own and no message of ours).
-  const std::string how = WIFSIGNALED(status) ? strsignal(WTERMSIG(status)) : "exit status " + std::to_string(WEXITSTATUS(status));
-  return library(path) + " crashed on it (" + how +
-         "): the file is malformed in a way that cannot be checked before reading; nothing else was affected";
-}
-
-int readerChildMain(int argc, char** argv) {
-  // Coin and Open CASCADE print their warnings on stdout: the report goes to the pipe we were
-  // given there, and stdout becomes stderr.
-  const int report = ::dup(STDOUT_FILENO);
-  ::dup2(STDERR_FILENO, STDOUT_FILENO);
-  LoadOptions options;
-  int level = 0;
-  std::uint64_t limit = 0;
-  if (argc != 9 || report < 0 || !parseNumber(argv[1], level) || level < 0 || level > 3 ||
-      !parseNumber(argv[2], options.maxTriangles) || !parseNumber(argv[3], options.maxParts) ||
-      !parseNumber(argv[4], options.maxFileBytes) || !parseNumber(argv[5], options.tessellation.deflection) ||
-      !parseNumber(argv[6], options.tessellation.angle) || !parseNumber(argv[7], limit)) {
-    std::cerr << "dismantle-read: the reader process of dismantle (started by it, not by hand): "
-                 "LEVEL MAX-TRIANGLES MAX-PARTS MAX-FILE-BYTES DEFLECTION ANGLE MAX-MEMORY FILE\n";
-    return 2;
-  }
-  options.partLevel = static_cast<LoadOptions::PartLevel>(level);
-  setMemoryLimit(limit);
-  // Bounded like preprocessing, so an absurd count fails as bad_alloc instead of swapping (not
-  // under ASan, whose shadow memory needs far more address space than it uses).
-  if (!underAddressSanitizer()) {
-    const rlimit bound{limit, limit};
-    ::setrlimit(RLIMIT_AS, &bound);
-  }
-  std::string message;
-  try {
-    loadAssembly(argv[8], options);
-  } catch (const InputError& e) {
-    message = e.problem();
-  } catch (const std::bad_alloc&) {
-    message = "reading it needs more memory than the limit of " + memoryText(limit) + " (--max-memory)";
-  } catch (const std::exception& e) {
-    message = std::string("the reader failed: ") + e.what();
-  }
-  writeAll(report, message);
-  // Leave without the libraries' exit-time teardown: a reader that corrupted its state may fault
-  // there, and nothing of this process outlives it.
-  std::fflush(nullptr);
-  ::_exit(message.empty() ? 0 : 1);
+  ReaderProcess reader(child, channel[0]);
+  ReaderStream stream(path, memoryLimit(), options.task);
+  const int status = reader.collect(options.task, stream);
+  const bool clean = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 1 && stream.refused()) throw InputError(path, stream.refusal());
+  if (!clean) throw InputError(path, crashed(path, status));
+  stream.finish();
+  if (stream.refused()) throwMalformedResult(path, "it refused the file but exited with status 0");
+  // The child held all of it within the memory limit: a longer result is not one it made.
+  return decodeRawAssembly(stream.result(), path, options, memoryLimit());
 }
 
 Assembly loadAssemblyCrashProof(const std::string& path, const LoadOptions& options) {
-  if (readerMayCrash(path) && readerProgram().empty()) {
+  if (!readerMayCrash(path)) return loadAssembly(path, options);
+  if (readerProgram().empty()) {
     static std::once_flag said;
     std::call_once(said, [] {
       std::cerr << "dismantle: dismantle-read is not next to this program, so Open Inventor, VRML, STEP and IGES "
                    "files are read in this process (a reader crash would end it)\n";
     });
-  } else if (readerMayCrash(path)) {
-    if (options.task) options.task->progress(0.0, "reading the file in a separate process");
-    if (const std::string problem = readInChildProcess(path, options); !problem.empty()) throw InputError(path, problem);
+    return loadAssembly(path, options);
   }
-  return loadAssembly(path, options);
+  if (options.task) options.task->progress(0.0, "reading the file in a separate process");
+  return assembleRawAssembly(readInChildProcess(path, options), path, options);
 }
 
 }  // namespace dismantle

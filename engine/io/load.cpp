@@ -13,6 +13,7 @@
 #include "engine/io/inventor_reader.h"
 #include "engine/io/obj_reader.h"
 #include "engine/io/placed_obj.h"
+#include "engine/io/raw_assembly.h"
 #include "engine/io/step_reader.h"
 
 namespace dismantle {
@@ -76,7 +77,7 @@ bool isTessellatedFormat(const std::string& path) {
   return ext == ".stp" || ext == ".step" || ext == ".igs" || ext == ".iges";
 }
 
-Assembly loadAssembly(const std::string& path, const LoadOptions& options) {
+RawAssembly readRawAssembly(const std::string& path, const LoadOptions& options) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path, "no such file");
@@ -88,9 +89,10 @@ Assembly loadAssembly(const std::string& path, const LoadOptions& options) {
     options.task->progress(0.0, "reading");
   }
   const Content content = sniff(path);
-  std::vector<std::string> warnings;
-  std::vector<RawPart> raw;
-  std::string format;
+  RawAssembly read;
+  std::vector<std::string>& warnings = read.warnings;
+  std::vector<RawPart>& raw = read.parts;
+  std::string& format = read.format;
   if (ext == ".obj") {
     if (content != Content::Text) wrongContent(path, ext, content, "OBJ (text)");
     raw = readObjParts(path, options, &warnings);
@@ -124,10 +126,18 @@ Assembly loadAssembly(const std::string& path, const LoadOptions& options) {
   }
   if (raw.size() > options.maxParts)
     throw InputError(path, std::to_string(raw.size()) + " parts exceed the limit of " + std::to_string(options.maxParts));
-  Assembly as = buildAssembly(std::move(raw), path, format);
-  as.warnings.insert(as.warnings.begin(), warnings.begin(), warnings.end());
+  return read;
+}
+
+Assembly assembleRawAssembly(RawAssembly raw, const std::string& path, const LoadOptions& options) {
+  Assembly as = buildAssembly(std::move(raw.parts), path, raw.format);
+  as.warnings.insert(as.warnings.begin(), raw.warnings.begin(), raw.warnings.end());
   if (options.task) options.task->progress(1.0, "assembling parts");
   return as;
+}
+
+Assembly loadAssembly(const std::string& path, const LoadOptions& options) {
+  return assembleRawAssembly(readRawAssembly(path, options), path, options);
 }
 
 }  // namespace dismantle

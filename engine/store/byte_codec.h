@@ -2,7 +2,8 @@
 // Byte-level encoding for the static-information file: LEB128 varints (zigzag for signed),
 // doubles as their exact 64-bit patterns (little-endian, so a round trip is bit-identical) and
 // length-prefixed strings. The reader checks every read against the bytes left and throws
-// InputError(file, ...) instead of reading past the end or allocating absurd amounts.
+// InputError(file, ...) instead of reading past the end or allocating absurd amounts. The reader
+// process's result (engine/io/raw_assembly_codec.h) is read with it too, under its own message.
 #include <bit>
 #include <cstdint>
 #include <string>
@@ -47,7 +48,9 @@ class ByteWriter {
 
 class ByteReader {
  public:
-  ByteReader(std::string_view bytes, std::string file) : data_(bytes), file_(std::move(file)) {}
+  // `problem` starts every failure's message (what kind of bytes these were meant to be).
+  ByteReader(std::string_view bytes, std::string file, std::string problem = "corrupt static-information file: ")
+      : data_(bytes), file_(std::move(file)), problem_(std::move(problem)) {}
 
   std::size_t left() const { return data_.size() - pos_; }
   bool atEnd() const { return pos_ == data_.size(); }
@@ -95,6 +98,13 @@ class ByteReader {
     pos_ += n;
     return s;
   }
+  // The next n bytes as they are (bulk arrays); n must be there.
+  std::string_view bytes(std::size_t n, const char* what) {
+    need(n, what);
+    const std::string_view s = data_.substr(pos_, n);
+    pos_ += n;
+    return s;
+  }
   // An element count, refused unless that many elements of at least minBytes each could still
   // follow: a corrupt length can never make us allocate more than the file could describe.
   std::size_t count(const char* what, std::size_t minBytes) {
@@ -104,7 +114,7 @@ class ByteReader {
     return static_cast<std::size_t>(n);
   }
   [[noreturn]] void fail(const std::string& problem) const {
-    throw InputError(file_, "corrupt static-information file: " + problem + " at byte " + std::to_string(pos_));
+    throw InputError(file_, problem_ + problem + " at byte " + std::to_string(pos_));
   }
 
  private:
@@ -114,6 +124,7 @@ class ByteReader {
   std::string_view data_;
   std::size_t pos_ = 0;
   std::string file_;
+  std::string problem_;
 };
 
 }  // namespace dismantle::store

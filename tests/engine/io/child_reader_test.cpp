@@ -1,6 +1,7 @@
 // Crash-proof opening (issue 15): a file that makes Coin's own parser corrupt memory and abort
 // becomes an InputError naming the file and the crash, and this process goes on (it reads the
 // next file as usual); a clean refusal in the child keeps its message; Cancel kills the child.
+// (crash_proof_load_test.cpp: what the child reads is what loadAssembly reads.)
 #include <doctest/doctest.h>
 
 #include <sys/wait.h>
@@ -16,6 +17,7 @@
 #include "engine/core/task.h"
 #include "engine/io/child_reader.h"
 #include "engine/io/load.h"
+#include "test_effort.h"
 
 using namespace dismantle;
 
@@ -42,9 +44,9 @@ TEST_CASE("the child's clean refusal keeps its message, and formats we parse our
   CHECK(readerMayCrash("b.step"));
   CHECK_FALSE(readerMayCrash("c.obj"));
   CHECK_FALSE(readerMayCrash("d.glb"));
-  CHECK(readInChildProcess(kData + "/fuzz_regressions/inventor_strip_index_past_coordinates.iv", {})
-            .find("coordIndex[11] = 29999 is past its 8 coordinates") != std::string::npos);
-  CHECK(readInChildProcess(kData + "/iv_simpleEngine/simpleEngine.iv", {}).empty());
+  CHECK_THROWS_WITH_AS(readInChildProcess(kData + "/fuzz_regressions/inventor_strip_index_past_coordinates.iv", {}),
+                       doctest::Contains("coordIndex[11] = 29999 is past its 8 coordinates"), InputError);
+  CHECK(readInChildProcess(kData + "/iv_simpleEngine/simpleEngine.iv", {}).parts.size() == 10);
 }
 
 TEST_CASE("cancel while the child reads kills it and throws Cancelled") {
@@ -68,7 +70,7 @@ TEST_CASE("reading in the child while other threads allocate never hangs") {
       for (std::size_t i = 0; !stop.load(std::memory_order_relaxed); ++i)
         held[i % held.size()] = std::to_string(i * (t + 1)) + std::string(16 + i % 4096, 'x');
     });
-  for (int i = 0; i < 20; ++i) CHECK(readInChildProcess(kData + "/iv_simpleEngine/simpleEngine.iv", {}).empty());
+  for (int i = 0; i < dismantle::test::effort(20, 6); ++i) CHECK(readInChildProcess(kData + "/iv_simpleEngine/simpleEngine.iv", {}).parts.size() == 10);
   stop = true;
   for (std::thread& t : busy) t.join();
 }
