@@ -9,6 +9,7 @@
 
 #include "engine/geometry/morton.h"
 #include "engine/preprocess/cspace/culling_impl.h"
+#include "engine/preprocess/cspace/face_edge_sign.h"
 #include "engine/preprocess/cspace/query_region.h"
 
 namespace dismantle::cspace {
@@ -88,63 +89,22 @@ int chooseDropAxis(const MeshTopology& A, const MeshTopology& B, const CPrim& p)
   return -1;
 }
 
-// Rule 1 with a cheap filter on precomputed face data; exact predicate when undecided.
-struct FaceData {
-  double n[3];     // rounded (v1−v0)×(v2−v0)
-  double nMag[3];  // permanent magnitudes for the error bound
-};
-
-FaceData faceData(const MeshTopology& m, const Tri& f) {
-  const double* v0 = m.vertex(f[0]);
-  const double* v1 = m.vertex(f[1]);
-  const double* v2 = m.vertex(f[2]);
-  double u[3], v[3];
-  for (int c = 0; c < 3; ++c) {
-    u[c] = v1[c] - v0[c];
-    v[c] = v2[c] - v0[c];
-  }
-  FaceData d;
-  for (int c = 0; c < 3; ++c) {
-    const int i = (c + 1) % 3, j = (c + 2) % 3;
-    d.n[c] = u[i] * v[j] - u[j] * v[i];
-    d.nMag[c] = absd(u[i] * v[j]) + absd(u[j] * v[i]);
-  }
-  return d;
-}
-
-// Sign of n_f·(y_n − y_v) for face f of X (unoriented): a cheap filter on precomputed face data,
-// the exact predicate when undecided.
-int faceEdgeSign(const MeshTopology& X, const Tri& f, const FaceData& fd, const double* yv, const double* yn) {
-  double val = 0, mag = 0;
-  for (int c = 0; c < 3; ++c) {
-    const double e = yn[c] - yv[c];
-    val += fd.n[c] * e;
-    mag += fd.nMag[c] * absd(e);
-  }
-  const double bound = 12.0 * kEps * mag;
-  if (mag > pred::kTiny && val > bound) return 1;
-  if (mag > pred::kTiny && val < -bound) return -1;
-  return pred::diffDet3Sign(X.vertex(f[0]), X.vertex(f[1]), X.vertex(f[0]), X.vertex(f[2]), yv, yn);
-}
-
 // Keep face f of X (orientation orientX) against vertex y of Y iff orientX·n·(y_i − y) >= 0 for
 // all neighbours y_i (both rule-1 forms reduce to this, see culling_impl.h). Closed solids only.
-bool rule1Keeps(const MeshTopology& X, const Tri& f, const FaceData& fd, const MeshTopology& Y,
-                std::uint32_t y) {
+bool rule1Keeps(const MeshTopology& X, const FaceData& fd, const MeshTopology& Y, std::uint32_t y) {
   const double* yv = Y.vertex(y);
   for (std::uint32_t k = Y.nbrStart[y]; k < Y.nbrStart[y + 1]; ++k)
-    if (X.orientation * faceEdgeSign(X, f, fd, yv, Y.vertex(Y.nbr[k])) < 0) return false;
+    if (X.orientation * faceEdgeSign(fd, yv, Y.vertex(Y.nbr[k])) < 0) return false;
   return true;
 }
 
 // The rule for surfaces (either mesh open or non-manifold, see culling_impl.h): drop face f of X
 // against vertex y of Y only when y has neighbours strictly on both sides of f's plane.
-bool surfaceRule1Keeps(const MeshTopology& X, const Tri& f, const FaceData& fd, const MeshTopology& Y,
-                       std::uint32_t y) {
+bool surfaceRule1Keeps(const FaceData& fd, const MeshTopology& Y, std::uint32_t y) {
   const double* yv = Y.vertex(y);
   bool above = false, below = false;
   for (std::uint32_t k = Y.nbrStart[y]; k < Y.nbrStart[y + 1] && !(above && below); ++k) {
-    const int s = faceEdgeSign(X, f, fd, yv, Y.vertex(Y.nbr[k]));
+    const int s = faceEdgeSign(fd, yv, Y.vertex(Y.nbr[k]));
     above = above || s > 0;
     below = below || s < 0;
   }
@@ -234,7 +194,7 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
           boxOf(X, {f[0], f[1], f[2]}, fLo, fHi);
           if (xIsB ? !reachable(fLo, fHi, boxY, boxY + 3) : !reachable(boxY, boxY + 3, fLo, fHi)) continue;
         }
-        const FaceData fd = faceData(X, f);
+        const FaceData fd = faceData(X.vertex(f[0]), X.vertex(f[1]), X.vertex(f[2]));
         auto chunkReached = [&](const double* box) {
           if (!region) return true;
           return xIsB ? reachable(fLo, fHi, box, box + 3) : reachable(box, box + 3, fLo, fHi);
@@ -258,9 +218,9 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
           // The solid rule 1 first: it rejects most candidates at the first sign, cheaper than the
           // region's lookups (2CylinderEngine: the other order spent 30 % of the stage there);
           // the surface rule must see both sides of the face to reject, so the region goes first.
-          if (doCull && !rule1Keeps(X, f, fd, Y, v)) continue;
+          if (doCull && !rule1Keeps(X, fd, Y, v)) continue;
           if (!doCull && unreached(v)) continue;
-          if (surfaceCull && !surfaceRule1Keeps(X, f, fd, Y, v)) continue;
+          if (surfaceCull && !surfaceRule1Keeps(fd, Y, v)) continue;
           if (doCull && unreached(v)) continue;
           if (xIsB)
             keep(out, {{f[0], f[1], f[2]}, {v, v, v}, 0});

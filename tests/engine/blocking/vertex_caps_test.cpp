@@ -113,7 +113,51 @@ Mesh randomStar(std::mt19937_64& rng) {
   return m;
 }
 
+// A needle-shaped pit: a hexagonal prism (x from −10 to 1000, radius 1) with a conical hole from
+// its front face down to a point at the origin, 1000 deep and 1e-4 across. From the pit's bottom
+// (a non-convex vertex) every neighbour lies within 1e-7 rad of +x, so dualCone keeps one of those
+// directions (the others are near-parallel), K is a half-space and no pair is left to form extreme
+// rays: the whole sphere, never "no direction" (a vertex the buckets would hand no face at all).
+Mesh needlePit() {
+  Mesh m;
+  auto ring = [&](double x, double r) {
+    for (int i = 0; i < 6; ++i) {
+      const double a = 2 * 3.14159265358979 * i / 6;
+      m.vertices.push_back(Vec3(x, r * std::cos(a), r * std::sin(a)));
+    }
+  };
+  m.vertices.push_back(Vec3(0, 0, 0));  // 0: the pit's bottom
+  ring(1000, 5e-4);                     // 1..6: the pit's rim
+  ring(1000, 1);                        // 7..12: the front face's outer edge
+  ring(-10, 1);                         // 13..18: the back face's edge
+  m.vertices.push_back(Vec3(-10, 0, 0));  // 19
+  for (std::uint32_t i = 0; i < 6; ++i) {
+    const std::uint32_t j = (i + 1) % 6;
+    const std::uint32_t r0 = 1 + i, r1 = 1 + j, o0 = 7 + i, o1 = 7 + j, k0 = 13 + i, k1 = 13 + j;
+    m.triangles.push_back({0, r0, r1});  // the pit's wall, facing its axis
+    m.triangles.push_back({r0, o0, o1});  // the front annulus
+    m.triangles.push_back({r0, o1, r1});
+    m.triangles.push_back({o0, k0, k1});  // the side
+    m.triangles.push_back({o0, k1, o1});
+    m.triangles.push_back({19, k1, k0});  // the back
+  }
+  return m;
+}
+
 }  // namespace
+
+TEST_CASE("a vertex whose neighbours all lie along one direction keeps every direction rule 1 keeps") {
+  std::mt19937_64 rng(7);
+  Counts n;
+  const Mesh m = needlePit();
+  const MeshTopology t = buildTopology(m);
+  // The surface caps are dualCone's for every vertex of every mesh (the solid ones reuse them for
+  // non-convex vertices, when the mesh is cullable: this sliver-walled one is not, tri_tri's
+  // rounded test calls its pit wall and the front face crossing).
+  checkMesh(m, rng, n, 200);
+  CHECK(n.surfaceKept > 100);
+  CHECK(t.surfaceVertexReach[0].anywhere());
+}
 
 TEST_CASE("vertex caps hold every direction rule 1 keeps, solid and surface form") {
   std::mt19937_64 rng(20261221);
