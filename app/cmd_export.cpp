@@ -8,6 +8,7 @@
 #include "app/load_options_arg.h"
 #include "app/static_info_cli.h"
 #include "engine/core/error.h"
+#include "engine/io/child_reader.h"
 #include "engine/io/load.h"
 #include "engine/io/obj_writer.h"
 #include "engine/store/atomic_file.h"
@@ -33,7 +34,7 @@ int runExport(const std::vector<std::string>& argv) {
     if (args.flag("shrunk"))
       throw InputError(file, "not a static-information file: --shrunk needs the output of `dismantle preprocess`");
     if (args.value("model")) throw UsageError{"--model only applies to a static-information FILE"};
-    writeObj(obj, loadAssembly(file, loadOptionsFor(tessellationArg(args), file)));
+    writeObj(obj, loadAssemblyCrashProof(file, loadOptionsFor(tessellationArg(args), file)));
   }
   store::writeFileAtomically(*out, obj.str());
   return 0;

@@ -7,6 +7,7 @@
 #include "app/load_options_arg.h"
 #include "app/static_info_cli.h"
 #include "engine/store/static_info_file.h"
+#include "engine/io/child_reader.h"
 #include "engine/io/load.h"
 
 namespace dismantle::app {
@@ -32,7 +33,7 @@ int runInfo(const std::vector<std::string>& argv) {
   if (isStaticInfoFile(file)) return runInfoOnStaticInfo(file, args.flag("json"));
   LoadOptions options = loadOptionsFor(tessellationArg(args), file);
   options.partLevel = partLevel(args.value("part-level"));
-  Assembly as = loadAssembly(file, options);
+  Assembly as = loadAssemblyCrashProof(file, options);
   if (args.flag("json")) {
     nlohmann::json j;
     j["file"] = file;

@@ -9,6 +9,7 @@
 #include "app/load_options_arg.h"
 #include "app/static_info_cli.h"
 #include "engine/core/error.h"
+#include "engine/io/child_reader.h"
 #include "engine/io/load.h"
 #include "engine/io/model_key.h"
 #include "engine/preprocess/backend.h"
@@ -72,7 +73,7 @@ int runPreprocess(const std::vector<std::string>& argv) {
     OneStage loading(ctx, "loading");
     options.task = &loading;  // a long STEP read shows its progress and stops on Ctrl-C
     const std::string hash = modelHash(model, options);
-    const Assembly as = loadAssembly(model, options);
+    const Assembly as = loadAssemblyCrashProof(model, options);
     for (const std::string& w : as.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     if (!args.flag("quiet"))
       std::fprintf(stderr, "preprocess: %s: %zu parts, %zu groups, %zu triangles\n", model.c_str(), as.parts.size(),

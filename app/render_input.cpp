@@ -7,6 +7,7 @@
 #include "app/load_options_arg.h"
 #include "app/static_info_cli.h"
 #include "engine/core/error.h"
+#include "engine/io/child_reader.h"
 #include "engine/io/load.h"
 #include "engine/io/model_key.h"
 #include "engine/plan/workspace.h"
@@ -64,7 +65,7 @@ RenderInput loadRenderInput(const std::string& file, bool needPlan, const std::v
   // A static-information file's model is loaded already (loadModelFor noted the options there).
   const LoadOptions options = loadOptionsFor(doc.info ? std::nullopt : meshing, doc.path);
   doc.tessellation = meshing.value_or(Tessellation{});
-  if (!doc.assembly) doc.assembly = std::make_shared<Assembly>(loadAssembly(doc.path, options));
+  if (!doc.assembly) doc.assembly = std::make_shared<Assembly>(loadAssemblyCrashProof(doc.path, options));
   for (const std::string& n : fixed)
     if (!doc.assembly->findPart(n)) throw InputError(file, "no part named '" + n + "'");
   if (!doc.info && (needPlan || ws)) {

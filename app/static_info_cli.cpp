@@ -7,6 +7,7 @@
 
 #include "app/load_options_arg.h"
 #include "engine/core/error.h"
+#include "engine/io/child_reader.h"
 #include "engine/io/load.h"
 #include "engine/io/model_key.h"
 #include "engine/store/static_info_file.h"
@@ -70,7 +71,7 @@ Assembly loadModelFor(const StaticInfo& info, const std::string& infoFile, const
   const std::string model = locateModel(info, infoFile, explicitModel);
   const LoadOptions options = loadOptionsFor(tessellation, model);
   checkModelKey(info, infoFile, modelHash(model, options));
-  Assembly as = loadAssembly(model, options);
+  Assembly as = loadAssemblyCrashProof(model, options);
   checkStaticInfoMatches(info, as, infoFile);
   return as;
 }

@@ -154,10 +154,14 @@ Assembly buildAssembly(std::vector<RawPart> raw, const std::string& file, const 
     c /= static_cast<double>(rp.mesh.vertices.size());
     for (Vec3& v : rp.mesh.vertices) v -= c;
     const Vec3 offset = rp.t + rp.R * c;
+    const double diagonal = rp.mesh.bbox().diagonal();
+    // Finite coordinates can still be too large to compute with (near ±1e308 sums and extents
+    // overflow): refused, before a size class or a tolerance is made of an infinite size.
+    if (!c.allFinite() || !offset.allFinite() || !std::isfinite(diagonal))
+      throw InputError(file, "part '" + rp.name + "': coordinates too large (its size overflows)");
 
     // Distinct mesh: same topology bucket, neighbouring size class, equal within tolerance.
     const std::size_t h = topologyHash(rp.mesh);
-    const double diagonal = rp.mesh.bbox().diagonal();
     const long long cls = sizeClass(diagonal);
     int meshIndex = -1;
     for (auto [it, end] = meshByHash.equal_range(h); it != end && meshIndex < 0; ++it) {
@@ -232,6 +236,7 @@ Assembly buildAssembly(std::vector<RawPart> raw, const std::string& file, const 
   }
   for (const Part& p : as.parts) as.bbox.extend(as.partBox(p.index));
   as.diameter = as.bbox.diagonal();
+  if (!std::isfinite(as.diameter)) throw InputError(file, "coordinates too large (the model's size overflows)");
   return as;
 }
 

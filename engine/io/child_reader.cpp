@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -68,32 +69,43 @@ std::vector<std::string> readerArguments(const std::string& program, const std::
 // stream, an exception), so no reader outlives the load that started it.
 class ReaderProcess {
  public:
-  ReaderProcess(pid_t pid, int channel) : pid_(pid), channel_(channel) {}
+  ReaderProcess(pid_t pid, int channel, int errors) : pid_(pid), fds_{channel, errors} {}
   ReaderProcess(const ReaderProcess&) = delete;
   ReaderProcess& operator=(const ReaderProcess&) = delete;
   ~ReaderProcess() {
-    if (channel_ >= 0) ::close(channel_);
+    for (int fd : fds_)
+      if (fd >= 0) ::close(fd);
     if (pid_ > 0) {
       ::kill(pid_, SIGKILL);
       ::waitpid(pid_, nullptr, 0);
     }
   }
 
-  // Hands what the child writes to `stream` as it comes, polling Cancel at least every 20 ms,
-  // until the child has closed its end and exited; returns its wait status.
+  // Hands what the child sends to `stream` as it comes and keeps the end of what it prints,
+  // polling Cancel at least every 20 ms, until the child has closed both and exited; returns
+  // its wait status.
   int collect(TaskContext* task, ReaderStream& stream) {
     std::vector<char> buffer(std::size_t{1} << 20);
     for (;;) {
       if (task && task->cancelled()) throw Cancelled();
-      if (channel_ >= 0) {
-        pollfd p{channel_, POLLIN, 0};
-        if (::poll(&p, 1, 20) <= 0) continue;
-        const ssize_t n = ::read(channel_, buffer.data(), buffer.size());
-        if (n > 0) {
-          stream.take(std::string_view(buffer.data(), static_cast<std::size_t>(n)));
-        } else if (n == 0 || (errno != EINTR && errno != EAGAIN)) {
-          ::close(channel_);
-          channel_ = -1;
+      if (fds_[0] >= 0 || fds_[1] >= 0) {
+        pollfd p[2] = {{fds_[0], POLLIN, 0}, {fds_[1], POLLIN, 0}};  // a closed one is -1: skipped
+        if (::poll(p, 2, 20) <= 0) continue;
+        for (int k = 0; k < 2; ++k) {
+          if (p[k].revents == 0) continue;
+          const ssize_t n = ::read(fds_[k], buffer.data(), buffer.size());
+          if (n > 0) {
+            const std::string_view got(buffer.data(), static_cast<std::size_t>(n));
+            if (k == 0) {
+              stream.take(got);
+            } else {
+              printed_.append(got);
+              if (printed_.size() > 4096) printed_.erase(0, printed_.size() - 4096);
+            }
+          } else if (n == 0 || (errno != EINTR && errno != EAGAIN)) {
+            ::close(fds_[k]);
+            fds_[k] = -1;
+          }
         }
         continue;
       }
@@ -106,14 +118,28 @@ class ReaderProcess {
     }
   }
 
+  // The last line the child printed (a crash's last words: glibc's "malloc(): corrupted top
+  // size", a sanitizer's SUMMARY), printable characters only, at most 200; "" when none.
+  std::string lastWords() const {
+    std::string_view text(printed_);
+    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.remove_suffix(1);
+    if (const std::size_t newline = text.rfind('\n'); newline != std::string_view::npos) text.remove_prefix(newline + 1);
+    std::string line(text.substr(0, 200));
+    for (char& c : line)
+      if (!std::isprint(static_cast<unsigned char>(c))) c = '?';
+    return line;
+  }
+
  private:
   pid_t pid_;
-  int channel_;
+  int fds_[2];           // the frames (its stdout), what it prints (its stderr)
+  std::string printed_;  // the last 4 KiB of what it printed
 };
 
-std::string crashed(const std::string& path, int status) {
+std::string crashed(const std::string& path, int status, const std::string& lastWords) {
   // A signal, or a sanitizer's report (it exits with a status of its own and no refusal of ours).
-  const std::string how = WIFSIGNALED(status) ? strsignal(WTERMSIG(status)) : "exit status " + std::to_string(WEXITSTATUS(status));
+  std::string how = WIFSIGNALED(status) ? strsignal(WTERMSIG(status)) : "exit status " + std::to_string(WEXITSTATUS(status));
+  if (!lastWords.empty()) how += ", after printing '" + lastWords + "'";
   return library(path) + " crashed on it (" + how +
          "): the file is malformed in a way that cannot be checked before reading; nothing else was affected";
 }
@@ -142,12 +168,21 @@ RawAssembly readInChildProcess(const std::string& path, const LoadOptions& optio
   // A fresh process (posix_spawn = fork + exec), never a bare fork: this process has other threads
   // (the UI, the GL driver's, the task pool) and a forked copy inherits whatever lock one of them
   // held at that instant, malloc's and the sanitizers' included; a read in such a copy can hang.
-  int channel[2];
+  int channel[2], errors[2];
   if (::pipe2(channel, O_CLOEXEC) != 0) throw Error(path + ": cannot start a reader process: " + std::strerror(errno));
+  if (::pipe2(errors, O_CLOEXEC) != 0) {
+    const int error = errno;
+    ::close(channel[0]);
+    ::close(channel[1]);
+    throw Error(path + ": cannot start a reader process: " + std::strerror(error));
+  }
   ::fcntl(channel[0], F_SETPIPE_SZ, 1 << 20);  // a large result in fewer reads; the default (64 KiB) when refused
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, channel[1], STDOUT_FILENO);  // the report; dup2 clears CLOEXEC
+  // The frames on its stdout; what it prints (Coin's stray messages, glibc's or a sanitizer's
+  // last words) on its stderr, kept here rather than shown: a crash's is named in the error.
+  posix_spawn_file_actions_adddup2(&actions, channel[1], STDOUT_FILENO);  // dup2 clears CLOEXEC
+  posix_spawn_file_actions_adddup2(&actions, errors[1], STDERR_FILENO);
   const std::vector<std::string> args = readerArguments(program, path, options);
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
@@ -156,16 +191,18 @@ RawAssembly readInChildProcess(const std::string& path, const LoadOptions& optio
   const int spawned = ::posix_spawn(&child, program.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   ::close(channel[1]);
+  ::close(errors[1]);
   if (spawned != 0) {
     ::close(channel[0]);
+    ::close(errors[0]);
     throw Error(path + ": cannot start the reader process " + program + ": " + std::strerror(spawned));
   }
-  ReaderProcess reader(child, channel[0]);
+  ReaderProcess reader(child, channel[0], errors[0]);
   ReaderStream stream(path, memoryLimit(), options.task);
   const int status = reader.collect(options.task, stream);
   const bool clean = WIFEXITED(status) && WEXITSTATUS(status) == 0;
   if (WIFEXITED(status) && WEXITSTATUS(status) == 1 && stream.refused()) throw InputError(path, stream.refusal());
-  if (!clean) throw InputError(path, crashed(path, status));
+  if (!clean) throw InputError(path, crashed(path, status, reader.lastWords()));
   stream.finish();
   if (stream.refused()) throwMalformedResult(path, "it refused the file but exited with status 0");
   // The child held all of it within the memory limit: a longer result is not one it made.

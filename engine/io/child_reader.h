@@ -27,9 +27,11 @@ std::string readerProgram();
 // Reads the file with readRawAssembly in a new process running readerProgram() (its address
 // space bounded by memoryLimit()) and returns what it read. Its progress reports and warnings go
 // to options.task as they come; Cancel is polled every 20 ms and kills the child (Cancelled).
-// InputError: the child's refusal (its message, as loadAssembly gives it), a crash ("the Open
-// Inventor reader (Coin3D) crashed on it (Segmentation fault) ..."), or a result that is not
-// well formed ("the reader process sent a malformed result: ..."). Error when it cannot start.
+// What it prints is kept, not shown. InputError: the child's refusal (its message, as
+// loadAssembly gives it), a crash ("the Open Inventor reader (Coin3D) crashed on it (Aborted,
+// after printing 'malloc(): corrupted top size') ...": its last printed line), or a result that
+// is not well formed ("the reader process sent a malformed result: ..."). Error when it cannot
+// start.
 RawAssembly readInChildProcess(const std::string& path, const LoadOptions& options);
 
 // dismantle-read's main (reader_child.cpp): argv as readInChildProcess passes it; readRawAssembly,

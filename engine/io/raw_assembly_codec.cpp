@@ -139,10 +139,8 @@ class Decoder {
     m.vertices.resize(vertices);
     m.triangles.resize(triangles);
     if constexpr (kBulk) {
-      std::memcpy(static_cast<void*>(m.vertices.data()), r_.bytes(vertices * kVertexBytes, "vertices").data(),
-                  vertices * kVertexBytes);
-      std::memcpy(static_cast<void*>(m.triangles.data()), r_.bytes(triangles * kTriangleBytes, "triangles").data(),
-                  triangles * kTriangleBytes);
+      copyInto(m.vertices.data(), r_.bytes(vertices * kVertexBytes, "vertices"));
+      copyInto(m.triangles.data(), r_.bytes(triangles * kTriangleBytes, "triangles"));
     } else {
       for (Vec3& v : m.vertices)
         for (int k = 0; k < 3; ++k) v[k] = r_.f64("a vertex");
@@ -154,6 +152,11 @@ class Decoder {
         if (i >= vertices)
           r_.fail("triangle " + std::to_string(t) + " refers to vertex " + std::to_string(i) + " of " +
                   std::to_string(vertices));
+  }
+
+  // An empty array's data() may be null, which memcpy must not be given even for 0 bytes.
+  static void copyInto(void* to, std::string_view from) {
+    if (!from.empty()) std::memcpy(to, from.data(), from.size());
   }
 
   store::ByteReader r_;

@@ -49,6 +49,7 @@ foreach(reader obj:.obj inventor:.iv gltf:.gltf step:.stp)
   target_compile_definitions(fuzz_${name} PRIVATE FUZZ_MODEL_EXTENSION="${extension}")
 endforeach()
 dismantle_fuzz_target(static_info fuzz_static_info.cpp)
+dismantle_fuzz_target(reader_result fuzz_reader_result.cpp)
 # The settings reader lives in the workbench but needs no GL: its file and the layout it parses.
 dismantle_fuzz_target(settings fuzz_settings.cpp ${PROJECT_SOURCE_DIR}/ui/workbench/settings.cpp
                       ${PROJECT_SOURCE_DIR}/ui/layout/dock_layout.cpp)

@@ -12,7 +12,7 @@ cd "$(dirname "$0")/../.."
 seconds=${1:-5}
 shift || true
 targets=("$@")
-((${#targets[@]})) || targets=(obj inventor gltf step static_info settings)
+((${#targets[@]})) || targets=(obj inventor gltf step static_info reader_result settings)
 build=${DISMANTLE_FUZZ_BUILD:-build-fuzz}
 
 # DISMANTLE_FUZZ_OPT=-O0 (CI) compiles a third faster; -O1 (the default) runs the inputs faster.
@@ -30,6 +30,7 @@ seeds() {
     gltf) find tests/data -name '*.glb' -size -200k; find $r -name '*.gl*' ;;
     step) find tests/fuzz/seeds/step $r -name '*.stp' ;;  # small: OCCT takes seconds on AS1's 440 KB
     static_info) find tests/fuzz/seeds/static_info $r -name '*.dstat' ;;
+    reader_result) find tests/fuzz/seeds/reader_result -name '*.bin' ;;  # what dismantle-read wrote
     settings) find tests/fuzz/seeds/settings -name '*.json' ;;
   esac
 }

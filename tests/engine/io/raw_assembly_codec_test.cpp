@@ -102,6 +102,13 @@ TEST_CASE("the reader result round-trips every field bit for bit and sends a sha
   checkSame(decodeRawAssembly(longer, "model.stp", {}, kPlenty), distinct);
 }
 
+// A STEP shape without geometry gives a part with no mesh (buildAssembly drops it with a warning).
+TEST_CASE("a part without vertices or triangles round-trips") {
+  RawAssembly raw = sample();
+  raw.parts[2].mesh = Mesh();
+  checkSame(decodeRawAssembly(encodeRawAssembly(raw), "model.stp", {}, kPlenty), raw);
+}
+
 TEST_CASE("every cut of a reader result is a malformed-result error") {
   const std::string bytes = encodeRawAssembly(sample());
   for (std::size_t n = 0; n < bytes.size(); ++n) {
@@ -179,4 +186,16 @@ TEST_CASE("a reader result's counts, indices and sizes are checked against its b
   other = bytes;
   other[4] = 9;
   CHECK(problemOf(other).find("version 9, expected 1") != std::string::npos);
+}
+
+// Found by fuzz_reader_result (seeds/reader_result/overflowing_size.bin): finite coordinates near
+// ±1e308 made the part's size infinite, and its size class an out-of-range conversion.
+TEST_CASE("a decoded part too large to compute with is refused when the assembly is built") {
+  RawAssembly raw = sample();
+  raw.parts = {raw.parts[2]};  // the plate, of ordinary numbers but for these two
+  raw.parts[0].mesh.vertices[1].x() = 1.7e308;
+  raw.parts[0].mesh.vertices[2].x() = -1.7e308;
+  const RawAssembly decoded = decodeRawAssembly(encodeRawAssembly(raw), "model.stp", {}, kPlenty);
+  CHECK_THROWS_WITH_AS(assembleRawAssembly(decoded, "model.stp", {}),
+                       "model.stp: part 'plate': coordinates too large (its size overflows)", InputError);
 }
