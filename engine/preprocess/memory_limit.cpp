@@ -78,19 +78,12 @@ std::uint64_t residentBytes() {
   return resident * static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
 }
 
-// Calibrated on the press (CPU backend): its first batch holds 8.4M candidate primitives and the
-// whole run peaks at 72 MB resident, as culling and the query regions keep a few of them. 8 bytes
-// a candidate (twice what the press used) keeps the estimate on the safe side without refusing
-// models that fit.
-std::uint64_t obstacleBytes(std::uint64_t candidates) { return candidates * 8; }
-
-void checkObstacleMemory(const Assembly& as, std::uint64_t candidates, int groupA, int groupB, std::uint64_t largest) {
-  const std::uint64_t need = residentBytes() + obstacleBytes(candidates);
-  const std::uint64_t limit = memoryLimit();
-  if (need <= limit) return;
-  throw Error("preprocessing would need about " + memoryText(need) + ", more than the memory limit of " + memoryText(limit) +
-              ": the C-space of part group '" + groupName(as, groupA) + "' × '" + groupName(as, groupB) + "' has " +
-              countText(largest) + " candidate primitives (pass --max-memory SIZE to allow more, or simplify those meshes)");
+Error obstacleMemoryError(const Assembly& as, int groupA, int groupB, std::uint64_t kept) {
+  const std::string pair = "the C-space of part group '" + groupName(as, groupA) + "' × '" + groupName(as, groupB) + "'";
+  const std::string where = kept ? pair + " had kept " + countText(kept) + " primitives when it stopped"
+                                 : pair + " was next, with " + memoryText(residentBytes()) + " resident already";
+  return Error("preprocessing would need more than the memory limit of " + memoryText(memoryLimit()) + ": " + where +
+               " (pass --max-memory SIZE to allow more, or simplify those meshes)");
 }
 
 }  // namespace dismantle

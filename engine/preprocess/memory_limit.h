@@ -4,10 +4,12 @@
 // (two batches of C-space obstacles, README "The blocking stage"), so it asks here before each
 // batch. One limit per process, like an rlimit: `--max-memory SIZE` on the command line, else 80 %
 // of the machine's physical memory.
+#include <atomic>
 #include <cstdint>
 #include <string>
 
 #include "engine/assembly/assembly.h"
+#include "engine/core/error.h"
 
 namespace dismantle {
 
@@ -22,14 +24,41 @@ std::string memoryText(std::uint64_t bytes);
 // The process's resident memory now (/proc/self/statm; 0 where it cannot be read).
 std::uint64_t residentBytes();
 
-// Bytes that building C-space obstacles of this many candidate primitives takes, estimated: each
-// kept primitive is about 28 bytes with its hierarchy, but culling and the query regions keep few.
-std::uint64_t obstacleBytes(std::uint64_t candidates);
+// What building and keeping one kept C-space primitive costs at most while its obstacle is built:
+// the primitive in its scan slice and in the obstacle (28 bytes each, vectors up to twice full),
+// its hierarchy's node (64) and buildBvh's scratch (box 48, order 16, the sorted copy 28). After the
+// build about 92 bytes stay until the batch is cast.
+inline constexpr std::uint64_t kBytesPerKeptPrimitive = 240;
 
-// Throws Error when the resident memory plus obstacles of `candidates` candidate primitives would
-// pass the limit, naming the largest group pair of them (groupA, groupB, largest candidates):
-// "preprocessing would need about 9.1 GiB, more than the memory limit of 8 GiB: the C-space of
-// part group 'bolt' × 'nut' has 310M candidate primitives (pass --max-memory SIZE to allow more)".
-void checkObstacleMemory(const Assembly& as, std::uint64_t candidates, int groupA, int groupB, std::uint64_t largest);
+// The memory one batch of C-space obstacles may still take (blocking.cpp): the limit less what
+// was resident when the batch started (the batch being cast included), charged by the obstacles'
+// builds as they keep primitives (cspace_object.h), from any thread. Culling and the query regions
+// keep about 1 % of the candidates on real CAD, so the charge is what is kept, not a guess from
+// the candidates (which refused 2CylinderEngine at 2 GiB though it peaks at 0.5 GiB).
+class ObstacleAllowance {
+ public:
+  explicit ObstacleAllowance(std::uint64_t bytes) : left_(bytes) {}
+  // Charges `primitives` more kept primitives; false once the batch has passed its allowance.
+  bool charge(std::uint64_t primitives) {
+    const std::uint64_t bytes = primitives * kBytesPerKeptPrimitive;
+    return (used_ += bytes) <= left_;
+  }
+  std::uint64_t usedBytes() const { return used_.load(); }
+
+ private:
+  std::uint64_t left_;
+  std::atomic<std::uint64_t> used_{0};
+};
+
+// What an obstacle's build throws when charge() says no (blocking.cpp names the pair).
+struct ObstacleAllowanceExceeded {
+  std::uint64_t kept = 0;  // primitives the obstacle had kept when it stopped
+};
+
+// The Error for a batch past the limit: "preprocessing would need more than the memory limit of
+// 8 GiB: the C-space of part group 'bolt' × 'nut' had kept 31M primitives when it stopped (pass
+// --max-memory SIZE to allow more, or simplify those meshes)"; kept 0: the limit was reached
+// before the pair's batch began.
+Error obstacleMemoryError(const Assembly& as, int groupA, int groupB, std::uint64_t kept);
 
 }  // namespace dismantle

@@ -271,21 +271,19 @@ void evaluate(const Stage& sg, const std::vector<int>& selected, const std::vect
     sg.ctx.throwIfCancelled();
     // One batch: consecutive group pairs within the candidate budget (at least one).
     std::size_t end = next;
-    std::uint64_t used = 0, largest = 0;
-    std::pair<int, int> largestPair;
+    std::uint64_t used = 0;
     while (end < groupJobs.size()) {
       const auto [ga, gb] = groupJobs[end].first;
       const std::uint64_t est = candidateEstimate(sg.topo[ga], sg.topo[gb]);
       if (end > next && used + est > budget) break;
       used += est;
-      if (est >= largest) {
-        largest = est;
-        largestPair = groupJobs[end].first;
-      }
       ++end;
     }
-    // Bounded memory (memory_limit.h): this batch on top of what is resident (the batch in flight included).
-    checkObstacleMemory(q.as, used, largestPair.first, largestPair.second, largest);
+    // Bounded memory (memory_limit.h): this batch's obstacles charge what they keep against the
+    // limit less what is resident now (the batch in flight included).
+    const std::uint64_t resident = residentBytes(), limit = memoryLimit();
+    if (resident >= limit) throw obstacleMemoryError(q.as, groupJobs[next].first.first, groupJobs[next].first.second, 0);
+    ObstacleAllowance allowance(limit - resident);
     auto jobs = std::make_shared<std::vector<CastJob>>(end - next);
     std::vector<CullStats> cull(jobs->size());
     std::vector<std::uint64_t> deadCount(jobs->size(), 0), regions(jobs->size(), 0);
@@ -306,7 +304,11 @@ void evaluate(const Stage& sg, const std::vector<int>& selected, const std::vect
       const MeshTopology& ta = sg.topo[groups.first];
       const MeshTopology& tb = sg.topo[groups.second];
       const std::optional<QueryRegion> region = regionOf(job, ta, tb, q.info.delta, sg.opt);
-      job.cs = CSpaceObject::build(ta, tb, sg.opt.cull, &cull[j], true, region ? &*region : nullptr);
+      try {
+        job.cs = CSpaceObject::build(ta, tb, sg.opt.cull, &cull[j], true, region ? &*region : nullptr, &allowance);
+      } catch (const ObstacleAllowanceExceeded& e) {
+        throw obstacleMemoryError(q.as, groups.first, groups.second, e.kept);
+      }
       if (region) {
         ++regions[j];
         reachedSum[j] = region->reachedFraction();

@@ -1,6 +1,7 @@
 #include "engine/preprocess/cspace/cspace_object.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <initializer_list>
 #include <limits>
@@ -11,6 +12,7 @@
 #include "engine/preprocess/cspace/culling_impl.h"
 #include "engine/preprocess/cspace/face_edge_sign.h"
 #include "engine/preprocess/cspace/query_region.h"
+#include "engine/preprocess/memory_limit.h"
 
 namespace dismantle::cspace {
 namespace {
@@ -30,19 +32,23 @@ struct ScanChunk {
 // to pay for it: one group pair's obstacle can hold most of a stage's work (the 512-part engine's
 // crankcase pairs), and a serial build left the other cores idle. The slices are fixed by n
 // alone and returned in order, so the kept primitives are the serial scan's, in its order.
+// Each slice charges what it kept to the allowance, when there is one (memory_limit.h): a slice
+// is at most 1/256 of the scan, so the batch stops within a slice of its limit. `kept` counts the
+// obstacle's primitives over its scans, for the message.
 template <class Scan>
-std::vector<ScanChunk> scanInChunks(std::size_t n, Scan&& scan) {
+std::vector<ScanChunk> scanInChunks(std::size_t n, ObstacleAllowance* allowance, std::atomic<std::uint64_t>& kept,
+                                    Scan&& scan) {
   // At least 64 faces or edges per slice, at most 256 slices (each has its own scratch buffers).
   const std::size_t slice = std::max<std::size_t>(64, (n + 255) / 256);
   const std::size_t slices = n == 0 ? 0 : (n + slice - 1) / slice;
   std::vector<ScanChunk> out(slices);
-  if (slices <= 1) {
-    if (slices == 1) scan(0, n, out[0]);
-    return out;
-  }
-  tbb::parallel_for(std::size_t{0}, slices, [&](std::size_t k) {
+  auto run = [&](std::size_t k) {
     scan(k * slice, std::min(n, (k + 1) * slice), out[k]);
-  });
+    const std::uint64_t total = kept += out[k].prims.size();
+    if (allowance && !allowance->charge(out[k].prims.size())) throw ObstacleAllowanceExceeded{total};
+  };
+  if (slices == 1) run(0);
+  if (slices > 1) tbb::parallel_for(std::size_t{0}, slices, run);
   return out;
 }
 
@@ -116,8 +122,9 @@ bool surfaceRule1Keeps(const FaceData& fd, const MeshTopology& Y, std::uint32_t 
 TriPoints CSpaceObject::points(const CPrim& p) const { return pointsOf(view(), p); }
 
 CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, bool cull, CullStats* stats,
-                                 bool buckets, const QueryRegion* region) {
+                                 bool buckets, const QueryRegion* region, ObstacleAllowance* allowance) {
   CSpaceObject cs;
+  std::atomic<std::uint64_t> keptSoFar{0};
   cs.a_ = &A;
   cs.b_ = &B;
   // Closed solids get Li & McMains' rules (doCull); any pair with an open or non-manifold mesh gets
@@ -185,7 +192,7 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
   }
   auto faceVertex = [&](const MeshTopology& X, const MeshTopology& Y, bool xIsB) {
     const double* boxY = xIsB ? boxA : boxB;
-    return scanInChunks(X.triangles.size(), [&](std::size_t begin, std::size_t end, ScanChunk& out) {
+    return scanInChunks(X.triangles.size(), allowance, keptSoFar, [&](std::size_t begin, std::size_t end, ScanChunk& out) {
       std::vector<std::uint32_t> cand;
       double fLo[3], fHi[3];
       for (std::size_t fi = begin; fi < end; ++fi) {
@@ -267,7 +274,7 @@ CSpaceObject CSpaceObject::build(const MeshTopology& A, const MeshTopology& B, b
     takeList(GaussBuckets::kAlways);
   };
   const std::vector<ScanChunk> edges =
-      scanInChunks(A.edges.size(), [&](std::size_t begin, std::size_t end, ScanChunk& out) {
+      scanInChunks(A.edges.size(), allowance, keptSoFar, [&](std::size_t begin, std::size_t end, ScanChunk& out) {
         std::vector<std::uint32_t> cand, stamp;
         std::uint32_t epoch = 0;
         double aLo[3], aHi[3], bLo[3], bHi[3];

@@ -10,6 +10,10 @@
 #include "engine/preprocess/cspace/cspace_walk_impl.h"
 #include "engine/preprocess/cspace/mesh_topology.h"
 
+namespace dismantle {
+class ObstacleAllowance;
+}
+
 namespace dismantle::cspace {
 
 class QueryRegion;
@@ -47,8 +51,11 @@ class CSpaceObject {
   // buckets = false applies the same rules to every candidate (the reference for the Gauss-map
   // prefilter: both must keep exactly the same primitives). With a region, only the primitives
   // whose box it may meet are built (query_region.h): the same answers to the region's queries.
+  // With an allowance, every scan slice charges what it kept, and the build throws
+  // ObstacleAllowanceExceeded once the allowance is spent (memory_limit.h).
   static CSpaceObject build(const MeshTopology& a, const MeshTopology& b, bool cull, CullStats* stats = nullptr,
-                            bool buckets = true, const QueryRegion* region = nullptr);
+                            bool buckets = true, const QueryRegion* region = nullptr,
+                            ObstacleAllowance* allowance = nullptr);
 
   std::size_t primitiveCount() const { return prims_.size(); }
   // In BVH leaf order: leaf nodes() name ranges of this array.

@@ -1,10 +1,13 @@
 // Bounded memory (issue 15): under a memory limit the blocking stage would pass, preprocessing
-// stops with an Error naming the part groups and the option, before building the obstacles.
+// stops with an Error naming the part groups and the option, while building the obstacles; an
+// obstacle's build charges exactly what it keeps, so one that fits is built as without a limit.
 #include <doctest/doctest.h>
 
 #include "engine/core/error.h"
 #include "engine/core/task.h"
 #include "engine/io/load.h"
+#include "engine/preprocess/cspace/cspace_object.h"
+#include "engine/preprocess/cspace/mesh_topology.h"
 #include "engine/preprocess/memory_limit.h"
 #include "engine/preprocess/pipeline.h"
 
@@ -54,4 +57,26 @@ TEST_CASE("preprocessing over the memory limit stops with the group pair named, 
   }
   LimitScope generous(residentBytes() + (8ull << 30));
   CHECK_NOTHROW(preprocess(as, params, ctx, "memory-limit"));
+}
+
+TEST_CASE("an obstacle's build charges what it keeps: one primitive short stops it, exactly enough builds it whole") {
+  const Assembly as = loadAssembly(std::string(DISMANTLE_SOURCE_DIR) + "/samples/press.obj");
+  REQUIRE(as.groups.size() >= 2);
+  const cspace::MeshTopology a = cspace::buildTopology(as.groups[0].shape);
+  const cspace::MeshTopology b = cspace::buildTopology(as.groups[1].shape);
+  const cspace::CSpaceObject free = cspace::CSpaceObject::build(a, b, true);
+  const std::uint64_t n = free.primitiveCount();
+  REQUIRE(n > 1000);
+  ObstacleAllowance enough(n * kBytesPerKeptPrimitive);
+  const cspace::CSpaceObject charged = cspace::CSpaceObject::build(a, b, true, nullptr, true, nullptr, &enough);
+  CHECK(charged.primitiveCount() == n);
+  CHECK(enough.usedBytes() == n * kBytesPerKeptPrimitive);
+  ObstacleAllowance shortByOne(n * kBytesPerKeptPrimitive - 1);
+  try {
+    (void)cspace::CSpaceObject::build(a, b, true, nullptr, true, nullptr, &shortByOne);
+    FAIL("the build went past its allowance");
+  } catch (const ObstacleAllowanceExceeded& e) {
+    CHECK(e.kept > 0);
+    CHECK(e.kept <= n);
+  }
 }
