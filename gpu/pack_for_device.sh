@@ -10,8 +10,9 @@ grep -qx '/.devcarry/' /work/main/.git/info/exclude 2>/dev/null || echo '/.devca
 rm -rf "$dest"
 mkdir -p "$dest/bin" "$dest/lib"
 bins=()
-# The workbench and the sample generator travel too, for the GPU render benchmark (orbit).
-for b in "$build/tests/test_gpu" "$build/tests/gpu_blocking_bench" "$build/dismantle" \
+# The workbench and the sample generator travel too, for the GPU render benchmark (orbit);
+# dismantle-read beside dismantle, which reads Inventor and STEP files through it.
+for b in "$build/tests/test_gpu" "$build/tests/gpu_blocking_bench" "$build/dismantle" "$build/dismantle-read" \
          "$build/samples/dismantle_samples_gen" "$build/tests/test_engine_blocking" \
          "$build/tests/interference_bench"; do
   [ -x "$b" ] && bins+=("$b")
