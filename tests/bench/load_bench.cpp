@@ -1,5 +1,7 @@
 // Load time and peak memory of the synthetic engine as OBJ (issue 2, SPEC §7 scales).
 //   load_bench [--runs N] [PARTS:TRIANGLES ...]      default: 512:537385 10000:0 10000:10000000
+//   load_bench [--runs N] --files FILE ...           given files: loadAssembly vs loadAssemblyCrashProof
+//   load_bench --write PARTS:TRIANGLES FILE          writes the synthetic engine as FILE (.iv .obj .glb ...)
 // TRIANGLES 0 means the coarsest tessellation. For each row a child process generates the engine
 // and writes it to a temporary .obj; then N fresh child processes each time one loadAssembly()
 // and report their peak resident memory (VmHWM), so no row's numbers include another's
@@ -17,8 +19,10 @@
 #include <string>
 #include <vector>
 
+#include "engine/io/child_reader.h"
 #include "engine/io/load.h"
 #include "engine/io/obj_writer.h"
+#include "engine/io/save.h"
 #include "samples/builders/samples.h"
 
 namespace fs = std::filesystem;
@@ -70,22 +74,87 @@ struct Row {
   long triangles;
 };
 
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// Seconds one load takes in a fresh process (so no run finds another's caches or Coin/OCCT state
+// warm); the loader's part and triangle counts are checked against the first run's.
+template <class Load>
+std::vector<double> timeLoads(const std::string& file, int runs, Load load, std::string& counts) {
+  std::vector<double> seconds;
+  for (int r = 0; r < runs; ++r) {
+    const std::string rep = inChild([&] {
+      const auto t0 = std::chrono::steady_clock::now();
+      const Assembly as = load(file);
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return std::to_string(s) + " " + std::to_string(as.parts.size()) + " parts, " + std::to_string(as.triangleCount()) +
+             " triangles";
+    });
+    const std::size_t space = rep.find(' ');
+    if (space == std::string::npos || (!counts.empty() && rep.substr(space + 1) != counts)) return {};
+    counts = rep.substr(space + 1);
+    seconds.push_back(std::stod(rep.substr(0, space)));
+  }
+  return seconds;
+}
+
+// Open time of real files: in process (loadAssembly) and crash-proof (the workbench's and the
+// CLI's path: Coin / Open CASCADE formats read in dismantle-read), median of N fresh processes.
+int benchFiles(const std::vector<std::string>& files, int runs) {
+  std::printf("| file | size (KB) | model | loadAssembly median (s) | loadAssemblyCrashProof median (s) | min .. max (s) |\n");
+  std::printf("|---|---|---|---|---|---|\n");
+  for (const std::string& file : files) {
+    std::string counts;
+    const std::vector<double> inProcess = timeLoads(file, runs, [](const std::string& f) { return loadAssembly(f); }, counts);
+    const std::vector<double> crashProof =
+        timeLoads(file, runs, [](const std::string& f) { return loadAssemblyCrashProof(f); }, counts);
+    if (inProcess.empty() || crashProof.empty()) {
+      std::fprintf(stderr, "load_bench: loading %s failed, or the two loads differ\n", file.c_str());
+      return 1;
+    }
+    std::printf("| %s | %.0f | %s | %.3f | %.3f | %.3f .. %.3f |\n", fs::path(file).filename().string().c_str(),
+                static_cast<double>(fs::file_size(file)) / 1024.0, counts.c_str(), median(inProcess), median(crashProof),
+                *std::min_element(crashProof.begin(), crashProof.end()),
+                *std::max_element(crashProof.begin(), crashProof.end()));
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int runs = 3;
   std::vector<Row> rows;
+  std::vector<std::string> files;
+  bool fileMode = false;
+  if (argc == 4 && std::string(argv[1]) == "--write") {  // a large model for --files (an .iv for Coin)
+    const std::string row = argv[2];
+    const std::size_t colon = row.find(':');
+    if (colon == std::string::npos) return 2;
+    const auto params = samples::syntheticEngineParamsFor(std::atoi(row.substr(0, colon).c_str()),
+                                                         static_cast<std::size_t>(std::atol(row.substr(colon + 1).c_str())));
+    saveAssembly(buildAssembly(samples::syntheticEngineParts(params), argv[3], "memory"), argv[3]);
+    return 0;
+  }
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--runs" && i + 1 < argc) {
       runs = std::max(1, std::atoi(argv[++i]));
+    } else if (a == "--files") {
+      fileMode = true;
+    } else if (fileMode) {
+      files.push_back(a);
     } else if (auto colon = a.find(':'); colon != std::string::npos) {
       rows.push_back({std::atoi(a.substr(0, colon).c_str()), std::atol(a.substr(colon + 1).c_str())});
     } else {
-      std::fprintf(stderr, "usage: load_bench [--runs N] [PARTS:TRIANGLES ...]\n");
+      std::fprintf(stderr, "usage: load_bench [--runs N] [PARTS:TRIANGLES ...] | [--runs N] --files FILE ...\n");
       return 2;
     }
   }
+  if (fileMode) return files.empty() ? 2 : benchFiles(files, runs);
   if (rows.empty()) rows = {{512, 537'385}, {10'000, 0}, {10'000, 10'000'000}};
   const fs::path dir = fs::temp_directory_path() / ("dismantle_load_bench_" + std::to_string(getpid()));
   fs::create_directories(dir);
