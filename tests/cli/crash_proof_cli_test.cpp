@@ -34,8 +34,8 @@ TEST_CASE("a reader crash in info, export, preprocess and render is one clear li
     CAPTURE(r.err);
     CHECK(r.exitCode == 1);  // not 128 + SIGABRT
     CHECK(r.err.find("dismantle: " + bad + ": the Open Inventor reader (Coin3D) crashed on it") == 0);
-    // What the reader printed as it died (glibc's or a sanitizer's words) is in that line, not before it.
-    CHECK(r.err.find(", after printing '") != std::string::npos);
+    // What the reader printed as it died (glibc's or a sanitizer's words) is in that line, if
+    // anywhere (tests/engine/io/reader_process_test.cpp), never on lines of its own.
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   }
 }
