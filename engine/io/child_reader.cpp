@@ -100,7 +100,7 @@ class ReaderProcess {
               stream.take(got);
             } else {
               printed_.append(got);
-              if (printed_.size() > 4096) printed_.erase(0, printed_.size() - 4096);
+              if (printed_.size() > kPrintedKept) printed_.erase(0, printed_.size() - kPrintedKept);
             }
           } else if (n == 0 || (errno != EINTR && errno != EAGAIN)) {
             ::close(fds_[k]);
@@ -118,12 +118,16 @@ class ReaderProcess {
     }
   }
 
-  // The last line the child printed (a crash's last words: glibc's "malloc(): corrupted top
-  // size", a sanitizer's SUMMARY), printable characters only, at most 200; "" when none.
+  // What the child said as it died: a sanitizer's SUMMARY line (its report ends with a legend),
+  // else the last line it printed (glibc's "malloc(): corrupted top size"); printable characters
+  // only, at most 200; "" when it printed nothing.
   std::string lastWords() const {
     std::string_view text(printed_);
     while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.remove_suffix(1);
-    if (const std::size_t newline = text.rfind('\n'); newline != std::string_view::npos) text.remove_prefix(newline + 1);
+    if (const std::size_t summary = text.rfind("SUMMARY: "); summary != std::string_view::npos)
+      text = text.substr(summary, text.find('\n', summary) - summary);
+    else if (const std::size_t newline = text.rfind('\n'); newline != std::string_view::npos)
+      text.remove_prefix(newline + 1);
     std::string line(text.substr(0, 200));
     for (char& c : line)
       if (!std::isprint(static_cast<unsigned char>(c))) c = '?';
@@ -133,7 +137,8 @@ class ReaderProcess {
  private:
   pid_t pid_;
   int fds_[2];           // the frames (its stdout), what it prints (its stderr)
-  std::string printed_;  // the last 4 KiB of what it printed
+  static constexpr std::size_t kPrintedKept = 16 * 1024;  // a sanitizer's report from its SUMMARY on
+  std::string printed_;  // the end of what it printed
 };
 
 std::string crashed(const std::string& path, int status, const std::string& lastWords) {

@@ -47,6 +47,12 @@ TEST_CASE("a reader process that dies is named with the last line it printed") {
   const std::string problem = problemOf("dies.sh", "echo 'Coin: something' >&2\necho 'free(): invalid pointer' >&2\nkill -SEGV $$");
   CHECK(problem.find("the Open Inventor reader (Coin3D) crashed on it (Segmentation fault, after printing "
                      "'free(): invalid pointer'): the file is malformed") == 0);
+  // A sanitizer's report: its SUMMARY line, not the legend after it.
+  CHECK(problemOf("report.sh", "echo '==1==ERROR: AddressSanitizer: heap-buffer-overflow' >&2\n"
+                               "echo 'SUMMARY: AddressSanitizer: heap-buffer-overflow in memcpy' >&2\n"
+                               "echo '  Heap left redzone: fa' >&2\necho '==1==ABORTING' >&2\nexit 1")
+            .find("(exit status 1, after printing 'SUMMARY: AddressSanitizer: heap-buffer-overflow in memcpy')") !=
+        std::string::npos);
   CHECK(problemOf("quiet.sh", "kill -ABRT $$").rfind("the Open Inventor reader (Coin3D) crashed on it (Aborted): ", 0) == 0);
 }
 
