@@ -56,10 +56,12 @@ void ReaderFrameTask::progress(double fraction, std::string_view stage) {
   std::string payload(8, '\0');
   putLittleEndian(payload.data(), std::bit_cast<std::uint64_t>(fraction));
   payload += cut(stage, kReaderMessageBytes - 8);
+  std::lock_guard lock(mutex_);
   writeReaderFrame(fd_, ReaderFrame::Progress, payload);
 }
 
 void ReaderFrameTask::warn(std::string message) {
+  std::lock_guard lock(mutex_);
   writeReaderFrame(fd_, ReaderFrame::Warning, cut(message, kReaderMessageBytes));
 }
 

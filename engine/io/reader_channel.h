@@ -10,6 +10,7 @@
 // progress and warnings ending in one Result or Refused frame is an InputError ("the reader
 // process sent a malformed result: ...").
 #include <cstdint>
+#include <mutex>
 #include <string>
 #include <string_view>
 
@@ -26,8 +27,9 @@ inline constexpr std::size_t kReaderMessageBytes = 64 * 1024;
 // Writes one frame to fd (the child's end), whole; false when the pipe is gone.
 bool writeReaderFrame(int fd, ReaderFrame kind, std::string_view payload);
 
-// The reader process's TaskContext: progress and warnings go to the parent as frames; cancel is
-// the parent's to decide (it kills the child), so cancelled() is always false here.
+// The reader process's TaskContext: progress and warnings go to the parent as frames, one whole
+// frame at a time whichever thread reports; cancel is the parent's to decide (it kills the
+// child), so cancelled() is always false here.
 class ReaderFrameTask final : public TaskContext {
  public:
   explicit ReaderFrameTask(int fd) : fd_(fd) {}
@@ -37,6 +39,7 @@ class ReaderFrameTask final : public TaskContext {
 
  private:
   int fd_;
+  std::mutex mutex_;
 };
 
 // The parent's side: take() the bytes as they arrive, finish() at the end of the stream.
