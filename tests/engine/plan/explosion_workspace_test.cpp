@@ -75,27 +75,9 @@ TEST_CASE("explosion of nested partitions: displayed boxes of different partitio
   std::mt19937 rng(12);
   int nestedLayouts = 0, deepLayouts = 0;
   for (int it = 0; it < 3000; ++it) {
-    SyntheticScene s = randomSynthetic(10 + static_cast<int>(rng() % 20), rng, 1);
-    Planner p(s.as, s.info);
-    // Fuse a few groups of root children, sometimes a group holding a fused one (deeper nesting),
-    // and require leaves inside them.
-    for (int g = 0; g < 3; ++g) {
-      const auto roots = p.tree().node(PartitionTree::kRoot).children;
-      if (roots.size() < 4) break;
-      std::vector<int> pick;
-      for (int k = 0; k < 2 + static_cast<int>(rng() % 3); ++k) pick.push_back(roots[rng() % roots.size()]);
-      std::sort(pick.begin(), pick.end());
-      pick.erase(std::unique(pick.begin(), pick.end()), pick.end());
-      if (pick.size() < 2) continue;
-      try {
-        p.fuse(pick);
-      } catch (const Error&) {
-      }
-    }
-    for (int k = 0; k < 2; ++k) {
-      const int q = static_cast<int>(rng() % s.as.parts.size());
-      if (!s.info.fixed[q]) p.setRequired(p.tree().leafOf(q), true);
-    }
+    NestedProblem np(rng, 2);
+    const SyntheticScene& s = np.s;
+    Planner& p = np.p;
     const PlanResult& r = p.plan();
     if (!r.solved) continue;
     bool nested = false, deep = false;
@@ -107,7 +89,8 @@ TEST_CASE("explosion of nested partitions: displayed boxes of different partitio
     if (!nested) continue;
     ++nestedLayouts;
     deepLayouts += deep;
-    const ExplosionParams params{0.03};
+    ExplosionParams params{0.03};
+    if (it % 2) params.view = obliqueView();  // screen separation lengthens paths, keeps these invariants
     const ExplosionLayout lay = p.explosion(params);
     const int n = static_cast<int>(s.as.parts.size());
     // Each part's offset is the sum of the offsets of the sequence partitions holding it; its

@@ -1,8 +1,11 @@
 #include "scene_util.h"
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <set>
 
+#include "engine/core/error.h"
 #include "engine/geometry/sweep.h"
 #include "engine/plan/blocking_index.h"
 
@@ -230,6 +233,33 @@ SyntheticScene randomSynthetic(int n, std::mt19937& rng, int fixedCount) {
   std::sort(info.unities.begin(), info.unities.end());
   info.unities.erase(std::unique(info.unities.begin(), info.unities.end()), info.unities.end());
   return s;
+}
+
+NestedProblem::NestedProblem(std::mt19937& rng, int required)
+    : s(randomSynthetic(10 + static_cast<int>(rng() % 20), rng, 1)), p(s.as, s.info) {
+  for (int g = 0; g < 3; ++g) {
+    const auto roots = p.tree().node(PartitionTree::kRoot).children;
+    if (roots.size() < 4) break;
+    std::vector<int> pick;
+    for (int k = 0; k < 2 + static_cast<int>(rng() % 3); ++k) pick.push_back(roots[rng() % roots.size()]);
+    std::sort(pick.begin(), pick.end());
+    pick.erase(std::unique(pick.begin(), pick.end()), pick.end());
+    if (pick.size() < 2) continue;
+    try {
+      p.fuse(pick);
+    } catch (const Error&) {
+    }
+  }
+  for (int k = 0; k < required; ++k) {
+    const int q = static_cast<int>(rng() % s.as.parts.size());
+    if (!s.info.fixed[q]) p.setRequired(p.tree().leafOf(q), true);
+  }
+}
+
+ExplosionView obliqueView() {
+  const Vec3 forward = Vec3(-0.55, -0.65, -0.52).normalized();  // eye to target
+  const Vec3 right = forward.cross(Vec3::UnitZ()).normalized();
+  return {right, right.cross(forward)};
 }
 
 }  // namespace dismantle::test

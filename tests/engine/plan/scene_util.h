@@ -76,4 +76,17 @@ struct SyntheticScene {
 SyntheticScene rowOfCubes(int n, int fixedCount, const std::string& prefix, int stops);
 SyntheticScene randomSynthetic(int n, std::mt19937& rng, int fixedCount = 1);
 
+// A random synthetic problem with a few fused groups of root children, sometimes a group holding
+// a fused one (deeper nesting), and `required` random movable leaves required (nested partitions
+// in the plan when one lies inside a fused group).
+struct NestedProblem {
+  SyntheticScene s;
+  Planner p;
+  NestedProblem(std::mt19937& rng, int required);
+};
+
+// An oblique view from above (explosion.h's screen separation), along none of the world axes the
+// synthetic actions use.
+ExplosionView obliqueView();
+
 }  // namespace dismantle::test
