@@ -4,6 +4,7 @@
 // cache, so the first render of the crate preprocesses it in process.
 #include <doctest/doctest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -73,11 +74,21 @@ TEST_CASE("render --view explosion: the required part leaves the crate, blurred 
   const RedSpot home = red(planning), lifted = red(sharp);
   MESSAGE("red: planning " << home.fraction << " at y " << home.y << ", explosion " << lifted.fraction << " at y "
                            << lifted.y);
-  // Lifted out of the crate, above where it was (the camera frames the explosion, which is
-  // taller: the cargo is smaller on screen but higher).
+  // Lifted out of the crate (the camera frames the explosion, which is taller, so the cargo is
+  // smaller on screen): the lowest red row is well above the bottom of the crate, the lowest row
+  // that differs from the background (its colour at the left edge, where nothing is drawn).
   CHECK(home.fraction > 0.005);
-  CHECK(lifted.fraction > 0.3 * home.fraction);
-  CHECK(lifted.y < home.y - 0.05 * H);
+  CHECK(lifted.fraction > 0.15 * home.fraction);
+  int redBottom = -1, drawnBottom = -1;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const std::uint8_t *p = sharp.pixel(x, y), *bg = sharp.pixel(0, y);
+      if (p[0] > 120 && p[0] > 2 * p[1] && p[0] > 2 * p[2]) redBottom = y;
+      if (std::abs(p[0] - bg[0]) + std::abs(p[1] - bg[1]) + std::abs(p[2] - bg[2]) > 30) drawnBottom = y;
+    }
+  MESSAGE("explosion: lowest red row " << redBottom << ", lowest drawn row " << drawnBottom);
+  CHECK(redBottom >= 0);
+  CHECK(redBottom < drawnBottom - 0.2 * H);
   CHECK(fractionDifferent(planning, sharp, 20) > 0.05);
   // Ghosts: the blurred one differs from the sharp one along the path, more so with a longer trail.
   const double ghosts = fractionDifferent(sharp, blurred, 12), trail = fractionDifferent(sharp, longTrail, 12);

@@ -112,6 +112,7 @@ RenderReport renderViewToPng(const ViewRequest& r, Document& doc, const std::str
   scene.setAssembly(doc.assembly.get());
   std::vector<PartAppearance> look = computeAppearance(doc, in);
   // As the workbench composes its views (scene_composition.h).
+  const bool zUp = upAxisOfView(*doc.assembly, viewJson) == UpAxis::Z;  // upright, as the workbench shows it
   ExplosionLayout layout;
   std::vector<AnimationPhase> phases;
   CuePass cues;
@@ -129,13 +130,13 @@ RenderReport renderViewToPng(const ViewRequest& r, Document& doc, const std::str
     scene.setFrameExtra([&cues](SceneRenderer& s, const OrbitCamera& c, int w, int h) { cues.draw(s, c, w, h); });
     if (r.contacts) addContactGraph(scene.overlay(), *doc.assembly, *doc.info);
   } else {
-    PlanningScene s{std::move(look), explosion, r.blur, selectedPartitions, PartitionTree::kRoot, r.contacts};
+    PlanningScene s{std::move(look), explosion, r.blur, selectedPartitions, PartitionTree::kRoot, r.contacts, zUp};
     layout = composePlanningScene(scene, doc, s);
     look = std::move(s.look);
   }
 
   OrbitCamera camera;
-  camera.zUp = upAxisOfView(*doc.assembly, viewJson) == UpAxis::Z;  // upright, as the workbench shows it
+  camera.zUp = zUp;
   camera.setPreset(preset);
   std::vector<Eigen::Vector3f> shown = shownCorners(*doc.assembly, look);
   if (phase >= 0)  // every path of the phase in view, as the animation view frames it (§4.2.5.4)
@@ -151,6 +152,7 @@ RenderReport renderViewToPng(const ViewRequest& r, Document& doc, const std::str
   if (r.ground) scene.setGround(groundUnder(box, camera.zUp));
   scene.render(camera, r.width, r.height);
   writePng(r.output, scene.target().read());
+  report.camera = camera;
   for (const CueResult& c : cues.results()) report.cues.push_back(cueName(c.cue));
   // Labels at the centre of each moving partition's box where it is drawn.
   const float w = float(r.width), h = float(r.height);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ui/plan/screen_labels.h"
+#include "ui/render/camera.h"
 #include "ui/render/motion_blur_params.h"
 #include "engine/session/document.h"
 
@@ -34,6 +35,7 @@ struct RenderReport {
   // the picture (instructions.h): phase:K, each actor at the end of its path, named; explosion,
   // each step's partition where it is exploded to, numbered by its step (1 = first removed).
   std::vector<ScreenLabel> labels;
+  OrbitCamera camera;  // the camera it was drawn with (fitted to what is shown)
 };
 
 // Checks the request, applies it to `doc` (required parts go into its planner when it has one),

@@ -3,17 +3,29 @@
 #include "ui/plan/action_arrows.h"
 #include "ui/plan/contact_graph.h"
 #include "ui/plan/explosion_guidelines.h"
+#include "ui/render/camera.h"
 #include "ui/render/scene_renderer.h"
 #include "ui/workbench/animation_view.h"
 
 namespace dismantle::ui {
+
+ExplosionParams explosionParams(bool zUp) {
+  OrbitCamera camera;
+  camera.zUp = zUp;
+  camera.setPreset(ViewPreset::Iso);
+  ExplosionParams params;
+  params.view = ExplosionView{camera.right().cast<double>(), camera.up().cast<double>()};
+  return params;
+}
+
+ExplosionLayout explosionOf(Document& doc, bool zUp) { return doc.plan->planner().explosion(explosionParams(zUp)); }
 
 ExplosionLayout composePlanningScene(SceneRenderer& scene, Document& doc, PlanningScene& s) {
   ExplosionLayout layout;
   std::vector<Guideline> guidelines;
   const bool exploded = s.explosion && doc.plan;
   if (exploded) {
-    layout = doc.plan->planner().explosion();
+    layout = explosionOf(doc, s.zUp);
     guidelines = explosionGuidelines(*doc.plan, layout);
     for (std::size_t p = 0; p < layout.partOffset.size() && p < s.look.size(); ++p)
       s.look[p].displacement = layout.partOffset[p].cast<float>();

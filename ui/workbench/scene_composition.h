@@ -23,7 +23,15 @@ struct PlanningScene {
   std::vector<int> selectedPartitions;
   int focus = 0;  // PartitionTree::kRoot
   bool contacts = false;  // needs doc.info
+  bool zUp = false;       // the view's up axis: the explosion is laid out for its default camera
 };
+
+// The explosion every view shows (the workbench's preview, `render --view explosion`, the
+// instructions' overview): laid out for the default camera, the iso preset of the view's up axis
+// (issue 21 point 9: moved partitions apart on screen too), so it stays put while the user
+// orbits and is the same picture in all three.
+ExplosionParams explosionParams(bool zUp);
+ExplosionLayout explosionOf(Document& doc, bool zUp);  // needs doc.plan
 
 // Sets the scene's appearance, motion blur and overlay for the planning view; returns the
 // explosion layout it displaced the parts by (empty when not exploded).

@@ -31,7 +31,7 @@ void Workbench::fitView(bool selectionOnly) {
   else if (animationOn_ && animation_->current())  // every path of the phase stays in view (§4.2.5.4)
     for (const Vec3& v : phaseFramePoints(*animation_->current(), *doc_.assembly)) points.push_back(v.cast<float>());
   else if (explosion_ && doc_.plan)
-    addBox(doc_.plan->planner().explosion().bounds);  // the exploded parts, all of them
+    addBox(explosionOf(doc_, camera_.zUp).bounds);  // the exploded parts, all of them
   else if (doc_.plan && focus_ != PartitionTree::kRoot) {
     // The focus partition (§4.2.2), with a margin: the snug fit is tuned for whole assemblies, and
     // the focus is seen inside its context with its arrows.
@@ -93,7 +93,8 @@ void Workbench::rebuildScene() {
   if (!doc_.hasModel()) return scene_->setGround(GroundPlane{});  // closed: no floor under nothing
   if (animationOn_ && animation_->current()) return rebuildAnimationScene();
   // As `dismantle render` composes it (scene_composition.h); the explosion preview (§3.4.4.1).
-  PlanningScene s{planningAppearance(), explosion_, settings_.explosionBlur, selectedPartitions_, focus_, showContacts_};
+  PlanningScene s{planningAppearance(), explosion_, settings_.explosionBlur, selectedPartitions_, focus_,
+                  showContacts_,        camera_.zUp};
   composePlanningScene(*scene_, doc_, s);
   appearance_ = std::move(s.look);
   placeGround();
@@ -103,7 +104,7 @@ void Workbench::placeGround() {
   if (!showGround_ || !doc_.hasModel()) return scene_->setGround(GroundPlane{});
   // Under the exploded parts too, so the preview never sinks through the floor.
   Aabb box = doc_.assembly->bbox;
-  if (explosion_ && doc_.plan) box.extend(doc_.plan->planner().explosion().bounds);
+  if (explosion_ && doc_.plan) box.extend(explosionOf(doc_, camera_.zUp).bounds);
   if (animationOn_ && animation_->current())
     for (const Vec3& v : phaseFramePoints(*animation_->current(), *doc_.assembly)) box.extend(v);
   scene_->setGround(groundUnder(box, camera_.zUp));
