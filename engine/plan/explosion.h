@@ -9,8 +9,10 @@
 //    partition's own breadth, so a part stands apart from what it left by a distance an eye
 //    relates to its size (explosionGap);
 //  - with a `view`, each partition may travel further along its own direction until its projected
-//    box clears, on screen, those of the partitions placed before it by `screenSpacing`·L
-//    (explosion_screen.h), travelling at most `screenTravel`·L more than the 3D rule asks.
+//    box clears, on screen, its own start and those of the partitions placed before it by
+//    `screenSpacing`·L (explosion_screen.h), travelling at most `screenTravel`·L more than the 3D
+//    rule asks. The view is a parallel projection; a perspective camera draws nearer parts larger,
+//    which can bring parts at different depths together again (AS1's nuts under its plate).
 // Both only lengthen the last leg of a partition's path, so every 3D invariant of the thesis rule
 // holds as before.
 //
