@@ -1,9 +1,9 @@
 #pragma once
 // Bounded memory (issue 15): preprocessing stops with a clear message naming the group pair
 // before it would make the machine swap. The blocking stage is where memory grows with the model
-// (two batches of C-space obstacles, README "The blocking stage"), so it asks here before each
-// batch. One limit per process, like an rlimit: `--max-memory SIZE` on the command line, else 80 %
-// of the machine's physical memory.
+// (two batches of C-space obstacles, README "The blocking stage"), so each batch's obstacles
+// charge what they keep as they are built (ObstacleAllowance). One limit per process, like an
+// rlimit: `--max-memory SIZE` on the command line, else 80 % of the machine's physical memory.
 #include <atomic>
 #include <cstdint>
 #include <string>

@@ -259,7 +259,9 @@ class Workbench {
   void handleShortcuts();
   void handleDrops();
   void rebuildScene();
-  void placeGround();            // under what is shown, along the view's up axis
+  // Under what is shown (the model, `exploded`: the explosion drawn, empty when none, the
+  // animation's phase), along the view's up axis.
+  void placeGround(const Aabb& exploded);
   // How every part looks in the planning view (style, selection, diagnosis, focus), unmoved; in
   // the animation view without the required parts' red, which is the actors' there.
   std::vector<PartAppearance> planningAppearance() const;

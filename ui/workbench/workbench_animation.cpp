@@ -125,7 +125,8 @@ void Workbench::rebuildAnimationScene() {
   const AnimationPhase& ph = *animation_->current();
   appearance_ = planningAppearance();
   composePhaseScene(*scene_, *doc_.assembly, ph, appearance_, {}, animation_->stage() == AnimationView::Stage::Preview);
-  placeGround();
+  // The floor as under the planning view (the explosion's too, when that view shows it).
+  placeGround(explosion_ && doc_.plan ? explosionOf(doc_, camera_.zUp).bounds : Aabb{});
   shownPhase_ = animation_->phase();
   shownAnimating_ = animating();
   applyAnimationPose();

@@ -95,16 +95,16 @@ void Workbench::rebuildScene() {
   // As `dismantle render` composes it (scene_composition.h); the explosion preview (§3.4.4.1).
   PlanningScene s{planningAppearance(), explosion_, settings_.explosionBlur, selectedPartitions_, focus_,
                   showContacts_,        camera_.zUp};
-  composePlanningScene(*scene_, doc_, s);
+  const ExplosionLayout layout = composePlanningScene(*scene_, doc_, s);
   appearance_ = std::move(s.look);
-  placeGround();
+  placeGround(layout.bounds);  // the layout drawn, not laid out again (quadratic in the partitions)
 }
 
-void Workbench::placeGround() {
+void Workbench::placeGround(const Aabb& exploded) {
   if (!showGround_ || !doc_.hasModel()) return scene_->setGround(GroundPlane{});
   // Under the exploded parts too, so the preview never sinks through the floor.
   Aabb box = doc_.assembly->bbox;
-  if (explosion_ && doc_.plan) box.extend(explosionOf(doc_, camera_.zUp).bounds);
+  box.extend(exploded);
   if (animationOn_ && animation_->current())
     for (const Vec3& v : phaseFramePoints(*animation_->current(), *doc_.assembly)) box.extend(v);
   scene_->setGround(groundUnder(box, camera_.zUp));
