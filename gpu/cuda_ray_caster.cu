@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "gpu/cspace_query.cuh"
+#include "gpu/cuda_cspace_build.h"
 #include "gpu/cuda_prefilter.h"
 #include "gpu/cuda_check.h"
 #include "gpu/device_buffer.h"
@@ -75,6 +76,7 @@ struct CudaRayCaster::Impl {
   DeviceBuffer<DevFirstStop> firstStop;
   DeviceBuffer<int> first;
   DeviceBuffer<std::uint32_t> anyUndecided, firstUndecided;  // pass 2's query lists
+  DeviceObstacleBuilder builder;  // obstacles built on the device (buildsObstacles())
 };
 
 CudaRayCaster::CudaRayCaster() : impl_(std::make_unique<Impl>()) {
@@ -100,6 +102,7 @@ void CudaRayCaster::prepare(const std::vector<cspace::MeshTopology>& topology) {
   }
   if (all.empty()) all.push_back(0);  // keep a valid device pointer
   impl_->xyz.upload(all);
+  if (deviceBuild_) impl_->builder.prepare(topology);
 }
 
 bool CudaRayCaster::prefilter(const PrefilterInput& in, std::vector<PairTask>& out, TaskContext& ctx) {
@@ -121,39 +124,65 @@ std::vector<std::uint32_t> undecidedOf(const std::vector<T>& answers, T undecide
 
 }  // namespace
 
-void CudaRayCaster::cast(std::vector<CastJob>& jobs, double delta, TaskContext&) {
+// The host-built obstacles' own trees (CSpaceObject::nodes(), primitives in leaf order),
+// concatenated and uploaded; node and primitive indices stay relative to their obstacle.
+std::vector<DevJob> CudaRayCaster::uploadHostObstacles(const std::vector<CastJob>& jobs) {
   Impl& m = *impl_;
-  if (!m.topology) throw Error("internal error: CudaRayCaster::cast before prepare");
-  DISMANTLE_CUDA_CHECK(cudaSetDevice(m.device));  // the current device is per host thread
-  auto t0 = Clock::now();
-  // The obstacles' own trees (CSpaceObject::nodes(), primitives in leaf order), concatenated;
-  // node and primitive indices stay relative to their obstacle.
   std::vector<std::size_t> nodeBase(jobs.size()), primBase(jobs.size());
-  std::size_t nNodes = 0, nPrims = 0, nAny = 0, nFirst = 0;
+  std::size_t nNodes = 0, nPrims = 0;
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     nodeBase[j] = nNodes;
     primBase[j] = nPrims;
     nNodes += jobs[j].cs.nodes().size();
     nPrims += jobs[j].cs.primitives().size();
-    nAny += jobs[j].anyHit.size();
-    nFirst += jobs[j].firstStop.size();
   }
   std::vector<cspace::BvhNode> hNodes(std::max<std::size_t>(nNodes, 1));
   std::vector<cspace::CPrim> hPrims(std::max<std::size_t>(nPrims, 1));
-  std::vector<DevAnyHit> hAny(nAny);
-  std::vector<DevFirstStop> hFirst(nFirst);
-  std::vector<std::size_t> anyBase(jobs.size()), firstBase(jobs.size());
-  for (std::size_t j = 0, a = 0, f = 0; j < jobs.size(); ++j) {
-    anyBase[j] = a;
-    firstBase[j] = f;
-    a += jobs[j].anyHit.size();
-    f += jobs[j].firstStop.size();
-  }
   tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
     const auto& nodes = jobs[j].cs.nodes();
     const auto& prims = jobs[j].cs.primitives();
     std::copy(nodes.begin(), nodes.end(), hNodes.begin() + static_cast<std::ptrdiff_t>(nodeBase[j]));
     std::copy(prims.begin(), prims.end(), hPrims.begin() + static_cast<std::ptrdiff_t>(primBase[j]));
+  });
+  m.nodes.upload(hNodes);
+  m.prims.upload(hPrims);
+  std::vector<DevJob> views(jobs.size());
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    DevJob& d = views[j];
+    d.nodes = jobs[j].cs.nodes().empty() ? nullptr : m.nodes.data() + nodeBase[j];
+    d.prims = m.prims.data() + primBase[j];
+    d.xyzA = m.xyz.data() + m.xyzOffset[static_cast<std::size_t>(jobs[j].groupA)];
+    d.xyzB = m.xyz.data() + m.xyzOffset[static_cast<std::size_t>(jobs[j].groupB)];
+    d.scale = jobs[j].cs.scale();
+  }
+  return views;
+}
+
+void CudaRayCaster::cast(std::vector<CastJob>& jobs, double delta, TaskContext&) {
+  Impl& m = *impl_;
+  if (!m.topology) throw Error("internal error: CudaRayCaster::cast before prepare");
+  DISMANTLE_CUDA_CHECK(cudaSetDevice(m.device));  // the current device is per host thread
+  auto t0 = Clock::now();
+  std::vector<DevJob> hJobs;
+  if (deviceBuild_) {
+    hJobs = m.builder.build(jobs);
+    timing_.buildSeconds += secondsSince(t0);
+  } else {
+    hJobs = uploadHostObstacles(jobs);
+    timing_.uploadSeconds += secondsSince(t0);
+  }
+  t0 = Clock::now();
+  std::size_t nAny = 0, nFirst = 0;
+  std::vector<std::size_t> anyBase(jobs.size()), firstBase(jobs.size());
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    anyBase[j] = nAny;
+    firstBase[j] = nFirst;
+    nAny += jobs[j].anyHit.size();
+    nFirst += jobs[j].firstStop.size();
+  }
+  std::vector<DevAnyHit> hAny(nAny);
+  std::vector<DevFirstStop> hFirst(nFirst);
+  tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
     for (std::size_t i = 0; i < jobs[j].anyHit.size(); ++i) {
       DevAnyHit& q = hAny[anyBase[j] + i];
       q.r = jobs[j].anyHit[i].r;
@@ -172,17 +201,7 @@ void CudaRayCaster::cast(std::vector<CastJob>& jobs, double delta, TaskContext&)
   timing_.bvhSeconds += secondsSince(t0);
 
   t0 = Clock::now();
-  m.nodes.upload(hNodes);
-  m.prims.upload(hPrims);
-  std::vector<DevJob> hJobs(std::max<std::size_t>(jobs.size(), 1));
-  for (std::size_t j = 0; j < jobs.size(); ++j) {
-    DevJob& d = hJobs[j];
-    d.nodes = jobs[j].cs.nodes().empty() ? nullptr : m.nodes.data() + nodeBase[j];
-    d.prims = m.prims.data() + primBase[j];
-    d.xyzA = m.xyz.data() + m.xyzOffset[jobs[j].groupA];
-    d.xyzB = m.xyz.data() + m.xyzOffset[jobs[j].groupB];
-    d.scale = jobs[j].cs.scale();
-  }
+  if (hJobs.empty()) hJobs.resize(1);
   m.jobs.upload(hJobs);
   m.anyHit.upload(hAny);
   m.firstStop.upload(hFirst);

@@ -29,17 +29,25 @@ class CudaRayCaster : public cspace::RayCaster {
   // The device answers a batch in well under a second, so cancellation is left to the
   // orchestration's polls between batches.
   void cast(std::vector<CastJob>& jobs, double delta, TaskContext& ctx) override;
-  // Large batches: fewer launches and transfers; two batches of this size stay well within the
-  // host's memory (a kept primitive costs ~28 bytes plus its BVH share, about 1 in 5 is kept).
-  std::uint64_t candidateBudget() const override { return 64ull << 20; }
+  // Large batches: fewer launches and transfers. Built on the host, two batches of this size stay
+  // well within the host's memory (a kept primitive costs ~28 bytes plus its BVH share, about 1 in
+  // 5 is kept); built on the device, the host holds only queries, and the device's memory grows
+  // with what a batch keeps (culled and pruned: 43 M primitives for all of 2CylinderEngine).
+  std::uint64_t candidateBudget() const override { return deviceBuild_ ? 4ull << 30 : 64ull << 20; }
   // The box prefilter on the device too (cuda_prefilter.h), unless disabled for a comparison.
   bool prefilter(const PrefilterInput& in, std::vector<PairTask>& out, TaskContext& ctx) override;
   void setDevicePrefilter(bool on) { devicePrefilter_ = on; }
+  // The C-space obstacles are built on the device (cuda_cspace_build.h) unless turned off before
+  // prepare() (then the orchestration builds them on the host and they are uploaded).
+  bool buildsObstacles() const override { return deviceBuild_; }
+  void setDeviceBuild(bool on) { deviceBuild_ = on; }
 
-  // Summed over the casts since resetTiming(): seconds packing the trees and queries, in transfers, in the filtered
-  // kernels, and in the exact pass (its kernels and transfers); how many queries each pass had.
+  // Summed over the casts since resetTiming(): seconds building the obstacles on the device,
+  // packing the queries, in transfers (host-built trees included), in the filtered kernels, and in
+  // the exact pass (its kernels and transfers); how many queries each pass had.
   struct Timing {
-    double bvhSeconds = 0, uploadSeconds = 0, kernelSeconds = 0, downloadSeconds = 0, exactSeconds = 0;
+    double buildSeconds = 0, bvhSeconds = 0, uploadSeconds = 0, kernelSeconds = 0, downloadSeconds = 0,
+           exactSeconds = 0;
     std::size_t anyHitQueries = 0, firstStopQueries = 0, anyHitExact = 0, firstStopExact = 0;
   };
   const Timing& timing() const { return timing_; }
@@ -47,9 +55,11 @@ class CudaRayCaster : public cspace::RayCaster {
 
  private:
   struct Impl;
+  std::vector<cspace::ObstacleView> uploadHostObstacles(const std::vector<CastJob>& jobs);
   std::unique_ptr<Impl> impl_;
   Timing timing_;
   bool devicePrefilter_ = true;
+  bool deviceBuild_ = true;
 };
 
 }  // namespace dismantle::gpu

@@ -303,15 +303,21 @@ void evaluate(const Stage& sg, const std::vector<int>& selected, const std::vect
       for (int i : idx) deadCount[j] += q.plan(sg.tasks[i], dead ? &(*dead)[sg.tasks[i].a] : nullptr, job);
       const MeshTopology& ta = sg.topo[groups.first];
       const MeshTopology& tb = sg.topo[groups.second];
-      const std::optional<QueryRegion> region = regionOf(job, ta, tb, q.info.delta, sg.opt);
-      try {
-        job.cs = CSpaceObject::build(ta, tb, sg.opt.cull, &cull[j], true, region ? &*region : nullptr, &allowance);
-      } catch (const ObstacleAllowanceExceeded& e) {
-        throw obstacleMemoryError(q.as, groups.first, groups.second, e.kept);
-      }
+      std::optional<QueryRegion> region = regionOf(job, ta, tb, q.info.delta, sg.opt);
       if (region) {
         ++regions[j];
         reachedSum[j] = region->reachedFraction();
+      }
+      if (sg.caster.buildsObstacles()) {  // the caster builds C(A, B) for these queries itself
+        job.cull = sg.opt.cull;
+        if (region) job.region = std::make_shared<const QueryRegion>(std::move(*region));
+      } else {
+        try {
+          job.cs = CSpaceObject::build(ta, tb, sg.opt.cull, &cull[j], true, region ? &*region : nullptr, &allowance);
+        } catch (const ObstacleAllowanceExceeded& e) {
+          throw obstacleMemoryError(q.as, groups.first, groups.second, e.kept);
+        }
+        job.primitives = job.cs.primitiveCount();
       }
       advance(1);
     });
@@ -320,7 +326,6 @@ void evaluate(const Stage& sg, const std::vector<int>& selected, const std::vect
     for (std::size_t j = 0; j < jobs->size(); ++j) {
       const CastJob& job = (*jobs)[j];
       sg.st.cull += cull[j];
-      sg.st.primitives += job.cs.primitiveCount();
       sg.st.anyHitQueries += job.anyHit.size();
       sg.st.firstStopQueries += job.firstStop.size();
       sg.st.deadSkipped += deadCount[j];
@@ -333,6 +338,7 @@ void evaluate(const Stage& sg, const std::vector<int>& selected, const std::vect
       const auto t1 = Clock::now();
       sg.caster.cast(*jobs, q.info.delta, sg.ctx);
       const double seconds = secondsSince(t1);
+      for (const CastJob& job : *jobs) sg.st.primitives += job.primitives;  // known once built
       tbb::parallel_for(std::size_t{0}, jobs->size(), [&](std::size_t j) {
         const CastJob& job = (*jobs)[j];
         if (job.hit.size() != job.anyHit.size() || job.first.size() != job.firstStop.size())

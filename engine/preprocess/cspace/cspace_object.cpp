@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 
 #include "engine/geometry/morton.h"
+#include "engine/preprocess/cspace/candidate_rules_impl.h"
 #include "engine/preprocess/cspace/culling_impl.h"
 #include "engine/preprocess/cspace/face_edge_sign.h"
 #include "engine/preprocess/cspace/query_region.h"
@@ -16,9 +17,6 @@
 
 namespace dismantle::cspace {
 namespace {
-
-using pred::absd;
-using pred::kEps;
 
 // What one slice of a candidate scan keeps (CSpaceObject::build).
 struct ScanChunk {
@@ -52,69 +50,18 @@ std::vector<ScanChunk> scanInChunks(std::size_t n, ObstacleAllowance* allowance,
   return out;
 }
 
-// Exact choice of a coordinate in which the C-triangle's normal is non-zero; -1 if degenerate.
+// The kept primitive's drop axis (candidate_rules_impl.h), -1 if degenerate.
 int chooseDropAxis(const MeshTopology& A, const MeshTopology& B, const CPrim& p) {
-  const double* b0 = B.vertex(p.b[0]);
-  const double* b1 = B.vertex(p.b[1]);
-  const double* b2 = B.vertex(p.b[2]);
-  const double* a0 = A.vertex(p.a[0]);
-  const double* a1 = A.vertex(p.a[1]);
-  const double* a2 = A.vertex(p.a[2]);
-  double d1[3], d2[3], m1[3], m2[3];
-  for (int c = 0; c < 3; ++c) {
-    d1[c] = (b1[c] - a1[c]) - (b0[c] - a0[c]);
-    d2[c] = (b2[c] - a2[c]) - (b0[c] - a0[c]);
-    m1[c] = absd(b1[c]) + absd(a1[c]) + absd(b0[c]) + absd(a0[c]);
-    m2[c] = absd(b2[c]) + absd(a2[c]) + absd(b0[c]) + absd(a0[c]);
-  }
-  int order[3] = {0, 1, 2};
-  double n[3];
-  for (int c = 0; c < 3; ++c) {
-    const int i = (c + 1) % 3, j = (c + 2) % 3;
-    n[c] = d1[i] * d2[j] - d1[j] * d2[i];
-  }
-  std::sort(order, order + 3, [&](int x, int y) { return absd(n[x]) > absd(n[y]); });
-  pred::ExpVec3<4> e1, e2;
-  bool haveExact = false;
-  for (int k = 0; k < 3; ++k) {
-    const int c = order[k];
-    const int i = (c + 1) % 3, j = (c + 2) % 3;
-    const double mag = m1[i] * m2[j] + m1[j] * m2[i];
-    if (mag > pred::kTiny && absd(n[c]) > 10.0 * kEps * mag) return c;
-    if (!haveExact) {
-      for (int q = 0; q < 3; ++q) {
-        e1.c[q] = pred::sub(pred::sub(pred::single(b1[q]), pred::single(a1[q])),
-                            pred::sub(pred::single(b0[q]), pred::single(a0[q])));
-        e2.c[q] = pred::sub(pred::sub(pred::single(b2[q]), pred::single(a2[q])),
-                            pred::sub(pred::single(b0[q]), pred::single(a0[q])));
-      }
-      haveExact = true;
-    }
-    if (pred::exactCross2Sign(e1, e2, i, j) != 0) return c;
-  }
-  return -1;
+  return cspace::chooseDropAxis(B.vertex(p.b[0]), B.vertex(p.b[1]), B.vertex(p.b[2]), A.vertex(p.a[0]),
+                                A.vertex(p.a[1]), A.vertex(p.a[2]));
 }
 
-// Keep face f of X (orientation orientX) against vertex y of Y iff orientX·n·(y_i − y) >= 0 for
-// all neighbours y_i (both rule-1 forms reduce to this, see culling_impl.h). Closed solids only.
 bool rule1Keeps(const MeshTopology& X, const FaceData& fd, const MeshTopology& Y, std::uint32_t y) {
-  const double* yv = Y.vertex(y);
-  for (std::uint32_t k = Y.nbrStart[y]; k < Y.nbrStart[y + 1]; ++k)
-    if (X.orientation * faceEdgeSign(fd, yv, Y.vertex(Y.nbr[k])) < 0) return false;
-  return true;
+  return cspace::rule1Keeps(X.orientation, fd, Y.xyz.data(), Y.nbr.data(), Y.nbrStart[y], Y.nbrStart[y + 1], y);
 }
 
-// The rule for surfaces (either mesh open or non-manifold, see culling_impl.h): drop face f of X
-// against vertex y of Y only when y has neighbours strictly on both sides of f's plane.
 bool surfaceRule1Keeps(const FaceData& fd, const MeshTopology& Y, std::uint32_t y) {
-  const double* yv = Y.vertex(y);
-  bool above = false, below = false;
-  for (std::uint32_t k = Y.nbrStart[y]; k < Y.nbrStart[y + 1] && !(above && below); ++k) {
-    const int s = faceEdgeSign(fd, yv, Y.vertex(Y.nbr[k]));
-    above = above || s > 0;
-    below = below || s < 0;
-  }
-  return !(above && below);
+  return cspace::surfaceRule1Keeps(fd, Y.xyz.data(), Y.nbr.data(), Y.nbrStart[y], Y.nbrStart[y + 1], y);
 }
 
 }  // namespace

@@ -60,7 +60,10 @@ DISMANTLE_HD inline bool edgeEdgeMayContribute(const double* a0, const double* a
 
 
 // Sign of c·(w − o) for c = (a1 − a0) × (b1 − b0) given rounded as c with permanent magnitudes cm:
-// the filter of diffDet3Sign (same structure, same bound), its exact fallback when undecided.
+// the filter of diffDet3Sign (same structure, same bound), its exact fallback when undecided
+// (kExact) or 0 (the GPU's filtered build: rule 2 then rejects only on decided signs of both kinds,
+// a superset of the exact rule's keeps; face_edge_sign.h).
+template <bool kExact = true>
 DISMANTLE_HD inline int crossDotSign(const double* c, const double* cm, const double* a0, const double* a1,
                                      const double* b0, const double* b1, const double* o, const double* w) {
   double val = 0, mag = 0;
@@ -74,12 +77,15 @@ DISMANTLE_HD inline int crossDotSign(const double* c, const double* cm, const do
     if (val > bound) return 1;
     if (val < -bound) return -1;
   }
-  return pred::diffDet3Sign(a0, a1, b0, b1, o, w);
+  if constexpr (!kExact) return 0;
+  else return pred::diffDet3Sign(a0, a1, b0, b1, o, w);
 }
 
 // edgeEdgeMayContribute with eA × eB rounded once for its four signs and an early exit when B's
 // faces straddle the plane: the same answer for every input (culling_test checks it), about a
 // quarter of the work. The surface rules call it for every edge pair (no Gauss-map buckets).
+// kExact = false: the filtered form (undecided signs are 0), true wherever the exact form is.
+template <bool kExact = true>
 DISMANTLE_HD inline bool edgeEdgeMayContributeFast(const double* a0, const double* a1, const double* wa0,
                                                    const double* wa1, const double* b0, const double* b1,
                                                    const double* wb0, const double* wb1) {
@@ -93,12 +99,12 @@ DISMANTLE_HD inline bool edgeEdgeMayContributeFast(const double* a0, const doubl
     c[k] = u[i] * v[j] - u[j] * v[i];
     cm[k] = pred::absd(u[i] * v[j]) + pred::absd(u[j] * v[i]);
   }
-  const int s0 = crossDotSign(c, cm, a0, a1, b0, b1, b0, wb0);
-  const int s1 = crossDotSign(c, cm, a0, a1, b0, b1, b0, wb1);
+  const int s0 = crossDotSign<kExact>(c, cm, a0, a1, b0, b1, b0, wb0);
+  const int s1 = crossDotSign<kExact>(c, cm, a0, a1, b0, b1, b0, wb1);
   if (s0 * s1 < 0) return false;
-  const int s2 = -crossDotSign(c, cm, a0, a1, b0, b1, a0, wa0);
+  const int s2 = -crossDotSign<kExact>(c, cm, a0, a1, b0, b1, a0, wa0);
   if ((s0 | s1) != 0 && s2 * (s0 + s1) < 0) return false;
-  const int s3 = -crossDotSign(c, cm, a0, a1, b0, b1, a0, wa1);
+  const int s3 = -crossDotSign<kExact>(c, cm, a0, a1, b0, b1, a0, wa1);
   const bool allLe = s0 <= 0 && s1 <= 0 && s2 <= 0 && s3 <= 0;
   const bool allGe = s0 >= 0 && s1 >= 0 && s2 >= 0 && s3 >= 0;
   return allLe || allGe;

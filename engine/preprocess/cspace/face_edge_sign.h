@@ -4,6 +4,13 @@
 // once: a cheap filter on the rounded normal, exact shortcuts, the exact predicate when undecided.
 // Every answer is the exact sign of det[v1 − v0, v2 − v0, y_n − y_v] (tested against
 // pred::diffDet3Sign in tests/engine/blocking/face_edge_sign_test.cpp).
+//
+// Both are templates over kExact. The exact form (the default, the CPU reference) decides every
+// sign; the filtered form (the GPU's C-space build, gpu/cuda_cspace_build.cu) never calls the
+// expansion arithmetic and answers 0 where the error bound cannot decide. A rule fed those zeros
+// only rejects what a decided sign proves it may reject, so it keeps a superset of the exact
+// rule's primitives, and every answer of the obstacle stays the same (cull_rules_impl.h says why).
+#include "engine/core/hd.h"
 #include "engine/geometry/predicates_impl.h"
 
 namespace dismantle::cspace {
@@ -21,7 +28,8 @@ struct FaceData {
   int axisSign = 0;  // the exact sign of n_axis
 };
 
-inline FaceData faceData(const double* v0, const double* v1, const double* v2) {
+template <bool kExact = true>
+DISMANTLE_HD inline FaceData faceData(const double* v0, const double* v1, const double* v2) {
   FaceData d;
   d.v[0] = v0, d.v[1] = v1, d.v[2] = v2;
   double u[3], v[3];
@@ -36,17 +44,22 @@ inline FaceData faceData(const double* v0, const double* v1, const double* v2) {
   }
   for (int c = 0; c < 3 && d.axis < 0; ++c)
     if (v0[c] == v1[c] && v0[c] == v2[c]) {
-      const double zero[3] = {0, 0, 0};
-      double unit[3] = {0, 0, 0};
-      unit[c] = 1;
-      d.axisSign = pred::diffDet3Sign(v0, v1, v0, v2, zero, unit);  // det[u, v, e_c] = n_c, exactly
-      if (d.axisSign != 0) d.axis = c;  // a zero-area face keeps the general path
+      if constexpr (kExact) {
+        const double zero[3] = {0, 0, 0};
+        double unit[3] = {0, 0, 0};
+        unit[c] = 1;
+        d.axisSign = pred::diffDet3Sign(v0, v1, v0, v2, zero, unit);  // det[u, v, e_c] = n_c, exactly
+      } else if (d.nMag[c] > pred::kTiny && pred::absd(d.n[c]) > 12.0 * pred::kEps * d.nMag[c]) {
+        d.axisSign = d.n[c] > 0 ? 1 : -1;  // the rounded n_c's sign where its error bound decides it
+      }
+      if (d.axisSign != 0) d.axis = c;  // a zero-area (or undecided) face keeps the general path
     }
   return d;
 }
 
-// Sign of n_f·(y_n − y_v), unoriented.
-inline int faceEdgeSign(const FaceData& fd, const double* yv, const double* yn) {
+// Sign of n_f·(y_n − y_v), unoriented (filtered: 0 where undecided).
+template <bool kExact = true>
+DISMANTLE_HD inline int faceEdgeSign(const FaceData& fd, const double* yv, const double* yn) {
   if (fd.axis >= 0) {
     const double w = yn[fd.axis] - yv[fd.axis];
     return w > 0 ? fd.axisSign : w < 0 ? -fd.axisSign : 0;
@@ -60,7 +73,8 @@ inline int faceEdgeSign(const FaceData& fd, const double* yv, const double* yn) 
   const double bound = 12.0 * pred::kEps * mag;
   if (mag > pred::kTiny && val > bound) return 1;
   if (mag > pred::kTiny && val < -bound) return -1;
-  return pred::diffDet3Sign(fd.v[0], fd.v[1], fd.v[0], fd.v[2], yv, yn);
+  if constexpr (!kExact) return 0;
+  else return pred::diffDet3Sign(fd.v[0], fd.v[1], fd.v[0], fd.v[2], yv, yn);
 }
 
 }  // namespace dismantle::cspace

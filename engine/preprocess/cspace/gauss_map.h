@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/core/hd.h"
+
 namespace dismantle::cspace {
 
 struct Cap {
@@ -95,9 +97,9 @@ struct CapReach {
   double cosR = -1, sinR = 0;  // of the radius (edge pairs: capsApart)
   bool symmetric = false;
   static CapReach of(const Cap& c);
-  bool anywhere() const { return minDot < -1; }
+  DISMANTLE_HD bool anywhere() const { return minDot < -1; }
   // dir unit (rounded): may dir (or, for a symmetric cap, −dir) lie in the cap?
-  bool mayHold(const double* dir) const {
+  DISMANTLE_HD bool mayHold(const double* dir) const {
     const double d = axis[0] * dir[0] + axis[1] * dir[1] + axis[2] * dir[2];
     return d >= minDot || (symmetric && -d >= minDot);
   }
@@ -106,7 +108,7 @@ struct CapReach {
 // Are −a's cap and b's apart by more than their radii and kCapMargin (either symmetric: both
 // ways)? cos(ra + rb) = cos ra cos rb − sin ra sin rb, and cos(x + m) >= cos x − m, so a dot
 // product below cos(ra + rb) − kCapMargin (less rounding) is an angle beyond the reach: no acos.
-inline bool capsApart(const CapReach& a, const CapReach& b) {
+DISMANTLE_HD inline bool capsApart(const CapReach& a, const CapReach& b) {
   if (a.anywhere() || b.anywhere()) return false;  // radii below kWholeSphere: ra + rb < π
   const double limit = a.cosR * b.cosR - a.sinR * b.sinR - kCapMargin - 1e-14;
   const double d = -(a.axis[0] * b.axis[0] + a.axis[1] * b.axis[1] + a.axis[2] * b.axis[2]);  // (−a)·b

@@ -16,9 +16,33 @@
 #include <optional>
 #include <vector>
 
+#include "engine/core/hd.h"
 #include "engine/preprocess/cspace/ray_caster.h"
 
 namespace dismantle::cspace {
+
+// The region's grid as plain data (host or device pointers): what mayMeet reads, so the GPU's
+// C-space build (gpu/cuda_cspace_build.cu) asks the same question with the same arithmetic.
+struct RegionGrid {
+  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  double inv[3] = {0, 0, 0};  // cells per unit length
+  int n[3] = {1, 1, 1};
+  const std::uint64_t* bits = nullptr;  // reached cells, x-major
+  const std::uint32_t* sum = nullptr;   // (n+1)³ prefix counts of reached cells
+
+  // False only if no query can meet the closed box [blo, bhi].
+  DISMANTLE_HD inline bool mayMeet(const double* blo, const double* bhi) const;
+
+  DISMANTLE_HD bool bit(int i, int j, int k) const {
+    const std::size_t c = (static_cast<std::size_t>(i) * n[1] + static_cast<std::size_t>(j)) * n[2] +
+                          static_cast<std::size_t>(k);
+    return (bits[c / 64] >> (c % 64)) & 1;
+  }
+  DISMANTLE_HD std::uint32_t at(int i, int j, int k) const {
+    return sum[(static_cast<std::size_t>(i) * (n[1] + 1) + static_cast<std::size_t>(j)) * (n[2] + 1) +
+               static_cast<std::size_t>(k)];
+  }
+};
 
 class QueryRegion {
  public:
@@ -29,9 +53,20 @@ class QueryRegion {
                                        const std::vector<FirstStopQuery>& firstStop, double delta,
                                        const double* lo, const double* hi, int cells);
 
-  // False only if no query can meet the closed box [lo, hi]. Inline: the C-space build asks it
-  // for every chunk of candidates and every candidate in a reached chunk.
-  inline bool mayMeet(const double* lo, const double* hi) const;
+  // False only if no query can meet the closed box [lo, hi]. The C-space build asks it for every
+  // chunk of candidates and every candidate in a reached chunk.
+  bool mayMeet(const double* lo, const double* hi) const { return grid().mayMeet(lo, hi); }
+  // The grid over this region's own arrays (valid while it lives and is not moved); the GPU
+  // copies the arrays and points a copy of the grid at them.
+  RegionGrid grid() const {
+    RegionGrid g;
+    for (int c = 0; c < 3; ++c) g.lo[c] = lo_[c], g.hi[c] = hi_[c], g.inv[c] = inv_[c], g.n[c] = n_[c];
+    g.bits = bits_.data();
+    g.sum = sum_.data();
+    return g;
+  }
+  const std::vector<std::uint64_t>& bits() const { return bits_; }
+  const std::vector<std::uint32_t>& sums() const { return sum_; }
 
   // Share of grid cells some query may reach (what is left to build, roughly).
   double reachedFraction() const { return reached_; }
@@ -45,26 +80,17 @@ class QueryRegion {
   std::vector<std::uint32_t> sum_;   // (n+1)³ prefix counts of reached cells
   double reached_ = 0;
   std::size_t families_ = 0;
-
-  bool bit(int i, int j, int k) const {
-    const std::size_t c = (static_cast<std::size_t>(i) * n_[1] + static_cast<std::size_t>(j)) * n_[2] +
-                          static_cast<std::size_t>(k);
-    return (bits_[c / 64] >> (c % 64)) & 1;
-  }
-  std::uint32_t at(int i, int j, int k) const {
-    return sum_[(static_cast<std::size_t>(i) * (n_[1] + 1) + static_cast<std::size_t>(j)) * (n_[2] + 1) +
-                static_cast<std::size_t>(k)];
-  }
 };
 
-inline bool QueryRegion::mayMeet(const double* lo, const double* hi) const {
+DISMANTLE_HD inline bool RegionGrid::mayMeet(const double* blo, const double* bhi) const {
   int b[3], e[3];
   for (int c = 0; c < 3; ++c) {
-    if (!(lo[c] >= lo_[c] && hi[c] <= hi_[c])) return true;  // outside the grid (or NaN): keep
+    if (!(blo[c] >= lo[c] && bhi[c] <= hi[c])) return true;  // outside the grid (or NaN): keep
     // Truncation is floor here (both differences are >= 0), and monotone in the coordinate, so
     // every point of the box lands in a cell of [b, e].
-    b[c] = std::min(static_cast<int>((lo[c] - lo_[c]) * inv_[c]), n_[c] - 1);
-    e[c] = std::min(static_cast<int>((hi[c] - lo_[c]) * inv_[c]), n_[c] - 1) + 1;
+    const int bc = static_cast<int>((blo[c] - lo[c]) * inv[c]), ec = static_cast<int>((bhi[c] - lo[c]) * inv[c]);
+    b[c] = bc < n[c] - 1 ? bc : n[c] - 1;  // std::min is host-only
+    e[c] = (ec < n[c] - 1 ? ec : n[c] - 1) + 1;
   }
   // A box of a few cells: their bits (one small array, in cache); a larger one: prefix sums.
   if ((e[0] - b[0]) * (e[1] - b[1]) * (e[2] - b[2]) <= 8) {
@@ -74,9 +100,10 @@ inline bool QueryRegion::mayMeet(const double* lo, const double* hi) const {
           if (bit(i, j, k)) return true;
     return false;
   }
-  const std::uint32_t n = at(e[0], e[1], e[2]) - at(b[0], e[1], e[2]) - at(e[0], b[1], e[2]) - at(e[0], e[1], b[2]) +
-                          at(b[0], b[1], e[2]) + at(b[0], e[1], b[2]) + at(e[0], b[1], b[2]) - at(b[0], b[1], b[2]);
-  return n != 0;
+  const std::uint32_t reached = at(e[0], e[1], e[2]) - at(b[0], e[1], e[2]) - at(e[0], b[1], e[2]) -
+                                at(e[0], e[1], b[2]) + at(b[0], b[1], e[2]) + at(b[0], e[1], b[2]) +
+                                at(e[0], b[1], b[2]) - at(b[0], b[1], b[2]);
+  return reached != 0;
 }
 
 }  // namespace dismantle::cspace

@@ -488,7 +488,7 @@ TEST_CASE("rule 2's fast form answers exactly like edgeEdgeMayContribute") {
   std::mt19937_64 rng(31);
   std::uniform_int_distribution<int> I(-2, 2);
   std::normal_distribution<double> N(0, 1);
-  long kept = 0, n = 0;
+  long kept = 0, n = 0, filteredKept = 0;
   for (int t = 0; t < 200000; ++t) {
     double p[8][3];
     for (auto& q : p)
@@ -500,16 +500,24 @@ TEST_CASE("rule 2's fast form answers exactly like edgeEdgeMayContribute") {
       }
     const bool fast = edgeEdgeMayContributeFast(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7]);
     const bool exact = edgeEdgeMayContribute(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7]);
+    // The filtered form (the GPU's build) keeps at least what the exact rule keeps.
+    const bool filtered = edgeEdgeMayContributeFast<false>(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7]);
     ++n;
     kept += exact;
+    filteredKept += filtered;
+    if (exact && !filtered) {
+      FAIL_CHECK("the filtered rule 2 dropped a pair the exact rule keeps, input " << t);
+      break;
+    }
     if (fast != exact) {
       FAIL_CHECK("disagreement at input " << t);
       break;
     }
   }
-  MESSAGE(n << " edge pairs, " << kept << " kept");
+  MESSAGE(n << " edge pairs, " << kept << " kept, " << filteredKept << " by the filtered form");
   CHECK(kept > n / 10);
   CHECK(kept < n * 9 / 10);
+  CHECK(filteredKept > kept);  // the near-degenerate inputs do reach undecided signs
 }
 
 // The surface rules' Gauss-map buckets (surface_gauss.h) are only a prefilter: on the open and
