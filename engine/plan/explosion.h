@@ -11,8 +11,10 @@
 //  - with a `view`, each partition may travel further along its own direction until its projected
 //    box clears, on screen, its own start and those of the partitions placed before it by
 //    `screenSpacing`·L (explosion_screen.h), travelling at most `screenTravel`·L more than the 3D
-//    rule asks. The view is a parallel projection; a perspective camera draws nearer parts larger,
-//    which can bring parts at different depths together again (AS1's nuts under its plate).
+//    rule asks. With the view's spread (a perspective camera's field of view) the gap on screen
+//    grows with the depth between the two boxes, so that a perspective camera, which draws nearer
+//    parts larger, does not bring parts at different depths together again (AS1's nuts under
+//    its plate did in a parallel layout), wherever it stands as long as it shows them all.
 // Both only lengthen the last leg of a partition's path, so every 3D invariant of the thesis rule
 // holds as before.
 //

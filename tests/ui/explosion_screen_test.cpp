@@ -2,8 +2,9 @@
 // the crosshead, the crate's cargo boxes a hairline apart): the picture shows explosionOf's layout
 // (each step's label where that layout puts its partition), and no two moved partitions (neither
 // nested in the other) cover one another on screen, nor does one cover where it started: in the
-// view's parallel projection, which the layout works in, on the press, the crate and AS1 (its
-// plate under six nuts), and with the perspective render camera itself on the press and the crate.
+// view's parallel projection and with the perspective render camera itself (explosion_screen.h),
+// on the press, the crate and AS1 (its plate under six nuts, which the perspective brought
+// together when the layout kept them apart only in the parallel projection).
 #include <doctest/doctest.h>
 
 #include <filesystem>
@@ -23,7 +24,6 @@ namespace {
 
 struct Sample {
   std::string file, fixed, required;
-  bool perspective;  // checked with the render camera too, not only with its parallel projection
 };
 
 bool nestedIn(const PartitionTree& t, int x, int y) {  // x is y or below it
@@ -49,9 +49,9 @@ TEST_CASE("render --view explosion: the moved partitions of the press, the crate
   const int W = 640, H = 400;
   const std::string samples = DISMANTLE_SOURCE_DIR "/samples/";
   for (const Sample& c :
-       {Sample{samples + "press.obj", "base", "platen", true},
-        Sample{samples + "crate.obj", "crate", "cargo_large", true},
-        Sample{DISMANTLE_TEST_DATA "/step_as1-oc-214/derived/as1-oc-214.glb", "", "plate_1", false}}) {
+       {Sample{samples + "press.obj", "base", "platen"},
+        Sample{samples + "crate.obj", "crate", "cargo_large"},
+        Sample{DISMANTLE_TEST_DATA "/step_as1-oc-214/derived/as1-oc-214.glb", "", "plate_1"}}) {
     const std::string name = std::filesystem::path(c.file).stem().string();
     CAPTURE(name);
     Document doc;
@@ -83,8 +83,8 @@ TEST_CASE("render --view explosion: the moved partitions of the press, the crate
                                 float(W), float(H), centre));
       CHECK((centre - Eigen::Vector2f(report.labels[i].anchorX, report.labels[i].anchorY)).norm() < 0.5f);
     }
-    // The layout keeps them apart in the view's parallel projection (explosion_screen.h); the
-    // render camera's perspective, which draws nearer parts larger, keeps that on the samples.
+    // The layout keeps them apart in the view's parallel projection and with every perspective
+    // camera of its orientation that shows them all (explosion_screen.h), the render's among them.
     const OrbitCamera& perspective = report.camera;
     const OrbitCamera parallel = [&] {
       OrbitCamera c = perspective;
@@ -92,7 +92,6 @@ TEST_CASE("render --view explosion: the moved partitions of the press, the crate
       return c;
     }();
     for (const OrbitCamera* camera : {&parallel, &perspective}) {
-      if (camera == &perspective && !c.perspective) continue;
       CAPTURE(camera->orthographic);
       // Where a partition is drawn, `back` its own offset: its start, as the guideline shows it.
       auto screen = [&](int x, bool back) {

@@ -57,6 +57,7 @@ TEST_CASE("dismantle with no arguments opens the press planned: the platen is re
   const double first = shoot("", testOutput("first_run.png"));
   const double plain = shoot(DISMANTLE_SOURCE_DIR "/samples/press.obj", testOutput("first_run_plain.png"));
   MESSAGE("red share of the window: first run " << first << ", the press opened by name " << plain);
-  CHECK(first > 0.002);
-  CHECK(plain < 0.001);
+  // The explosion stands tall (its layout holds in perspective), so the platen is small in it.
+  CHECK(first > 0.0008);
+  CHECK(plain < 0.0004);
 }

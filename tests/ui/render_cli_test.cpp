@@ -78,7 +78,7 @@ TEST_CASE("render --view explosion: the required part leaves the crate, blurred 
   // smaller on screen): the lowest red row is well above the bottom of the crate, the lowest row
   // that differs from the background (its colour at the left edge, where nothing is drawn).
   CHECK(home.fraction > 0.005);
-  CHECK(lifted.fraction > 0.15 * home.fraction);
+  CHECK(lifted.fraction > 0.1 * home.fraction);  // a seventh since the layout holds in perspective
   int redBottom = -1, drawnBottom = -1;
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {

@@ -1,5 +1,7 @@
 #include "ui/workbench/scene_composition.h"
 
+#include <cmath>
+
 #include "ui/plan/action_arrows.h"
 #include "ui/plan/contact_graph.h"
 #include "ui/plan/explosion_guidelines.h"
@@ -13,8 +15,12 @@ ExplosionParams explosionParams(bool zUp) {
   OrbitCamera camera;
   camera.zUp = zUp;
   camera.setPreset(ViewPreset::Iso);
+  // The camera that draws it is a perspective one that shows every part (the render's frames
+  // them, the workbench's preview opens framed): its points lie within the half field of view,
+  // tan(fov/2) up and that times the aspect across, for views up to kWidestAspect wide.
+  const double tanY = std::tan(double(camera.fovYDeg) * 3.14159265358979 / 360.0);
   ExplosionParams params;
-  params.view = ExplosionView{camera.right().cast<double>(), camera.up().cast<double>()};
+  params.view = ExplosionView{camera.right().cast<double>(), camera.up().cast<double>(), tanY * kWidestAspect, tanY};
   return params;
 }
 

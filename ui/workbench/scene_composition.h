@@ -28,8 +28,12 @@ struct PlanningScene {
 
 // The explosion every view shows (the workbench's preview, `render --view explosion`, the
 // instructions' overview): laid out for the default camera, the iso preset of the view's up axis
-// (issue 21 point 9: moved partitions apart on screen too), so it stays put while the user
-// orbits and is the same picture in all three.
+// (issue 21 point 9: moved partitions apart on screen too, with that camera's perspective), so it
+// stays put while the user orbits and is the same picture in all three.
+// Apart with every perspective camera of that orientation that shows every part in a view up to
+// kWidestAspect times as wide as it is tall (explosion_screen.h); wider views may bring parts near
+// their left and right edges together.
+constexpr double kWidestAspect = 2.0;
 ExplosionParams explosionParams(bool zUp);
 ExplosionLayout explosionOf(Document& doc, bool zUp);  // needs doc.plan
 

@@ -1,7 +1,8 @@
 // Explosion spacing beyond the thesis rule (issue 21 point 9, explosion.h): a partition keeps a
 // gap from what it clears that grows with its own breadth, and stops at the first place that is
-// clear; with a view, moved partitions that are not nested in one another are
-// apart on screen (their projected boxes), which the thesis rule alone does not give.
+// clear; with a view, moved partitions that are not nested in one another are apart on screen
+// (their projected boxes), which the thesis rule alone does not give: in the parallel projection,
+// and with the view's spread in every perspective camera of its orientation that shows them all.
 #include <doctest/doctest.h>
 
 #include <array>
@@ -9,6 +10,7 @@
 #include <random>
 
 #include "engine/core/error.h"
+#include "engine/plan/explosion_screen.h"
 #include "engine/plan/planner.h"
 #include "scene_util.h"
 
@@ -192,6 +194,162 @@ TEST_CASE("explosion for a view: moved partitions are apart on screen from their
   CHECK(nestedLayouts > 50);
   CHECK(overlapsWithout > 20);
   CHECK(overlapsBounded < overlapsWithout);
+}
+
+namespace {
+
+// A perspective camera of the view's orientation: eye, looking along view.forward().
+struct Perspective {
+  Vec3 eye;
+  ExplosionView view;
+  // The box's projected rectangle (x0, y0, x1, y1) on the plane at depth 1; every corner in front.
+  std::array<double, 4> rect(const Aabb& b) const {
+    const double inf = std::numeric_limits<double>::infinity();
+    std::array<double, 4> r{inf, inf, -inf, -inf};
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 c = Vec3(k & 1 ? b.hi.x() : b.lo.x(), k & 2 ? b.hi.y() : b.lo.y(), k & 4 ? b.hi.z() : b.lo.z()) - eye;
+      const double d = c.dot(view.forward()), x = c.dot(view.right) / d, y = c.dot(view.up) / d;
+      r[0] = std::min(r[0], x), r[2] = std::max(r[2], x), r[1] = std::min(r[1], y), r[3] = std::max(r[3], y);
+    }
+    return r;
+  }
+};
+
+// A camera that shows every point within the spread (|x|/D <= sx, |y|/D <= sy), its axis through
+// `target`, `farther` times as far as the nearest such.
+Perspective framing(const std::vector<Vec3>& points, const ExplosionView& v, const Vec3& target, double farther) {
+  const Vec3 f = v.forward();
+  double d = 0;
+  for (const Vec3& p : points) {
+    const Vec3 o = p - target;
+    d = std::max({d, std::abs(o.dot(v.right)) / v.spreadX - o.dot(f), std::abs(o.dot(v.up)) / v.spreadY - o.dot(f),
+                  1e-6 - o.dot(f)});
+  }
+  return {target - farther * d * f, v};
+}
+
+bool apartRects(const std::array<double, 4>& a, const std::array<double, 4>& b) {
+  return a[2] <= b[0] || b[2] <= a[0] || a[3] <= b[1] || b[3] <= a[1];
+}
+
+// Pairs (and partitions over their start) that cover one another in this camera's picture.
+int perspectiveOverlaps(const Planner& p, const PlanResult& r, const ExplosionLayout& lay, const Perspective& cam,
+                        int& pairs) {
+  int overlaps = 0;
+  for (std::size_t i = 0; i < r.sequence.size(); ++i) {
+    const int x = r.sequence[i].partition;
+    const Aabb shown = shownBox(p, x, lay);
+    overlaps += !apartRects(cam.rect(shown), cam.rect(shown.translated(-lay.partitionOffset.at(x))));
+    for (std::size_t j = i + 1; j < r.sequence.size(); ++j) {
+      const int y = r.sequence[j].partition;
+      if (nestedIn(p, x, y) || nestedIn(p, y, x)) continue;
+      ++pairs;
+      overlaps += !apartRects(cam.rect(shown), cam.rect(shownBox(p, y, lay)));
+    }
+  }
+  return overlaps;
+}
+
+}  // namespace
+
+TEST_CASE("explosion for a perspective view: apart with every camera of its orientation that shows every part") {
+  std::mt19937 rng(5);
+  ExplosionView view = obliqueView();
+  view.spreadY = 0.315, view.spreadX = 0.63;  // a 35° field of view, 2:1
+  ExplosionView parallel = obliqueView();
+  int layouts = 0, cameras = 0, pairs = 0, overlapsParallel = 0;
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (int it = 0; it < 150; ++it) {
+    NestedProblem np(rng, 3);
+    Planner& p = np.p;
+    const PlanResult& r = p.plan();
+    if (!r.solved || r.sequence.size() < 2) continue;
+    ++layouts;
+    const double L = np.s.as.diameter;
+    ExplosionParams params;
+    params.view = view;
+    params.screenTravel = 1e4;  // unbounded in effect: every pair can be got apart
+    const ExplosionLayout lay = p.explosion(params);
+    ExplosionParams flat = params;
+    flat.view = parallel;
+    const ExplosionLayout flatLay = p.explosion(flat);
+    for (const ExplosionLayout* l : {&lay, &flatLay}) {
+      // Cameras framing what is drawn, their axes through points near its middle, near and far.
+      std::vector<Vec3> corners;
+      Aabb all;
+      for (int q = 0; q < int(np.s.as.parts.size()); ++q) {
+        const Aabb b = p.index().partBox(q).translated(l->partOffset[std::size_t(q)]);
+        all.extend(b);
+        for (int k = 0; k < 8; ++k)
+          corners.emplace_back(k & 1 ? b.hi.x() : b.lo.x(), k & 2 ? b.hi.y() : b.lo.y(), k & 4 ? b.hi.z() : b.lo.z());
+      }
+      for (int c = 0; c < 4; ++c) {
+        const Vec3 target = all.center() + 0.3 * L * Vec3(unit(rng), unit(rng), unit(rng));
+        const Perspective cam = framing(corners, view, target, c == 0 ? 1.0 : 1.0 + 2.0 * (unit(rng) + 1));
+        int n = 0;
+        const int overlaps = perspectiveOverlaps(p, r, *l, cam, n);
+        if (l == &lay) {
+          ++cameras;
+          pairs += n;
+          CHECK_MESSAGE(overlaps == 0, "it " << it << " camera " << c);
+        } else {
+          overlapsParallel += overlaps;
+        }
+      }
+    }
+    // The 3D invariants hold as ever.
+    for (std::size_t i = 0; i < r.sequence.size(); ++i)
+      for (std::size_t j = i + 1; j < r.sequence.size(); ++j) {
+        const int x = r.sequence[i].partition, y = r.sequence[j].partition;
+        if (nestedIn(p, x, y) || nestedIn(p, y, x)) continue;
+        CHECK_FALSE(strictlyOverlap(shownBox(p, x, lay), shownBox(p, y, lay)));
+      }
+  }
+  MESSAGE(layouts << " layouts, " << cameras << " perspective cameras, " << pairs
+                  << " pairs apart in each picture; laid out for the parallel projection: " << overlapsParallel
+                  << " overlaps with the same kind of cameras");
+  CHECK(layouts > 50);
+  CHECK(overlapsParallel > 0);  // the property is the spread's
+}
+
+TEST_CASE("screen overlap intervals: exactly the travels where the boxes overlap with the depth-grown margin") {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  auto box = [&] {
+    const Vec3 c(unit(rng), unit(rng), unit(rng)), h = 0.05 * Vec3::Ones() + 0.3 * Vec3(unit(rng), unit(rng), unit(rng)).cwiseAbs();
+    return Aabb{c - h, c + h};
+  };
+  int blockedSamples = 0, twoIntervals = 0, checked = 0;
+  for (int it = 0; it < 2000; ++it) {
+    const Aabb a = box(), o = box();
+    Vec3 w(unit(rng), unit(rng), unit(rng));
+    if (it % 5 == 0) w.z() = 0;
+    ExplosionView v;
+    v.spreadX = 0.6 * (unit(rng) + 1), v.spreadY = 0.4 * (unit(rng) + 1);
+    const double gap = 0.05 * (unit(rng) + 1);
+    std::vector<TravelInterval> iv;
+    screenOverlapIntervals(a, w, o, gap, v, iv);
+    twoIntervals += iv.size() == 2;
+    for (int k = 0; k <= 400; ++k) {
+      const double t = -4 + 0.02 * k;
+      const Aabb m = a.translated(t * w);
+      const double depth = std::max(m.hi.z() - o.lo.z(), o.hi.z() - m.lo.z());
+      const double gx = gap + v.spreadX * depth, gy = gap + v.spreadY * depth;
+      const double slackX = m.lo.x() - o.hi.x() - gx, slackX2 = o.lo.x() - m.hi.x() - gx;
+      const double slackY = m.lo.y() - o.hi.y() - gy, slackY2 = o.lo.y() - m.hi.y() - gy;
+      const double worst = std::max({slackX, slackX2, slackY, slackY2});  // < 0: overlapping
+      if (std::abs(worst) < 1e-9) continue;  // on a boundary
+      bool in = false;
+      for (const auto& [lo, hi] : iv) in = in || (lo < t && t < hi);
+      ++checked;
+      blockedSamples += worst < 0;
+      CHECK_MESSAGE(in == (worst < 0), "it " << it << " t " << t);
+    }
+  }
+  MESSAGE(checked << " travels checked, " << blockedSamples << " blocked, " << twoIntervals
+                  << " pairs blocked on both sides of where their depths pass");
+  CHECK(blockedSamples > 1000);
+  CHECK(twoIntervals > 10);
 }
 
 TEST_CASE("explosion gap: a part's breadth is the middle one of its box's sizes, never under the thesis gap") {
