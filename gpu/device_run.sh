@@ -35,8 +35,9 @@ if [ -x "$here/bin/dismantle" ] && [ -x "$here/bin/dismantle_samples_gen" ]; the
     name=$(basename "${model%.*}")
     for backend in cpu cuda; do
       t0=$(date +%s.%N)
+      # The stage lines ("preprocess: 4/5 blocking done in ...") say where the time goes.
       timeout "${PREPROCESS_TIMEOUT_S:-200}" "$here/bin/dismantle" preprocess "$model" -o "/tmp/$name.$backend.dsi" --backend "$backend" \
-        --quiet 2>&1 | tail -2 | tee -a "$out/backends.txt"
+        2>&1 | grep -E "done in|error|wrote" | sed "s/^/$name $backend: /" | tee -a "$out/backends.txt"
       echo "$name $backend: exit ${PIPESTATUS[0]}, $(awk "BEGIN{print $(date +%s.%N) - $t0}") s wall" | tee -a "$out/backends.txt"
     done
     # The files differ in the backend they name (params.backend, backend_used) and the file name;

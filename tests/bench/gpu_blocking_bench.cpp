@@ -4,10 +4,11 @@
 // blocking stage is measured; the other stages are the CPU reference in both backends.
 //
 //   gpu_blocking_bench [--parts 128,512,2048] [--triangles-per-part 1000] [--runs 3]
-//                      [--cpu-max-parts 512] [--res 5] [--stops 255] [--model PATH]...
+//                      [--cpu-max-parts 512] [--res 5] [--stops 255] [--model PATH]... [--model-cpu 0|1]
 // --model adds a row per assembly file (../shared/data's real CAD exports) prepared with the default
 // parameters (σ, tolerance and contacts as `dismantle preprocess` runs them), so the row is the
-// blocking stage a user waits for; its "parts" column is the file's name.
+// blocking stage a user waits for; its "parts" column is the file's name. --model-cpu 0 leaves
+// out their CPU reference runs.
 // Both backends run the one orchestration (engine/preprocess/cspace/blocking.h); a comment line
 // per size says where the CPU run's time goes (prefilter / C-space build / ray casting).
 #include <algorithm>
@@ -142,6 +143,7 @@ int main(int argc, char** argv) {
   std::vector<int> sizes = {128, 512, 2048};
   int trianglesPerPart = 1000, runs = 3, cpuMaxParts = 512;
   std::vector<std::string> models;
+  bool modelCpu = true;
   PreprocessParams params;
   params.sigma = 0;
   params.backend = "cpu";
@@ -154,6 +156,7 @@ int main(int argc, char** argv) {
     else if (k == "--res") params.res = std::stoi(v);
     else if (k == "--stops") params.stops = std::stoi(v);
     else if (k == "--model") models.push_back(v);
+    else if (k == "--model-cpu") modelCpu = v != "0";
     else {
       std::fprintf(stderr, "unknown option %s\n", k.c_str());
       return 2;
@@ -189,7 +192,7 @@ int main(int argc, char** argv) {
     mp.stops = params.stops;
     const Assembly as = loadAssembly(path);
     const std::string name = path.substr(path.find_last_of('/') + 1);
-    if (!runCase(name, as, prepared(as, mp, true), runs, true, haveGpu)) return 1;
+    if (!runCase(name, as, prepared(as, mp, true), runs, modelCpu, haveGpu)) return 1;
   }
   return 0;
 }

@@ -69,6 +69,26 @@ TEST_CASE("CUDA blocking: small chunks and the host prefilter give the same rela
   });
 }
 
+// The device's C-space build (gpu/cuda_cspace_build.h) with a query region on every obstacle (the
+// random scenes are below BlockingOptions::pruneFromCandidates, so by default none has one), and
+// without culling; then the host's build with its trees uploaded. The same relations every time.
+TEST_CASE("CUDA blocking: device-built obstacles with query regions or unculled, and host-built ones" *
+          doctest::skip(!gputest::cudaUsable())) {
+  auto withOptions = [](bool deviceBuild, bool cull, std::uint64_t pruneFrom) {
+    return [=](const Assembly& as, StaticInfo& info, TaskContext& ctx) {
+      gpu::CudaRayCaster caster;
+      caster.setDeviceBuild(deviceBuild);
+      cspace::BlockingOptions opt;
+      opt.cull = cull;
+      opt.pruneFromCandidates = pruneFrom;
+      cspace::computeBlocking(as, info, ctx, opt, caster);
+    };
+  };
+  SUBCASE("device build, a region on every obstacle") { compareOnRandomScenes(41, 40, 9, withOptions(true, true, 0)); }
+  SUBCASE("device build, no culling") { compareOnRandomScenes(43, 20, 9, withOptions(true, false, 1u << 16)); }
+  SUBCASE("host build") { compareOnRandomScenes(47, 20, 9, withOptions(false, true, 1u << 16)); }
+}
+
 TEST_CASE("CUDA blocking equals computeBlockingCpu on the bundled samples and a small synthetic engine" *
           doctest::skip(!gputest::cudaUsable())) {
   std::vector<Assembly> models;

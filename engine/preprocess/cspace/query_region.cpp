@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <tbb/parallel_invoke.h>
+
 #include "engine/preprocess/cspace/sample_directions_impl.h"
 
 namespace dismantle::cspace {
@@ -194,40 +196,64 @@ std::optional<QueryRegion> QueryRegion::of(const std::vector<AnyHitQuery>& anyHi
   double cellSize[3];
   for (int c = 0; c < 3; ++c) cellSize[c] = (g.hi_[c] - g.lo_[c]) / g.n_[c];
 
-  // Octree-like descent over cell ranges with the families still alive there: level d + 1 of
-  // `alive` holds the survivors of the node at depth d (its children read it and write d + 2).
-  std::vector<std::vector<int>> alive(64);
-  alive[0].resize(fams.size());
-  for (std::size_t k = 0; k < fams.size(); ++k) alive[0][k] = static_cast<int>(k);
-  auto descend = [&](auto&& self, const int* b, const int* e, int depth) -> void {
+  // Octree-like descent over cell ranges with the families still alive there. The first levels
+  // run their two halves in parallel (each node's survivors are its children's input, which they
+  // only read); below kSerialFrom each subtree is one task with its own scratch: level d + 1 of
+  // `alive` holds the survivors of the node at depth d. The halves write disjoint cells, so the
+  // grid is the same for any thread count. (The 512-part engine's 11.7 M queries make 470 K
+  // families: serial, this was 57 % of its blocking stage.)
+  constexpr int kSerialFrom = 6;
+  auto survivors = [&](const int* b, const int* e, const std::vector<int>& in, std::vector<int>& out) {
     double c[3], h[3];
     for (int a = 0; a < 3; ++a) {
       const double l = g.lo_[a] + b[a] * cellSize[a], u = g.lo_[a] + e[a] * cellSize[a];
       c[a] = 0.5 * (l + u);
       h[a] = 0.5 * (u - l);
     }
-    std::vector<int>& mine = alive[static_cast<std::size_t>(depth) + 1];
-    mine.clear();
-    for (int k : alive[static_cast<std::size_t>(depth)])
-      if (fams[static_cast<std::size_t>(k)].meets(c, h, pad)) mine.push_back(k);
-    if (mine.empty()) return;
+    out.clear();
+    for (int k : in)
+      if (fams[static_cast<std::size_t>(k)].meets(c, h, pad)) out.push_back(k);
+  };
+  // Splits [b, e) along its longest axis into [b, e1) and [b2, e); false for a single cell.
+  auto split = [](const int* b, const int* e, int* e1, int* b2) {
     int axis = 0;
     for (int a = 1; a < 3; ++a)
       if (e[a] - b[a] > e[axis] - b[axis]) axis = a;
-    if (e[axis] - b[axis] == 1) {
-      reached[(static_cast<std::size_t>(b[0]) * ny + b[1]) * nz + b[2]] = 1;
-      return;
-    }
+    if (e[axis] - b[axis] == 1) return false;
     const int mid = (b[axis] + e[axis]) / 2;
-    int e1[3] = {e[0], e[1], e[2]}, b2[3] = {b[0], b[1], b[2]};
+    for (int a = 0; a < 3; ++a) e1[a] = e[a], b2[a] = b[a];
     e1[axis] = mid;
     b2[axis] = mid;
-    self(self, b, e1, depth + 1);
-    // The first half reused level depth + 2 onward; level depth + 1 (this node's list) is intact.
-    self(self, b2, e, depth + 1);
+    return true;
   };
+  auto mark = [&](const int* b) { reached[(static_cast<std::size_t>(b[0]) * ny + b[1]) * nz + b[2]] = 1; };
+  auto serial = [&](auto&& self, const int* b, const int* e, std::vector<std::vector<int>>& alive, int depth) -> void {
+    std::vector<int>& mine = alive[static_cast<std::size_t>(depth) + 1];
+    survivors(b, e, alive[static_cast<std::size_t>(depth)], mine);
+    if (mine.empty()) return;
+    int e1[3], b2[3];
+    if (!split(b, e, e1, b2)) return mark(b);
+    self(self, b, e1, alive, depth + 1);
+    // The first half reused level depth + 2 onward; level depth + 1 (this node's list) is intact.
+    self(self, b2, e, alive, depth + 1);
+  };
+  auto parallel = [&](auto&& self, const int* b, const int* e, const std::vector<int>& in, int depth) -> void {
+    if (depth >= kSerialFrom) {
+      std::vector<std::vector<int>> alive(64);
+      alive[0] = in;
+      return serial(serial, b, e, alive, 0);
+    }
+    std::vector<int> mine;
+    survivors(b, e, in, mine);
+    if (mine.empty()) return;
+    int e1[3], b2[3];
+    if (!split(b, e, e1, b2)) return mark(b);
+    tbb::parallel_invoke([&] { self(self, b, e1, mine, depth + 1); }, [&] { self(self, b2, e, mine, depth + 1); });
+  };
+  std::vector<int> all(fams.size());
+  for (std::size_t k = 0; k < fams.size(); ++k) all[k] = static_cast<int>(k);
   const int b0[3] = {0, 0, 0}, e0[3] = {nx, ny, nz};
-  descend(descend, b0, e0, 0);
+  parallel(parallel, b0, e0, all, 0);
 
   g.bits_.assign((reached.size() + 63) / 64, 0);
   for (std::size_t c = 0; c < reached.size(); ++c)
