@@ -35,6 +35,9 @@ const char* kRenderHelp =
     "  --camera C           iso | front | back | left | right | top | bottom (default iso)\n"
     "  --ground             the ground grid under what is shown\n"
     "  --contacts           the contact graph (tubes between touching parts)\n"
+    "  --labels             each step's number and partition name drawn in the picture, as the workbench\n"
+    "                       shows them (planning, explosion; phase:K: its partitions' names), moved apart\n"
+    "                       so none covers another, with leader lines to what they name (needs a plan)\n"
     "  --width W --height H image size in pixels (default 1280 x 800)\n"
     "%s"
     "exit status: 0 written (an unsolved plan is drawn too and said on stderr), 1 bad input, 2 bad usage\n";
@@ -49,7 +52,7 @@ int runRender(const std::vector<std::string>& argv) {
   Args args(expandShortOptions(argv),
             withLoadOptions({"view", "output", "style", "camera", "require", "select", "fixed", "width", "height", "blur",
                              "persistence", "tolerance"}),
-            {"contacts", "ground", "help", "flat-tree"});
+            {"contacts", "ground", "help", "flat-tree", "labels"});
   if (args.flag("help")) {
     std::printf(kRenderHelp, kLoadOptionsHelp);
     return 0;
@@ -72,6 +75,7 @@ int runRender(const std::vector<std::string>& argv) {
   r.height = args.integer("height", 800);
   r.contacts = args.flag("contacts");
   r.ground = args.flag("ground");
+  r.labels = args.flag("labels");
   r.blur.frames = args.integer("blur", r.blur.frames);
   r.blur.persistence = float(args.number("persistence", r.blur.persistence));
   if (r.blur.frames < 0 || r.blur.frames > ui::MotionBlurParams::kMaxFrames)
@@ -80,7 +84,8 @@ int runRender(const std::vector<std::string>& argv) {
   if ((args.value("blur") || args.value("persistence")) && r.view != "explosion")
     throw UsageError{"--blur and --persistence are for --view explosion"};
 
-  const bool needPlan = r.view == "explosion" || r.view.rfind("phase:", 0) == 0 || !r.required.empty() || r.contacts || r.style == "involved";
+  const bool needPlan = r.view == "explosion" || r.view.rfind("phase:", 0) == 0 || !r.required.empty() || r.contacts ||
+                        r.labels || r.style == "involved";
   RenderInput input = loadRenderInput(args.positionals()[0], needPlan, args.values("fixed"), args.tolerance("tolerance", -1),
                                       args.flag("flat-tree"), tessellationArg(args));
   const ui::RenderReport report = ui::renderViewToPng(r, input.doc, input.viewJson);

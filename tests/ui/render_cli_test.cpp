@@ -224,3 +224,17 @@ TEST_CASE("render draws an unsolved plan and says so, and bad files and options 
   CHECK(res.err.find("no_such_part") != std::string::npos);
   CHECK_FALSE(fs::exists(out));
 }
+
+TEST_CASE("render --labels through the binary: the step balloons are in the PNG, in the planning view too") {
+  Renders r("render_labels_cli");
+  const Image plain = r.render(kCrate, "explosion", kCrateProblem + " --view explosion");
+  const Image labelled = r.render(kCrate, "explosion_labels", kCrateProblem + " --view explosion --labels");
+  const Image planning = r.render(kCrate, "planning", kCrateProblem);
+  const Image planningLabelled = r.render(kCrate, "planning_labels", kCrateProblem + " --labels");
+  REQUIRE(labelled.width == W);
+  REQUIRE(planningLabelled.width == W);
+  const double exploded = fractionDifferent(plain, labelled, 30), unexploded = fractionDifferent(planning, planningLabelled, 30);
+  MESSAGE("share of pixels the balloons change: explosion " << exploded << ", planning " << unexploded);
+  CHECK(exploded > 0.01);  // four balloons of about 120 × 20 pixels and their leaders
+  CHECK(unexploded > 0.01);
+}

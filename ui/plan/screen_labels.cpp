@@ -33,11 +33,12 @@ void spreadLabels(std::vector<ScreenLabel>& labels, float charWidth, float lineH
   };
   for (ScreenLabel& l : labels) {
     // Try the place itself, then one line down, one up, two down, ... (at most 40 lines away).
+    const float y0 = l.y;
     for (int k = 0; k <= 80; ++k) {
       const float dy = float((k + 1) / 2) * (lineHeight + 4) * (k % 2 ? 1.0f : -1.0f);
-      const Box b = boxAt(l, l.anchorY + dy);
+      const Box b = boxAt(l, y0 + dy);
       if (!overlaps(b) || k == 80) {
-        l.y = l.anchorY + dy;
+        l.y = y0 + dy;
         placed.push_back(b);
         break;
       }

@@ -25,8 +25,8 @@ bool placeLabel(const Assembly& as, const std::vector<int>& parts, const std::ve
                 const OrbitCamera& camera, float width, float height, std::string text, std::vector<ScreenLabel>& out);
 
 // Moves labels apart so that no two overlap (issue 21 point 9: exploded parts' names piled up):
-// in order, each label that would overlap one already placed goes down (then up) by whole
-// lines until it is free; `charWidth` and `lineHeight` size a label's box in pixels.
+// in order, each label that would overlap one already placed goes down (then up) from where it
+// is by whole lines until it is free; `charWidth` and `lineHeight` size a label's box in pixels.
 void spreadLabels(std::vector<ScreenLabel>& labels, float charWidth, float lineHeight);
 
 // One label per step of the plan's sequence, "k" (1 = removed first) or "k  name" with names.

@@ -5,6 +5,7 @@
 
 #include "engine/core/error.h"
 #include "engine/plan/plan_text.h"
+#include "ui/plan/balloon_layout.h"
 #include "ui/plan/contact_graph.h"
 #include "ui/render/gl_context.h"
 #include "ui/render/png_writer.h"
@@ -12,6 +13,7 @@
 #include "ui/render/scene_renderer.h"
 #include "ui/workbench/animation_view.h"
 #include "ui/workbench/appearance.h"
+#include "ui/workbench/offscreen_labels.h"
 #include "ui/workbench/scene_composition.h"
 #include "ui/workbench/up_axis.h"
 
@@ -80,9 +82,9 @@ RenderReport renderViewToPng(const ViewRequest& r, Document& doc, const std::str
   const ViewPreset preset = presetNamed(r.camera);
   const bool explosion = r.view == "explosion";
   const int phase = phaseOfView(r.view);
-  if ((explosion || phase >= 0 || r.contacts) && !doc.plan)
-    throw InputError(doc.path,
-                     "no static information to plan with (the explosion, the phases and the contact graph need it)");
+  if ((explosion || phase >= 0 || r.contacts || r.labels) && !doc.plan)
+    throw InputError(doc.path, "no static information to plan with (the explosion, the phases, the contact graph "
+                               "and the labels need it)");
 
   auto find = [&](const std::string& name) {
     const auto p = doc.assembly->findPart(name);
@@ -151,7 +153,6 @@ RenderReport renderViewToPng(const ViewRequest& r, Document& doc, const std::str
     camera.fit(shown, float(r.width) / float(r.height));
   if (r.ground) scene.setGround(groundUnder(box, camera.zUp));
   scene.render(camera, r.width, r.height);
-  writePng(r.output, scene.target().read());
   report.camera = camera;
   for (const CueResult& c : cues.results()) report.cues.push_back(cueName(c.cue));
   // Labels at the centre of each moving partition's box where it is drawn.
@@ -160,10 +161,17 @@ RenderReport renderViewToPng(const ViewRequest& r, Document& doc, const std::str
     for (const PhaseActor& a : phases[std::size_t(phase)].actors)
       placeLabel(*doc.assembly, a.parts, look, camera, w, h,
                  partitionName(doc.plan->planner().tree(), *doc.assembly, a.partition), report.labels);
-  if (explosion)
+  else if (explosion || r.labels)
     report.labels = stepLabels(doc.plan->plan(), doc.plan->planner().tree(), *doc.assembly, look, camera, w, h,
-                               /*withNames=*/false);
-  spreadLabels(report.labels, 7.5f, 15.0f);  // the instructions page's 13 px labels
+                               /*withNames=*/r.labels);
+  if (r.labels) {
+    OffscreenLabels pass(r.width, r.height);  // spread with the font it draws in
+    report.labelRects =
+        pass.draw(scene.target().resolvedFramebuffer(), report.labels, shownRect(*doc.assembly, look, camera, w, h));
+  } else {
+    spreadLabels(report.labels, 7.5f, 15.0f);  // the instructions page's 13 px labels
+  }
+  writePng(r.output, scene.target().read());
   return report;
 }
 

@@ -23,6 +23,9 @@ struct ViewRequest {
   int width = 1280, height = 800;
   bool contacts = false;  // the contact graph (needs static information)
   bool ground = false;    // the ground grid under what is shown
+  // The labels drawn into the picture, as the workbench shows them (label_drawing.h): each
+  // step's number and partition name (planning, explosion), each moving partition's name (phase:K).
+  bool labels = false;
   MotionBlurParams blur = kDefaultExplosionBlur;  // explosion only; frames 0 = sharp
 };
 
@@ -33,8 +36,10 @@ struct RenderReport {
   std::vector<std::string> cues;  // phase:K: per actor its visual cue (none, ring, ring+closeup)
   // Where the moving partitions are drawn, in image pixels (x right, y down), for labels laid over
   // the picture (instructions.h): phase:K, each actor at the end of its path, named; explosion,
-  // each step's partition where it is exploded to, numbered by its step (1 = first removed).
+  // each step's partition where it is exploded to, numbered by its step (1 = first removed). With
+  // `labels`, the ones drawn (numbered and named, also in the planning view), spread apart.
   std::vector<ScreenLabel> labels;
+  std::vector<Eigen::Vector4f> labelRects;  // with labels: each drawn balloon (x0, y0, x1, y1), in the labels' order
   OrbitCamera camera;  // the camera it was drawn with (fitted to what is shown)
 };
 

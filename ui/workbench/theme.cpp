@@ -19,7 +19,7 @@ const ImWchar* panelGlyphRanges() {
 
 }  // namespace
 
-void applyTheme() {
+void addWorkbenchFont() {
   ImGuiIO& io = ImGui::GetIO();
   for (const char* font : {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
                            "/usr/share/fonts/TTF/DejaVuSans.ttf"}) {
@@ -29,6 +29,10 @@ void applyTheme() {
       break;
     }
   }
+}
+
+void applyTheme() {
+  addWorkbenchFont();
   ImGuiStyle& s = ImGui::GetStyle();
   ImGui::StyleColorsDark(&s);
   s.WindowRounding = 0.0f;

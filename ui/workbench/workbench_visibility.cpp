@@ -5,6 +5,8 @@
 
 #include <algorithm>
 
+#include "ui/plan/balloon_layout.h"
+#include "ui/plan/label_drawing.h"
 #include "ui/workbench/workbench.h"
 
 namespace dismantle::ui {
@@ -67,22 +69,14 @@ void Workbench::drawLabels(const Rect& view) {
   // them), so the layout is not computed again each frame.
   labels_ = stepLabels(doc_.plan->plan(), doc_.plan->planner().tree(), *doc_.assembly, appearance_, camera_, view.w, view.h,
                        /*withNames=*/true);
-  spreadLabels(labels_, ImGui::CalcTextSize("m").x, ImGui::GetTextLineHeight());
+  const LabelMetrics m = currentLabelMetrics();
+  if (const auto drawn = shownRect(*doc_.assembly, appearance_, camera_, view.w, view.h))
+    placeBalloons(labels_, *drawn, view.w, view.h, m.charWidth, m.lineHeight);
+  else
+    spreadLabels(labels_, m.charWidth, m.lineHeight);
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->PushClipRect(ImVec2(view.x, view.y), ImVec2(view.x + view.w, view.y + view.h), true);
-  for (const ScreenLabel& l : labels_)  // leader lines from what a moved label names, under the labels
-    if (l.y != l.anchorY)
-      dl->AddLine(ImVec2(view.x + l.anchorX, view.y + l.anchorY), ImVec2(view.x + l.x, view.y + l.y),
-                  IM_COL32(170, 40, 40, 200), 1.0f);
-  for (const ScreenLabel& l : labels_) {
-    const ImVec2 size = ImGui::CalcTextSize(l.text.c_str());
-    const ImVec2 at(view.x + l.x - 0.5f * size.x, view.y + l.y - 0.5f * size.y);
-    dl->AddRectFilled(ImVec2(at.x - 6, at.y - 2), ImVec2(at.x + size.x + 6, at.y + size.y + 2),
-                      IM_COL32(250, 250, 250, 225), 8.0f);
-    dl->AddRect(ImVec2(at.x - 6, at.y - 2), ImVec2(at.x + size.x + 6, at.y + size.y + 2), IM_COL32(170, 40, 40, 255),
-                8.0f);
-    dl->AddText(at, IM_COL32(120, 20, 20, 255), l.text.c_str());
-  }
+  drawScreenLabels(*dl, view.x, view.y, labels_);
   dl->PopClipRect();
 }
 
