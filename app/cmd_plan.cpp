@@ -19,6 +19,8 @@
 #include "engine/plan/tolerant_plan.h"
 #include "engine/plan/workspace.h"
 #include "engine/store/static_info_file.h"
+#include "ui/workbench/scene_composition.h"
+#include "ui/workbench/up_axis.h"
 
 namespace dismantle::app {
 namespace {
@@ -39,7 +41,9 @@ const char* kPlanHelp =
     "                       shifted by one vector; JSON \"fused_like\", the template first)\n"
     "  --workspace W        start from workspace W if it exists; write the resulting problem to W\n"
     "  --model PATH         the model, when it is not where the static information says\n"
-    "  --explode            add the explosion layout (per-part offsets) to the JSON\n"
+    "  --explode            add the explosion layout to the JSON: per-part offsets, as render and the\n"
+    "                       workbench draw them (laid out for the default iso camera of the model's up\n"
+    "                       axis, or the workspace's), and that view (\"view\": up axis, screen axes, spread)\n"
     "  --tolerance T|off    steps interfering with the original meshes by more than T (model units)\n"
     "                       are infeasible; default: the tolerance the static information was made\n"
     "                       with; off: interference is reported only\n"
@@ -207,11 +211,21 @@ int runPlan(const std::vector<std::string>& argv) {
     if (args.flag("auto-fuse")) j["auto_fused"] = partitionsJson(planner, as, autoFused);
     if (!args.values("fuse-all-like").empty()) j["fused_like"] = partitionsJson(planner, as, fusedLike);
     if (args.flag("explode")) {
-      const ExplosionLayout lay = planner.explosion();
+      // The layout every view draws (scene_composition.h: explosionOf), for the default camera of
+      // the up axis the workbench and `render` would show this model with.
+      const bool zUp = ui::upAxisOfView(as, startWs ? startWs->viewJson : "{}") == ui::UpAxis::Z;
+      const ExplosionParams params = ui::explosionParams(zUp);
+      const ExplosionLayout lay = planner.explosion(params);
       nlohmann::json offsets = nlohmann::json::object();
       for (std::size_t q = 0; q < lay.partOffset.size(); ++q)
         if (lay.partOffset[q].squaredNorm() > 0) offsets[as.parts[q].name] = vecJson(lay.partOffset[q]);
-      j["explosion"] = {{"part_offsets", offsets}};
+      const ExplosionView& v = *params.view;
+      j["explosion"] = {{"part_offsets", offsets},
+                        {"view",
+                         {{"up_axis", zUp ? "z" : "y"},
+                          {"right", vecJson(v.right)},
+                          {"up", vecJson(v.up)},
+                          {"spread", {v.spreadX, v.spreadY}}}}};
     }
     std::cout << j.dump(2) << "\n";
   } else {

@@ -148,6 +148,12 @@ TEST_CASE("plan --designate: singular, extended and an explosion, a futile one e
     for (const char* part : {"lid", "cargo_small", "cargo_small#2", "cargo_large"}) CHECK_MESSAGE(off.contains(part), part);
     CHECK_FALSE(off.contains("crate"));
     CHECK(off["lid"][0].get<double>() > 0);  // along its last leg, +x
+    // The view it is laid out for (what render draws): the crate is Z-up, seen from the iso camera.
+    const json& view = j.at("explosion").at("view");
+    CHECK(view["up_axis"] == "z");
+    CHECK(view["right"].size() == 3);
+    CHECK(view["up"][2].get<double>() > 0.5);  // the screen's up leans on +z
+    CHECK(view["spread"][0].get<double>() > 0);
   }
   SUBCASE("down through the fixed crate is futile") {
     const RunResult r = c.plan("--require cargo_large --designate 'lid=S(-z)' --json");
