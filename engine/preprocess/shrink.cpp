@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <mutex>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "engine/core/error.h"
 #include "engine/geometry/bvh.h"
@@ -273,37 +276,102 @@ Mesh shrinkMesh(const Mesh& mesh, double maxDistance, int iterations, TaskContex
   return out;
 }
 
-std::vector<Mesh> shrinkShapes(const Assembly& as, const PreprocessParams& params, TaskContext& ctx) {
-  std::vector<Mesh> out;
-  out.reserve(as.groups.size());
-  double total = 0, done = 0;
-  for (const PartGroup& g : as.groups) total += static_cast<double>(g.shape.triangleCount());
-  for (const PartGroup& g : as.groups) {
-    const double share = total > 0 ? static_cast<double>(g.shape.triangleCount()) / total : 0.0;
-    const std::string who = "part group " + std::to_string(g.index) + " ('" +
-                            (g.members.empty() ? std::string("?") : as.parts[g.members.front()].name) + "')";
-    const double diagonal = g.shape.bbox().diagonal();
-    // Close the tessellation's cracks first: a closed representative is shrunk everywhere (not
-    // only at regular vertices) and gets the solid culling rules in the C-space stage.
-    CrackRepairReport crack;
-    const Mesh shape = closeCracks(g.shape, params.crackTolerance * diagonal, &crack);
-    if (crack.applied)
-      ctx.warn(who + ": closed cracks (" + std::to_string(crack.weldedVertices) + " boundary vertices welded, " +
-               std::to_string(crack.splitEdges) + " T-junction edges split, " + std::to_string(crack.filledHoles) +
-               " one-triangle holes filled, within " +
-               std::to_string(params.crackTolerance) + " of the diagonal): boundary edges " +
-               std::to_string(crack.boundaryEdgesBefore) + " -> " + std::to_string(crack.boundaryEdgesAfter));
-    // τ/2 per part (SPEC §3.2): two parts that are free shrunk then overlap by at most about τ.
-    const double cap = std::min(params.sigma * diagonal, 0.5 * params.toleranceFor(as.diameter));
-    if (!(cap > 0) || params.lambda <= 0) {
-      out.push_back(shape);
-      continue;
-    }
-    ShrinkReport rep;
-    out.push_back(shrinkMesh(shape, cap, params.lambda, ctx, &rep, done, share));
-    done += share;
-    if (!rep.problem.empty()) ctx.warn(who + ": mesh has " + rep.problem);
+namespace {
+
+// The stage's progress over groups shrunk at once: each group's fraction weighted by its
+// share of the triangles, reported under one lock.
+class StageProgress {
+ public:
+  StageProgress(const Assembly& as, TaskContext& ctx) : ctx_(ctx), share_(as.groups.size()), done_(as.groups.size()) {
+    double total = 0;
+    for (const PartGroup& g : as.groups) total += static_cast<double>(g.shape.triangleCount());
+    for (std::size_t k = 0; k < share_.size(); ++k)
+      share_[k] = total > 0 ? static_cast<double>(as.groups[k].shape.triangleCount()) / total : 0.0;
   }
+  void set(std::size_t group, double fraction) {
+    const std::lock_guard lock(mutex_);
+    sum_ += share_[group] * (fraction - done_[group]);
+    done_[group] = fraction;
+    ctx_.progress(std::clamp(sum_, 0.0, 1.0), "shrinking");
+  }
+
+ private:
+  TaskContext& ctx_;
+  std::vector<double> share_, done_;
+  double sum_ = 0;
+  std::mutex mutex_;
+};
+
+// One group's view of the shrinking stage's context: cancellation is the stage's; warnings are
+// kept so the stage logs them in group order; progress goes to the stage's sum.
+class GroupContext : public TaskContext {
+ public:
+  GroupContext(const TaskContext& stage, StageProgress& progress, std::size_t group)
+      : stage_(stage), progress_(progress), group_(group) {}
+  void progress(double fraction, std::string_view) override { progress_.set(group_, fraction); }
+  bool cancelled() const override { return stage_.cancelled(); }
+  void warn(std::string message) override { warnings.push_back(std::move(message)); }
+  std::vector<std::string> warnings;
+
+ private:
+  const TaskContext& stage_;
+  StageProgress& progress_;
+  std::size_t group_;
+};
+
+// Group g's representative with its cracks closed and shrunk (SPEC §3.2).
+Mesh shrinkGroup(const Assembly& as, const PartGroup& g, const PreprocessParams& params, TaskContext& ctx) {
+  const std::string who = "part group " + std::to_string(g.index) + " ('" +
+                          (g.members.empty() ? std::string("?") : as.parts[g.members.front()].name) + "')";
+  const double diagonal = g.shape.bbox().diagonal();
+  // Close the tessellation's cracks first: a closed representative is shrunk everywhere (not
+  // only at regular vertices) and gets the solid culling rules in the C-space stage.
+  CrackRepairReport crack;
+  Mesh shape = closeCracks(g.shape, params.crackTolerance * diagonal, &crack);
+  if (crack.applied)
+    ctx.warn(who + ": closed cracks (" + std::to_string(crack.weldedVertices) + " boundary vertices welded, " +
+             std::to_string(crack.splitEdges) + " T-junction edges split, " + std::to_string(crack.filledHoles) +
+             " one-triangle holes filled, within " + std::to_string(params.crackTolerance) +
+             " of the diagonal): boundary edges " + std::to_string(crack.boundaryEdgesBefore) + " -> " +
+             std::to_string(crack.boundaryEdgesAfter));
+  // τ/2 per part (SPEC §3.2): two parts that are free shrunk then overlap by at most about τ.
+  const double cap = std::min(params.sigma * diagonal, 0.5 * params.toleranceFor(as.diameter));
+  if (!(cap > 0) || params.lambda <= 0) return shape;
+  ShrinkReport rep;
+  Mesh out = shrinkMesh(shape, cap, params.lambda, ctx, &rep);
+  if (!rep.problem.empty()) ctx.warn(who + ": mesh has " + rep.problem);
+  return out;
+}
+
+}  // namespace
+
+// Groups are shrunk in parallel, each with its own parallel rounds: a model's many small groups
+// left most cores idle when they ran one after another (2CylinderEngine: 6 s on 16 threads, the
+// largest stage once blocking ran on the GPU). Each group's result depends on its mesh alone.
+std::vector<Mesh> shrinkShapes(const Assembly& as, const PreprocessParams& params, TaskContext& ctx) {
+  const std::size_t n = as.groups.size();
+  std::vector<Mesh> out(n);
+  std::vector<std::vector<std::string>> warnings(n);
+  StageProgress progress(as, ctx);
+  std::atomic<bool> stop{false};
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t k) {
+    if (stop.load() || ctx.cancelled()) {
+      stop = true;
+      return;
+    }
+    GroupContext group(ctx, progress, k);
+    try {
+      out[k] = shrinkGroup(as, as.groups[k], params, group);
+    } catch (const Cancelled&) {
+      stop = true;
+      return;
+    }
+    warnings[k] = std::move(group.warnings);
+    progress.set(k, 1.0);
+  });
+  if (stop.load()) throw Cancelled();
+  for (std::vector<std::string>& w : warnings)
+    for (std::string& m : w) ctx.warn(std::move(m));
   ctx.progress(1.0, "shrinking");
   return out;
 }
