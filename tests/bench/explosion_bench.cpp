@@ -3,7 +3,8 @@
 // shell (the centre cube is layer 0, removed last; the outer shell is the top layer), or all in
 // one layer (the 3D rule's worst case: each box is checked against the layer's others). Times the
 // 3D rule (the thesis's with the own-breadth gap; no view) and the rule with screen separation
-// for an oblique view, and counts the cube pairs each leaves covering one another on screen.
+// for an oblique view, in its parallel projection and with a perspective camera's spread, and
+// counts the cube pairs each leaves covering one another in the parallel projection.
 //   ./build-explode/tests/explosion_bench [N ...]     (grid sides; default 10 20)
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -98,18 +99,24 @@ int main(int argc, char** argv) {
   const Vec3 forward = Vec3(-0.55, -0.65, -0.52).normalized();
   const Vec3 right = forward.cross(Vec3::UnitZ()).normalized();
   const ExplosionView view{right, right.cross(forward)};
-  std::printf("| partitions | layers | 3D rule ms (no view) | with screen separation ms | exploded extent / L (3D, screen) | "
-              "pairs covering one another on screen (3D, screen) |\n|---|---|---|---|---|---|\n");
+  // As the render camera sees it (explosion_screen.h): 35° field of view, views up to 2:1.
+  const ExplosionView perspective{right, right.cross(forward), 0.63, 0.315};
+  std::printf("| partitions | layers | 3D rule ms (no view) | screen, parallel ms | screen, perspective ms | "
+              "exploded extent / L (3D, parallel, perspective) | "
+              "pairs covering one another in the parallel projection (3D, parallel, perspective) |\n"
+              "|---|---|---|---|---|---|---|\n");
   for (int n : sides)
     for (bool oneLayer : {false, true}) {
       const GridProblem p = grid(n, oneLayer);
-      ExplosionParams plain, screen;
+      ExplosionParams plain, screen, persp;
       screen.view = view;
-      ExplosionLayout a, b;
-      const double ta = medianMs(p.in, plain, a), tb = medianMs(p.in, screen, b);
+      persp.view = perspective;
+      ExplosionLayout a, b, c;
+      const double ta = medianMs(p.in, plain, a), tb = medianMs(p.in, screen, b), tc = medianMs(p.in, persp, c);
       const double L = p.in.diameter;
-      std::printf("| %d | %zu | %.2f | %.2f | %.1f, %.1f | %ld, %ld |\n", n * n * n, p.plan.layers.size(), ta, tb,
-                  a.bounds.diagonal() / L, b.bounds.diagonal() / L, screenOverlaps(p, a, view), screenOverlaps(p, b, view));
+      std::printf("| %d | %zu | %.2f | %.2f | %.2f | %.1f, %.1f, %.1f | %ld, %ld, %ld |\n", n * n * n, p.plan.layers.size(), ta,
+                  tb, tc, a.bounds.diagonal() / L, b.bounds.diagonal() / L, c.bounds.diagonal() / L,
+                  screenOverlaps(p, a, view), screenOverlaps(p, b, view), screenOverlaps(p, c, view));
       std::fflush(stdout);
     }
 }
