@@ -36,8 +36,9 @@ const char* kRenderHelp =
     "  --ground             the ground grid under what is shown\n"
     "  --contacts           the contact graph (tubes between touching parts)\n"
     "  --labels             each step's number and partition name drawn in the picture, as the workbench\n"
-    "                       shows them (planning, explosion; phase:K: its partitions' names), moved apart\n"
-    "                       so none covers another, with leader lines to what they name (needs a plan)\n"
+    "                       shows them (planning, explosion; phase:K: its partitions' names): balloons in\n"
+    "                       columns beside the parts, none covering another, leader lines to what they\n"
+    "                       name (needs a plan)\n"
     "  --width W --height H image size in pixels (default 1280 x 800)\n"
     "%s"
     "exit status: 0 written (an unsolved plan is drawn too and said on stderr), 1 bad input, 2 bad usage\n";
