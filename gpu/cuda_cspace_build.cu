@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "engine/core/error.h"
 #include "engine/geometry/morton.h"
@@ -116,6 +117,29 @@ __device__ bool reachable(const DevBuildJob& j, const double* bLo, const double*
   const double lo[3] = {bLo[0] - aHi[0], bLo[1] - aHi[1], bLo[2] - aHi[2]};
   const double hi[3] = {bHi[0] - aLo[0], bHi[1] - aLo[1], bHi[2] - aLo[2]};
   return j.region.mayMeet(lo, hi);
+}
+
+// The prefix sums of a job's region (RegionGrid::at: the reached cells in [0, i) × [0, j) × [0, k)),
+// one block per job: each entry its cell's bit, then running sums along k, j and i.
+__global__ void prefixSumKernel(const DevBuildJob* jobs, const int* regionJobs) {
+  const RegionGrid& g = jobs[regionJobs[blockIdx.x]].region;
+  std::uint32_t* sum = const_cast<std::uint32_t*>(g.sum);  // this job's part of the builder's buffer
+  const int nx = g.n[0] + 1, ny = g.n[1] + 1, nz = g.n[2] + 1;
+  auto idx = [&](int i, int j, int k) { return (static_cast<std::size_t>(i) * ny + j) * nz + k; };
+  const std::size_t total = static_cast<std::size_t>(nx) * ny * nz;
+  for (std::size_t e = threadIdx.x; e < total; e += blockDim.x) {
+    const int k = static_cast<int>(e % nz), j = static_cast<int>(e / nz % ny), i = static_cast<int>(e / nz / ny);
+    sum[e] = (i > 0 && j > 0 && k > 0 && g.bit(i - 1, j - 1, k - 1)) ? 1u : 0u;
+  }
+  __syncthreads();
+  for (int r = threadIdx.x; r < nx * ny; r += blockDim.x)  // along k
+    for (int k = 1; k < nz; ++k) sum[idx(r / ny, r % ny, k)] += sum[idx(r / ny, r % ny, k - 1)];
+  __syncthreads();
+  for (int r = threadIdx.x; r < nx * nz; r += blockDim.x)  // along j
+    for (int j = 1; j < ny; ++j) sum[idx(r / nz, j, r % nz)] += sum[idx(r / nz, j - 1, r % nz)];
+  __syncthreads();
+  for (int r = threadIdx.x; r < ny * nz; r += blockDim.x)  // along i
+    for (int i = 1; i < nx; ++i) sum[idx(i, r / nz, r % nz)] += sum[idx(i - 1, r / nz, r % nz)];
 }
 
 struct FaceSlot {
@@ -366,6 +390,9 @@ __global__ void nodeKernel(const TreeJob* trees, int nTrees, std::uint64_t nNode
   nodes[g] = nd;
 }
 
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
 unsigned blocksFor(std::size_t n) { return static_cast<unsigned>((n + kThreads - 1) / kThreads); }
 
 template <class T>
@@ -389,6 +416,7 @@ struct DeviceObstacleBuilder::Impl {
   DeviceBuffer<Segment> fvSegs, eeSegs;
   DeviceBuffer<std::uint64_t> regionBits;
   DeviceBuffer<std::uint32_t> regionSums;
+  DeviceBuffer<int> regionJobs;
   DeviceBuffer<CPrim> raw, sorted;
   DeviceBuffer<std::uint32_t> jobOf, jobCount, order, orderOut;
   DeviceBuffer<unsigned long long> counter, bounds, keys, keysOut;
@@ -474,15 +502,19 @@ void DeviceObstacleBuilder::prepare(const std::vector<cspace::MeshTopology>& top
 const double* DeviceObstacleBuilder::vertices(int g) const { return impl_->hostTopo[static_cast<std::size_t>(g)].xyz; }
 double DeviceObstacleBuilder::scale(int g) const { return impl_->hostTopo[static_cast<std::size_t>(g)].absMax; }
 
-std::vector<cspace::ObstacleView> DeviceObstacleBuilder::build(std::vector<cspace::CastJob>& jobs) {
+std::optional<std::vector<cspace::ObstacleView>> DeviceObstacleBuilder::build(cspace::CastJob* jobs, std::size_t nj,
+                                                                              std::uint64_t maxPrimitives,
+                                                                              std::vector<std::uint32_t>& kept) {
   Impl& m = *impl_;
-  const std::size_t nj = jobs.size();
-  if (nj == 0) return {};
+  if (nj == 0) return std::vector<cspace::ObstacleView>{};
   if (nj >= (std::size_t{1} << kJobBits)) throw Error("internal error: too many obstacles in one device batch");
   // The jobs, their regions (bits and prefix sums concatenated) and the block segments.
   std::vector<DevBuildJob> hj(nj);
+  // Only the reached-cell bits travel (a 64³ region: 32 KB); its prefix sums (1.1 MB) are
+  // recomputed on the device (prefixSumKernel): uploading them cost 2CylinderEngine 0.9 s.
   std::vector<std::uint64_t> bits;
-  std::vector<std::uint32_t> sums;
+  std::size_t sumsTotal = 0;
+  std::vector<int> regionJobs;
   std::vector<std::size_t> bitsOff(nj, 0), sumsOff(nj, 0);
   std::vector<Segment> fv, ee;
   std::uint32_t fvBlocks = 0, eeBlocks = 0;
@@ -500,9 +532,10 @@ std::vector<cspace::ObstacleView> DeviceObstacleBuilder::build(std::vector<cspac
       d.hasRegion = 1;
       d.region = job.region->grid();
       bitsOff[j] = bits.size();
-      sumsOff[j] = sums.size();
+      sumsOff[j] = sumsTotal;
       bits.insert(bits.end(), job.region->bits().begin(), job.region->bits().end());
-      sums.insert(sums.end(), job.region->sums().begin(), job.region->sums().end());
+      sumsTotal += job.region->sums().size();
+      regionJobs.push_back(static_cast<int>(j));
     }
     auto addSeg = [](std::vector<Segment>& segs, std::uint32_t& blocks, int jj, int xIsB, std::uint32_t items) {
       if (items == 0) return;
@@ -516,15 +549,19 @@ std::vector<cspace::ObstacleView> DeviceObstacleBuilder::build(std::vector<cspac
     }
   }
   if (bits.empty()) bits.push_back(0);
-  if (sums.empty()) sums.push_back(0);
   m.regionBits.upload(bits);
-  m.regionSums.upload(sums);
+  m.regionSums.allocate(std::max<std::size_t>(sumsTotal, 1));
   for (std::size_t j = 0; j < nj; ++j)
     if (hj[j].hasRegion) {
       hj[j].region.bits = m.regionBits.data() + bitsOff[j];
       hj[j].region.sum = m.regionSums.data() + sumsOff[j];
     }
   m.jobs.upload(hj);
+  if (!regionJobs.empty()) {
+    m.regionJobs.upload(regionJobs);
+    prefixSumKernel<<<static_cast<unsigned>(regionJobs.size()), 256>>>(m.jobs.data(), m.regionJobs.data());
+    DISMANTLE_CUDA_CHECK_LAUNCH("prefixSumKernel");
+  }
   if (!fv.empty()) m.fvSegs.upload(fv);
   if (!ee.empty()) m.eeSegs.upload(ee);
 
@@ -540,27 +577,36 @@ std::vector<cspace::ObstacleView> DeviceObstacleBuilder::build(std::vector<cspac
     m.counter.fillBytes(0);
     m.jobCount.fillBytes(0);
     const Output out{m.raw.data(), m.jobOf.data(), m.counter.data(), m.jobCount.data(), m.raw.size()};
+    auto t0 = Clock::now();
     if (fvBlocks) {
       faceVertexKernel<<<fvBlocks, kThreads>>>(m.fvSegs.data(), static_cast<int>(fv.size()), m.topo.data(),
                                                m.jobs.data(), out);
       DISMANTLE_CUDA_CHECK_LAUNCH("faceVertexKernel");
+      DISMANTLE_CUDA_CHECK(cudaDeviceSynchronize());
     }
+    timing_.faceVertexSeconds += secondsSince(t0);
+    t0 = Clock::now();
     if (eeBlocks) {
       edgeEdgeKernel<<<eeBlocks, kThreads>>>(m.eeSegs.data(), static_cast<int>(ee.size()), m.topo.data(),
                                              m.jobs.data(), out);
       DISMANTLE_CUDA_CHECK_LAUNCH("edgeEdgeKernel");
     }
     m.counter.download(&total, 1);  // synchronises
+    timing_.edgeEdgeSeconds += secondsSince(t0);
     if (total <= m.raw.size()) break;
+    if (total > maxPrimitives) break;  // more than the device holds: the caller splits the batch
     m.raw.allocate(total + total / 8);
     m.jobOf.allocate(total + total / 8);
   }
-  if (total > m.raw.size()) throw Error("internal error: the device's kept primitives changed between two runs");
-  std::vector<std::uint32_t> perJob(nj);
+  std::vector<std::uint32_t>& perJob = kept;
+  perJob.assign(nj, 0);
   m.jobCount.download(perJob.data(), nj);
+  if (total > maxPrimitives) return std::nullopt;
+  if (total > m.raw.size()) throw Error("internal error: the device's kept primitives changed between two runs");
   const std::size_t n = static_cast<std::size_t>(total);
 
   // Trees: each obstacle's primitives in Morton order of their box centres, one sort for the batch.
+  const auto tTrees = Clock::now();
   std::vector<TreeJob> ht(nj);
   std::uint64_t nodeTotal = 0, primTotal = 0;
   int maxDepth = 0;
@@ -612,6 +658,7 @@ std::vector<cspace::ObstacleView> DeviceObstacleBuilder::build(std::vector<cspac
     }
     DISMANTLE_CUDA_CHECK(cudaDeviceSynchronize());
   }
+  timing_.treeSeconds += secondsSince(tTrees);
   for (std::size_t j = 0; j < nj; ++j) {
     cspace::ObstacleView& v = views[j];
     const TreeJob& t = ht[j];
@@ -622,6 +669,17 @@ std::vector<cspace::ObstacleView> DeviceObstacleBuilder::build(std::vector<cspac
     v.scale = std::max(m.hostTopo[static_cast<std::size_t>(t.ga)].absMax, m.hostTopo[static_cast<std::size_t>(t.gb)].absMax);
   }
   return views;
+}
+
+std::uint64_t DeviceObstacleBuilder::primitiveCapacity() {
+  std::size_t freeBytes = 0, totalBytes = 0;
+  DISMANTLE_CUDA_CHECK(cudaMemGetInfo(&freeBytes, &totalBytes));
+  // What is free now and what this builder holds already, less room for the queries and CUB.
+  const Impl& m = *impl_;
+  const std::size_t held = m.raw.size() * (sizeof(CPrim) + 4) + m.sorted.size() * sizeof(CPrim) +
+                           m.keys.size() * 16 + m.order.size() * 8 + m.nodes.size() * sizeof(BvhNode);
+  const double usable = 0.7 * static_cast<double>(freeBytes + held);
+  return static_cast<std::uint64_t>(usable / kBytesPerPrimitive);
 }
 
 }  // namespace dismantle::gpu

@@ -9,7 +9,6 @@
 #include <cmath>
 
 #include "gpu/cspace_query.cuh"
-#include "gpu/cuda_cspace_build.h"
 #include "gpu/cuda_prefilter.h"
 #include "gpu/cuda_check.h"
 #include "gpu/device_buffer.h"
@@ -92,6 +91,13 @@ CudaRayCaster::CudaRayCaster() : impl_(std::make_unique<Impl>()) {
 
 CudaRayCaster::~CudaRayCaster() = default;
 
+void CudaRayCaster::resetTiming() {
+  timing_ = {};
+  impl_->builder.resetTiming();
+}
+
+const DeviceObstacleBuilder::Timing& CudaRayCaster::buildSplit() const { return impl_->builder.timing(); }
+
 void CudaRayCaster::prepare(const std::vector<cspace::MeshTopology>& topology) {
   impl_->topology = &topology;
   std::vector<double> all;
@@ -162,19 +168,54 @@ void CudaRayCaster::cast(std::vector<CastJob>& jobs, double delta, TaskContext&)
   Impl& m = *impl_;
   if (!m.topology) throw Error("internal error: CudaRayCaster::cast before prepare");
   DISMANTLE_CUDA_CHECK(cudaSetDevice(m.device));  // the current device is per host thread
-  auto t0 = Clock::now();
-  std::vector<DevJob> hJobs;
-  if (deviceBuild_) {
-    hJobs = m.builder.build(jobs);
-    timing_.buildSeconds += secondsSince(t0);
-  } else {
-    hJobs = uploadHostObstacles(jobs);
+  if (!deviceBuild_) {
+    const auto t0 = Clock::now();
+    std::vector<DevJob> views = uploadHostObstacles(jobs);
     timing_.uploadSeconds += secondsSince(t0);
+    return castQueries(jobs.data(), jobs.size(), std::move(views), delta);
   }
-  t0 = Clock::now();
+  // Built on the device: ranges of jobs whose kept primitives fit its memory. A range that keeps
+  // more is split by what each job kept (known from the attempt), so device memory is bounded by
+  // the capacity whatever the model, as long as one group pair fits.
+  const std::uint64_t capacity = std::min(m.builder.primitiveCapacity(), primitiveLimit_);
+  std::vector<std::pair<std::size_t, std::size_t>> ranges{{0, jobs.size()}};
+  std::vector<std::uint32_t> kept;
+  for (std::size_t r = 0; r < ranges.size(); ++r) {
+    const auto [begin, end] = ranges[r];
+    const auto t0 = Clock::now();
+    std::optional<std::vector<DevJob>> views = m.builder.build(jobs.data() + begin, end - begin, capacity, kept);
+    timing_.buildSeconds += secondsSince(t0);
+    if (views) {
+      castQueries(jobs.data() + begin, end - begin, std::move(*views), delta);
+      continue;
+    }
+    ++timing_.splitBatches;
+    if (end - begin == 1)
+      throw Error("the C-space obstacle of part groups " + std::to_string(jobs[begin].groupA) + " and " +
+                  std::to_string(jobs[begin].groupB) + " keeps " + std::to_string(kept[0]) +
+                  " primitives, more than the GPU's memory holds (" + std::to_string(capacity) +
+                  "); use --backend cpu for this model");
+    std::uint64_t used = 0;
+    std::size_t from = begin;
+    for (std::size_t j = begin; j < end; ++j) {
+      if (j > from && used + kept[j - begin] > capacity) {
+        ranges.emplace_back(from, j);
+        from = j;
+        used = 0;
+      }
+      used += kept[j - begin];
+    }
+    ranges.emplace_back(from, end);
+  }
+}
+
+// The queries of jobs[0, count) against their obstacles (views), both passes.
+void CudaRayCaster::castQueries(CastJob* jobs, std::size_t count, std::vector<DevJob> hJobs, double delta) {
+  Impl& m = *impl_;
+  auto t0 = Clock::now();
   std::size_t nAny = 0, nFirst = 0;
-  std::vector<std::size_t> anyBase(jobs.size()), firstBase(jobs.size());
-  for (std::size_t j = 0; j < jobs.size(); ++j) {
+  std::vector<std::size_t> anyBase(count), firstBase(count);
+  for (std::size_t j = 0; j < count; ++j) {
     anyBase[j] = nAny;
     firstBase[j] = nFirst;
     nAny += jobs[j].anyHit.size();
@@ -182,7 +223,7 @@ void CudaRayCaster::cast(std::vector<CastJob>& jobs, double delta, TaskContext&)
   }
   std::vector<DevAnyHit> hAny(nAny);
   std::vector<DevFirstStop> hFirst(nFirst);
-  tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
+  tbb::parallel_for(std::size_t{0}, count, [&](std::size_t j) {
     for (std::size_t i = 0; i < jobs[j].anyHit.size(); ++i) {
       DevAnyHit& q = hAny[anyBase[j] + i];
       q.r = jobs[j].anyHit[i].r;
@@ -257,7 +298,7 @@ void CudaRayCaster::cast(std::vector<CastJob>& jobs, double delta, TaskContext&)
     if (!firstLeft.empty()) m.first.download(hFirstOut.data(), nFirst);
   }
   timing_.exactSeconds += secondsSince(t0);
-  for (std::size_t j = 0; j < jobs.size(); ++j) {
+  for (std::size_t j = 0; j < count; ++j) {
     jobs[j].hit.assign(hHit.begin() + static_cast<std::ptrdiff_t>(anyBase[j]),
                        hHit.begin() + static_cast<std::ptrdiff_t>(anyBase[j] + jobs[j].anyHit.size()));
     jobs[j].first.assign(hFirstOut.begin() + static_cast<std::ptrdiff_t>(firstBase[j]),

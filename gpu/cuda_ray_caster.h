@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "engine/preprocess/cspace/ray_caster.h"
+#include "gpu/cuda_cspace_build.h"
 
 namespace dismantle::gpu {
 
@@ -41,6 +42,8 @@ class CudaRayCaster : public cspace::RayCaster {
   // prepare() (then the orchestration builds them on the host and they are uploaded).
   bool buildsObstacles() const override { return deviceBuild_; }
   void setDeviceBuild(bool on) { deviceBuild_ = on; }
+  // At most this many kept primitives per device build (tests: forces batches to be split).
+  void setPrimitiveLimit(std::uint64_t limit) { primitiveLimit_ = limit; }
 
   // Summed over the casts since resetTiming(): seconds building the obstacles on the device,
   // packing the queries, in transfers (host-built trees included), in the filtered kernels, and in
@@ -49,17 +52,22 @@ class CudaRayCaster : public cspace::RayCaster {
     double buildSeconds = 0, bvhSeconds = 0, uploadSeconds = 0, kernelSeconds = 0, downloadSeconds = 0,
            exactSeconds = 0;
     std::size_t anyHitQueries = 0, firstStopQueries = 0, anyHitExact = 0, firstStopExact = 0;
+    std::size_t splitBatches = 0;  // device builds that did not fit and were split
   };
   const Timing& timing() const { return timing_; }
-  void resetTiming() { timing_ = {}; }
+  void resetTiming();
+  // The device build's own split of buildSeconds.
+  const DeviceObstacleBuilder::Timing& buildSplit() const;
 
  private:
   struct Impl;
   std::vector<cspace::ObstacleView> uploadHostObstacles(const std::vector<CastJob>& jobs);
+  void castQueries(CastJob* jobs, std::size_t count, std::vector<cspace::ObstacleView> views, double delta);
   std::unique_ptr<Impl> impl_;
   Timing timing_;
   bool devicePrefilter_ = true;
   bool deviceBuild_ = true;
+  std::uint64_t primitiveLimit_ = ~std::uint64_t{0};
 };
 
 }  // namespace dismantle::gpu

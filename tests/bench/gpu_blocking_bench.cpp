@@ -91,6 +91,7 @@ bool runCase(const std::string& label, const Assembly& as, const StaticInfo& bas
   StaticInfo cpuInfo, gpuInfo;
   cspace::BlockingStats st{}, cs{};
   gpu::CudaRayCaster::Timing ct{};
+  gpu::DeviceObstacleBuilder::Timing split{};
   NullTaskContext ctx;
   if (runCpu)
     for (int r = 0; r < runs; ++r) {
@@ -113,6 +114,7 @@ bool runCase(const std::string& label, const Assembly& as, const StaticInfo& bas
       cspace::computeBlocking(as, gpuInfo, ctx, cspace::BlockingOptions{}, caster, &st);
       gpuT.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
       ct = caster.timing();
+      split = caster.buildSplit();
     }
   }
   char cpuCol[32] = "—", gpuCol[200] = "—", speed[32] = "—", same[16] = "—";
@@ -132,9 +134,11 @@ bool runCase(const std::string& label, const Assembly& as, const StaticInfo& bas
               static_cast<unsigned long long>(counts.firstStopQueries), cpuCol, gpuCol, speed, same);
   if (!gpuT.empty())
     std::printf("<!-- %s: %zu relations; last run's exact pass: %zu of %zu any-hit and %zu of %zu "
-                "first-stop queries undecided by the filtered kernels -->\n",
+                "first-stop queries undecided by the filtered kernels; device build %.2f s = face-vertex %.2f + "
+                "edge-edge %.2f + trees %.2f -->\n",
                 label.c_str(), relationCount(gpuInfo), ct.anyHitExact, ct.anyHitQueries, ct.firstStopExact,
-                ct.firstStopQueries);
+                ct.firstStopQueries, ct.buildSeconds, split.faceVertexSeconds, split.edgeEdgeSeconds,
+                split.treeSeconds);
   std::fflush(stdout);
   return cpuT.empty() || gpuT.empty() || sameRelations(cpuInfo.actions, gpuInfo.actions);
 }

@@ -89,6 +89,39 @@ TEST_CASE("CUDA blocking: device-built obstacles with query regions or unculled,
   SUBCASE("host build") { compareOnRandomScenes(47, 20, 9, withOptions(false, true, 1u << 16)); }
 }
 
+// A device build that keeps more primitives than the device may hold is split by what each obstacle
+// kept; one obstacle over the limit is a clear error. With a limit of 3000 primitives per build,
+// most random scenes split (or name the pair that does not fit); the relations stay the same.
+TEST_CASE("CUDA blocking: device builds over the memory limit are split, with the same relations" *
+          doctest::skip(!gputest::cudaUsable())) {
+  std::mt19937_64 rng(53);
+  int split = 0, compared = 0, tooLarge = 0;
+  for (int s = 0; s < 30; ++s) {
+    const Assembly as = gputest::randomAssembly(rng, 9);
+    const PreprocessParams params = smallParams(rng);
+    const StaticInfo ref = gputest::runBlockingOnly(as, params, computeBlockingCpu);
+    gpu::CudaRayCaster caster;
+    caster.setPrimitiveLimit(3000);
+    try {
+      const StaticInfo got = gputest::runBlockingOnly(as, params, [&](const Assembly& a, StaticInfo& info, TaskContext& ctx) {
+        cspace::computeBlocking(a, info, ctx, cspace::BlockingOptions{}, caster);
+      });
+      const std::string diff = gputest::firstDifference(ref, got);
+      INFO("scene " << s);
+      REQUIRE_MESSAGE(diff.empty(), diff);
+      ++compared;
+    } catch (const Error& e) {
+      REQUIRE_MESSAGE(std::string(e.what()).find("more than the GPU's memory holds") != std::string::npos, e.what());
+      ++tooLarge;
+    }
+    split += caster.timing().splitBatches > 0;
+  }
+  MESSAGE(compared << " scenes compared, " << split << " with split builds, " << tooLarge
+                   << " with one obstacle over the limit");
+  CHECK(split > 0);
+  CHECK(compared > 5);
+}
+
 TEST_CASE("CUDA blocking equals computeBlockingCpu on the bundled samples and a small synthetic engine" *
           doctest::skip(!gputest::cudaUsable())) {
   std::vector<Assembly> models;
