@@ -19,6 +19,7 @@
 #include "engine/core/error.h"
 #include "engine/preprocess/cspace/blocking_rules.h"
 #include "engine/preprocess/cspace/group_meaning.h"
+#include "engine/preprocess/cspace/query_dedupe.h"
 #include "engine/preprocess/cspace/query_region.h"
 #include "engine/preprocess/cspace/start_overlap.h"
 #include "engine/preprocess/memory_limit.h"
@@ -285,6 +286,7 @@ void evaluate(const Stage& sg, const std::vector<int>& selected, const std::vect
     if (resident >= limit) throw obstacleMemoryError(q.as, groupJobs[next].first.first, groupJobs[next].first.second, 0);
     ObstacleAllowance allowance(limit - resident);
     auto jobs = std::make_shared<std::vector<CastJob>>(end - next);
+    auto copies = std::make_shared<std::vector<QueryCopies>>(jobs->size());
     std::vector<CullStats> cull(jobs->size());
     std::vector<std::uint64_t> deadCount(jobs->size(), 0), regions(jobs->size(), 0);
     std::vector<double> reachedSum(jobs->size(), 0);
@@ -301,6 +303,7 @@ void evaluate(const Stage& sg, const std::vector<int>& selected, const std::vect
       job.groupA = groups.first;
       job.groupB = groups.second;
       for (int i : idx) deadCount[j] += q.plan(sg.tasks[i], dead ? &(*dead)[sg.tasks[i].a] : nullptr, job);
+      (*copies)[j] = dropDuplicateQueries(job);  // copies of a query are cast once (query_dedupe.h)
       const MeshTopology& ta = sg.topo[groups.first];
       const MeshTopology& tb = sg.topo[groups.second];
       std::optional<QueryRegion> region = regionOf(job, ta, tb, q.info.delta, sg.opt);
@@ -329,20 +332,23 @@ void evaluate(const Stage& sg, const std::vector<int>& selected, const std::vect
       sg.st.anyHitQueries += job.anyHit.size();
       sg.st.firstStopQueries += job.firstStop.size();
       sg.st.deadSkipped += deadCount[j];
+      sg.st.duplicateQueries += (*copies)[j].dropped;
       sg.st.regions += regions[j];
       sg.st.regionReachedSum += reachedSum[j];
     }
     sg.st.groupPairsBuilt += jobs->size();
     finishInFlight();  // the previous batch, before the caster takes this one
-    inFlight = std::async(std::launch::async, [&sg, &q, &groupJobs, &onResult, &advance, dead, jobs, first = next] {
+    inFlight = std::async(std::launch::async, [&sg, &q, &groupJobs, &onResult, &advance, dead, jobs, copies,
+                                               first = next] {
       const auto t1 = Clock::now();
       sg.caster.cast(*jobs, q.info.delta, sg.ctx);
       const double seconds = secondsSince(t1);
       for (const CastJob& job : *jobs) sg.st.primitives += job.primitives;  // known once built
       tbb::parallel_for(std::size_t{0}, jobs->size(), [&](std::size_t j) {
-        const CastJob& job = (*jobs)[j];
+        CastJob& job = (*jobs)[j];
         if (job.hit.size() != job.anyHit.size() || job.first.size() != job.firstStop.size())
           throw Error("internal error: ray caster " + sg.caster.name() + " left queries unanswered");
+        restoreAnswers(job, (*copies)[j]);
         std::size_t ai = 0, fi = 0;
         for (int i : groupJobs[first + j].second) {
           const PairTask& t = sg.tasks[i];

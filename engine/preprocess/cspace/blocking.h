@@ -58,10 +58,11 @@ struct BlockingStats {
   std::uint64_t partPairs = 0;        // ordered (A, B) pairs with any box-prefilter candidate
   std::uint64_t groupPairsBuilt = 0;  // polyhedral C-spaces built
   std::uint64_t primitives = 0;       // kept C-space primitives, summed over obstacles
-  std::uint64_t anyHitQueries = 0;    // exact ray queries: samples and secondary stops
-  std::uint64_t firstStopQueries = 0; // exact primary walks
+  std::uint64_t anyHitQueries = 0;    // exact ray queries cast: samples and secondary stops
+  std::uint64_t firstStopQueries = 0; // exact primary walks cast
   std::uint64_t raysCast = 0;         // anyHitQueries + firstStopQueries
   std::uint64_t deadSkipped = 0;      // samples/stops filled conservatively instead of cast
+  std::uint64_t duplicateQueries = 0; // planned queries that were copies of another (not cast)
   std::uint64_t castCalls = 0;        // batches handed to the caster
   std::uint64_t regions = 0;          // obstacles built only where their queries reach
   double regionReachedSum = 0;        // sum of those regions' reached grid fractions

@@ -15,10 +15,13 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double dot(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-// lo <= n·x <= hi (either bound may be infinite).
+// lo <= n·x <= hi (either bound may be infinite); |n| per component and the padding's slack
+// once the padding is known (Family::pad), since the rasterisation tests every slab many times.
 struct Slab {
   double n[3];
   double lo, hi;
+  double an[3] = {0, 0, 0};
+  double slack = 0;
 };
 
 // A convex cover of one family of queries: the intersection of its slabs.
@@ -31,14 +34,21 @@ struct Family {
     x.lo = lo;
     x.hi = hi;
   }
-  // The closed box (centre c, half extents e) may meet the cover; pad loosens every slab.
-  bool meets(const double* c, const double* e, double pad) const {
+  // Loosens every slab by pad along each axis (the slack below).
+  void pad(double p) {
+    for (int k = 0; k < count; ++k) {
+      Slab& x = s[k];
+      for (int c = 0; c < 3; ++c) x.an[c] = std::abs(x.n[c]);
+      x.slack = p * (x.an[0] + x.an[1] + x.an[2]);
+    }
+  }
+  // The closed box (centre c, half extents e) may meet the padded cover.
+  bool meets(const double* c, const double* e) const {
     for (int k = 0; k < count; ++k) {
       const Slab& x = s[k];
       const double proj = dot(x.n, c);
-      const double an[3] = {std::abs(x.n[0]), std::abs(x.n[1]), std::abs(x.n[2])};
-      const double r = dot(an, e), slack = pad * (an[0] + an[1] + an[2]);
-      if (proj + r < x.lo - slack || proj - r > x.hi + slack) return false;
+      const double r = dot(x.an, e);
+      if (proj + r < x.lo - x.slack || proj - r > x.hi + x.slack) return false;
     }
     return true;
   }
@@ -164,13 +174,37 @@ std::vector<Family> familiesOf(const std::vector<AnyHitQuery>& rays, const std::
   return out;
 }
 
+// Sorts the families by their slabs and keeps one of each (exact equality of every number).
+void dropDuplicates(std::vector<Family>& fams) {
+  auto key = [](const Family& f) {
+    std::vector<double> k;
+    k.reserve(1 + 5 * static_cast<std::size_t>(f.count));
+    k.push_back(f.count);
+    for (int i = 0; i < f.count; ++i) k.insert(k.end(), {f.s[i].n[0], f.s[i].n[1], f.s[i].n[2], f.s[i].lo, f.s[i].hi});
+    return k;
+  };
+  std::vector<std::pair<std::vector<double>, std::size_t>> keyed;
+  keyed.reserve(fams.size());
+  for (std::size_t i = 0; i < fams.size(); ++i) keyed.emplace_back(key(fams[i]), i);
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<Family> unique;
+  unique.reserve(fams.size());
+  for (std::size_t i = 0; i < keyed.size(); ++i)
+    if (i == 0 || keyed[i].first != keyed[i - 1].first) unique.push_back(fams[keyed[i].second]);
+  fams.swap(unique);
+}
+
 }  // namespace
 
 std::optional<QueryRegion> QueryRegion::of(const std::vector<AnyHitQuery>& anyHit,
                                            const std::vector<FirstStopQuery>& firstStop, double delta,
                                            const double* lo, const double* hi, int cells) {
-  const std::vector<Family> fams = familiesOf(anyHit, firstStop, delta);
+  std::vector<Family> fams = familiesOf(anyHit, firstStop, delta);
   if (fams.empty()) return std::nullopt;
+  // Part pairs of one group pair that stand in the same relative place (the synthetic engine's
+  // units, a CAD model's repeated fasteners) ask the same queries: one copy of each family covers
+  // the same cells.
+  dropDuplicates(fams);
   // Padding: 1e-8 of the largest magnitude any point, origin or stop distance involved has (the
   // walks pad by 1e-9 of the same, cspace_walk_impl.h's queryPad), so rounding never excludes.
   double S = 0;
@@ -181,6 +215,7 @@ std::optional<QueryRegion> QueryRegion::of(const std::vector<AnyHitQuery>& anyHi
     for (int c = 0; c < 3; ++c)
       S = std::max(S, std::abs(s.o[c]) + stopDistance(s.lastStop, delta) * std::abs(s.p[c]));
   const double pad = 1e-8 * S + 1e-300;
+  for (Family& f : fams) f.pad(pad);
 
   QueryRegion g;
   g.families_ = fams.size();
@@ -212,7 +247,7 @@ std::optional<QueryRegion> QueryRegion::of(const std::vector<AnyHitQuery>& anyHi
     }
     out.clear();
     for (int k : in)
-      if (fams[static_cast<std::size_t>(k)].meets(c, h, pad)) out.push_back(k);
+      if (fams[static_cast<std::size_t>(k)].meets(c, h)) out.push_back(k);
   };
   // Splits [b, e) along its longest axis into [b, e1) and [b2, e); false for a single cell.
   auto split = [](const int* b, const int* e, int* e1, int* b2) {

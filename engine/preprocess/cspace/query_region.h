@@ -70,7 +70,7 @@ class QueryRegion {
 
   // Share of grid cells some query may reach (what is left to build, roughly).
   double reachedFraction() const { return reached_; }
-  std::size_t families() const { return families_; }
+  std::size_t families() const { return families_; }  // distinct ones (duplicates dropped)
 
  private:
   double lo_[3] = {0, 0, 0}, hi_[3] = {0, 0, 0};

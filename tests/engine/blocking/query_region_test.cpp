@@ -193,3 +193,23 @@ TEST_CASE("building only what the queries reach gives the relations of the whole
   CHECK(regions > 0);
   CHECK(prunedCandidates > 0);
 }
+
+// Part pairs in the same relative place ask the same queries; the region keeps one family of each
+// and its grid is the one of the queries without the copies (every cell's answer compared).
+TEST_CASE("a query region of repeated queries is the region of one copy of them") {
+  std::mt19937_64 rng(13);
+  const double lo[3] = {-2, -2.5, -1.5}, hi[3] = {2.5, 2, 3};
+  for (int s = 0; s < effort(10, 3); ++s) {
+    const RandomJob j = randomJob(rng);
+    RandomJob twice = j;
+    twice.rays.insert(twice.rays.end(), j.rays.begin(), j.rays.end());
+    twice.segs.insert(twice.segs.end(), j.segs.begin(), j.segs.end());
+    const auto one = cspace::QueryRegion::of(j.rays, j.segs, j.delta, lo, hi, 32);
+    const auto two = cspace::QueryRegion::of(twice.rays, twice.segs, twice.delta, lo, hi, 32);
+    REQUIRE(one.has_value());
+    REQUIRE(two.has_value());
+    CHECK(two->families() == one->families());
+    CHECK(two->bits() == one->bits());
+    CHECK(two->sums() == one->sums());
+  }
+}
