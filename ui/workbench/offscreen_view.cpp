@@ -35,24 +35,6 @@ std::string savedView(const nlohmann::json& view, const char* key) {
   return view.is_object() && view.contains(key) && view[key].is_string() ? view[key].get<std::string>() : "";
 }
 
-// The corners of each shown part's box where it is displayed: the camera frames what is shown,
-// snugly (an explosion's bounds are mostly empty between the layers' boxes).
-std::vector<Eigen::Vector3f> shownCorners(const Assembly& as, const std::vector<PartAppearance>& look) {
-  std::vector<Eigen::Vector3f> points;
-  for (int p = 0; p < int(as.parts.size()); ++p) {
-    if (!look[std::size_t(p)].visible) continue;
-    const Aabb b = as.partBox(p).translated(look[std::size_t(p)].displacement.cast<double>());
-    for (int k = 0; k < 8; ++k)
-      points.emplace_back(float(k & 1 ? b.hi.x() : b.lo.x()), float(k & 2 ? b.hi.y() : b.lo.y()),
-                          float(k & 4 ? b.hi.z() : b.lo.z()));
-  }
-  return points;
-}
-
-}  // namespace
-
-namespace {
-
 // K of "phase:K"; −1 for the other views.
 int phaseOfView(const std::string& view) {
   if (view.rfind("phase:", 0) != 0) return -1;
@@ -137,21 +119,15 @@ RenderReport renderViewToPng(const ViewRequest& r, Document& doc, const std::str
     look = std::move(s.look);
   }
 
+  // Framed on what is shown and the floor under it, as the workbench's Fit All and ground.
+  const AnimationPhase* shownPhase = phase >= 0 ? &phases[std::size_t(phase)] : nullptr;
+  const ShownExtent extent = shownExtent(*doc.assembly, look, layout.bounds, shownPhase);
   OrbitCamera camera;
   camera.zUp = zUp;
   camera.setPreset(preset);
-  std::vector<Eigen::Vector3f> shown = shownCorners(*doc.assembly, look);
-  if (phase >= 0)  // every path of the phase in view, as the animation view frames it (§4.2.5.4)
-    for (const Vec3& v : phaseFramePoints(phases[std::size_t(phase)], *doc.assembly)) shown.push_back(v.cast<float>());
-  Aabb box;
-  for (const Eigen::Vector3f& c : shown) box.extend(c.cast<double>());
-  if (shown.empty()) box = doc.assembly->bbox;
-  camera.sceneRadius = float(std::max(0.5 * (box.hi - box.lo).norm(), 0.5 * doc.assembly->diameter));
-  if (shown.empty())
-    camera.fit(box, float(r.width) / float(r.height));
-  else
-    camera.fit(shown, float(r.width) / float(r.height));
-  if (r.ground) scene.setGround(groundUnder(box, camera.zUp));
+  camera.sceneRadius = float(std::max(0.5 * extent.box.diagonal(), 0.5 * doc.assembly->diameter));
+  frameShown(camera, extent, float(r.width) / float(r.height));
+  if (r.ground) scene.setGround(groundUnder(extent.ground, camera.zUp));
   scene.render(camera, r.width, r.height);
   report.camera = camera;
   for (const CueResult& c : cues.results()) report.cues.push_back(cueName(c.cue));

@@ -26,15 +26,20 @@ ExplosionParams explosionParams(bool zUp) {
 
 ExplosionLayout explosionOf(Document& doc, bool zUp) { return doc.plan->planner().explosion(explosionParams(zUp)); }
 
+ExplosionLayout explodeLook(Document& doc, bool zUp, std::vector<PartAppearance>& look) {
+  ExplosionLayout layout = explosionOf(doc, zUp);
+  for (std::size_t p = 0; p < layout.partOffset.size() && p < look.size(); ++p)
+    look[p].displacement = layout.partOffset[p].cast<float>();
+  return layout;
+}
+
 ExplosionLayout composePlanningScene(SceneRenderer& scene, Document& doc, PlanningScene& s) {
   ExplosionLayout layout;
   std::vector<Guideline> guidelines;
   const bool exploded = s.explosion && doc.plan;
   if (exploded) {
-    layout = explosionOf(doc, s.zUp);
+    layout = explodeLook(doc, s.zUp, s.look);
     guidelines = explosionGuidelines(*doc.plan, layout);
-    for (std::size_t p = 0; p < layout.partOffset.size() && p < s.look.size(); ++p)
-      s.look[p].displacement = layout.partOffset[p].cast<float>();
   }
   // Only the explosion preview is blurred: displacements elsewhere (animation) stay sharp.
   scene.setMotionBlur(exploded ? s.blur.clamped() : MotionBlurParams{});
@@ -55,6 +60,37 @@ void composePhaseScene(SceneRenderer& scene, const Assembly& assembly, const Ani
   overlay.clear();
   // §4.2.5.3: guidelines from each actor's initial place along its path to where it is shown.
   if (guidelines) addPhaseGuidelines(overlay, phase, assembly.diameter);
+}
+
+void addCorners(std::vector<Eigen::Vector3f>& points, const Aabb& b) {
+  if (b.empty()) return;
+  for (int k = 0; k < 8; ++k)
+    points.emplace_back(float(k & 1 ? b.hi.x() : b.lo.x()), float(k & 2 ? b.hi.y() : b.lo.y()),
+                        float(k & 4 ? b.hi.z() : b.lo.z()));
+}
+
+ShownExtent shownExtent(const Assembly& assembly, const std::vector<PartAppearance>& drawn, const Aabb& exploded,
+                        const AnimationPhase* phase) {
+  ShownExtent out;
+  for (int p = 0; p < int(assembly.parts.size()) && p < int(drawn.size()); ++p)
+    if (const PartAppearance& a = drawn[std::size_t(p)]; a.visible)
+      addCorners(out.corners, assembly.partBox(p).translated(a.displacement.cast<double>()));
+  std::vector<Vec3> paths;
+  if (phase) paths = phaseFramePoints(*phase, assembly);
+  for (const Vec3& v : paths) out.corners.push_back(v.cast<float>());
+  for (const Eigen::Vector3f& c : out.corners) out.box.extend(c.cast<double>());
+  if (out.corners.empty()) out.box = assembly.bbox;
+  out.ground = assembly.bbox;
+  out.ground.extend(exploded);
+  for (const Vec3& v : paths) out.ground.extend(v);
+  return out;
+}
+
+void frameShown(OrbitCamera& camera, const ShownExtent& shown, float aspect) {
+  if (shown.corners.empty())
+    camera.fit(shown.box, aspect);
+  else
+    camera.fit(shown.corners, aspect);
 }
 
 }  // namespace dismantle::ui

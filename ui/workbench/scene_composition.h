@@ -3,7 +3,8 @@
 // planning view turns a document into what the renderer draws — each part's look, the explosion
 // preview's displacements (thesis §3.4.4.1) with its motion blur (§4.2.4.2) and guidelines, the
 // plan's action arrows and the contact graph — and how a phase of the animation view (§4.2.5.3)
-// is drawn: its actors red, earlier phases' partitions gone, guidelines along the paths.
+// is drawn: its actors red, earlier phases' partitions gone, guidelines along the paths — and
+// what a view shows, which its camera frames and its floor stands under.
 #include <vector>
 
 #include "engine/animation/phase_pose.h"
@@ -14,6 +15,7 @@
 
 namespace dismantle::ui {
 
+class OrbitCamera;
 class SceneRenderer;
 
 struct PlanningScene {
@@ -36,6 +38,9 @@ struct PlanningScene {
 constexpr double kWidestAspect = 2.0;
 ExplosionParams explosionParams(bool zUp);
 ExplosionLayout explosionOf(Document& doc, bool zUp);  // needs doc.plan
+// The planning view's parts where it draws them: `look` displaced by explosionOf (needs doc.plan);
+// returns the layout.
+ExplosionLayout explodeLook(Document& doc, bool zUp, std::vector<PartAppearance>& look);
 
 // Sets the scene's appearance, motion blur and overlay for the planning view; returns the
 // explosion layout it displaced the parts by (empty when not exploded).
@@ -45,5 +50,25 @@ ExplosionLayout composePlanningScene(SceneRenderer& scene, Document& doc, Planni
 // `offsets` (per part, may be empty), the guidelines of its preview when `guidelines`.
 void composePhaseScene(SceneRenderer& scene, const Assembly& assembly, const AnimationPhase& phase,
                        std::vector<PartAppearance>& look, const std::vector<Vec3>& offsets, bool guidelines);
+
+// What a view shows, for its camera and its floor: the window's (Fit All, the ground) and
+// `render`'s alike.
+struct ShownExtent {
+  // The corners of each visible part's box where it is drawn and, in a phase, of the boxes along
+  // its actors' paths: the camera frames the whole phase, wherever the clock is, and snugly (an
+  // explosion's bounds are mostly empty between the layers' boxes).
+  std::vector<Eigen::Vector3f> corners;
+  Aabb box;  // around the corners; the model's box when nothing is shown
+  // What the floor goes under: the model's box, the explosion's bounds and the phase's paths, so
+  // it stays put while parts are hidden or removed and the preview never sinks through it.
+  Aabb ground;
+};
+// `drawn`: each part's look as drawn (visibility, displacement); `exploded`: the explosion's
+// bounds, empty when none is drawn; `phase`: the animation phase shown, if any.
+ShownExtent shownExtent(const Assembly& assembly, const std::vector<PartAppearance>& drawn, const Aabb& exploded,
+                        const AnimationPhase* phase);
+void addCorners(std::vector<Eigen::Vector3f>& points, const Aabb& box);  // its 8 corners; none when empty
+// Fits the camera to what is shown (its corners, else its box), keeping the viewing angle.
+void frameShown(OrbitCamera& camera, const ShownExtent& shown, float aspect);
 
 }  // namespace dismantle::ui

@@ -36,6 +36,7 @@ namespace dismantle::ui {
 class AnimationView;  // animation_view.h: only the files that draw or drive it include it
 class FileDialog;
 class ScriptRunner;
+struct ShownExtent;  // scene_composition.h
 
 
 struct LogEntry {
@@ -259,9 +260,8 @@ class Workbench {
   void handleShortcuts();
   void handleDrops();
   void rebuildScene();
-  // Under what is shown (the model, `exploded`: the explosion drawn, empty when none, the
-  // animation's phase), along the view's up axis.
-  void placeGround(const Aabb& exploded);
+  void placeGround(const ShownExtent& shown);  // the floor, when on, under shown.ground
+  ShownExtent shownNow();  // what the view shows now (scene_composition.h), for Fit All
   // How every part looks in the planning view (style, selection, diagnosis, focus), unmoved; in
   // the animation view without the required parts' red, which is the actors' there.
   std::vector<PartAppearance> planningAppearance() const;

@@ -17,32 +17,35 @@ void Workbench::setStyle(RenderStyle style) {
 
 void Workbench::fitView(bool selectionOnly) {
   if (!doc_.hasModel()) return;
-  // The corners of each part's box: tighter than the assembly's box for shapes like the vise,
-  // whose box is mostly empty at an angle.
+  const bool selection = selectionOnly && !selection_.empty();
+  const bool focus =
+      doc_.plan && focus_ != PartitionTree::kRoot && !explosion_ && !(animationOn_ && animation_->current());
+  // What is shown, as `dismantle render` frames it (scene_composition.h).
+  if (!selection && !focus) return frameShown(camera_, shownNow(), viewAspect());
+  // The corners of each selected part's box, or of the focus partition's (§4.2.2) with a margin:
+  // the snug fit is tuned for whole assemblies, and the focus is seen inside its context with its
+  // arrows.
   std::vector<Eigen::Vector3f> points;
-  auto addBox = [&](const Aabb& b) {
-    if (b.empty()) return;
-    for (int k = 0; k < 8; ++k)
-      points.emplace_back(float(k & 1 ? b.hi.x() : b.lo.x()), float(k & 2 ? b.hi.y() : b.lo.y()),
-                          float(k & 4 ? b.hi.z() : b.lo.z()));
-  };
-  if (selectionOnly && !selection_.empty())
-    for (int p : selection_) addBox(doc_.assembly->partBox(p));
-  else if (animationOn_ && animation_->current())  // every path of the phase stays in view (§4.2.5.4)
-    for (const Vec3& v : phaseFramePoints(*animation_->current(), *doc_.assembly)) points.push_back(v.cast<float>());
-  else if (explosion_ && doc_.plan)
-    addBox(explosionOf(doc_, camera_.zUp).bounds);  // the exploded parts, all of them
-  else if (doc_.plan && focus_ != PartitionTree::kRoot) {
-    // The focus partition (§4.2.2), with a margin: the snug fit is tuned for whole assemblies, and
-    // the focus is seen inside its context with its arrows.
+  if (selection) {
+    for (int p : selection_) addCorners(points, doc_.assembly->partBox(p));
+  } else {
     Aabb box;
     for (int p : doc_.plan->planner().tree().node(focus_).parts) box.extend(doc_.assembly->partBox(p));
     const Vec3 margin = 0.15 * (box.hi - box.lo);
-    if (!box.empty()) addBox(Aabb{box.lo - margin, box.hi + margin});
-  } else
-    for (int p = 0; p < doc_.partCount(); ++p) addBox(doc_.assembly->partBox(p));
-  if (points.empty()) addBox(doc_.assembly->bbox);
+    if (!box.empty()) addCorners(points, Aabb{box.lo - margin, box.hi + margin});
+  }
+  if (points.empty()) addCorners(points, doc_.assembly->bbox);
   camera_.fit(points, viewAspect());
+}
+
+ShownExtent Workbench::shownNow() {
+  std::vector<PartAppearance> look = planningAppearance();
+  if (animationOn_ && animation_->current()) {
+    applyPhaseLook(look, *animation_->current(), {});  // where the phase starts: its paths are framed
+    return shownExtent(*doc_.assembly, look, Aabb{}, animation_->current());
+  }
+  const Aabb exploded = explosion_ && doc_.plan ? explodeLook(doc_, camera_.zUp, look).bounds : Aabb{};
+  return shownExtent(*doc_.assembly, look, exploded, nullptr);
 }
 
 void Workbench::applyUpAxis() {
@@ -97,16 +100,11 @@ void Workbench::rebuildScene() {
                   showContacts_,        camera_.zUp};
   const ExplosionLayout layout = composePlanningScene(*scene_, doc_, s);
   appearance_ = std::move(s.look);
-  placeGround(layout.bounds);  // the layout drawn, not laid out again (quadratic in the partitions)
+  // The layout drawn, not laid out again (quadratic in the partitions).
+  placeGround(shownExtent(*doc_.assembly, appearance_, layout.bounds, nullptr));
 }
 
-void Workbench::placeGround(const Aabb& exploded) {
-  if (!showGround_ || !doc_.hasModel()) return scene_->setGround(GroundPlane{});
-  // Under the exploded parts too, so the preview never sinks through the floor.
-  Aabb box = doc_.assembly->bbox;
-  box.extend(exploded);
-  if (animationOn_ && animation_->current())
-    for (const Vec3& v : phaseFramePoints(*animation_->current(), *doc_.assembly)) box.extend(v);
-  scene_->setGround(groundUnder(box, camera_.zUp));
+void Workbench::placeGround(const ShownExtent& shown) {
+  scene_->setGround(showGround_ && doc_.hasModel() ? groundUnder(shown.ground, camera_.zUp) : GroundPlane{});
 }
 }  // namespace dismantle::ui
