@@ -1,5 +1,6 @@
 #include "ui/workbench/scene_composition.h"
 
+#include <atomic>
 #include <cmath>
 
 #include "ui/plan/action_arrows.h"
@@ -24,10 +25,30 @@ ExplosionParams explosionParams(bool zUp) {
   return params;
 }
 
-ExplosionLayout explosionOf(Document& doc, bool zUp) { return doc.plan->planner().explosion(explosionParams(zUp)); }
+namespace {
+std::atomic<std::uint64_t> gLaidOut{0};
+}  // namespace
 
-ExplosionLayout explodeLook(Document& doc, bool zUp, std::vector<PartAppearance>& look) {
-  ExplosionLayout layout = explosionOf(doc, zUp);
+ExplosionLayout explosionOf(Document& doc, bool zUp) {
+  ++gLaidOut;
+  return doc.plan->planner().explosion(explosionParams(zUp));
+}
+
+std::uint64_t explosionsLaidOut() { return gLaidOut; }
+
+const ExplosionLayout& ExplosionCache::of(Document& doc, bool zUp) {
+  Planner& planner = doc.plan->planner();
+  planner.plan();  // as the layout would: a plan computed again moves the count
+  const std::uint64_t plans = planner.lastPlanStats().plans;
+  if (planner_ != &planner || plans_ != plans || zUp_ != zUp) {
+    layout_ = explosionOf(doc, zUp);
+    planner_ = &planner, plans_ = plans, zUp_ = zUp;
+  }
+  return layout_;
+}
+
+ExplosionLayout explodeLook(Document& doc, bool zUp, std::vector<PartAppearance>& look, ExplosionCache* cache) {
+  ExplosionLayout layout = cache ? cache->of(doc, zUp) : explosionOf(doc, zUp);
   for (std::size_t p = 0; p < layout.partOffset.size() && p < look.size(); ++p)
     look[p].displacement = layout.partOffset[p].cast<float>();
   return layout;
@@ -38,7 +59,7 @@ ExplosionLayout composePlanningScene(SceneRenderer& scene, Document& doc, Planni
   std::vector<Guideline> guidelines;
   const bool exploded = s.explosion && doc.plan;
   if (exploded) {
-    layout = explodeLook(doc, s.zUp, s.look);
+    layout = explodeLook(doc, s.zUp, s.look, s.layouts);
     guidelines = explosionGuidelines(*doc.plan, layout);
   }
   // Only the explosion preview is blurred: displacements elsewhere (animation) stay sharp.

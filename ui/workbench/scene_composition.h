@@ -5,6 +5,7 @@
 // plan's action arrows and the contact graph — and how a phase of the animation view (§4.2.5.3)
 // is drawn: its actors red, earlier phases' partitions gone, guidelines along the paths — and
 // what a view shows, which its camera frames and its floor stands under.
+#include <cstdint>
 #include <vector>
 
 #include "engine/animation/phase_pose.h"
@@ -18,6 +19,8 @@ namespace dismantle::ui {
 class OrbitCamera;
 class SceneRenderer;
 
+class ExplosionCache;
+
 struct PlanningScene {
   std::vector<PartAppearance> look;  // in: unmoved (appearance.h); out: as drawn, displaced
   bool explosion = false;            // needs doc.plan
@@ -26,6 +29,8 @@ struct PlanningScene {
   int focus = 0;  // PartitionTree::kRoot
   bool contacts = false;  // needs doc.info
   bool zUp = false;       // the view's up axis: the explosion is laid out for its default camera
+  // The window's, which keeps the layout it drew; none: laid out here.
+  ExplosionCache* layouts = nullptr;
 };
 
 // The explosion every view shows (the workbench's preview, `render --view explosion`, the
@@ -38,9 +43,28 @@ struct PlanningScene {
 constexpr double kWidestAspect = 2.0;
 ExplosionParams explosionParams(bool zUp);
 ExplosionLayout explosionOf(Document& doc, bool zUp);  // needs doc.plan
-// The planning view's parts where it draws them: `look` displaced by explosionOf (needs doc.plan);
-// returns the layout.
-ExplosionLayout explodeLook(Document& doc, bool zUp, std::vector<PartAppearance>& look);
+std::uint64_t explosionsLaidOut();  // by explosionOf in this process, so far (tests count them)
+
+// The explosion of the document's plan, laid out again only when the plan or the up axis changed:
+// the window's scene rebuild, its Fit All (F, the view presets) and its floor take the layout
+// drawn instead of laying it out anew (the layout is quadratic in the partitions).
+class ExplosionCache {
+ public:
+  const ExplosionLayout& of(Document& doc, bool zUp);  // explosionOf(doc, zUp); needs doc.plan
+  // Before another plan session: its planner may have the address of the one before.
+  void clear() { planner_ = nullptr; }
+
+ private:
+  const Planner* planner_ = nullptr;
+  std::uint64_t plans_ = 0;  // the planner's plan count (Planner::PlanStats) when laid out
+  bool zUp_ = false;
+  ExplosionLayout layout_;
+};
+
+// The planning view's parts where it draws them: `look` displaced by explosionOf (needs doc.plan),
+// `cache`'s when given; returns the layout.
+ExplosionLayout explodeLook(Document& doc, bool zUp, std::vector<PartAppearance>& look,
+                            ExplosionCache* cache = nullptr);
 
 // Sets the scene's appearance, motion blur and overlay for the planning view; returns the
 // explosion layout it displaced the parts by (empty when not exploded).

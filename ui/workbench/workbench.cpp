@@ -17,6 +17,7 @@
 #include "ui/workbench/animation_view.h"
 #include "ui/workbench/file_dialog.h"
 #include "ui/workbench/key_queue.h"
+#include "ui/workbench/scene_composition.h"
 #include "ui/workbench/script.h"
 #include "ui/workbench/theme.h"
 
@@ -49,7 +50,8 @@ bool anyInput(const ImGuiIO& io) {
 }  // namespace
 
 Workbench::Workbench(GlContext& context, std::string settingsFile)
-    : context_(context), settingsFile_(std::move(settingsFile)), animation_(std::make_unique<AnimationView>()) {
+    : context_(context), settingsFile_(std::move(settingsFile)), animation_(std::make_unique<AnimationView>()),
+      explosions_(std::make_unique<ExplosionCache>()) {
   if (!settingsFile_.empty()) settings_ = loadSettings(settingsFile_);
   parseStyle(settings_.style, style_);
   showGround_ = settings_.ground;

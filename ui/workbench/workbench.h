@@ -36,7 +36,8 @@ namespace dismantle::ui {
 class AnimationView;  // animation_view.h: only the files that draw or drive it include it
 class FileDialog;
 class ScriptRunner;
-struct ShownExtent;  // scene_composition.h
+class ExplosionCache;  // scene_composition.h
+struct ShownExtent;
 
 
 struct LogEntry {
@@ -377,6 +378,7 @@ class Workbench {
   UpAxis upAxis_ = UpAxis::Auto;
   bool animationOn_ = false;
   std::unique_ptr<AnimationView> animation_;
+  std::unique_ptr<ExplosionCache> explosions_;  // the explosion drawn, for Fit All and the floor too
   OrbitCamera planningCamera_;              // given back when the animation view is left
   std::uint64_t animationShown_ = ~0ull;    // animation_.revision() the scene shows
   int shownPhase_ = -1;                     // phase and stage the scene was built for

@@ -9,6 +9,7 @@
 #include "engine/plan/extended_motion.h"
 #include "engine/plan/plan_text.h"
 #include "engine/plan/suggestions.h"
+#include "ui/workbench/scene_composition.h"
 #include "ui/workbench/workbench.h"
 
 namespace dismantle::ui {
@@ -81,6 +82,7 @@ void Workbench::startPlanner() {
   }
   tasks_.sweep.reset();  // it reads the planner being replaced
   doc_.plan = std::make_unique<PlanSession>(doc_.assembly, doc_.info);
+  explosions_->clear();
   Planner& planner = doc_.plan->planner();
   bool restored = false;
   if (previous) {

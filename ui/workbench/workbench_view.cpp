@@ -44,7 +44,9 @@ ShownExtent Workbench::shownNow() {
     applyPhaseLook(look, *animation_->current(), {});  // where the phase starts: its paths are framed
     return shownExtent(*doc_.assembly, look, Aabb{}, animation_->current());
   }
-  const Aabb exploded = explosion_ && doc_.plan ? explodeLook(doc_, camera_.zUp, look).bounds : Aabb{};
+  // The layout the scene was drawn with, unless the plan or the up axis changed since.
+  const Aabb exploded =
+      explosion_ && doc_.plan ? explodeLook(doc_, camera_.zUp, look, explosions_.get()).bounds : Aabb{};
   return shownExtent(*doc_.assembly, look, exploded, nullptr);
 }
 
@@ -96,8 +98,8 @@ void Workbench::rebuildScene() {
   if (!doc_.hasModel()) return scene_->setGround(GroundPlane{});  // closed: no floor under nothing
   if (animationOn_ && animation_->current()) return rebuildAnimationScene();
   // As `dismantle render` composes it (scene_composition.h); the explosion preview (§3.4.4.1).
-  PlanningScene s{planningAppearance(), explosion_, settings_.explosionBlur, selectedPartitions_, focus_,
-                  showContacts_,        camera_.zUp};
+  PlanningScene s{planningAppearance(), explosion_,  settings_.explosionBlur, selectedPartitions_, focus_,
+                  showContacts_,        camera_.zUp, explosions_.get()};
   const ExplosionLayout layout = composePlanningScene(*scene_, doc_, s);
   appearance_ = std::move(s.look);
   // The layout drawn, not laid out again (quadratic in the partitions).

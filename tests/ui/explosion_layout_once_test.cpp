@@ -1,0 +1,82 @@
+// The explosion is laid out once per plan and up axis (it is quadratic in the partitions): the
+// scene rebuild draws that layout, and framing on F or a view preset and the floor take it again
+// instead of laying it out anew; an edit of the problem or another up axis lays it out again.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "ui/render/gl_context.h"
+#include "ui/workbench/scene_composition.h"
+#include "ui/workbench/workbench.h"
+#include "ui_test_util.h"
+#include "workbench_util.h"
+
+using namespace dismantle;
+using namespace dismantle::ui;
+
+namespace {
+
+// The largest |NDC| coordinate of a corner of the parts' boxes where the explosion, laid out
+// afresh here, puts them: at most 1 when all of them are in view.
+float worstCorner(Workbench& wb) {
+  const Image view = settledView(wb);
+  const Assembly& as = *wb.document().assembly;
+  const ExplosionLayout layout = wb.planSession()->planner().explosion(explosionParams(wb.camera().zUp));
+  REQUIRE(layout.partOffset.size() == as.parts.size());
+  std::vector<Eigen::Vector3f> corners;
+  for (int p = 0; p < int(as.parts.size()); ++p)
+    addCorners(corners, as.partBox(p).translated(layout.partOffset[std::size_t(p)]));
+  const float W = float(view.width), H = float(view.height);
+  float worst = 0;
+  for (const Eigen::Vector3f& c : corners) {
+    Eigen::Vector2f px;
+    REQUIRE(wb.camera().project(c, W, H, px));
+    worst = std::max({worst, std::abs(px.x() / W * 2 - 1), std::abs(px.y() / H * 2 - 1)});
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("framing on F or a view preset takes the explosion the scene was drawn with, laid out once per plan") {
+  freshCache("cache_explosion_once");
+  auto context = createHeadlessContext(900, 600);
+  Workbench wb(*context, "");
+  wb.setAutoPreprocess(false);
+  openSample(wb, "press", "base");
+  wb.setRequired({part(wb, "platen")}, true);
+  REQUIRE(wb.planSession()->plan().solved);
+  settledView(wb);
+  const std::uint64_t before = explosionsLaidOut();  // the planning view lays none out
+
+  wb.setExplosion(true);  // frames what is then shown and draws it: one layout for both
+  settledView(wb);
+  CHECK(explosionsLaidOut() == before + 1);
+  const OrbitCamera fitted = wb.camera();
+  REQUIRE(wb.runShortcut("F"));
+  wb.setViewPreset(ViewPreset::Front);
+  wb.fitView(false);
+  settledView(wb);
+  CHECK(explosionsLaidOut() == before + 1);
+  CHECK(worstCorner(wb) < 1.0f);
+  wb.setViewPreset(ViewPreset::Iso);
+  settledView(wb);
+  CHECK(explosionsLaidOut() == before + 1);
+  CHECK(wb.camera().distance == doctest::Approx(fitted.distance));
+  CHECK((wb.camera().target - fitted.target).norm() <= 1e-5f * fitted.distance);
+
+  // Another problem is another plan: laid out again, once, and framed as drawn.
+  wb.setRequired({part(wb, "handle_knob")}, true);
+  settledView(wb);
+  CHECK(explosionsLaidOut() == before + 2);
+  REQUIRE(wb.runShortcut("F"));
+  settledView(wb);
+  CHECK(explosionsLaidOut() == before + 2);
+  CHECK(worstCorner(wb) < 1.0f);
+  CHECK(worstCorner(wb) > 0.8f);  // snug: framed on these parts, not on an earlier layout
+  // Another up axis is another layout (the explosion is laid out for its iso camera).
+  wb.setUpAxis(wb.camera().zUp ? UpAxis::Y : UpAxis::Z);
+  settledView(wb);
+  CHECK(explosionsLaidOut() == before + 3);
+}
