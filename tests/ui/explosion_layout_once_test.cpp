@@ -43,40 +43,37 @@ TEST_CASE("framing on F or a view preset takes the explosion the scene was drawn
   freshCache("cache_explosion_once");
   auto context = createHeadlessContext(900, 600);
   Workbench wb(*context, "");
-  wb.setAutoPreprocess(false);
-  openSample(wb, "press", "base");
-  wb.setRequired({part(wb, "platen")}, true);
-  REQUIRE(wb.planSession()->plan().solved);
-  settledView(wb);
-  const std::uint64_t before = explosionsLaidOut();  // the planning view lays none out
-
-  wb.setExplosion(true);  // frames what is then shown and draws it: one layout for both
-  settledView(wb);
-  CHECK(explosionsLaidOut() == before + 1);
+  openPressStarter(wb);  // planned, platen required, in the explosion preview
+  REQUIRE(wb.explosionShown());
+  wb.setViewPreset(ViewPreset::Iso);
   const OrbitCamera fitted = wb.camera();
+  const std::uint64_t before = explosionsLaidOut();
   REQUIRE(wb.runShortcut("F"));
   wb.setViewPreset(ViewPreset::Front);
   wb.fitView(false);
-  settledView(wb);
-  CHECK(explosionsLaidOut() == before + 1);
   CHECK(worstCorner(wb) < 1.0f);
   wb.setViewPreset(ViewPreset::Iso);
-  settledView(wb);
-  CHECK(explosionsLaidOut() == before + 1);
   CHECK(wb.camera().distance == doctest::Approx(fitted.distance));
   CHECK((wb.camera().target - fitted.target).norm() <= 1e-5f * fitted.distance);
+  wb.setExplosion(false);
+  wb.setExplosion(true);  // the same plan: the same layout
+  settledView(wb);
+  CHECK(explosionsLaidOut() == before);
 
-  // Another problem is another plan: laid out again, once, and framed as drawn.
+  // Another problem is another plan, laid out once for the fit and the drawing, framed as drawn.
+  wb.setExplosion(false);
   wb.setRequired({part(wb, "handle_knob")}, true);
+  settledView(wb);  // the planning view lays none out
+  CHECK(explosionsLaidOut() == before);
+  wb.setExplosion(true);
   settledView(wb);
-  CHECK(explosionsLaidOut() == before + 2);
+  CHECK(explosionsLaidOut() == before + 1);
   REQUIRE(wb.runShortcut("F"));
-  settledView(wb);
-  CHECK(explosionsLaidOut() == before + 2);
   CHECK(worstCorner(wb) < 1.0f);
   CHECK(worstCorner(wb) > 0.8f);  // snug: framed on these parts, not on an earlier layout
+  CHECK(explosionsLaidOut() == before + 1);
   // Another up axis is another layout (the explosion is laid out for its iso camera).
   wb.setUpAxis(wb.camera().zUp ? UpAxis::Y : UpAxis::Z);
   settledView(wb);
-  CHECK(explosionsLaidOut() == before + 3);
+  CHECK(explosionsLaidOut() == before + 2);
 }

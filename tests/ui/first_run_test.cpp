@@ -20,8 +20,7 @@ TEST_CASE("first run: the press opens planned, base fixed, platen required, expl
   freshCache("cache_first_run");
   auto context = createHeadlessContext(1600, 960);
   Workbench wb(*context, "");
-  wb.openFile(DISMANTLE_SOURCE_DIR "/samples/press.obj", pressStarter());
-  frameUntilIdle(wb);
+  openPressStarter(wb);
   for (int i = 0; i < 3; ++i) wb.frame();
   const json s = json::parse(wb.stateJson());
   CHECK(s["required"] == json::array({"platen"}));

@@ -7,6 +7,7 @@
 
 #include <doctest/doctest.h>
 
+#include "ui/workbench/first_run.h"
 #include "ui_test_util.h"
 
 void freshCache(const std::string& name) {
@@ -49,6 +50,11 @@ void openModel(dismantle::ui::Workbench& wb, const std::string& path, const std:
   wb.runPreprocess();
   frameUntilIdle(wb, 300);
   REQUIRE(wb.planSession() != nullptr);
+}
+
+void openPressStarter(dismantle::ui::Workbench& wb) {
+  wb.openFile(DISMANTLE_SOURCE_DIR "/samples/press.obj", dismantle::ui::pressStarter());
+  frameUntilIdle(wb);
 }
 
 void openSample(dismantle::ui::Workbench& wb, const std::string& name, const std::string& fixed) {

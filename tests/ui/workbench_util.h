@@ -16,5 +16,7 @@ bool logged(const dismantle::ui::Workbench& wb, const std::string& text);
 dismantle::ui::Image settledView(dismantle::ui::Workbench& wb);
 // Opens the model, marks `fixed` fixed (when named), preprocesses and waits; the plan session is there.
 void openModel(dismantle::ui::Workbench& wb, const std::string& path, const std::string& fixed = "");
+// The first run's problem (first_run.h): the press, planned, platen required, exploded; waits.
+void openPressStarter(dismantle::ui::Workbench& wb);
 // openModel on samples/NAME.obj.
 void openSample(dismantle::ui::Workbench& wb, const std::string& name, const std::string& fixed);
