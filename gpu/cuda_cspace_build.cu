@@ -123,8 +123,6 @@ void DeviceObstacleBuilder::prepare(const std::vector<cspace::MeshTopology>& top
   up(m.topo, topoCopy);
 }
 
-const double* DeviceObstacleBuilder::vertices(int g) const { return impl_->hostTopo[static_cast<std::size_t>(g)].xyz; }
-double DeviceObstacleBuilder::scale(int g) const { return impl_->hostTopo[static_cast<std::size_t>(g)].absMax; }
 
 std::optional<std::vector<cspace::ObstacleView>> DeviceObstacleBuilder::build(cspace::CastJob* jobs, std::size_t nj,
                                                                               std::uint64_t maxPrimitives,

@@ -48,9 +48,6 @@ class DeviceObstacleBuilder {
   };
   const Timing& timing() const { return timing_; }
   void resetTiming() { timing_ = {}; }
-  // Device pointer to group g's vertices (3 doubles each), and its max |coordinate|.
-  const double* vertices(int g) const;
-  double scale(int g) const;
 
  private:
   struct Impl;

@@ -100,6 +100,9 @@ const DeviceObstacleBuilder::Timing& CudaRayCaster::buildSplit() const { return 
 
 void CudaRayCaster::prepare(const std::vector<cspace::MeshTopology>& topology) {
   impl_->topology = &topology;
+  // Built on the device, the builder owns the representatives there; the caster's own copy of
+  // their vertices serves only the trees built on the host.
+  if (deviceBuild_) return impl_->builder.prepare(topology);
   std::vector<double> all;
   impl_->xyzOffset.assign(topology.size(), 0);
   for (std::size_t g = 0; g < topology.size(); ++g) {
@@ -108,7 +111,6 @@ void CudaRayCaster::prepare(const std::vector<cspace::MeshTopology>& topology) {
   }
   if (all.empty()) all.push_back(0);  // keep a valid device pointer
   impl_->xyz.upload(all);
-  if (deviceBuild_) impl_->builder.prepare(topology);
 }
 
 bool CudaRayCaster::prefilter(const PrefilterInput& in, std::vector<PairTask>& out, TaskContext& ctx) {
