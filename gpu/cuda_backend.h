@@ -16,4 +16,8 @@ void registerCudaBackend();
 // when no usable device is present.
 void computeBlockingCuda(const Assembly& as, StaticInfo& info, TaskContext& ctx);
 
+// The shrinking stage with the safety radii on the GPU (same contract as shrinkShapes in
+// stages.h, the same shapes bit for bit). Throws Error when no usable device is present.
+std::vector<Mesh> shrinkShapesCuda(const Assembly& as, const PreprocessParams& params, TaskContext& ctx);
+
 }  // namespace dismantle::gpu

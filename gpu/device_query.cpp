@@ -3,6 +3,8 @@
 #include <cuda_runtime.h>
 
 #include <cstdio>
+#include <mutex>
+#include <thread>
 
 #include "engine/core/error.h"
 #include "gpu/cuda_check.h"
@@ -61,7 +63,35 @@ const Probe& cachedProbe() {
   return p;
 }
 
+// The primary context created on a background thread. Its destructor joins the thread; it is
+// constructed after the probe's first CUDA call, so it is destroyed before the runtime tears down.
+class WarmUp {
+ public:
+  void start(int device) {
+    std::call_once(once_, [&] {
+      thread_ = std::thread([device] {
+        if (cudaSetDevice(device) == cudaSuccess) (void)cudaFree(nullptr);  // creates the context
+        (void)cudaGetLastError();  // a failure shows again, checked, at the backend's first call
+      });
+    });
+  }
+  ~WarmUp() {
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  std::once_flag once_;
+  std::thread thread_;
+};
+
 }  // namespace
+
+void warmUpCudaDevice() {
+  const Probe& p = cachedProbe();
+  if (!p.reason.empty()) return;
+  static WarmUp warmUp;
+  warmUp.start(p.info.device);
+}
 
 std::string cudaUnavailableReason() { return cachedProbe().reason; }
 

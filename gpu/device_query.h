@@ -20,6 +20,11 @@ struct CudaDeviceInfo {
 // Queried once per process (thread-safe), so it is cheap to call from chooseBackend.
 std::string cudaUnavailableReason();
 
+// Starts creating the device's context on a background thread, once per process, so that it
+// overlaps reading the model and the first host work instead of delaying the first GPU call
+// (0.2–0.4 s on the device machine). A no-op without a usable device.
+void warmUpCudaDevice();
+
 // The device in use; throws dismantle::Error with the reason when there is none.
 const CudaDeviceInfo& cudaDevice();
 

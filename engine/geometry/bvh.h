@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/geometry/bvh_walk_impl.h"
 #include "engine/geometry/mesh.h"
 #include "engine/geometry/types.h"
 
@@ -53,32 +54,14 @@ class Bvh {
 
   // Branch and bound for minimum queries: visits leaves nearest box first and skips every node
   // with boxDistSq(node.box) >= boundSq; visit(primitive) may lower boundSq (it is re-read after
-  // each call). Returns early when boundSq reaches 0. The minimum found does not depend on the
-  // visiting order, only the work does.
+  // each call). Returns early when boundSq reaches 0. The walk is geom::nearestFirstWalk, shared
+  // with the CUDA backend.
   template <class BoxDistSq, class Visit>
   void nearestFirst(BoxDistSq&& boxDistSq, Visit&& visit, double& boundSq) const {
     if (nodes_.empty()) return;
-    std::pair<std::uint32_t, double> stack[128];
-    int top = 0;
-    stack[top++] = {0u, boxDistSq(nodes_[0].box)};
-    while (top > 0) {
-      const auto [index, d] = stack[--top];
-      if (!(d < boundSq)) continue;
-      const Node& n = nodes_[index];
-      if (n.count > 0) {
-        for (std::uint32_t k = n.first; k < n.first + n.count; ++k) {
-          visit(order_[k]);
-          if (boundSq <= 0) return;
-        }
-        continue;
-      }
-      const double dl = boxDistSq(nodes_[n.first].box), dr = boxDistSq(nodes_[n.first + 1].box);
-      const bool leftFirst = dl <= dr;
-      const std::pair<std::uint32_t, double> nearer{leftFirst ? n.first : n.first + 1, leftFirst ? dl : dr};
-      const std::pair<std::uint32_t, double> farther{leftFirst ? n.first + 1 : n.first, leftFirst ? dr : dl};
-      if (farther.second < boundSq) stack[top++] = farther;
-      if (nearer.second < boundSq) stack[top++] = nearer;
-    }
+    geom::nearestFirstWalk([&](std::uint32_t i) { return boxDistSq(nodes_[i].box); },
+                           [&](std::uint32_t i) { return nodes_[i].first; }, [&](std::uint32_t i) { return nodes_[i].count; },
+                           order_.data(), visit, boundSq);
   }
 
  private:

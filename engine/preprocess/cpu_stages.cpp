@@ -8,7 +8,9 @@ namespace dismantle {
 
 PreprocessStages cpuStages() {
   PreprocessStages s;
-  s.shrink = shrinkShapes;
+  s.shrink = [](const Assembly& as, const PreprocessParams& params, TaskContext& ctx) {
+    return shrinkShapes(as, params, ctx);
+  };
   s.contacts = computeContacts;
   s.directions = prepareActions;
   s.blocking = computeBlockingCpu;

@@ -17,6 +17,7 @@
 #include "engine/geometry/point_in_solid.h"
 #include "engine/geometry/tri_tri_intersect.h"
 #include "engine/geometry/triangle_distance.h"
+#include "engine/preprocess/safety_radius.h"
 #include "engine/preprocess/stages.h"
 
 namespace dismantle {
@@ -38,13 +39,6 @@ void parallelFor(std::size_t n, TaskContext& ctx, Body&& body) {
   if (stop.load()) throw Cancelled();
 }
 
-bool shareVertex(const Tri& a, const Tri& b) {
-  for (std::uint32_t x : a)
-    for (std::uint32_t y : b)
-      if (x == y) return true;
-  return false;
-}
-
 std::string describeDefects(const MeshTopology& t) {
   std::string s;
   const auto add = [&](std::size_t n, const char* what) {
@@ -62,8 +56,9 @@ std::string describeDefects(const MeshTopology& t) {
 
 class Shrinker {
  public:
-  Shrinker(const Mesh& welded, const MeshTopology& topo, double maxDistance, TaskContext& ctx)
-      : orig_(welded), topo_(topo), ctx_(ctx) {
+  Shrinker(const Mesh& welded, const MeshTopology& topo, double maxDistance, SafetyRadiusKernel& radii,
+           TaskContext& ctx)
+      : orig_(welded), topo_(topo), radii_(radii), ctx_(ctx) {
     const std::size_t nv = orig_.vertices.size();
     hair_ = 1e-9 * orig_.bbox().diagonal();
     orientation_ = signedVolume6(orig_) < 0 ? -1.0 : 1.0;
@@ -73,6 +68,8 @@ class Shrinker {
     for (std::size_t v = 0; v < nv; ++v)
       if (topo_.irregular[v] || topo_.star(static_cast<std::uint32_t>(v)).empty()) left_[v] = 0;
     cur_.triangles = orig_.triangles;
+    flatTriangles_.reserve(3 * orig_.triangles.size());
+    for (const Tri& t : orig_.triangles) flatTriangles_.insert(flatTriangles_.end(), t.begin(), t.end());
   }
 
   // One round; returns the number of vertices that moved.
@@ -91,11 +88,7 @@ class Shrinker {
     parallelFor(nv, ctx_, [&](std::size_t v) { normal_[v] = vertexNormal(static_cast<std::uint32_t>(v)); });
 
     // Safety radius per face (§4.1.3.1), needed only up to twice the travel its vertices have left.
-    std::vector<Aabb> boxes(nt);
-    for (std::size_t f = 0; f < nt; ++f) boxes[f] = triangleBox(cur_, f);
-    const Bvh bvh(boxes);
-    faceRadius_.assign(nt, 0.0);
-    parallelFor(nt, ctx_, [&](std::size_t f) { faceRadius_[f] = faceSafetyRadius(f, bvh, boxes); });
+    computeFaceRadii();
 
     // Tentative steps: half the vertex's safety radius, capped by the remaining travel. Two faces
     // at distance d whose vertices all move d/2 towards each other would touch, so each step is
@@ -170,21 +163,43 @@ class Shrinker {
     return n;
   }
 
-  double faceSafetyRadius(std::size_t f, const Bvh& bvh, const std::vector<Aabb>& boxes) const {
-    const Tri& t = orig_.triangles[f];
-    const double most = std::max({left_[t[0]], left_[t[1]], left_[t[2]]});
-    if (most <= 0) return 0.0;
-    const double reach = 2.0 * (most + hair_);  // farther faces cannot shorten any step
-    const TriangleVerts F{pos_[t[0]], pos_[t[1]], pos_[t[2]]};
-    double bestSq = reach * reach;
-    bvh.nearestFirst([&](const Aabb& box) { return boxDistanceSq(boxes[f], box); },
-                     [&](std::uint32_t g) {
-                       const Tri& u = orig_.triangles[g];
-                       if (shareVertex(t, u) || boxDistanceSq(boxes[f], boxes[g]) >= bestSq) return;
-                       bestSq = std::min(bestSq, triangleTriangleDistanceSqBelow(F, {pos_[u[0]], pos_[u[1]], pos_[u[2]]}, bestSq));
-                     },
-                     bestSq);
-    return std::sqrt(bestSq);
+  // The round's mesh flattened for the backend's kernel (safety_radius_impl.h), then its radii.
+  void computeFaceRadii() {
+    const std::size_t nv = pos_.size(), nt = orig_.triangles.size();
+    std::vector<Aabb> boxes(nt);
+    for (std::size_t f = 0; f < nt; ++f) boxes[f] = triangleBox(cur_, f);
+    const Bvh bvh(boxes);
+    std::vector<double> flatPos(3 * nv), flatBoxes(6 * nt);
+    for (std::size_t v = 0; v < nv; ++v)
+      for (int k = 0; k < 3; ++k) flatPos[3 * v + k] = pos_[v][k];
+    for (std::size_t f = 0; f < nt; ++f)
+      for (int k = 0; k < 3; ++k) {
+        flatBoxes[6 * f + k] = boxes[f].lo[k];
+        flatBoxes[6 * f + 3 + k] = boxes[f].hi[k];
+      }
+    std::vector<FlatBvhNode> nodes(bvh.nodes().size());
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      const Bvh::Node& n = bvh.nodes()[i];
+      for (int k = 0; k < 3; ++k) {
+        nodes[i].lo[k] = n.box.lo[k];
+        nodes[i].hi[k] = n.box.hi[k];
+      }
+      nodes[i].first = n.first;
+      nodes[i].count = n.count;
+    }
+    SafetyRadiusView view;
+    view.positions = flatPos.data();
+    view.left = left_.data();
+    view.triangles = flatTriangles_.data();
+    view.boxes = flatBoxes.data();
+    view.nodes = nodes.data();
+    view.order = bvh.order().data();
+    view.vertexCount = nv;
+    view.faceCount = nt;
+    view.nodeCount = nodes.size();
+    view.hair = hair_;
+    faceRadius_.assign(nt, 0.0);
+    if (nt > 0) radii_.radii(view, faceRadius_.data(), ctx_);
   }
 
   void revert(std::size_t v) {
@@ -231,7 +246,9 @@ class Shrinker {
 
   const Mesh& orig_;
   const MeshTopology& topo_;
+  SafetyRadiusKernel& radii_;
   TaskContext& ctx_;
+  std::vector<std::uint32_t> flatTriangles_;
   double orientation_ = 1.0;
   double hair_ = 0.0;
   std::optional<SolidInsideTest> inside_;
@@ -243,7 +260,7 @@ class Shrinker {
 }  // namespace
 
 Mesh shrinkMesh(const Mesh& mesh, double maxDistance, int iterations, TaskContext& ctx, ShrinkReport* report,
-                double progressBase, double progressSpan) {
+                double progressBase, double progressSpan, SafetyRadiusKernel* radii) {
   ShrinkReport local;
   ShrinkReport& rep = report ? *report : local;
   rep = {};
@@ -260,7 +277,7 @@ Mesh shrinkMesh(const Mesh& mesh, double maxDistance, int iterations, TaskContex
   }
   if (!rep.closedManifold) rep.problem += "; irregular vertices kept fixed, no inside check";
 
-  Shrinker shrinker(welded, topo, maxDistance, ctx);
+  Shrinker shrinker(welded, topo, maxDistance, radii ? *radii : cpuSafetyRadii(), ctx);
   for (int it = 0; it < iterations; ++it) {
     ctx.throwIfCancelled();
     ctx.progress(progressBase + progressSpan * it / iterations, "shrinking");
@@ -320,7 +337,8 @@ class GroupContext : public TaskContext {
 };
 
 // Group g's representative with its cracks closed and shrunk (SPEC §3.2).
-Mesh shrinkGroup(const Assembly& as, const PartGroup& g, const PreprocessParams& params, TaskContext& ctx) {
+Mesh shrinkGroup(const Assembly& as, const PartGroup& g, const PreprocessParams& params, SafetyRadiusKernel& radii,
+                 TaskContext& ctx) {
   const std::string who = "part group " + std::to_string(g.index) + " ('" +
                           (g.members.empty() ? std::string("?") : as.parts[g.members.front()].name) + "')";
   const double diagonal = g.shape.bbox().diagonal();
@@ -338,7 +356,7 @@ Mesh shrinkGroup(const Assembly& as, const PartGroup& g, const PreprocessParams&
   const double cap = std::min(params.sigma * diagonal, 0.5 * params.toleranceFor(as.diameter));
   if (!(cap > 0) || params.lambda <= 0) return shape;
   ShrinkReport rep;
-  Mesh out = shrinkMesh(shape, cap, params.lambda, ctx, &rep);
+  Mesh out = shrinkMesh(shape, cap, params.lambda, ctx, &rep, 0.0, 1.0, &radii);
   if (!rep.problem.empty()) ctx.warn(who + ": mesh has " + rep.problem);
   return out;
 }
@@ -348,7 +366,8 @@ Mesh shrinkGroup(const Assembly& as, const PartGroup& g, const PreprocessParams&
 // Groups are shrunk in parallel, each with its own parallel rounds: a model's many small groups
 // left most cores idle when they ran one after another (2CylinderEngine: 6 s on 16 threads, the
 // largest stage once blocking ran on the GPU). Each group's result depends on its mesh alone.
-std::vector<Mesh> shrinkShapes(const Assembly& as, const PreprocessParams& params, TaskContext& ctx) {
+std::vector<Mesh> shrinkShapes(const Assembly& as, const PreprocessParams& params, TaskContext& ctx,
+                               SafetyRadiusKernel& radii) {
   const std::size_t n = as.groups.size();
   std::vector<Mesh> out(n);
   std::vector<std::vector<std::string>> warnings(n);
@@ -361,7 +380,7 @@ std::vector<Mesh> shrinkShapes(const Assembly& as, const PreprocessParams& param
     }
     GroupContext group(ctx, progress, k);
     try {
-      out[k] = shrinkGroup(as, as.groups[k], params, group);
+      out[k] = shrinkGroup(as, as.groups[k], params, radii, group);
     } catch (const Cancelled&) {
       stop = true;
       return;
@@ -374,6 +393,27 @@ std::vector<Mesh> shrinkShapes(const Assembly& as, const PreprocessParams& param
     for (std::string& m : w) ctx.warn(std::move(m));
   ctx.progress(1.0, "shrinking");
   return out;
+}
+
+std::vector<Mesh> shrinkShapes(const Assembly& as, const PreprocessParams& params, TaskContext& ctx) {
+  return shrinkShapes(as, params, ctx, cpuSafetyRadii());
+}
+
+namespace {
+
+class CpuSafetyRadii final : public SafetyRadiusKernel {
+ public:
+  void radii(const SafetyRadiusView& view, double* radius, TaskContext& ctx) override {
+    parallelFor(view.faceCount, ctx,
+                [&](std::size_t f) { radius[f] = faceSafetyRadius(view, static_cast<std::uint32_t>(f)); });
+  }
+};
+
+}  // namespace
+
+SafetyRadiusKernel& cpuSafetyRadii() {
+  static CpuSafetyRadii kernel;
+  return kernel;
 }
 
 }  // namespace dismantle

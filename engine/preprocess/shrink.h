@@ -8,6 +8,8 @@
 
 namespace dismantle {
 
+class SafetyRadiusKernel;
+
 struct ShrinkReport {
   int iterationsWithMoves = 0;
   std::size_t fixedVertices = 0;     // never moved: on open / non-manifold edges, bow-ties
@@ -29,7 +31,9 @@ struct ShrinkReport {
 // solid, skip the inside check). Deterministic for any thread count. Polls ctx.cancelled()
 // once per block of vertices or faces and throws Cancelled; reports progress as
 // progressBase + progressSpan · (round / iterations).
+// radii: the backend's safety-radius kernel (safety_radius.h); null for the CPU's.
 Mesh shrinkMesh(const Mesh& mesh, double maxDistance, int iterations, TaskContext& ctx,
-                ShrinkReport* report = nullptr, double progressBase = 0.0, double progressSpan = 1.0);
+                ShrinkReport* report = nullptr, double progressBase = 0.0, double progressSpan = 1.0,
+                SafetyRadiusKernel* radii = nullptr);
 
 }  // namespace dismantle

@@ -15,7 +15,11 @@ namespace dismantle {
 // §3.3.4 / §4.1.3: per group, the representative shape (PartGroup::shape) shrunk by λ iterations,
 // never more than σ·(shape's bbox diagonal) per vertex. σ = 0 returns the shapes unchanged.
 // Open or non-manifold shapes are shrunk only as far as is safe, with a warning via ctx.
+// Every group's shrinking is the same; a backend may supply the safety radii (safety_radius.h).
 std::vector<Mesh> shrinkShapes(const Assembly& as, const PreprocessParams& params, TaskContext& ctx);
+class SafetyRadiusKernel;
+std::vector<Mesh> shrinkShapes(const Assembly& as, const PreprocessParams& params, TaskContext& ctx,
+                               SafetyRadiusKernel& radii);
 
 // §3.3.2 / §4.1.4: pairs (i < j) whose original meshes come closer than D. Ascending.
 std::vector<std::pair<int, int>> computeContacts(const Assembly& as, double D, TaskContext& ctx);
