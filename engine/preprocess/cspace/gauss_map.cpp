@@ -13,6 +13,7 @@ namespace {
 struct CellGeometry {
   std::array<std::array<double, 3>, GaussBuckets::kCells> centre;
   std::array<double, GaussBuckets::kCells> radius;
+  std::array<double, GaussBuckets::kCells> cosRadius, sinRadius;  // for overlapsCell
 };
 
 void facePoint(int f, double u, double w, double* out) {
@@ -44,6 +45,8 @@ const CellGeometry& geometry() {
               r = std::max(r, angleBetween(cg.centre[c].data(), corner));
             }
           cg.radius[c] = r;
+          cg.cosRadius[c] = std::cos(r);
+          cg.sinRadius[c] = std::sin(r);
         }
     return cg;
   }();
@@ -118,6 +121,9 @@ CapReach CapReach::of(const Cap& c) {
   return r;
 }
 
+const double* GaussBuckets::cellCentre(int c) { return geometry().centre[c].data(); }
+double GaussBuckets::cellRadius(int c) { return geometry().radius[c]; }
+
 int GaussBuckets::cellOf(const double* v) {
   int axis = 0;
   for (int c = 1; c < 3; ++c)
@@ -135,6 +141,23 @@ int GaussBuckets::antipode(int c) {
 }
 
 namespace {
+
+// Does the cap reach cell c: angleBetween(axis, centre) <= radius + cell radius + kCapMargin? The
+// angle's test is a dot product against cos(radius + kCapMargin + cell radius) from the sum
+// formula (cosA, sinA the cap's; both radii below kWholeSphere and 0.2, so the sum stays far below
+// π and its sine above 0.08): within 1e-15 of the rounded cosine, so a dot product more than
+// 1e-12 from it decides exactly as acos would, and only the rare ones closer take the acos. The
+// same cells as the acos of every pair, at a fraction of its cost (the groups' topologies took
+// 2CylinderEngine 0.7 CPU-s of acos).
+bool capOverlapsCell(const Cap& cap, double cosA, double sinA, const CellGeometry& g, int c) {
+  const double* centre = g.centre[c].data();
+  const double d = cap.axis[0] * centre[0] + cap.axis[1] * centre[1] + cap.axis[2] * centre[2];
+  const double cosT = cosA * g.cosRadius[c] - sinA * g.sinRadius[c];
+  if (d > cosT + 1e-12) return true;
+  if (d < cosT - 1e-12) return false;
+  return angleBetween(cap.axis, centre) <= cap.radius + g.radius[c] + kCapMargin;
+}
+
 // box (lo[3], hi[3]) grown to hold other (lo[3], hi[3]).
 void grow(double* box, const double* other) {
   for (int c = 0; c < 3; ++c) {
@@ -159,9 +182,10 @@ void GaussBuckets::build(const std::vector<Cap>& caps, const std::vector<bool>& 
       always_.push_back(static_cast<std::uint32_t>(i));
       continue;
     }
-    std::vector<bool> hit(kCells, false);
+    std::array<bool, kCells> hit{};
+    const double cosA = std::cos(caps[i].radius + kCapMargin), sinA = std::sin(caps[i].radius + kCapMargin);
     for (int c = 0; c < kCells; ++c)
-      if (angleBetween(caps[i].axis, g.centre[c].data()) <= caps[i].radius + g.radius[c] + kCapMargin) {
+      if (capOverlapsCell(caps[i], cosA, sinA, g, c)) {
         hit[c] = true;
         if (caps[i].symmetric) hit[antipode(c)] = true;
       }

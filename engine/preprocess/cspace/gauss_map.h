@@ -68,6 +68,11 @@ class GaussBuckets {
   const std::uint32_t* cellsOfEnd(std::uint32_t i) const { return cells_.data() + cellStart_[i + 1]; }
 
   static int cellOf(const double* dir);  // dir need not be unit; must be non-zero
+  // Cell c's centre direction (unit) and angular radius: a cap is in c's list when
+  // angleBetween(axis, centre) <= cap radius + cell radius + kCapMargin (or, symmetric, in the
+  // antipode's).
+  static const double* cellCentre(int c);
+  static double cellRadius(int c);
   static int antipode(int cell);         // the point-reflected cell
 
  private:
