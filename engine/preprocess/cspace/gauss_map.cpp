@@ -13,7 +13,10 @@ namespace {
 struct CellGeometry {
   std::array<std::array<double, 3>, GaussBuckets::kCells> centre;
   std::array<double, GaussBuckets::kCells> radius;
-  std::array<double, GaussBuckets::kCells> cosRadius, sinRadius;  // for overlapsCell
+  std::array<double, GaussBuckets::kCells> cosRadius, sinRadius;  // for capOverlapsCell
+  // The largest angle from a cube face's normal to a point of one of its cells (the same for
+  // every face): max over cells of (angle to the centre + the cell's radius).
+  double faceReach = 0;
 };
 
 void facePoint(int f, double u, double w, double* out) {
@@ -47,6 +50,9 @@ const CellGeometry& geometry() {
           cg.radius[c] = r;
           cg.cosRadius[c] = std::cos(r);
           cg.sinRadius[c] = std::sin(r);
+          double normal[3] = {0, 0, 0};
+          normal[f / 2] = f % 2 ? -1.0 : 1.0;
+          cg.faceReach = std::max(cg.faceReach, angleBetween(normal, cg.centre[c].data()) + r);
         }
     return cg;
   }();
@@ -171,40 +177,8 @@ void grow(double* box, const double* other) {
 void GaussBuckets::build(const std::vector<Cap>& caps, const std::vector<bool>& active, const std::vector<double>& boxes) {
   const CellGeometry& g = geometry();
   const std::size_t n = caps.size();
-  std::vector<std::vector<std::uint32_t>> perCell(kCells);
-  cellStart_.assign(n + 1, 0);
-  cells_.clear();
-  always_.clear();
-  for (std::size_t i = 0; i < n; ++i) {
-    cellStart_[i] = static_cast<std::uint32_t>(cells_.size());
-    if (!active[i] || caps[i].none) continue;
-    if (caps[i].radius >= kWholeSphere) {
-      always_.push_back(static_cast<std::uint32_t>(i));
-      continue;
-    }
-    std::array<bool, kCells> hit{};
-    const double cosA = std::cos(caps[i].radius + kCapMargin), sinA = std::sin(caps[i].radius + kCapMargin);
-    for (int c = 0; c < kCells; ++c)
-      if (capOverlapsCell(caps[i], cosA, sinA, g, c)) {
-        hit[c] = true;
-        if (caps[i].symmetric) hit[antipode(c)] = true;
-      }
-    for (int c = 0; c < kCells; ++c)
-      if (hit[c]) {
-        perCell[c].push_back(static_cast<std::uint32_t>(i));
-        cells_.push_back(static_cast<std::uint32_t>(c));
-      }
-  }
-  cellStart_[n] = static_cast<std::uint32_t>(cells_.size());
-  start_.assign(kCells + 1, 0);
-  items_.clear();
-  for (int c = 0; c < kCells; ++c) {
-    start_[c] = static_cast<std::uint32_t>(items_.size());
-    items_.insert(items_.end(), perCell[c].begin(), perCell[c].end());
-  }
-  start_[kCells] = static_cast<std::uint32_t>(items_.size());
-
-  // Morton order of the item box centres within every list, then the chunk boxes.
+  // Morton codes of the item box centres: every list is in (code, index) order, which one sort
+  // of the items gives all lists at once when they are filled in that order.
   double all[6] = {HUGE_VAL, HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL};  // lo[3], hi[3]
   for (std::size_t i = 0; i < n; ++i) grow(all, &boxes[6 * i]);
   const double* lo = all;
@@ -218,9 +192,56 @@ void GaussBuckets::build(const std::vector<Cap>& caps, const std::vector<bool>& 
     }
     code[i] = mortonCode(t);
   }
-  auto byCode = [&](std::uint32_t x, std::uint32_t y) { return code[x] != code[y] ? code[x] < code[y] : x < y; };
-  for (int c = 0; c < kCells; ++c) std::sort(items_.begin() + start_[c], items_.begin() + start_[c + 1], byCode);
-  std::sort(always_.begin(), always_.end(), byCode);
+  std::vector<std::uint32_t> byCode(n);
+  for (std::size_t i = 0; i < n; ++i) byCode[i] = static_cast<std::uint32_t>(i);
+  std::sort(byCode.begin(), byCode.end(),
+            [&](std::uint32_t x, std::uint32_t y) { return code[x] != code[y] ? code[x] < code[y] : x < y; });
+
+  // Each item's cells, in cell order, and each cell's count.
+  std::vector<std::uint32_t> count(kCells, 0);
+  std::vector<bool> always(n, false);
+  cellStart_.assign(n + 1, 0);
+  cells_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    cellStart_[i] = static_cast<std::uint32_t>(cells_.size());
+    if (!active[i] || caps[i].none) continue;
+    if (caps[i].radius >= kWholeSphere) {
+      always[i] = true;
+      continue;
+    }
+    std::array<bool, kCells> hit{};
+    const double reach = caps[i].radius + kCapMargin;
+    const double cosA = std::cos(reach), sinA = std::sin(reach);
+    // A cube face whose normal is farther from the axis than the cap's reach plus the farthest
+    // reach of any of its cells (less rounding) holds no cell of the cap: skipped whole.
+    const double faceLimit = reach + g.faceReach + 1e-9;
+    const double cosFace = faceLimit < 3.14 ? std::cos(faceLimit) : -2.0;
+    for (int f = 0; f < 6; ++f) {
+      const double towards = (f % 2 ? -1.0 : 1.0) * caps[i].axis[f / 2];  // axis · face normal
+      if (towards < cosFace) continue;
+      for (int c = f * kG * kG; c < (f + 1) * kG * kG; ++c)
+        if (capOverlapsCell(caps[i], cosA, sinA, g, c)) {
+          hit[c] = true;
+          if (caps[i].symmetric) hit[antipode(c)] = true;
+        }
+    }
+    for (int c = 0; c < kCells; ++c)
+      if (hit[c]) {
+        ++count[c];
+        cells_.push_back(static_cast<std::uint32_t>(c));
+      }
+  }
+  cellStart_[n] = static_cast<std::uint32_t>(cells_.size());
+  start_.assign(kCells + 1, 0);
+  for (int c = 0; c < kCells; ++c) start_[c + 1] = start_[c] + count[c];
+  items_.assign(start_[kCells], 0);
+  always_.clear();
+  std::vector<std::uint32_t> cursor(start_.begin(), start_.end() - 1);
+  for (const std::uint32_t i : byCode) {
+    if (always[i]) always_.push_back(i);
+    for (std::uint32_t k = cellStart_[i]; k < cellStart_[i + 1]; ++k) items_[cursor[cells_[k]]++] = i;
+  }
+
   chunkStart_.assign(kCells + 2, 0);
   chunkBox_.clear();
   for (int l = 0; l <= kAlways; ++l) {
