@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include <tbb/parallel_for.h>
+
 #include "engine/geometry/morton.h"
 #include "engine/geometry/predicates_impl.h"
 
@@ -197,36 +199,42 @@ void GaussBuckets::build(const std::vector<Cap>& caps, const std::vector<bool>& 
   std::sort(byCode.begin(), byCode.end(),
             [&](std::uint32_t x, std::uint32_t y) { return code[x] != code[y] ? code[x] < code[y] : x < y; });
 
-  // Each item's cells, in cell order, and each cell's count.
-  std::vector<std::uint32_t> count(kCells, 0);
+  // Each item's cells as a bit set (items in parallel: the largest group's topology is the
+  // blocking stage's serial start), then, in item order, its cells and each cell's count.
+  constexpr int kWords = (kCells + 63) / 64;
+  std::vector<std::array<std::uint64_t, kWords>> hits(n);
   std::vector<bool> always(n, false);
+  for (std::size_t i = 0; i < n; ++i) always[i] = active[i] && !caps[i].none && caps[i].radius >= kWholeSphere;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 512), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      hits[i].fill(0);
+      if (!active[i] || caps[i].none || always[i]) continue;
+      const auto set = [&](int c) { hits[i][c / 64] |= std::uint64_t{1} << (c % 64); };
+      const double reach = caps[i].radius + kCapMargin;
+      const double cosA = std::cos(reach), sinA = std::sin(reach);
+      // A cube face whose normal is farther from the axis than the cap's reach plus the farthest
+      // reach of any of its cells (less rounding) holds no cell of the cap: skipped whole.
+      const double faceLimit = reach + g.faceReach + 1e-9;
+      const double cosFace = faceLimit < 3.14 ? std::cos(faceLimit) : -2.0;
+      for (int f = 0; f < 6; ++f) {
+        const double towards = (f % 2 ? -1.0 : 1.0) * caps[i].axis[f / 2];  // axis · face normal
+        if (towards < cosFace) continue;
+        for (int c = f * kG * kG; c < (f + 1) * kG * kG; ++c)
+          if (capOverlapsCell(caps[i], cosA, sinA, g, c)) {
+            set(c);
+            if (caps[i].symmetric) set(antipode(c));
+          }
+      }
+    }
+  });
+  std::vector<std::uint32_t> count(kCells, 0);
   cellStart_.assign(n + 1, 0);
   cells_.clear();
   for (std::size_t i = 0; i < n; ++i) {
     cellStart_[i] = static_cast<std::uint32_t>(cells_.size());
-    if (!active[i] || caps[i].none) continue;
-    if (caps[i].radius >= kWholeSphere) {
-      always[i] = true;
-      continue;
-    }
-    std::array<bool, kCells> hit{};
-    const double reach = caps[i].radius + kCapMargin;
-    const double cosA = std::cos(reach), sinA = std::sin(reach);
-    // A cube face whose normal is farther from the axis than the cap's reach plus the farthest
-    // reach of any of its cells (less rounding) holds no cell of the cap: skipped whole.
-    const double faceLimit = reach + g.faceReach + 1e-9;
-    const double cosFace = faceLimit < 3.14 ? std::cos(faceLimit) : -2.0;
-    for (int f = 0; f < 6; ++f) {
-      const double towards = (f % 2 ? -1.0 : 1.0) * caps[i].axis[f / 2];  // axis · face normal
-      if (towards < cosFace) continue;
-      for (int c = f * kG * kG; c < (f + 1) * kG * kG; ++c)
-        if (capOverlapsCell(caps[i], cosA, sinA, g, c)) {
-          hit[c] = true;
-          if (caps[i].symmetric) hit[antipode(c)] = true;
-        }
-    }
-    for (int c = 0; c < kCells; ++c)
-      if (hit[c]) {
+    for (int w = 0; w < kWords; ++w)
+      for (std::uint64_t bits = hits[i][w]; bits != 0; bits &= bits - 1) {
+        const int c = 64 * w + __builtin_ctzll(bits);
         ++count[c];
         cells_.push_back(static_cast<std::uint32_t>(c));
       }
