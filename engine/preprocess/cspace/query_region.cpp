@@ -238,17 +238,29 @@ std::optional<QueryRegion> QueryRegion::of(const std::vector<AnyHitQuery>& anyHi
   // grid is the same for any thread count. (The 512-part engine's 11.7 M queries make 470 K
   // families: serial, this was 57 % of its blocking stage.)
   constexpr int kSerialFrom = 6;
-  auto survivors = [&](const int* b, const int* e, const std::vector<int>& in, std::vector<int>& out) {
-    double c[3], h[3];
+  auto nodeBox = [&](const int* b, const int* e, double* c, double* h) {
     for (int a = 0; a < 3; ++a) {
       const double l = g.lo_[a] + b[a] * cellSize[a], u = g.lo_[a] + e[a] * cellSize[a];
       c[a] = 0.5 * (l + u);
       h[a] = 0.5 * (u - l);
     }
+  };
+  auto survivors = [&](const int* b, const int* e, const std::vector<int>& in, std::vector<int>& out) {
+    double c[3], h[3];
+    nodeBox(b, e, c, h);
     out.clear();
     for (int k : in)
       if (fams[static_cast<std::size_t>(k)].meets(c, h)) out.push_back(k);
   };
+  // A single cell is reached as soon as one family meets it (a third of all tests were there).
+  auto anyMeets = [&](const int* b, const int* e, const std::vector<int>& in) {
+    double c[3], h[3];
+    nodeBox(b, e, c, h);
+    for (int k : in)
+      if (fams[static_cast<std::size_t>(k)].meets(c, h)) return true;
+    return false;
+  };
+  auto single = [](const int* b, const int* e) { return e[0] - b[0] == 1 && e[1] - b[1] == 1 && e[2] - b[2] == 1; };
   // Splits [b, e) along its longest axis into [b, e1) and [b2, e); false for a single cell.
   auto split = [](const int* b, const int* e, int* e1, int* b2) {
     int axis = 0;
@@ -263,6 +275,10 @@ std::optional<QueryRegion> QueryRegion::of(const std::vector<AnyHitQuery>& anyHi
   };
   auto mark = [&](const int* b) { reached[(static_cast<std::size_t>(b[0]) * ny + b[1]) * nz + b[2]] = 1; };
   auto serial = [&](auto&& self, const int* b, const int* e, std::vector<std::vector<int>>& alive, int depth) -> void {
+    if (single(b, e)) {
+      if (anyMeets(b, e, alive[static_cast<std::size_t>(depth)])) mark(b);
+      return;
+    }
     std::vector<int>& mine = alive[static_cast<std::size_t>(depth) + 1];
     survivors(b, e, alive[static_cast<std::size_t>(depth)], mine);
     if (mine.empty()) return;
