@@ -156,7 +156,7 @@ std::optional<std::vector<cspace::ObstacleView>> DeviceObstacleBuilder::build(cs
       bitsOff[j] = bits.size();
       sumsOff[j] = sumsTotal;
       bits.insert(bits.end(), job.region->bits().begin(), job.region->bits().end());
-      sumsTotal += job.region->sums().size();
+      sumsTotal += job.region->sumCount();
       regionJobs.push_back(static_cast<int>(j));
     }
     auto addSeg = [](std::vector<Segment>& segs, std::uint32_t& blocks, int jj, int xIsB, std::uint32_t items) {

@@ -199,7 +199,7 @@ std::uint64_t candidateEstimate(const MeshTopology& a, const MeshTopology& b) {
 // The part of C(A, B) the job's queries can reach, when the obstacle is large enough for the
 // region to pay (BlockingOptions::pruneFromCandidates) and the region leaves enough out.
 std::optional<QueryRegion> regionOf(const CastJob& job, const MeshTopology& a, const MeshTopology& b, double delta,
-                                    const BlockingOptions& opt) {
+                                    const BlockingOptions& opt, bool hostSums) {
   const std::uint64_t candidates = candidateEstimate(a, b);
   if (candidates < opt.pruneFromCandidates || a.vertexCount() == 0 || b.vertexCount() == 0) return std::nullopt;
   double aLo[3], aHi[3], bLo[3], bHi[3], lo[3], hi[3];  // the obstacle's box: b − a over both vertex sets
@@ -211,7 +211,7 @@ std::optional<QueryRegion> regionOf(const CastJob& job, const MeshTopology& a, c
   }
   // Finer grids for larger obstacles: 16³ cells from 64K candidates, 32³ from 1M, 64³ from 16M.
   const int cells = candidates >= (16u << 20) ? 64 : candidates >= (1u << 20) ? 32 : 16;
-  std::optional<QueryRegion> r = QueryRegion::of(job.anyHit, job.firstStop, delta, lo, hi, cells);
+  std::optional<QueryRegion> r = QueryRegion::of(job.anyHit, job.firstStop, delta, lo, hi, cells, hostSums);
   if (r && r->reachedFraction() > 0.6) return std::nullopt;  // the checks would cost more than they save
   return r;
 }
@@ -306,7 +306,8 @@ void evaluate(const Stage& sg, const std::vector<int>& selected, const std::vect
       (*copies)[j] = dropDuplicateQueries(job);  // copies of a query are cast once (query_dedupe.h)
       const MeshTopology& ta = sg.topo[groups.first];
       const MeshTopology& tb = sg.topo[groups.second];
-      std::optional<QueryRegion> region = regionOf(job, ta, tb, q.info.delta, sg.opt);
+      // A caster that builds the obstacles computes the prefix sums itself (on the device).
+      std::optional<QueryRegion> region = regionOf(job, ta, tb, q.info.delta, sg.opt, !sg.caster.buildsObstacles());
       if (region) {
         ++regions[j];
         reachedSum[j] = region->reachedFraction();

@@ -198,7 +198,7 @@ void dropDuplicates(std::vector<Family>& fams) {
 
 std::optional<QueryRegion> QueryRegion::of(const std::vector<AnyHitQuery>& anyHit,
                                            const std::vector<FirstStopQuery>& firstStop, double delta,
-                                           const double* lo, const double* hi, int cells) {
+                                           const double* lo, const double* hi, int cells, bool hostSums) {
   std::vector<Family> fams = familiesOf(anyHit, firstStop, delta);
   if (fams.empty()) return std::nullopt;
   // Part pairs of one group pair that stand in the same relative place (the synthetic engine's
@@ -309,21 +309,31 @@ std::optional<QueryRegion> QueryRegion::of(const std::vector<AnyHitQuery>& anyHi
   g.bits_.assign((reached.size() + 63) / 64, 0);
   for (std::size_t c = 0; c < reached.size(); ++c)
     if (reached[c]) g.bits_[c / 64] |= std::uint64_t{1} << (c % 64);
-  g.sum_.assign(static_cast<std::size_t>(nx + 1) * (ny + 1) * (nz + 1), 0);
   std::size_t count = 0;
-  for (int i = 0; i < nx; ++i)
-    for (int j = 0; j < ny; ++j)
-      for (int k = 0; k < nz; ++k) {
-        const std::uint32_t r = reached[(static_cast<std::size_t>(i) * ny + j) * nz + k];
-        count += r;
-        auto idx = [&](int x, int y, int z) {
-          return (static_cast<std::size_t>(x) * (ny + 1) + static_cast<std::size_t>(y)) * (nz + 1) +
-                 static_cast<std::size_t>(z);
-        };
-        g.sum_[idx(i + 1, j + 1, k + 1)] = r + g.sum_[idx(i, j + 1, k + 1)] + g.sum_[idx(i + 1, j, k + 1)] +
-                                           g.sum_[idx(i + 1, j + 1, k)] - g.sum_[idx(i, j, k + 1)] -
-                                           g.sum_[idx(i, j + 1, k)] - g.sum_[idx(i + 1, j, k)] + g.sum_[idx(i, j, k)];
+  for (const std::uint8_t r : reached) count += r;
+  if (hostSums) {
+    // (n+1)³ prefix counts, one axis at a time (exact integers, so the order does not matter):
+    // three sequential passes instead of the eight-term recurrence per cell.
+    const std::size_t sy = static_cast<std::size_t>(nz + 1), sx = static_cast<std::size_t>(ny + 1) * sy;
+    g.sum_.assign(static_cast<std::size_t>(nx + 1) * sx, 0);
+    for (int i = 0; i < nx; ++i)
+      for (int j = 0; j < ny; ++j) {
+        const std::uint8_t* in = &reached[(static_cast<std::size_t>(i) * ny + j) * nz];
+        std::uint32_t* row = &g.sum_[(i + 1) * sx + (j + 1) * sy];
+        for (int k = 0; k < nz; ++k) row[k + 1] = row[k] + in[k];
       }
+    for (int i = 1; i <= nx; ++i)
+      for (int j = 1; j <= ny; ++j) {
+        std::uint32_t* row = &g.sum_[i * sx + j * sy];
+        const std::uint32_t* prev = row - sy;
+        for (int k = 1; k <= nz; ++k) row[k] += prev[k];
+      }
+    for (int i = 1; i <= nx; ++i) {
+      std::uint32_t* plane = &g.sum_[i * sx];
+      const std::uint32_t* prev = plane - sx;
+      for (std::size_t c = 0; c < sx; ++c) plane[c] += prev[c];
+    }
+  }
   g.reached_ = static_cast<double>(count) / static_cast<double>(reached.size());
   return g;
 }

@@ -16,6 +16,7 @@
 #include <optional>
 #include <vector>
 
+#include "engine/core/error.h"
 #include "engine/core/hd.h"
 #include "engine/preprocess/cspace/ray_caster.h"
 
@@ -49,13 +50,18 @@ class QueryRegion {
   // The region of a job's queries over the obstacle box [lo, hi] (b − a over both
   // representatives' vertices); `cells` per axis (at most 64). Empty when a region would not prune:
   // no queries at all is a region of nothing, which the caller never builds (no job).
+  // hostSums false leaves out the prefix sums, for a caster that computes them itself (the GPU's
+  // C-space build): such a region answers no mayMeet on the host.
   static std::optional<QueryRegion> of(const std::vector<AnyHitQuery>& anyHit,
                                        const std::vector<FirstStopQuery>& firstStop, double delta,
-                                       const double* lo, const double* hi, int cells);
+                                       const double* lo, const double* hi, int cells, bool hostSums = true);
 
   // False only if no query can meet the closed box [lo, hi]. The C-space build asks it for every
   // chunk of candidates and every candidate in a reached chunk.
-  bool mayMeet(const double* lo, const double* hi) const { return grid().mayMeet(lo, hi); }
+  bool mayMeet(const double* lo, const double* hi) const {
+    if (sum_.empty()) throw Error("internal error: a query region without prefix sums asked on the host");
+    return grid().mayMeet(lo, hi);
+  }
   // The grid over this region's own arrays (valid while it lives and is not moved); the GPU
   // copies the arrays and points a copy of the grid at them.
   RegionGrid grid() const {
@@ -66,7 +72,10 @@ class QueryRegion {
     return g;
   }
   const std::vector<std::uint64_t>& bits() const { return bits_; }
-  const std::vector<std::uint32_t>& sums() const { return sum_; }
+  const std::vector<std::uint32_t>& sums() const { return sum_; }  // empty without hostSums
+  std::size_t sumCount() const {  // (n+1)³, with or without the host's copy
+    return static_cast<std::size_t>(n_[0] + 1) * static_cast<std::size_t>(n_[1] + 1) * static_cast<std::size_t>(n_[2] + 1);
+  }
 
   // Share of grid cells some query may reach (what is left to build, roughly).
   double reachedFraction() const { return reached_; }

@@ -213,3 +213,49 @@ TEST_CASE("a query region of repeated queries is the region of one copy of them"
     CHECK(two->sums() == one->sums());
   }
 }
+
+// The prefix sums answer every box larger than a few cells: each one's count of reached cells,
+// inclusion–exclusion over 8 corners, against the bits counted one by one. Without hostSums (a
+// caster that computes them itself) the bits are the same and the host answers nothing.
+TEST_CASE("a query region's prefix sums count its reached cells") {
+  std::mt19937_64 rng(17);
+  const double lo[3] = {-2, -2.5, -1.5}, hi[3] = {2.5, 2, 3};
+  std::size_t boxes = 0, reachedBoxes = 0;
+  for (int s = 0; s < effort(10, 3); ++s) {
+    const RandomJob j = randomJob(rng);
+    for (const int cells : {16, 33, 64}) {
+      const auto r = cspace::QueryRegion::of(j.rays, j.segs, j.delta, lo, hi, cells);
+      REQUIRE(r.has_value());
+      const cspace::RegionGrid g = r->grid();
+      CHECK(r->sums().size() == r->sumCount());
+      std::uniform_int_distribution<int> cell(0, g.n[0]);
+      for (int k = 0; k < 300; ++k) {
+        int b[3], e[3];
+        for (int c = 0; c < 3; ++c) {
+          b[c] = cell(rng) % g.n[c];
+          e[c] = std::min(g.n[c], b[c] + 1 + cell(rng) % 12);
+        }
+        std::uint32_t brute = 0;
+        for (int x = b[0]; x < e[0]; ++x)
+          for (int y = b[1]; y < e[1]; ++y)
+            for (int z = b[2]; z < e[2]; ++z) brute += g.bit(x, y, z);
+        const std::uint32_t counted = g.at(e[0], e[1], e[2]) - g.at(b[0], e[1], e[2]) - g.at(e[0], b[1], e[2]) -
+                                      g.at(e[0], e[1], b[2]) + g.at(b[0], b[1], e[2]) + g.at(b[0], e[1], b[2]) +
+                                      g.at(e[0], b[1], b[2]) - g.at(b[0], b[1], b[2]);
+        REQUIRE(counted == brute);
+        ++boxes;
+        reachedBoxes += brute > 0;
+      }
+      const auto bare = cspace::QueryRegion::of(j.rays, j.segs, j.delta, lo, hi, cells, false);
+      REQUIRE(bare.has_value());
+      CHECK(bare->bits() == r->bits());
+      CHECK(bare->sums().empty());
+      CHECK(bare->sumCount() == r->sumCount());
+      const double p[3] = {0, 0, 0};
+      CHECK_THROWS_AS((void)bare->mayMeet(p, p), Error);
+    }
+  }
+  MESSAGE(boxes << " cell boxes counted, " << reachedBoxes << " with reached cells");
+  CHECK(reachedBoxes > 0);
+  CHECK(reachedBoxes < boxes);
+}
