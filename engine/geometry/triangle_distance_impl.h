@@ -182,7 +182,8 @@ DISMANTLE_HD inline bool segTri2(const P2& p, const P2& q, const P2& a, const P2
 
 DISMANTLE_HD inline D3 planeNormal(const D3& a, const D3& b, const D3& c) { return cross(b - a, c - a); }
 
-// Are all vertices of B strictly on one side of A's plane (with the same tolerance as sign3)?
+// Are all vertices of B strictly on one side of A's plane? Exactly when sign3(A0, A1, A2, B[k]) is
+// the same non-zero sign for every k (the same determinant and scale, rounded in the same order).
 DISMANTLE_HD inline bool strictlyAbovePlane(const D3 A[3], const D3 B[3]) {
   const D3 e1 = A[1] - A[0], e2 = A[2] - A[0];
   const D3 n = cross(e1, e2);
@@ -191,7 +192,7 @@ DISMANTLE_HD inline bool strictlyAbovePlane(const D3 A[3], const D3 B[3]) {
   for (int k = 0; k < 3; ++k) {
     const D3 d = B[k] - A[0];
     const double det = dot(n, d);
-    if (absOf(det) <= kRelTol * len * norm(d)) return false;
+    if (absOf(det) <= kRelTol * (len * norm(d))) return false;  // sign3's zero, rounded alike
     const int s = det > 0 ? 1 : -1;
     if (side != 0 && s != side) return false;
     side = s;
@@ -215,6 +216,10 @@ DISMANTLE_HD inline bool segmentIntersectsTriangle(const D3& p, const D3& q, con
 }
 
 DISMANTLE_HD inline bool trianglesIntersect(const D3 A[3], const D3 B[3]) {
+  // Triangles whose planes separate each other's vertices cannot meet: the common case (nearly
+  // coplanar neighbours, parallel contact faces) costs one normal and three lengths instead of six
+  // sign3 (eighteen lengths). It answers what strictlyOneSide below would.
+  if (strictlyAbovePlane(A, B) || strictlyAbovePlane(B, A)) return false;
   int sa[3], sb[3];
   for (int k = 0; k < 3; ++k) {
     sa[k] = sign3(B[0], B[1], B[2], A[k]);
@@ -242,14 +247,8 @@ DISMANTLE_HD inline bool trianglesIntersect(const D3 A[3], const D3 B[3]) {
   return false;
 }
 
-// Triangles whose planes do not separate each other's vertices cannot meet; only the others need
-// the full intersection test (this keeps the common, nearly coplanar case cheap).
-DISMANTLE_HD inline bool trianglesMeet(const D3 A[3], const D3 B[3]) {
-  return !strictlyAbovePlane(A, B) && !strictlyAbovePlane(B, A) && trianglesIntersect(A, B);
-}
-
 DISMANTLE_HD inline double triangleTriangleDistanceSq(const D3 A[3], const D3 B[3]) {
-  if (trianglesMeet(A, B)) return 0.0;
+  if (trianglesIntersect(A, B)) return 0.0;
   double best = std::numeric_limits<double>::infinity();
   for (int i = 0; i < 3; ++i) {
     best = minOf(best, pointTriangleDistanceSq(A[i], B[0], B[1], B[2]));
@@ -264,7 +263,7 @@ DISMANTLE_HD inline double triangleTriangleDistanceSq(const D3 A[3], const D3 B[
 // The same distance when it is below boundSq; otherwise some value >= boundSq (sub-distances that
 // box bounds show cannot go below the running minimum are skipped).
 DISMANTLE_HD inline double triangleTriangleDistanceSqBelow(const D3 A[3], const D3 B[3], double boundSq) {
-  if (trianglesMeet(A, B)) return 0.0;
+  if (trianglesIntersect(A, B)) return 0.0;
   const Box3 boxA = boxOf(A), boxB = boxOf(B);
   Box3 edgeA[3], edgeB[3];
   for (int i = 0; i < 3; ++i) {
