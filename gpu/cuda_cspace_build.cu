@@ -27,6 +27,37 @@ void append(std::vector<T>& all, const std::vector<T>& part, std::size_t& offset
   all.insert(all.end(), part.begin(), part.end());
 }
 
+// A GaussBuckets' five arrays appended to one buffer; their offsets, or none when it was never
+// built (a surface's solid buckets).
+struct BucketOffsets {
+  std::size_t start = 0, items = 0, always = 0, cellStart = 0, cells = 0, alwaysCount = 0;
+  bool valid = false;
+};
+BucketOffsets appendBuckets(std::vector<std::uint32_t>& all, const cspace::GaussBuckets& b, std::size_t items) {
+  BucketOffsets o;
+  o.valid = b.listStart().size() == cspace::GaussBuckets::kCells + 1 && b.itemCellStart().size() == items + 1;
+  if (!o.valid) return o;
+  append(all, b.listStart(), o.start);
+  append(all, b.listItems(), o.items);
+  append(all, b.alwaysItems(), o.always);
+  append(all, b.itemCellStart(), o.cellStart);
+  append(all, b.itemCells(), o.cells);
+  o.alwaysCount = b.alwaysItems().size();
+  return o;
+}
+DevBuckets devBuckets(const std::uint32_t* base, const BucketOffsets& o) {
+  DevBuckets d;
+  if (!o.valid) return d;
+  d.start = base + o.start;
+  d.items = base + o.items;
+  d.always = base + o.always;
+  d.cellStart = base + o.cellStart;
+  d.cells = base + o.cells;
+  d.alwaysCount = static_cast<std::uint32_t>(o.alwaysCount);
+  d.valid = 1;
+  return d;
+}
+
 }  // namespace
 
 struct DeviceObstacleBuilder::Impl {
@@ -36,7 +67,9 @@ struct DeviceObstacleBuilder::Impl {
   DeviceBuffer<std::uint32_t> nbrStart, nbr;
   DeviceBuffer<CapReach> vertexReach, surfaceVertexReach, edgeReach, surfaceEdgeReach;
   DeviceBuffer<TopoEdge> edges;
+  DeviceBuffer<std::uint32_t> buckets;  // every group's edge buckets (appendBuckets)
   DeviceBuffer<DevTopo> topo;
+  bool bucketedEdges = false;
   // Per batch.
   DeviceBuffer<DevBuildJob> jobs;
   DeviceBuffer<Segment> fvSegs, eeSegs;
@@ -52,6 +85,8 @@ struct DeviceObstacleBuilder::Impl {
 DeviceObstacleBuilder::DeviceObstacleBuilder() : impl_(std::make_unique<Impl>()) {}
 DeviceObstacleBuilder::~DeviceObstacleBuilder() = default;
 
+void DeviceObstacleBuilder::setBucketedEdges(bool on) { impl_->bucketedEdges = on; }
+
 void DeviceObstacleBuilder::prepare(const std::vector<cspace::MeshTopology>& topology) {
   Impl& m = *impl_;
   std::vector<double> xyz, normals;
@@ -63,6 +98,8 @@ void DeviceObstacleBuilder::prepare(const std::vector<cspace::MeshTopology>& top
     std::size_t xyz, normals, tris, nbrStart, nbr, vr, svr, er, ser, edges;
   };
   std::vector<Offsets> off(topology.size());
+  std::vector<std::uint32_t> buckets;
+  std::vector<BucketOffsets> solidOff(topology.size()), surfaceOff(topology.size());
   for (std::size_t g = 0; g < topology.size(); ++g) {
     const cspace::MeshTopology& t = topology[g];
     append(xyz, t.xyz, off[g].xyz);
@@ -75,6 +112,8 @@ void DeviceObstacleBuilder::prepare(const std::vector<cspace::MeshTopology>& top
     append(er, t.edgeReach, off[g].er);
     append(ser, t.surfaceEdgeReach, off[g].ser);
     append(edges, t.edges, off[g].edges);
+    solidOff[g] = appendBuckets(buckets, t.edgeBuckets, t.edges.size());
+    surfaceOff[g] = appendBuckets(buckets, t.surfaceEdgeBuckets, t.edges.size());
   }
   // Every buffer holds at least one element, so every pointer below is a valid device address.
   auto up = [](auto& buf, auto& host) {
@@ -91,6 +130,7 @@ void DeviceObstacleBuilder::prepare(const std::vector<cspace::MeshTopology>& top
   up(m.edgeReach, er);
   up(m.surfaceEdgeReach, ser);
   up(m.edges, edges);
+  up(m.buckets, buckets);
   m.hostTopo.assign(topology.size(), DevTopo{});
   for (std::size_t g = 0; g < topology.size(); ++g) {
     const cspace::MeshTopology& t = topology[g];
@@ -105,6 +145,8 @@ void DeviceObstacleBuilder::prepare(const std::vector<cspace::MeshTopology>& top
     d.edgeReach = m.edgeReach.data() + off[g].er;
     d.surfaceEdgeReach = m.surfaceEdgeReach.data() + off[g].ser;
     d.edges = m.edges.data() + off[g].edges;
+    d.edgeBuckets = devBuckets(m.buckets.data(), solidOff[g]);
+    d.surfaceEdgeBuckets = devBuckets(m.buckets.data(), surfaceOff[g]);
     d.vertices = static_cast<std::uint32_t>(t.vertexCount());
     d.triangles = static_cast<std::uint32_t>(t.triangles.size());
     d.edgeCount = static_cast<std::uint32_t>(t.edges.size());
@@ -206,7 +248,8 @@ std::optional<std::vector<cspace::ObstacleView>> DeviceObstacleBuilder::build(cs
     timing_.faceVertexSeconds += secondsSince(t0);
     t0 = Clock::now();
     if (eeBlocks) {
-      launchEdgeEdge(m.eeSegs.data(), static_cast<int>(ee.size()), eeBlocks, m.topo.data(), m.jobs.data(), out);
+      launchEdgeEdge(m.eeSegs.data(), static_cast<int>(ee.size()), eeBlocks, m.topo.data(), m.jobs.data(), out,
+                     m.bucketedEdges);
     }
     m.counter.download(&total, 1);  // synchronises
     timing_.edgeEdgeSeconds += secondsSince(t0);

@@ -41,6 +41,10 @@ class DeviceObstacleBuilder {
   // obstacle (4), sort keys (16) and indices (8), and up to one node (64: leaves hold 2–4).
   std::uint64_t primitiveCapacity();
   static constexpr double kBytesPerPrimitive = 2 * 28 + 4 + 16 + 8 + 64;
+  // The edge–edge scan over each A edge's Gauss-map lists of B's edges (the host's candidates,
+  // CSpaceObject::build) instead of every pair: the same primitives (tests/gpu/
+  // blocking_equality_test.cpp), far fewer candidates tested. Off by default until measured.
+  void setBucketedEdges(bool on);
   // Seconds (host clock, the device synchronised at each boundary) since the last reset: culling
   // face–vertex candidates, edge–edge candidates (their kernels, reruns included), and the trees.
   struct Timing {

@@ -151,8 +151,58 @@ struct EdgeSlot {
   int active;
 };
 
-// edge(B) ⊕ edge(−A), the host's edge scan: kPerBlock edges of A per block, B's edges over the
-// threads; each pair kept gives the parallelogram's two triangles.
+// A's edge ia as both edge scans test it: inactive when rule 3 or the region rules it out.
+__device__ EdgeSlot edgeSlotOf(const DevBuildJob& J, const DevTopo& A, const DevTopo& B, std::uint32_t ia) {
+  EdgeSlot s;
+  s.active = ia < A.edgeCount;
+  if (!s.active) return s;
+  const TopoEdge ea = A.edges[ia];
+  s.v0 = ea.v0, s.v1 = ea.v1, s.w0 = ea.w0, s.w1 = ea.w1;
+  const double* p0 = A.xyz + 3 * std::size_t{ea.v0};
+  const double* p1 = A.xyz + 3 * std::size_t{ea.v1};
+  for (int c = 0; c < 3; ++c) s.lo[c] = fmin(p0[c], p1[c]), s.hi[c] = fmax(p0[c], p1[c]);
+  s.active = !(J.doCull && ea.reflex) && reachable(J, B.lo, B.hi, s.lo, s.hi);  // rule 3, region
+  if (J.cull) s.cap = J.doCull ? A.edgeReach[ia] : A.surfaceEdgeReach[ia];
+  return s;
+}
+
+// B's edge ib as the scans test it against A's: skip when rule 3 rules it out.
+struct BEdge {
+  TopoEdge e;
+  CapReach cap;
+  const double *b0, *b1;
+  double lo[3], hi[3];
+  bool skip;
+};
+__device__ BEdge bEdgeOf(const DevBuildJob& J, const DevTopo& B, std::uint32_t ib) {
+  BEdge b;
+  b.e = B.edges[ib];
+  b.skip = J.doCull && b.e.reflex;  // rule 3
+  b.cap = J.cull ? (J.doCull ? B.edgeReach[ib] : B.surfaceEdgeReach[ib]) : CapReach{};
+  b.b0 = B.xyz + 3 * std::size_t{b.e.v0};
+  b.b1 = B.xyz + 3 * std::size_t{b.e.v1};
+  for (int c = 0; c < 3; ++c) b.lo[c] = fmin(b.b0[c], b.b1[c]), b.hi[c] = fmax(b.b0[c], b.b1[c]);
+  return b;
+}
+
+// One candidate pair, the host's edge scan's tests in order; a kept pair gives the
+// parallelogram's two triangles.
+__device__ void testEdgePair(const Output& out, int job, const DevBuildJob& J, const DevTopo& A, const DevTopo& B,
+                             const EdgeSlot& s, const BEdge& b) {
+  if (!s.active || b.skip) return;
+  if (J.cull && cspace::capsApart(s.cap, b.cap)) return;  // arcs (wedges) cannot meet
+  if (!reachable(J, b.lo, b.hi, s.lo, s.hi)) return;
+  if (J.cull && !cspace::edgeEdgeMayContributeFast<false>(
+                    A.xyz + 3 * std::size_t{s.v0}, A.xyz + 3 * std::size_t{s.v1}, A.xyz + 3 * std::size_t{s.w0},
+                    A.xyz + 3 * std::size_t{s.w1}, b.b0, b.b1, B.xyz + 3 * std::size_t{b.e.w0},
+                    B.xyz + 3 * std::size_t{b.e.w1}))
+    return;  // rule 2
+  const TopoEdge& eb = b.e;
+  emit(out, job, CPrim{{eb.v0, eb.v1, eb.v1}, {s.v0, s.v0, s.v1}, 0}, B.xyz, A.xyz);
+  emit(out, job, CPrim{{eb.v0, eb.v1, eb.v0}, {s.v0, s.v1, s.v1}, 0}, B.xyz, A.xyz);
+}
+
+// edge(B) ⊕ edge(−A), every pair: kPerBlock edges of A per block, B's edges over the threads.
 __global__ void edgeEdgeKernel(const Segment* segs, int nSegs, const DevTopo* topo, const DevBuildJob* jobs,
                                Output out) {
   __shared__ alignas(EdgeSlot) unsigned char storage[kPerBlock * sizeof(EdgeSlot)];
@@ -162,43 +212,61 @@ __global__ void edgeEdgeKernel(const Segment* segs, int nSegs, const DevTopo* to
   const DevTopo& A = topo[J.ga];
   const DevTopo& B = topo[J.gb];
   const std::uint32_t e0 = (blockIdx.x - sg.firstBlock) * kPerBlock;
-  if (threadIdx.x < kPerBlock) {
-    EdgeSlot& s = edges[threadIdx.x];
-    const std::uint32_t ia = e0 + threadIdx.x;
-    s.active = ia < A.edgeCount;
-    if (s.active) {
-      const TopoEdge ea = A.edges[ia];
-      s.v0 = ea.v0, s.v1 = ea.v1, s.w0 = ea.w0, s.w1 = ea.w1;
-      const double* p0 = A.xyz + 3 * std::size_t{ea.v0};
-      const double* p1 = A.xyz + 3 * std::size_t{ea.v1};
-      for (int c = 0; c < 3; ++c) s.lo[c] = fmin(p0[c], p1[c]), s.hi[c] = fmax(p0[c], p1[c]);
-      s.active = !(J.doCull && ea.reflex) && reachable(J, B.lo, B.hi, s.lo, s.hi);  // rule 3, region
-      if (J.cull) s.cap = J.doCull ? A.edgeReach[ia] : A.surfaceEdgeReach[ia];
-    }
-  }
+  if (threadIdx.x < kPerBlock) edges[threadIdx.x] = edgeSlotOf(J, A, B, e0 + threadIdx.x);
   __syncthreads();
   for (std::uint32_t ib = threadIdx.x; ib < B.edgeCount; ib += blockDim.x) {
-    const TopoEdge eb = B.edges[ib];
-    if (J.doCull && eb.reflex) continue;  // rule 3
-    const CapReach capB = J.cull ? (J.doCull ? B.edgeReach[ib] : B.surfaceEdgeReach[ib]) : CapReach{};
-    const double* b0 = B.xyz + 3 * std::size_t{eb.v0};
-    const double* b1 = B.xyz + 3 * std::size_t{eb.v1};
-    double bLo[3], bHi[3];
-    for (int c = 0; c < 3; ++c) bLo[c] = fmin(b0[c], b1[c]), bHi[c] = fmax(b0[c], b1[c]);
-    for (int k = 0; k < kPerBlock; ++k) {
-      const EdgeSlot& s = edges[k];
-      if (!s.active) continue;
-      if (J.cull && cspace::capsApart(s.cap, capB)) continue;  // arcs (wedges) cannot meet
-      if (!reachable(J, bLo, bHi, s.lo, s.hi)) continue;
-      if (J.cull && !cspace::edgeEdgeMayContributeFast<false>(
-                        A.xyz + 3 * std::size_t{s.v0}, A.xyz + 3 * std::size_t{s.v1}, A.xyz + 3 * std::size_t{s.w0},
-                        A.xyz + 3 * std::size_t{s.w1}, b0, b1, B.xyz + 3 * std::size_t{eb.w0},
-                        B.xyz + 3 * std::size_t{eb.w1}))
-        continue;  // rule 2
-      emit(out, sg.job, CPrim{{eb.v0, eb.v1, eb.v1}, {s.v0, s.v0, s.v1}, 0}, B.xyz, A.xyz);
-      emit(out, sg.job, CPrim{{eb.v0, eb.v1, eb.v0}, {s.v0, s.v1, s.v1}, 0}, B.xyz, A.xyz);
+    const BEdge b = bEdgeOf(J, B, ib);
+    if (b.skip) continue;
+    for (int k = 0; k < kPerBlock; ++k) testEdgePair(out, sg.job, J, A, B, edges[k], b);
+  }
+}
+
+// Does B's edge ib list `list` among its cells (ascending)?
+__device__ bool inList(const DevBuckets& b, std::uint32_t ib, int list) {
+  for (std::uint32_t k = b.cellStart[ib]; k < b.cellStart[ib + 1]; ++k) {
+    const int c = static_cast<int>(b.cells[k]);
+    if (c >= list) return c == list;
+  }
+  return false;
+}
+
+// edge(B) ⊕ edge(−A) through the Gauss-map lists, CSpaceObject::build's candidates: one warp per
+// A edge (kPerBlock per block) walks B's lists of the cells its arc covers (−A's: the antipodes
+// of A's cells; surfaces: the cells themselves) and B's edges too wide to bucket. A B edge in
+// several of those lists is tested from the first only. An arc wider than the buckets (or no
+// culling) takes every B edge, as on the host.
+__global__ void edgeEdgeBucketKernel(const Segment* segs, int nSegs, const DevTopo* topo, const DevBuildJob* jobs,
+                                     Output out) {
+  const Segment sg = blockSegment(segs, nSegs);
+  const DevBuildJob& J = jobs[sg.job];
+  const DevTopo& A = topo[J.ga];
+  const DevTopo& B = topo[J.gb];
+  const std::uint32_t lane = threadIdx.x % 32;
+  const std::uint32_t ia = (blockIdx.x - sg.firstBlock) * kPerBlock + threadIdx.x / 32;
+  const EdgeSlot s = edgeSlotOf(J, A, B, ia);
+  if (!s.active) return;
+  const DevBuckets& mine = J.doCull ? A.edgeBuckets : A.surfaceEdgeBuckets;
+  const DevBuckets& theirs = J.doCull ? B.edgeBuckets : B.surfaceEdgeBuckets;
+  if (!J.cull || s.cap.anywhere() || !mine.valid || !theirs.valid) {
+    for (std::uint32_t ib = lane; ib < B.edgeCount; ib += 32) testEdgePair(out, sg.job, J, A, B, s, bEdgeOf(J, B, ib));
+    return;
+  }
+  const std::uint32_t cb = mine.cellStart[ia], ce = mine.cellStart[ia + 1];
+  auto listOf = [&](std::uint32_t k) {
+    const int c = static_cast<int>(mine.cells[k]);
+    return J.doCull ? cspace::GaussBuckets::antipode(c) : c;
+  };
+  for (std::uint32_t k = cb; k < ce; ++k) {
+    const int list = listOf(k);
+    for (std::uint32_t i = theirs.start[list] + lane; i < theirs.start[list + 1]; i += 32) {
+      const std::uint32_t ib = theirs.items[i];
+      bool earlier = false;
+      for (std::uint32_t k2 = cb; k2 < k && !earlier; ++k2) earlier = inList(theirs, ib, listOf(k2));
+      if (!earlier) testEdgePair(out, sg.job, J, A, B, s, bEdgeOf(J, B, ib));
     }
   }
+  for (std::uint32_t i = lane; i < theirs.alwaysCount; i += 32)
+    testEdgePair(out, sg.job, J, A, B, s, bEdgeOf(J, B, theirs.always[i]));
 }
 
 }  // namespace
@@ -215,7 +283,12 @@ void launchFaceVertex(const Segment* segs, int count, unsigned blocks, const Dev
 }
 
 void launchEdgeEdge(const Segment* segs, int count, unsigned blocks, const DevTopo* topo, const DevBuildJob* jobs,
-                    const Output& out) {
+                    const Output& out, bool bucketed) {
+  if (bucketed) {
+    edgeEdgeBucketKernel<<<blocks, 32 * kPerBlock>>>(segs, count, topo, jobs, out);
+    DISMANTLE_CUDA_CHECK_LAUNCH("edgeEdgeBucketKernel");
+    return;
+  }
   edgeEdgeKernel<<<blocks, kBuildThreads>>>(segs, count, topo, jobs, out);
   DISMANTLE_CUDA_CHECK_LAUNCH("edgeEdgeKernel");
 }

@@ -10,7 +10,9 @@ void launchRegionSums(const DevBuildJob* jobs, const int* regionJobs, unsigned c
 // face(X) ⊕ vertex(−Y) for the face–vertex segments, edge(B) ⊕ edge(−A) for the edge ones.
 void launchFaceVertex(const Segment* segs, int count, unsigned blocks, const DevTopo* topo, const DevBuildJob* jobs,
                       const Output& out);
+// bucketed: each A edge scans the Gauss-map lists of B's edges its arc can meet (one warp per A
+// edge) instead of every B edge; the same primitives.
 void launchEdgeEdge(const Segment* segs, int count, unsigned blocks, const DevTopo* topo, const DevBuildJob* jobs,
-                    const Output& out);
+                    const Output& out, bool bucketed);
 
 }  // namespace dismantle::gpu

@@ -98,6 +98,8 @@ void CudaRayCaster::resetTiming() {
 
 const DeviceObstacleBuilder::Timing& CudaRayCaster::buildSplit() const { return impl_->builder.timing(); }
 
+void CudaRayCaster::setBucketedEdges(bool on) { impl_->builder.setBucketedEdges(on); }
+
 void CudaRayCaster::prepare(const std::vector<cspace::MeshTopology>& topology) {
   impl_->topology = &topology;
   // Built on the device, the builder owns the representatives there; the caster's own copy of

@@ -44,6 +44,8 @@ class CudaRayCaster : public cspace::RayCaster {
   void setDeviceBuild(bool on) { deviceBuild_ = on; }
   // At most this many kept primitives per device build (tests: forces batches to be split).
   void setPrimitiveLimit(std::uint64_t limit) { primitiveLimit_ = limit; }
+  // The device build's edge scan through the Gauss-map lists (DeviceObstacleBuilder::setBucketedEdges).
+  void setBucketedEdges(bool on);
 
   // Summed over the casts since resetTiming(): seconds building the obstacles on the device,
   // packing the queries, in transfers (host-built trees included), in the filtered kernels, and in

@@ -20,6 +20,18 @@ using cspace::TopoEdge;
 constexpr int kBuildThreads = 128;  // threads per block of every build kernel
 constexpr int kPerBlock = 8;        // faces or A edges per block of the culling kernels
 
+// A GaussBuckets' lists (its flat arrays, device pointers), for the bucketed edge scan; valid = 0
+// where the topology has none (edgeBuckets of a surface).
+struct DevBuckets {
+  const std::uint32_t* start = nullptr;      // per cell, kCells + 1
+  const std::uint32_t* items = nullptr;
+  const std::uint32_t* always = nullptr;
+  const std::uint32_t* cellStart = nullptr;  // per item, count + 1
+  const std::uint32_t* cells = nullptr;
+  std::uint32_t alwaysCount = 0;
+  int valid = 0;
+};
+
 // One group's representative in device memory.
 struct DevTopo {
   const double* xyz = nullptr;
@@ -32,6 +44,7 @@ struct DevTopo {
   const TopoEdge* edges = nullptr;
   const CapReach* edgeReach = nullptr;  // cullable meshes only
   const CapReach* surfaceEdgeReach = nullptr;
+  DevBuckets edgeBuckets, surfaceEdgeBuckets;  // the edges' (solid, surface) Gauss-map lists
   std::uint32_t vertices = 0, triangles = 0, edgeCount = 0;
   int orientation = 1;
   int cullable = 0;

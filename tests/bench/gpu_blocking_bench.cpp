@@ -5,10 +5,12 @@
 //
 //   gpu_blocking_bench [--parts 128,512,2048] [--triangles-per-part 1000] [--runs 3]
 //                      [--cpu-max-parts 512] [--res 5] [--stops 255] [--model PATH]... [--model-cpu 0|1]
+//                      [--edge-buckets 0|1]
 // --model adds a row per assembly file (../shared/data's real CAD exports) prepared with the default
 // parameters (σ, tolerance and contacts as `dismantle preprocess` runs them), so the row is the
 // blocking stage a user waits for; its "parts" column is the file's name. --model-cpu 0 leaves
-// out their CPU reference runs.
+// out their CPU reference runs. --edge-buckets 1: the device build's edge scan through the
+// Gauss-map lists (DeviceObstacleBuilder::setBucketedEdges).
 // Both backends run the one orchestration (engine/preprocess/cspace/blocking.h); a comment line
 // per size says where the CPU run's time goes (prefilter / C-space build / ray casting).
 #include <algorithm>
@@ -86,7 +88,7 @@ std::size_t relationCount(const StaticInfo& info) {
 // One row: the blocking stage of `as` on the CPU reference (unless !runCpu) and on the device,
 // median of `runs`; false when both ran and their relations differ.
 bool runCase(const std::string& label, const Assembly& as, const StaticInfo& base, int runs, bool runCpu,
-             bool haveGpu) {
+             bool haveGpu, bool bucketedEdges) {
   std::vector<double> cpuT, gpuT;
   StaticInfo cpuInfo, gpuInfo;
   cspace::BlockingStats st{}, cs{};
@@ -107,6 +109,7 @@ bool runCase(const std::string& label, const Assembly& as, const StaticInfo& bas
                 static_cast<unsigned long long>(cs.partPairs), static_cast<unsigned long long>(cs.groupPairsBuilt));
   if (haveGpu) {
     gpu::CudaRayCaster caster;  // context creation stays out of the timed runs
+    caster.setBucketedEdges(bucketedEdges);
     for (int r = 0; r < runs; ++r) {
       gpuInfo = base;
       caster.resetTiming();
@@ -148,6 +151,7 @@ int main(int argc, char** argv) {
   int trianglesPerPart = 1000, runs = 3, cpuMaxParts = 512;
   std::vector<std::string> models;
   bool modelCpu = true;
+  bool bucketedEdges = false;
   PreprocessParams params;
   params.sigma = 0;
   params.backend = "cpu";
@@ -161,6 +165,7 @@ int main(int argc, char** argv) {
     else if (k == "--stops") params.stops = std::stoi(v);
     else if (k == "--model") models.push_back(v);
     else if (k == "--model-cpu") modelCpu = v != "0";
+    else if (k == "--edge-buckets") bucketedEdges = v != "0";
     else {
       std::fprintf(stderr, "unknown option %s\n", k.c_str());
       return 2;
@@ -185,7 +190,7 @@ int main(int argc, char** argv) {
     Assembly as = buildAssembly(samples::syntheticEngineParts(sp), "synthetic_engine", "memory");
     for (Part& p : as.parts)
       if (p.name == "crankcase") p.fixed = true;
-    if (!runCase(std::to_string(parts), as, prepared(as, params, false), runs, parts <= cpuMaxParts, haveGpu))
+    if (!runCase(std::to_string(parts), as, prepared(as, params, false), runs, parts <= cpuMaxParts, haveGpu, bucketedEdges))
       return 1;
   }
   // The real CAD rows, with the default parameters (the model's own σ, tolerance and contacts).
@@ -196,7 +201,7 @@ int main(int argc, char** argv) {
     mp.stops = params.stops;
     const Assembly as = loadAssembly(path);
     const std::string name = path.substr(path.find_last_of('/') + 1);
-    if (!runCase(name, as, prepared(as, mp, true), runs, modelCpu, haveGpu)) return 1;
+    if (!runCase(name, as, prepared(as, mp, true), runs, modelCpu, haveGpu, bucketedEdges)) return 1;
   }
   return 0;
 }

@@ -89,6 +89,34 @@ TEST_CASE("CUDA blocking: device-built obstacles with query regions or unculled,
   SUBCASE("host build") { compareOnRandomScenes(47, 20, 9, withOptions(false, true, 1u << 16)); }
 }
 
+// The device build's edge scan through the Gauss-map lists (the host's candidates) instead of
+// every pair: the same relations on random scenes, with and without regions, and on the samples.
+TEST_CASE("CUDA blocking: the bucketed edge scan gives the same relations" * doctest::skip(!gputest::cudaUsable())) {
+  auto bucketed = [](std::uint64_t pruneFrom) {
+    return [=](const Assembly& as, StaticInfo& info, TaskContext& ctx) {
+      gpu::CudaRayCaster caster;
+      caster.setBucketedEdges(true);
+      cspace::BlockingOptions opt;
+      opt.pruneFromCandidates = pruneFrom;
+      cspace::computeBlocking(as, info, ctx, opt, caster);
+    };
+  };
+  SUBCASE("random scenes") { compareOnRandomScenes(59, 60, 9, bucketed(1u << 16)); }
+  SUBCASE("random scenes, a region on every obstacle") { compareOnRandomScenes(61, 30, 9, bucketed(0)); }
+  SUBCASE("the bundled samples") {
+    for (const samples::SampleSpec& spec : samples::allSamples()) {
+      const Assembly as = samples::buildSample(spec);
+      PreprocessParams params;
+      params.sigma = 0;
+      const StaticInfo ref = gputest::runBlockingOnly(as, params, computeBlockingCpu);
+      const StaticInfo got = gputest::runBlockingOnly(as, params, bucketed(1u << 16));
+      INFO(as.file);
+      const std::string diff = gputest::firstDifference(ref, got);
+      CHECK_MESSAGE(diff.empty(), diff);
+    }
+  }
+}
+
 // A device build that keeps more primitives than the device may hold is split by what each obstacle
 // kept; one obstacle over the limit is a clear error. With a limit of 3000 primitives per build,
 // most random scenes split (or name the pair that does not fit); the relations stay the same.

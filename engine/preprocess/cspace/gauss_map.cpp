@@ -143,11 +143,6 @@ int GaussBuckets::cellOf(const double* v) {
   return (f * kG + i) * kG + j;
 }
 
-int GaussBuckets::antipode(int c) {
-  const int f = c / (kG * kG), i = (c / kG) % kG, j = c % kG;
-  return ((f ^ 1) * kG + (kG - 1 - i)) * kG + (kG - 1 - j);
-}
-
 namespace {
 
 // Does the cap reach cell c: angleBetween(axis, centre) <= radius + cell radius + kCapMargin? The

@@ -73,7 +73,20 @@ class GaussBuckets {
   // antipode's).
   static const double* cellCentre(int c);
   static double cellRadius(int c);
-  static int antipode(int cell);         // the point-reflected cell
+  // The point-reflected cell.
+  DISMANTLE_HD static int antipode(int c) {
+    const int f = c / (kG * kG), i = (c / kG) % kG, j = c % kG;
+    return ((f ^ 1) * kG + (kG - 1 - i)) * kG + (kG - 1 - j);
+  }
+
+  // The lists as flat arrays (the GPU's C-space build copies them): a cell l's items are
+  // listItems()[listStart()[l], listStart()[l + 1]), kAlways's alwaysItems(); item i's cells are
+  // itemCells()[itemCellStart()[i], itemCellStart()[i + 1]), ascending.
+  const std::vector<std::uint32_t>& listStart() const { return start_; }
+  const std::vector<std::uint32_t>& listItems() const { return items_; }
+  const std::vector<std::uint32_t>& alwaysItems() const { return always_; }
+  const std::vector<std::uint32_t>& itemCellStart() const { return cellStart_; }
+  const std::vector<std::uint32_t>& itemCells() const { return cells_; }
 
  private:
   std::vector<std::uint32_t> start_, items_;
