@@ -214,7 +214,7 @@ int runPlan(const std::vector<std::string>& argv) {
       // The layout every view draws (scene_composition.h: explosionOf), for the default camera of
       // the up axis the workbench and `render` would show this model with.
       const bool zUp = ui::upAxisOfView(as, startWs ? startWs->viewJson : "{}") == ui::UpAxis::Z;
-      const ExplosionParams params = ui::explosionParams(zUp);
+      const ExplosionParams params = ui::explosionParams({zUp});
       const ExplosionLayout lay = planner.explosion(params);
       nlohmann::json offsets = nlohmann::json::object();
       for (std::size_t q = 0; q < lay.partOffset.size(); ++q)

@@ -1,6 +1,7 @@
-// The explosion is laid out once per plan and up axis (it is quadratic in the partitions): the
-// scene rebuild draws that layout, and framing on F or a view preset and the floor take it again
-// instead of laying it out anew; an edit of the problem or another up axis lays it out again.
+// The explosion is laid out once per plan and view (it is quadratic in the partitions): the
+// scene rebuild draws that layout, and framing on F and the floor take it again instead of laying
+// it out anew; another view preset lays it out once for that preset's camera (and going back
+// takes the one made before); an edit of the problem or another up axis lays it out again.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -19,10 +20,11 @@ namespace {
 
 // The largest |NDC| coordinate of a corner of the parts' boxes where the explosion, laid out
 // afresh here, puts them: at most 1 when all of them are in view.
-float worstCorner(Workbench& wb) {
+float worstCorner(Workbench& wb, ViewPreset preset) {
   const Image view = settledView(wb);
   const Assembly& as = *wb.document().assembly;
-  const ExplosionLayout layout = wb.planSession()->planner().explosion(explosionParams(wb.camera().zUp));
+  const ExplosionFor laidOutFor{wb.camera().zUp, preset, float(view.width) / float(view.height)};
+  const ExplosionLayout layout = wb.planSession()->planner().explosion(explosionParams(laidOutFor));
   REQUIRE(layout.partOffset.size() == as.parts.size());
   std::vector<Eigen::Vector3f> corners;
   for (int p = 0; p < int(as.parts.size()); ++p)
@@ -39,7 +41,7 @@ float worstCorner(Workbench& wb) {
 
 }  // namespace
 
-TEST_CASE("framing on F or a view preset takes the explosion the scene was drawn with, laid out once per plan") {
+TEST_CASE("framing on F or a view preset takes the explosion the scene was drawn with, laid out once per plan and view") {
   freshCache("cache_explosion_once");
   auto context = createHeadlessContext(900, 600);
   Workbench wb(*context, "");
@@ -47,18 +49,21 @@ TEST_CASE("framing on F or a view preset takes the explosion the scene was drawn
   REQUIRE(wb.explosionShown());
   wb.setViewPreset(ViewPreset::Iso);
   const OrbitCamera fitted = wb.camera();
-  const std::uint64_t before = explosionsLaidOut();
+  std::uint64_t before = explosionsLaidOut();
   REQUIRE(wb.runShortcut("F"));
-  wb.setViewPreset(ViewPreset::Front);
+  CHECK(explosionsLaidOut() == before);
+  wb.setViewPreset(ViewPreset::Front);  // laid out for the front camera, once
   wb.fitView(false);
-  CHECK(worstCorner(wb) < 1.0f);
-  wb.setViewPreset(ViewPreset::Iso);
+  CHECK(worstCorner(wb, ViewPreset::Front) < 1.0f);
+  CHECK(explosionsLaidOut() == before + 1);
+  wb.setViewPreset(ViewPreset::Iso);  // the iso layout again, not laid out anew
   CHECK(wb.camera().distance == doctest::Approx(fitted.distance));
   CHECK((wb.camera().target - fitted.target).norm() <= 1e-5f * fitted.distance);
   wb.setExplosion(false);
   wb.setExplosion(true);  // the same plan: the same layout
   settledView(wb);
-  CHECK(explosionsLaidOut() == before);
+  CHECK(explosionsLaidOut() == before + 1);
+  ++before;
 
   // Another problem is another plan, laid out once for the fit and the drawing, framed as drawn.
   wb.setExplosion(false);
@@ -69,8 +74,8 @@ TEST_CASE("framing on F or a view preset takes the explosion the scene was drawn
   settledView(wb);
   CHECK(explosionsLaidOut() == before + 1);
   REQUIRE(wb.runShortcut("F"));
-  CHECK(worstCorner(wb) < 1.0f);
-  CHECK(worstCorner(wb) > 0.8f);  // snug: framed on these parts, not on an earlier layout
+  CHECK(worstCorner(wb, ViewPreset::Iso) < 1.0f);
+  CHECK(worstCorner(wb, ViewPreset::Iso) > 0.8f);  // snug: framed on these parts, not on an earlier layout
   CHECK(explosionsLaidOut() == before + 1);
   // Another up axis is another layout (the explosion is laid out for its iso camera).
   wb.setUpAxis(wb.camera().zUp ? UpAxis::Y : UpAxis::Z);

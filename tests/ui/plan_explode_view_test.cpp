@@ -34,10 +34,10 @@ TEST_CASE("plan --explode: the JSON's offsets are the layout render draws, for t
   planner.setRequired(*planner.partitionByPartName("platen"), true);
   REQUIRE(doc.plan->plan().solved);
   const bool zUp = upAxisOfView(*doc.assembly, "{}") == UpAxis::Z;
-  const ExplosionLayout layout = explosionOf(doc, zUp);
+  const ExplosionLayout layout = explosionOf(doc, {zUp});
 
   // The view: the iso camera of the up axis, with the spread the layout assumed.
-  const ExplosionView v = *explosionParams(zUp).view;
+  const ExplosionView v = *explosionParams({zUp}).view;
   CHECK(j.at("view").at("up_axis") == (zUp ? "z" : "y"));
   for (int a = 0; a < 3; ++a) {
     CHECK(j["view"]["right"][a].get<double>() == doctest::Approx(v.right[a]));

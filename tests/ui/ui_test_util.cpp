@@ -2,6 +2,23 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <memory>
+
+#include "engine/core/task.h"
+#include "engine/io/load.h"
+#include "engine/preprocess/pipeline.h"
+#include "engine/session/document.h"
+
+void openPreprocessed(dismantle::Document& doc, const std::string& path, const std::vector<std::string>& fixed) {
+  using namespace dismantle;
+  doc.path = path;
+  doc.assembly = std::make_shared<Assembly>(loadAssembly(doc.path));
+  PreprocessParams params;
+  params.fixed = fixed;
+  RecordingTaskContext ctx;
+  doc.info = std::make_shared<StaticInfo>(preprocess(*doc.assembly, params, ctx, ""));
+  doc.plan = std::make_unique<PlanSession>(doc.assembly, doc.info);
+}
 
 double fractionDifferent(const dismantle::ui::Image& a, const dismantle::ui::Image& b, int tolerance) {
   if (a.width != b.width || a.height != b.height) return 1.0;

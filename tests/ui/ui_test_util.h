@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "ui/render/render_target.h"
 
@@ -21,6 +22,13 @@ double fractionRed(const dismantle::ui::Image& image, int x0, int y0, int x1, in
 
 // Decodes a PNG file (stb_image); an empty image when it cannot be read.
 dismantle::ui::Image loadPng(const std::string& path);
+
+namespace dismantle {
+struct Document;
+}
+// Opens the model into `doc`, preprocesses it here with these parts fixed and gives it a planner:
+// a document as `render` and `instructions` draw it.
+void openPreprocessed(dismantle::Document& doc, const std::string& path, const std::vector<std::string>& fixed);
 
 #include <fstream>
 inline void writeFileForTest(const std::string& path, const std::string& text) {

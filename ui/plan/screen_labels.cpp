@@ -17,27 +17,26 @@ bool placeLabel(const Assembly& as, const std::vector<int>& parts, const std::ve
   return true;
 }
 
+Eigen::Vector4f labelBox(const ScreenLabel& l, float x, float y, float charWidth, float lineHeight) {
+  const float half = 0.5f * (float(l.text.size()) * charWidth + 14.0f);
+  return {x - half, y - 0.5f * lineHeight - 2, x + half, y + 0.5f * lineHeight + 2};
+}
+
+bool overlapsAny(const Eigen::Vector4f& b, const std::vector<Eigen::Vector4f>& placed) {
+  for (const Eigen::Vector4f& p : placed)
+    if (b[0] < p[2] && p[0] < b[2] && b[1] < p[3] && p[1] < b[3]) return true;
+  return false;
+}
+
 void spreadLabels(std::vector<ScreenLabel>& labels, float charWidth, float lineHeight) {
-  struct Box {
-    float x0, y0, x1, y1;
-  };
-  std::vector<Box> placed;
-  auto boxAt = [&](const ScreenLabel& l, float y) {
-    const float half = 0.5f * (float(l.text.size()) * charWidth + 14.0f);
-    return Box{l.x - half, y - 0.5f * lineHeight - 2, l.x + half, y + 0.5f * lineHeight + 2};
-  };
-  auto overlaps = [&](const Box& b) {
-    for (const Box& p : placed)
-      if (b.x0 < p.x1 && p.x0 < b.x1 && b.y0 < p.y1 && p.y0 < b.y1) return true;
-    return false;
-  };
+  std::vector<Eigen::Vector4f> placed;
   for (ScreenLabel& l : labels) {
     // Try the place itself, then one line down, one up, two down, ... (at most 40 lines away).
     const float y0 = l.y;
     for (int k = 0; k <= 80; ++k) {
       const float dy = float((k + 1) / 2) * (lineHeight + 4) * (k % 2 ? 1.0f : -1.0f);
-      const Box b = boxAt(l, y0 + dy);
-      if (!overlaps(b) || k == 80) {
+      const Eigen::Vector4f b = labelBox(l, l.x, y0 + dy, charWidth, lineHeight);
+      if (!overlapsAny(b, placed) || k == 80) {
         l.y = y0 + dy;
         placed.push_back(b);
         break;

@@ -17,7 +17,15 @@ struct ScreenLabel {
   std::string text;
   float x = 0, y = 0;              // the label's centre: pixels of a width × height view, x right, y down
   float anchorX = 0, anchorY = 0;  // what it names (where it was placed; a leader line when moved)
+  // Placed over the drawing at the image's margin: the drawing left no free room for it
+  // (balloon_layout.h).
+  bool overParts = false;
 };
+
+// The rectangle (x0, y0, x1, y1) a label takes with its centre at (x, y): its text at `charWidth`
+// a character (a wide one's, so it holds the drawn text) with the balloon's rim, a line tall.
+Eigen::Vector4f labelBox(const ScreenLabel& l, float x, float y, float charWidth, float lineHeight);
+bool overlapsAny(const Eigen::Vector4f& box, const std::vector<Eigen::Vector4f>& boxes);  // open rectangles
 
 // The label at the centre of `parts` where `look` draws them (each part moved by its displacement;
 // a part `look` lacks stays); false when it is behind the eye or the parts have no box.

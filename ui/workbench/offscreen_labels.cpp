@@ -31,7 +31,7 @@ OffscreenLabels::~OffscreenLabels() {
 }
 
 std::vector<Eigen::Vector4f> OffscreenLabels::draw(unsigned framebuffer, std::vector<ScreenLabel>& labels,
-                                                   const std::optional<Eigen::Vector4f>& drawn) {
+                                                   const std::optional<ShownRects>& drawn) {
   ImGui::SetCurrentContext(context_);
   ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
   ImGui_ImplOpenGL3_NewFrame();  // builds the font atlas's texture the first time

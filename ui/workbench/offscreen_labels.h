@@ -9,7 +9,7 @@
 #include <optional>
 #include <vector>
 
-#include "ui/plan/screen_labels.h"
+#include "ui/plan/balloon_layout.h"
 
 struct ImGuiContext;
 
@@ -27,7 +27,7 @@ class OffscreenLabels {
   // (width × height pixels, rows as GL has them); returns each balloon's rectangle (x0, y0, x1, y1)
   // in image pixels, x right, y down.
   std::vector<Eigen::Vector4f> draw(unsigned framebuffer, std::vector<ScreenLabel>& labels,
-                                    const std::optional<Eigen::Vector4f>& drawn);
+                                    const std::optional<ShownRects>& drawn);
 
  private:
   int width_, height_;

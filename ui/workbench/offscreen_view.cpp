@@ -114,7 +114,8 @@ RenderReport renderViewToPng(const ViewRequest& r, Document& doc, const std::str
     scene.setFrameExtra([&cues](SceneRenderer& s, const OrbitCamera& c, int w, int h) { cues.draw(s, c, w, h); });
     if (r.contacts) addContactGraph(scene.overlay(), *doc.assembly, *doc.info);
   } else {
-    PlanningScene s{std::move(look), explosion, r.blur, selectedPartitions, PartitionTree::kRoot, r.contacts, zUp};
+    PlanningScene s{std::move(look), explosion,  r.blur, selectedPartitions, PartitionTree::kRoot, r.contacts,
+                    {zUp, preset, float(r.width) / float(r.height)}};
     layout = composePlanningScene(scene, doc, s);
     look = std::move(s.look);
   }
@@ -142,8 +143,19 @@ RenderReport renderViewToPng(const ViewRequest& r, Document& doc, const std::str
                                /*withNames=*/r.labels);
   if (r.labels) {
     OffscreenLabels pass(r.width, r.height);  // spread with the font it draws in
-    report.labelRects =
-        pass.draw(scene.target().resolvedFramebuffer(), report.labels, shownRect(*doc.assembly, look, camera, w, h));
+    std::optional<ShownRects> drawn = shownRects(*doc.assembly, look, camera, w, h);
+    // A phase's cues are drawn over the picture too: balloons stay off its rings and close-ups.
+    int insets = 0;
+    for (const CueResult& c : cues.results()) {
+      if (!drawn) break;
+      if (c.ringRadius > 0)
+        drawn->parts.emplace_back(c.pixel.x() - c.ringRadius, c.pixel.y() - c.ringRadius, c.pixel.x() + c.ringRadius,
+                                  c.pixel.y() + c.ringRadius);
+      if (!c.inset) continue;
+      const Eigen::Vector4f in = insetRect(insets++, r.width, r.height);  // x, y, w, h
+      drawn->parts.emplace_back(in[0] - 2, in[1] - 2, in[0] + in[2] + 2, in[1] + in[3] + 2);  // with its frame
+    }
+    report.labelRects = pass.draw(scene.target().resolvedFramebuffer(), report.labels, drawn);
   } else {
     spreadLabels(report.labels, 7.5f, 15.0f);  // the instructions page's 13 px labels
   }

@@ -1,5 +1,6 @@
 #include "ui/workbench/scene_composition.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 
@@ -12,16 +13,22 @@
 
 namespace dismantle::ui {
 
-ExplosionParams explosionParams(bool zUp) {
+double ExplosionFor::laidOutWidth() const { return std::max(kWidestAspect, std::ceil(double(aspect))); }
+
+bool ExplosionFor::operator==(const ExplosionFor& o) const {
+  return zUp == o.zUp && preset == o.preset && laidOutWidth() == o.laidOutWidth();
+}
+
+ExplosionParams explosionParams(const ExplosionFor& view) {
   OrbitCamera camera;
-  camera.zUp = zUp;
-  camera.setPreset(ViewPreset::Iso);
-  // The camera that draws it is a perspective one that shows every part (the render's frames
-  // them, the workbench's preview opens framed): its points lie within the half field of view,
-  // tan(fov/2) up and that times the aspect across, for views up to kWidestAspect wide.
+  camera.zUp = view.zUp;
+  camera.setPreset(view.preset);
+  // The camera that draws it is a perspective one of this orientation: the points it shows lie
+  // within the half field of view, tan(fov/2) up and that times the aspect across.
   const double tanY = std::tan(double(camera.fovYDeg) * 3.14159265358979 / 360.0);
   ExplosionParams params;
-  params.view = ExplosionView{camera.right().cast<double>(), camera.up().cast<double>(), tanY * kWidestAspect, tanY};
+  params.view = ExplosionView{camera.right().cast<double>(), camera.up().cast<double>(), tanY * view.laidOutWidth(),
+                              tanY};
   return params;
 }
 
@@ -29,26 +36,29 @@ namespace {
 std::atomic<std::uint64_t> gLaidOut{0};
 }  // namespace
 
-ExplosionLayout explosionOf(Document& doc, bool zUp) {
+ExplosionLayout explosionOf(Document& doc, const ExplosionFor& view) {
   ++gLaidOut;
-  return doc.plan->planner().explosion(explosionParams(zUp));
+  return doc.plan->planner().explosion(explosionParams(view));
 }
 
 std::uint64_t explosionsLaidOut() { return gLaidOut; }
 
-const ExplosionLayout& ExplosionCache::of(Document& doc, bool zUp) {
+const ExplosionLayout& ExplosionCache::of(Document& doc, const ExplosionFor& view) {
   Planner& planner = doc.plan->planner();
   planner.plan();  // as the layout would: a plan computed again moves the count
   const std::uint64_t plans = planner.lastPlanStats().plans;
-  if (planner_ != &planner || plans_ != plans || zUp_ != zUp) {
-    layout_ = explosionOf(doc, zUp);
-    planner_ = &planner, plans_ = plans, zUp_ = zUp;
-  }
-  return layout_;
+  if (planner_ != &planner || plans_ != plans) layouts_.clear();
+  planner_ = &planner, plans_ = plans, last_ = view;
+  for (const auto& [v, layout] : layouts_)
+    if (v == view) return layout;
+  if (layouts_.size() >= 16) layouts_.erase(layouts_.begin());  // views enough for every preset of both axes
+  layouts_.emplace_back(view, explosionOf(doc, view));
+  return layouts_.back().second;
 }
 
-ExplosionLayout explodeLook(Document& doc, bool zUp, std::vector<PartAppearance>& look, ExplosionCache* cache) {
-  ExplosionLayout layout = cache ? cache->of(doc, zUp) : explosionOf(doc, zUp);
+ExplosionLayout explodeLook(Document& doc, const ExplosionFor& view, std::vector<PartAppearance>& look,
+                            ExplosionCache* cache) {
+  ExplosionLayout layout = cache ? cache->of(doc, view) : explosionOf(doc, view);
   for (std::size_t p = 0; p < layout.partOffset.size() && p < look.size(); ++p)
     look[p].displacement = layout.partOffset[p].cast<float>();
   return layout;
@@ -59,7 +69,7 @@ ExplosionLayout composePlanningScene(SceneRenderer& scene, Document& doc, Planni
   std::vector<Guideline> guidelines;
   const bool exploded = s.explosion && doc.plan;
   if (exploded) {
-    layout = explodeLook(doc, s.zUp, s.look, s.layouts);
+    layout = explodeLook(doc, s.explodeFor, s.look, s.layouts);
     guidelines = explosionGuidelines(*doc.plan, layout);
   }
   // Only the explosion preview is blurred: displacements elsewhere (animation) stay sharp.

@@ -11,15 +11,30 @@
 #include "engine/animation/phase_pose.h"
 #include "engine/plan/explosion.h"
 #include "engine/session/document.h"
+#include "ui/render/camera.h"
 #include "ui/render/motion_blur_params.h"
 #include "ui/render/part_appearance.h"
 
 namespace dismantle::ui {
 
-class OrbitCamera;
 class SceneRenderer;
 
 class ExplosionCache;
+
+// Which view an explosion is laid out for (issue 21 point 9): the orientation of a view preset
+// of an up axis (the workbench's last chosen, which it keeps while the user orbits, so that the
+// parts stay put; `render --camera`'s) and the view's width over its height.
+// Views up to kWidestAspect wide share one layout; a wider one is laid out for the next whole
+// ratio up (the workbench's splitters lay it out again only when the ratio passes a whole
+// number).
+constexpr double kWidestAspect = 2.0;
+struct ExplosionFor {
+  bool zUp = false;
+  ViewPreset preset = ViewPreset::Iso;
+  float aspect = 0;              // width / height; 0: the default, up to kWidestAspect
+  double laidOutWidth() const;   // the aspect it is laid out for: max(kWidestAspect, ceil(aspect))
+  bool operator==(const ExplosionFor& o) const;  // the same layout
+};
 
 struct PlanningScene {
   std::vector<PartAppearance> look;  // in: unmoved (appearance.h); out: as drawn, displaced
@@ -28,42 +43,44 @@ struct PlanningScene {
   std::vector<int> selectedPartitions;
   int focus = 0;  // PartitionTree::kRoot
   bool contacts = false;  // needs doc.info
-  bool zUp = false;       // the view's up axis: the explosion is laid out for its default camera
+  ExplosionFor explodeFor;  // the view the explosion is laid out for
   // The window's, which keeps the layout it drew; none: laid out here.
   ExplosionCache* layouts = nullptr;
 };
 
 // The explosion every view shows (the workbench's preview, `render --view explosion`, the
-// instructions' overview): laid out for the default camera, the iso preset of the view's up axis
-// (issue 21 point 9: moved partitions apart on screen too, with that camera's perspective), so it
-// stays put while the user orbits and is the same picture in all three.
-// Apart with every perspective camera of that orientation that shows every part in a view up to
-// kWidestAspect times as wide as it is tall (explosion_screen.h); wider views may bring parts near
-// their left and right edges together.
-constexpr double kWidestAspect = 2.0;
-ExplosionParams explosionParams(bool zUp);
-ExplosionLayout explosionOf(Document& doc, bool zUp);  // needs doc.plan
+// instructions' overview): laid out for that preset's camera (moved partitions apart on screen
+// too, with its perspective), so it stays put while the user orbits and is the same picture in
+// all three. Apart with every perspective camera of that orientation and field of view in a view
+// up to laidOutWidth() times as wide as tall, framed or zoomed in, wherever it stands
+// (explosion_screen.h); a part leaving along the line of sight stays over its start.
+ExplosionParams explosionParams(const ExplosionFor& view);
+ExplosionLayout explosionOf(Document& doc, const ExplosionFor& view);  // needs doc.plan
 std::uint64_t explosionsLaidOut();  // by explosionOf in this process, so far (tests count them)
 
-// The explosion of the document's plan, laid out again only when the plan or the up axis changed:
-// the window's scene rebuild, its Fit All (F, the view presets) and its floor take the layout
-// drawn instead of laying it out anew (the layout is quadratic in the partitions).
+// The explosion of the document's plan for each view it was drawn for, laid out again only when
+// the plan changed: the window's scene rebuild, its Fit All (F, the view presets) and its floor
+// take the layout drawn instead of laying it out anew (the layout is quadratic in the
+// partitions), and going back to a preset takes the one made for it.
 class ExplosionCache {
  public:
-  const ExplosionLayout& of(Document& doc, bool zUp);  // explosionOf(doc, zUp); needs doc.plan
+  const ExplosionLayout& of(Document& doc, const ExplosionFor& view);  // explosionOf; needs doc.plan
   // Before another plan session: its planner may have the address of the one before.
-  void clear() { planner_ = nullptr; }
+  void clear() { planner_ = nullptr, layouts_.clear(); }
+  // Whether the last layout asked for is this view's (the window's view resized past a whole
+  // ratio, or another preset chosen, is drawn again).
+  bool lastFor(const ExplosionFor& view) const { return !layouts_.empty() && last_ == view; }
 
  private:
   const Planner* planner_ = nullptr;
   std::uint64_t plans_ = 0;  // the planner's plan count (Planner::PlanStats) when laid out
-  bool zUp_ = false;
-  ExplosionLayout layout_;
+  std::vector<std::pair<ExplosionFor, ExplosionLayout>> layouts_;  // of that plan, one per view
+  ExplosionFor last_;
 };
 
 // The planning view's parts where it draws them: `look` displaced by explosionOf (needs doc.plan),
 // `cache`'s when given; returns the layout.
-ExplosionLayout explodeLook(Document& doc, bool zUp, std::vector<PartAppearance>& look,
+ExplosionLayout explodeLook(Document& doc, const ExplosionFor& view, std::vector<PartAppearance>& look,
                             ExplosionCache* cache = nullptr);
 
 // Sets the scene's appearance, motion blur and overlay for the planning view; returns the

@@ -188,6 +188,9 @@ bool Workbench::frame() {
   if (script_ && !script_->finished()) script_->step(*this);
   handleShortcuts();
   if (animationOn_) updateAnimation(dt);
+  // The explosion drawn is laid out for the view's preset and aspect: a view resized past a
+  // whole ratio is drawn with its own (scene_composition.h).
+  if (explosion_ && doc_.plan && !explosions_->lastFor(explosionFor())) sceneDirty_ = true;
   if (sceneDirty_) {
     rebuildScene();
     sceneDirty_ = false;

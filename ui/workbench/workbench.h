@@ -37,6 +37,7 @@ class AnimationView;  // animation_view.h: only the files that draw or drive it 
 class FileDialog;
 class ScriptRunner;
 class ExplosionCache;  // scene_composition.h
+struct ExplosionFor;
 struct ShownExtent;
 
 
@@ -267,6 +268,9 @@ class Workbench {
   // the animation view without the required parts' red, which is the actors' there.
   std::vector<PartAppearance> planningAppearance() const;
   float viewAspect() const;  // of the 3D view (the animation view's strip takes part of the viewport)
+  // The view the explosion preview is laid out for: the view preset chosen last, its up axis and
+  // the 3D view's aspect (scene_composition.h).
+  ExplosionFor explosionFor() const;
   // The animation view, per frame: follow the plan, render the snapshots when stale, run the clock.
   void updateAnimation(double dt);
   void rebuildAnimationScene();
@@ -376,6 +380,7 @@ class Workbench {
   bool explosion_ = false, showProblems_ = true;
   int previewedSuggestion_ = -1;
   UpAxis upAxis_ = UpAxis::Auto;
+  ViewPreset explosionPreset_ = ViewPreset::Iso;  // the last chosen: the explosion is laid out for it
   bool animationOn_ = false;
   std::unique_ptr<AnimationView> animation_;
   std::unique_ptr<ExplosionCache> explosions_;  // the explosion drawn, for Fit All and the floor too

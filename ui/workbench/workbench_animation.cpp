@@ -126,7 +126,7 @@ void Workbench::rebuildAnimationScene() {
   appearance_ = planningAppearance();
   composePhaseScene(*scene_, *doc_.assembly, ph, appearance_, {}, animation_->stage() == AnimationView::Stage::Preview);
   // The floor as under the planning view (the explosion's too, when that view shows it).
-  const Aabb exploded = explosion_ && doc_.plan ? explosions_->of(doc_, camera_.zUp).bounds : Aabb{};
+  const Aabb exploded = explosion_ && doc_.plan ? explosions_->of(doc_, explosionFor()).bounds : Aabb{};
   placeGround(shownExtent(*doc_.assembly, appearance_, exploded, &ph));
   shownPhase_ = animation_->phase();
   shownAnimating_ = animating();

@@ -46,7 +46,7 @@ ShownExtent Workbench::shownNow() {
   }
   // The layout the scene was drawn with, unless the plan or the up axis changed since.
   const Aabb exploded =
-      explosion_ && doc_.plan ? explodeLook(doc_, camera_.zUp, look, explosions_.get()).bounds : Aabb{};
+      explosion_ && doc_.plan ? explodeLook(doc_, explosionFor(), look, explosions_.get()).bounds : Aabb{};
   return shownExtent(*doc_.assembly, look, exploded, nullptr);
 }
 
@@ -70,8 +70,14 @@ void Workbench::setUpAxis(UpAxis up) {
 
 void Workbench::setViewPreset(ViewPreset preset) {
   camera_.setPreset(preset);
+  // The explosion is laid out for the preset's camera (a front view of the iso layout drew parts
+  // over one another), and stays so while the user orbits from there.
+  explosionPreset_ = preset;
+  sceneDirty_ = true;
   fitView(false);
 }
+
+ExplosionFor Workbench::explosionFor() const { return {camera_.zUp, explosionPreset_, viewAspect()}; }
 
 void Workbench::requestScreenshot(const std::string& path) { screenshotRequests_.push_back(path); }
 
@@ -99,7 +105,7 @@ void Workbench::rebuildScene() {
   if (animationOn_ && animation_->current()) return rebuildAnimationScene();
   // As `dismantle render` composes it (scene_composition.h); the explosion preview (§3.4.4.1).
   PlanningScene s{planningAppearance(), explosion_,  settings_.explosionBlur, selectedPartitions_, focus_,
-                  showContacts_,        camera_.zUp, explosions_.get()};
+                  showContacts_,        explosionFor(), explosions_.get()};
   const ExplosionLayout layout = composePlanningScene(*scene_, doc_, s);
   appearance_ = std::move(s.look);
   // The layout drawn, not laid out again (quadratic in the partitions).

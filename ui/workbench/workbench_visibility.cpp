@@ -70,7 +70,7 @@ void Workbench::drawLabels(const Rect& view) {
   labels_ = stepLabels(doc_.plan->plan(), doc_.plan->planner().tree(), *doc_.assembly, appearance_, camera_, view.w, view.h,
                        /*withNames=*/true);
   const LabelMetrics m = currentLabelMetrics();
-  if (const auto drawn = shownRect(*doc_.assembly, appearance_, camera_, view.w, view.h))
+  if (const auto drawn = shownRects(*doc_.assembly, appearance_, camera_, view.w, view.h))
     placeBalloons(labels_, *drawn, view.w, view.h, m.charWidth, m.lineHeight);
   else
     spreadLabels(labels_, m.charWidth, m.lineHeight);

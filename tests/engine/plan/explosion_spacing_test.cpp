@@ -12,6 +12,7 @@
 #include "engine/core/error.h"
 #include "engine/plan/explosion_screen.h"
 #include "engine/plan/planner.h"
+#include "explosion_util.h"
 #include "scene_util.h"
 
 using namespace dismantle;
@@ -46,19 +47,6 @@ std::array<double, 4> projected(const Aabb& b, const ExplosionView& v) {
 // Apart on screen by at least `gap` along x or y.
 bool apartOnScreen(const std::array<double, 4>& a, const std::array<double, 4>& b, double gap) {
   return a[2] + gap <= b[0] || b[2] + gap <= a[0] || a[3] + gap <= b[1] || b[3] + gap <= a[1];
-}
-
-// Where each sequence partition is drawn: its parts' boxes, each moved by the part's offset.
-Aabb shownBox(const Planner& p, int x, const ExplosionLayout& lay) {
-  Aabb b;
-  for (int q : p.tree().node(x).parts) b.extend(p.index().partBox(q).translated(lay.partOffset[std::size_t(q)]));
-  return b;
-}
-
-bool nestedIn(const Planner& p, int x, int y) {  // x is y or below it
-  for (int a = x; a >= 0; a = p.tree().node(a).parent)
-    if (a == y) return true;
-  return false;
 }
 
 // Pairs of moved partitions, neither nested in the other, whose projected boxes are not apart by
@@ -196,62 +184,6 @@ TEST_CASE("explosion for a view: moved partitions are apart on screen from their
   CHECK(overlapsBounded < overlapsWithout);
 }
 
-namespace {
-
-// A perspective camera of the view's orientation: eye, looking along view.forward().
-struct Perspective {
-  Vec3 eye;
-  ExplosionView view;
-  // The box's projected rectangle (x0, y0, x1, y1) on the plane at depth 1; every corner in front.
-  std::array<double, 4> rect(const Aabb& b) const {
-    const double inf = std::numeric_limits<double>::infinity();
-    std::array<double, 4> r{inf, inf, -inf, -inf};
-    for (int k = 0; k < 8; ++k) {
-      const Vec3 c = Vec3(k & 1 ? b.hi.x() : b.lo.x(), k & 2 ? b.hi.y() : b.lo.y(), k & 4 ? b.hi.z() : b.lo.z()) - eye;
-      const double d = c.dot(view.forward()), x = c.dot(view.right) / d, y = c.dot(view.up) / d;
-      r[0] = std::min(r[0], x), r[2] = std::max(r[2], x), r[1] = std::min(r[1], y), r[3] = std::max(r[3], y);
-    }
-    return r;
-  }
-};
-
-// A camera that shows every point within the spread (|x|/D <= sx, |y|/D <= sy), its axis through
-// `target`, `farther` times as far as the nearest such.
-Perspective framing(const std::vector<Vec3>& points, const ExplosionView& v, const Vec3& target, double farther) {
-  const Vec3 f = v.forward();
-  double d = 0;
-  for (const Vec3& p : points) {
-    const Vec3 o = p - target;
-    d = std::max({d, std::abs(o.dot(v.right)) / v.spreadX - o.dot(f), std::abs(o.dot(v.up)) / v.spreadY - o.dot(f),
-                  1e-6 - o.dot(f)});
-  }
-  return {target - farther * d * f, v};
-}
-
-bool apartRects(const std::array<double, 4>& a, const std::array<double, 4>& b) {
-  return a[2] <= b[0] || b[2] <= a[0] || a[3] <= b[1] || b[3] <= a[1];
-}
-
-// Pairs (and partitions over their start) that cover one another in this camera's picture.
-int perspectiveOverlaps(const Planner& p, const PlanResult& r, const ExplosionLayout& lay, const Perspective& cam,
-                        int& pairs) {
-  int overlaps = 0;
-  for (std::size_t i = 0; i < r.sequence.size(); ++i) {
-    const int x = r.sequence[i].partition;
-    const Aabb shown = shownBox(p, x, lay);
-    overlaps += !apartRects(cam.rect(shown), cam.rect(shown.translated(-lay.partitionOffset.at(x))));
-    for (std::size_t j = i + 1; j < r.sequence.size(); ++j) {
-      const int y = r.sequence[j].partition;
-      if (nestedIn(p, x, y) || nestedIn(p, y, x)) continue;
-      ++pairs;
-      overlaps += !apartRects(cam.rect(shown), cam.rect(shownBox(p, y, lay)));
-    }
-  }
-  return overlaps;
-}
-
-}  // namespace
-
 TEST_CASE("explosion for a perspective view: apart with every camera of its orientation that shows every part") {
   std::mt19937 rng(5);
   ExplosionView view = obliqueView();
@@ -275,17 +207,12 @@ TEST_CASE("explosion for a perspective view: apart with every camera of its orie
     const ExplosionLayout flatLay = p.explosion(flat);
     for (const ExplosionLayout* l : {&lay, &flatLay}) {
       // Cameras framing what is drawn, their axes through points near its middle, near and far.
-      std::vector<Vec3> corners;
       Aabb all;
-      for (int q = 0; q < int(np.s.as.parts.size()); ++q) {
-        const Aabb b = p.index().partBox(q).translated(l->partOffset[std::size_t(q)]);
-        all.extend(b);
-        for (int k = 0; k < 8; ++k)
-          corners.emplace_back(k & 1 ? b.hi.x() : b.lo.x(), k & 2 ? b.hi.y() : b.lo.y(), k & 4 ? b.hi.z() : b.lo.z());
-      }
+      const std::vector<Vec3> corners = drawnCorners(p, *l, all);
       for (int c = 0; c < 4; ++c) {
         const Vec3 target = all.center() + 0.3 * L * Vec3(unit(rng), unit(rng), unit(rng));
-        const Perspective cam = framing(corners, view, target, c == 0 ? 1.0 : 1.0 + 2.0 * (unit(rng) + 1));
+        const Perspective cam = framing(corners, view, view.spreadX, view.spreadY, target,
+                                       c == 0 ? 1.0 : 1.0 + 2.0 * (unit(rng) + 1));
         int n = 0;
         const int overlaps = perspectiveOverlaps(p, r, *l, cam, n);
         if (l == &lay) {
