@@ -28,10 +28,19 @@ std::string htmlEscape(const std::string& s) {
   return out;
 }
 
+// The balloons drawn into the picture: each one's centre, what its leader line points at and its
+// rectangle (x0, y0, x1, y1), in the picture's pixels.
 nlohmann::json labelsJson(const RenderReport& r) {
   nlohmann::json out = nlohmann::json::array();
-  for (const ScreenLabel& l : r.labels)
-    out.push_back({{"text", l.text}, {"x", l.x}, {"y", l.y}, {"anchor", {l.anchorX, l.anchorY}}});
+  for (std::size_t k = 0; k < r.labels.size(); ++k) {
+    const ScreenLabel& l = r.labels[k];
+    nlohmann::json label = {{"text", l.text}, {"x", l.x}, {"y", l.y}, {"anchor", {l.anchorX, l.anchorY}}};
+    if (k < r.labelRects.size()) {
+      const Eigen::Vector4f& b = r.labelRects[k];
+      label["box"] = {b[0], b[1], b[2], b[3]};
+    }
+    out.push_back(label);
+  }
   return out;
 }
 
@@ -40,28 +49,19 @@ int upAxisIndex(const Assembly& as, const std::string& viewJson) {
   return upAxisOfView(as, viewJson) == UpAxis::Z ? 2 : 1;
 }
 
-// A picture with its labels laid over it, placed in percent so they follow the image's size.
-std::string figureHtml(const std::string& image, const nlohmann::json& labels, int width, int height,
-                       const std::string& alt) {
-  std::string s = "<figure class=\"shot\"><img src=\"" + htmlEscape(image) + "\" width=\"" + std::to_string(width) +
-                  "\" height=\"" + std::to_string(height) + "\" alt=\"" + htmlEscape(alt) + "\">";
-  for (const auto& l : labels) {
-    char pos[96];
-    std::snprintf(pos, sizeof pos, "left:%.2f%%;top:%.2f%%", 100.0 * l["x"].get<double>() / width,
-                  100.0 * l["y"].get<double>() / height);
-    s += "<span class=\"label\" style=\"" + std::string(pos) + "\">" + htmlEscape(l["text"].get<std::string>()) +
-         "</span>";
-  }
-  return s + "</figure>\n";
+// A picture: its labels are in it, balloons with leader lines as `render --labels` draws them
+// (issue 21 point 9: text laid over the picture by the page covered the parts it named and
+// followed another layout than the workbench's).
+std::string figureHtml(const std::string& image, int width, int height, const std::string& alt) {
+  return "<figure class=\"shot\"><img src=\"" + htmlEscape(image) + "\" width=\"" + std::to_string(width) +
+         "\" height=\"" + std::to_string(height) + "\" alt=\"" + htmlEscape(alt) + "\"></figure>\n";
 }
 
 const char* kStyle =
     "body{font-family:'DejaVu Sans',Arial,sans-serif;max-width:1100px;margin:24px auto;color:#1d2126;"
     "background:#fff}h1{font-size:22px}h2{font-size:18px;margin-top:32px;border-top:1px solid #ccd;"
     "padding-top:16px}.shot{position:relative;display:inline-block;margin:8px 0}.shot img{display:block;"
-    "max-width:100%;height:auto;border:1px solid #ccd}.label{position:absolute;transform:translate(-50%,-50%);"
-    "background:rgba(255,255,255,.9);border:1px solid #b22;border-radius:10px;padding:1px 7px;font-size:13px;"
-    "color:#811;white-space:nowrap}ol.steps li{margin:4px 0}.problem{color:#a22}.note{color:#556}\n";
+    "max-width:100%;height:auto;border:1px solid #ccd}ol.steps li{margin:4px 0}.problem{color:#a22}.note{color:#556}\n";
 
 }  // namespace
 
@@ -85,6 +85,7 @@ InstructionsReport writeInstructions(const InstructionsRequest& req, Document& d
   overview.required = req.required;
   overview.width = req.width;
   overview.height = req.height;
+  overview.labels = true;  // balloons in the picture, as `render --labels` draws them
   const RenderReport over = renderViewToPng(overview, doc, viewJson);
   report.files.push_back("overview.png");
 
@@ -115,6 +116,7 @@ InstructionsReport writeInstructions(const InstructionsRequest& req, Document& d
     v.output = dir + "/phase_" + std::to_string(k + 1) + ".png";
     v.width = req.width;
     v.height = req.height;
+    v.labels = true;
     const RenderReport shot = renderViewToPng(v, doc, viewJson);
     report.files.push_back("phase_" + std::to_string(k + 1) + ".png");
     nlohmann::json ph;
@@ -157,11 +159,11 @@ InstructionsReport writeInstructions(const InstructionsRequest& req, Document& d
     for (const auto& p : j["problems"]) html += "<li class=\"problem\">" + htmlEscape(p.get<std::string>()) + "</li>\n";
     html += "</ul>\n";
   }
-  html += "<h2>Overview</h2>\n" + figureHtml("overview.png", j["overview_labels"], req.width, req.height, "exploded view");
+  html += "<h2>Overview</h2>\n" + figureHtml("overview.png", req.width, req.height, "exploded view");
   for (const auto& ph : j["phases"]) {
     const int n = ph["index"].get<int>() + 1;
     html += "<h2>Phase " + std::to_string(n) + "</h2>\n";
-    html += figureHtml(ph["image"].get<std::string>(), ph["labels"], req.width, req.height, "phase " + std::to_string(n));
+    html += figureHtml(ph["image"].get<std::string>(), req.width, req.height, "phase " + std::to_string(n));
     html += "<ol class=\"steps\">\n";
     for (const auto& st : ph["steps"]) {
       html += "<li value=\"" + std::to_string(st["step"].get<int>()) + "\">" + htmlEscape(st["text"].get<std::string>()) + ".";

@@ -4,13 +4,16 @@
 // animation phase (its partitions red where they end, the rest see-through, guidelines back to
 // where they start, every moved partition named on the picture), the steps in words beside each,
 // and DIR/instructions.json with the same content:
-//   {"model", "solved", "required":[names], "overview":"overview.png", "overview_labels":[{"text","x","y"}],
-//    "phases":[{"index", "image", "labels":[{"text","x","y"}],
+//   {"model", "solved", "required":[names], "overview":"overview.png", "overview_labels":[label],
+//    "phases":[{"index", "image", "labels":[label],
 //               "steps":[{"step", "parts":[names], "action":{…}, "text", "interference",
 //                         "interference_with", "within_tolerance", "note" (when it interferes)}]}],
 //    "tolerance", "problems":[sentences]}
 // Interference is measured on the original meshes (SPEC §3.2), as the Plan panel shows it.
-// Labels are in image pixels (x right, y down); the HTML lays them over the pictures.
+// The labels are drawn into the pictures as `render --labels` draws them (balloons beside the parts
+// with leader lines, balloon_layout.h; the overview's "k  name", a phase's names); each label in
+// the JSON is {"text", "x", "y" (its centre), "anchor":[x, y] (what it names), "box":[x0, y0, x1, y1]
+// (its balloon)}, in image pixels, x right, y down.
 #include <string>
 #include <vector>
 
