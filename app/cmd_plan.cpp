@@ -19,6 +19,7 @@
 #include "engine/plan/tolerant_plan.h"
 #include "engine/plan/workspace.h"
 #include "engine/store/static_info_file.h"
+#include "ui/workbench/offscreen_view.h"
 #include "ui/workbench/scene_composition.h"
 #include "ui/workbench/up_axis.h"
 
@@ -42,8 +43,12 @@ const char* kPlanHelp =
     "  --workspace W        start from workspace W if it exists; write the resulting problem to W\n"
     "  --model PATH         the model, when it is not where the static information says\n"
     "  --explode            add the explosion layout to the JSON: per-part offsets, as render and the\n"
-    "                       workbench draw them (laid out for the default iso camera of the model's up\n"
-    "                       axis, or the workspace's), and that view (\"view\": up axis, screen axes, spread)\n"
+    "                       workbench draw them (laid out for the iso camera of the model's up axis, or\n"
+    "                       the workspace's), and that view (\"view\": up axis, camera, aspect, screen\n"
+    "                       axes, spread)\n"
+    "  --camera C --aspect A  with --explode: the layout for render's --camera C (iso, front, back, left,\n"
+    "                       right, top, bottom) in a view A times as wide as tall (default 1.6; views up\n"
+    "                       to 2:1 share one layout)\n"
     "  --tolerance T|off    steps interfering with the original meshes by more than T (model units)\n"
     "                       are infeasible; default: the tolerance the static information was made\n"
     "                       with; off: interference is reported only\n"
@@ -135,7 +140,7 @@ int runPlan(const std::vector<std::string>& argv) {
     std::printf(kPlanHelp, kLoadOptionsHelp);
     return 0;
   }
-  Args args(argv, withLoadOptions({"require", "designate", "workspace", "model", "fuse", "fuse-all-like", "tolerance"}), {"json", "explode", "help", "suggest", "auto-fuse", "flat-tree"});
+  Args args(argv, withLoadOptions({"require", "designate", "workspace", "model", "fuse", "fuse-all-like", "tolerance", "camera", "aspect"}), {"json", "explode", "help", "suggest", "auto-fuse", "flat-tree"});
   if (args.flag("help")) {
     std::printf(kPlanHelp, kLoadOptionsHelp);
     return 0;
@@ -214,7 +219,10 @@ int runPlan(const std::vector<std::string>& argv) {
       // The layout every view draws (scene_composition.h: explosionOf), for the default camera of
       // the up axis the workbench and `render` would show this model with.
       const bool zUp = ui::upAxisOfView(as, startWs ? startWs->viewJson : "{}") == ui::UpAxis::Z;
-      const ExplosionParams params = ui::explosionParams({zUp});
+      // For the view render draws with the same --camera and --width / --height as --aspect.
+      const ui::ExplosionFor laidOutFor{zUp, ui::presetNamed(args.value("camera").value_or("iso")),
+                                        float(args.number("aspect", 1.6))};
+      const ExplosionParams params = ui::explosionParams(laidOutFor);
       const ExplosionLayout lay = planner.explosion(params);
       nlohmann::json offsets = nlohmann::json::object();
       for (std::size_t q = 0; q < lay.partOffset.size(); ++q)
@@ -223,6 +231,8 @@ int runPlan(const std::vector<std::string>& argv) {
       j["explosion"] = {{"part_offsets", offsets},
                         {"view",
                          {{"up_axis", zUp ? "z" : "y"},
+                          {"camera", args.value("camera").value_or("iso")},
+                          {"aspect", laidOutFor.laidOutWidth()},
                           {"right", vecJson(v.right)},
                           {"up", vecJson(v.up)},
                           {"spread", {v.spreadX, v.spreadY}}}}};

@@ -18,7 +18,6 @@
 #include "ui/workbench/up_axis.h"
 
 namespace dismantle::ui {
-namespace {
 
 ViewPreset presetNamed(const std::string& name) {
   static const std::map<std::string, ViewPreset> presets = {{"iso", ViewPreset::Iso},      {"front", ViewPreset::Front},
@@ -26,9 +25,11 @@ ViewPreset presetNamed(const std::string& name) {
                                                             {"right", ViewPreset::Right},  {"top", ViewPreset::Top},
                                                             {"bottom", ViewPreset::Bottom}};
   const auto it = presets.find(name);
-  if (it == presets.end()) throw Error("render: unknown camera '" + name + "' (iso, front, back, left, right, top, bottom)");
+  if (it == presets.end()) throw Error("unknown camera '" + name + "' (iso, front, back, left, right, top, bottom)");
   return it->second;
 }
+
+namespace {
 
 // A workspace's saved view setting, if it has a usable one.
 std::string savedView(const nlohmann::json& view, const char* key) {

@@ -48,6 +48,9 @@ struct RenderReport {
 // dismantle::Error (InputError naming doc.path for unknown part names).
 RenderReport renderViewToPng(const ViewRequest& request, Document& doc, const std::string& viewJson = "{}");
 
+// The view preset `render --camera` and `plan --explode --camera` name; throws Error for others.
+ViewPreset presetNamed(const std::string& name);
+
 // The views `render` knows, for its usage checks before anything is loaded; throws Error for
 // unknown names and a phase:K without a number.
 void checkRenderView(const std::string& view);
