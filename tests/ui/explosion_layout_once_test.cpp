@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "ui/render/gl_context.h"
 #include "ui/workbench/scene_composition.h"
@@ -81,4 +82,40 @@ TEST_CASE("framing on F or a view preset takes the explosion the scene was drawn
   wb.setUpAxis(wb.camera().zUp ? UpAxis::Y : UpAxis::Z);
   settledView(wb);
   CHECK(explosionsLaidOut() == before + 2);
+}
+
+TEST_CASE("a view wider than 2:1 draws the explosion laid out for its width") {
+  // The screen separation holds for views up to the width the layout assumed (explosion_screen.h):
+  // the window's 3D view at 3 to 4 times as wide as tall draws the layout made for 4:1, not 2:1's.
+  freshCache("cache_explosion_wide");
+  auto context = createHeadlessContext(2000, 420);
+  Workbench wb(*context, "");
+  openPressStarter(wb);
+  wb.setLabels(true);
+  const Image view = settledView(wb);
+  const float W = float(view.width), H = float(view.height);
+  REQUIRE(W / H > 2.0f);
+  const nlohmann::json labels = nlohmann::json::parse(wb.stateJson()).at("labels");
+  const Document& doc = wb.document();
+  const std::vector<SequenceStep>& seq = doc.plan->plan().sequence;
+  REQUIRE(labels.size() == seq.size());
+  // Each label points at its partition where a layout puts it, seen by the window's camera.
+  auto worstMiss = [&](const ExplosionFor& laidOutFor) {
+    const ExplosionLayout layout = wb.planSession()->planner().explosion(explosionParams(laidOutFor));
+    float worst = 0;
+    for (std::size_t i = 0; i < seq.size(); ++i) {
+      Aabb box;
+      for (int q : doc.plan->planner().tree().node(seq[i].partition).parts)
+        box.extend(doc.assembly->partBox(q).translated(layout.partOffset[std::size_t(q)]));
+      Eigen::Vector2f px;
+      REQUIRE(wb.camera().project(box.center().cast<float>(), W, H, px));
+      worst = std::max(worst, (px - Eigen::Vector2f(labels[i]["anchor"][0], labels[i]["anchor"][1])).norm());
+    }
+    return worst;
+  };
+  const bool zUp = wb.camera().zUp;
+  MESSAGE("view " << W << "x" << H << ": labels off the wide layout by " << worstMiss({zUp, ViewPreset::Iso, W / H})
+                  << " px, off the 2:1 one by " << worstMiss({zUp, ViewPreset::Iso, 2.0f}) << " px");
+  CHECK(worstMiss({zUp, ViewPreset::Iso, W / H}) < 0.5f);
+  CHECK(worstMiss({zUp, ViewPreset::Iso, 2.0f}) > 2.0f);
 }

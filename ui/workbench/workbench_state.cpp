@@ -42,7 +42,8 @@ std::string Workbench::stateJson() const {
   j["up"] = camera_.zUp ? "z" : "y";
   j["projection"] = camera_.orthographic ? "orthographic" : "perspective";
   j["labels"] = nlohmann::json::array();  // as drawn in the last frame, pixels of the 3D view
-  for (const ScreenLabel& l : labels_) j["labels"].push_back({{"text", l.text}, {"x", l.x}, {"y", l.y}});
+  for (const ScreenLabel& l : labels_)  // where it is and what its leader points at
+    j["labels"].push_back({{"text", l.text}, {"x", l.x}, {"y", l.y}, {"anchor", {l.anchorX, l.anchorY}}});
   j["section"] = section_.axis < 0 ? nlohmann::json(nullptr)
                                    : nlohmann::json{{"axis", std::string(1, char('x' + section_.axis))},
                                                     {"position", section_.position},
