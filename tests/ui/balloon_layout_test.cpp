@@ -95,8 +95,9 @@ TEST_CASE("balloons over a drawing that fills the view: inside the image, over n
         continue;
       }
       ++overParts;
-      // Nowhere else to go: every place (2 px apart) for it grown by 6 px covers a part or a balloon.
-      const float w = 0.5f * (b[2] - b[0]) + 6, h = 0.5f * (b[3] - b[1]) + 6;
+      // Nowhere else to go: every place (2 px apart) for it grown by 12 px covers a part or a
+      // balloon (the layout's grid of free space is coarser than a pixel).
+      const float w = 0.5f * (b[2] - b[0]) + 12, h = 0.5f * (b[3] - b[1]) + 12;
       bool room = false;
       for (float y = h; y <= H - h && !room; y += 2)
         for (float x = w; x <= W - w && !room; x += 2) {

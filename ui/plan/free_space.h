@@ -18,7 +18,8 @@ class FreeSpace {
   float width() const { return width_; }
   float height() const { return height_; }
 
-  static constexpr float kCell = 2.0f;  // pixels
+  // Pixels: a free rectangle may be refused where it comes within two cells of a taken one.
+  static constexpr float kCell = 4.0f;
 
  private:
   float width_, height_;
