@@ -51,6 +51,15 @@ if [ -x "$here/bin/dismantle" ] && [ -x "$here/bin/dismantle_samples_gen" ]; the
   done
 fi
 
+# REAL_SCALE=N: the real-part scale model of N copies of the data models
+# (`dismantle_samples_gen --real-scale N`), end to end on the cuda backend, peak memory included.
+if [ -n "${REAL_SCALE:-}" ] && [ -x "$here/bin/dismantle_samples_gen" ]; then
+  "$here/bin/dismantle_samples_gen" --real-scale "$REAL_SCALE" --data tests/data -o "/tmp/real$REAL_SCALE.obj" | tail -1
+  /usr/bin/time -v timeout "${PREPROCESS_TIMEOUT_S:-200}" "$here/bin/dismantle" preprocess "/tmp/real$REAL_SCALE.obj" \
+    -o "/tmp/real$REAL_SCALE.dsi" --backend cuda 2>&1 | grep -E "done in|wrote|error|Maximum resident|Elapsed" |
+    tee "$out/real_scale.txt"
+fi
+
 # The long form of the plan replay (tests/engine/blocking/plan_replay_test.cpp) on the large data
 # models, which the dev VM's two cores preprocess too slowly: REPLAY_ALL=1.
 if [ -n "${REPLAY_ALL:-}" ] && [ -x "$here/bin/test_engine_blocking" ]; then
@@ -94,4 +103,7 @@ if [ -z "${SKIP_ORBIT:-}" ] && [ -x "$here/bin/dismantle" ] && [ -x "$here/bin/d
     echo "orbit ${1}x${2} exit code: ${PIPESTATUS[0]}"
   done
 fi
+# The CUDA tests' verdict last, where a tail of this output still shows it.
+grep -E "test cases|assertions|Status" "$out/test_gpu.log" | tail -3
+echo "test_gpu exit code: $test_rc"
 exit "$test_rc"
